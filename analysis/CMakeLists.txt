@@ -1,0 +1,20 @@
+# shellmaps_analysis: histograms, distances, comparisons and reports (VTK-free, over core).
+file(GLOB SHELLMAPS_ANALYSIS_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+file(GLOB SHELLMAPS_ANALYSIS_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
+if(SHELLMAPS_ANALYSIS_SOURCES)
+  add_library(shellmaps_analysis ${SHELLMAPS_ANALYSIS_SOURCES} ${SHELLMAPS_ANALYSIS_HEADERS})
+else()
+  add_library(shellmaps_analysis INTERFACE)
+endif()
+add_library(ShellMaps::analysis ALIAS shellmaps_analysis)
+set_target_properties(shellmaps_analysis PROPERTIES EXPORT_NAME analysis)
+if(SHELLMAPS_ANALYSIS_SOURCES)
+  set_target_properties(shellmaps_analysis PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+  target_link_libraries(shellmaps_analysis PUBLIC shellmaps_core PRIVATE CGAL::CGAL $<BUILD_INTERFACE:shellmaps_build_flags>)
+else()
+  target_link_libraries(shellmaps_analysis INTERFACE shellmaps_core)
+endif()
+install(TARGETS shellmaps_analysis EXPORT ShellMapsTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${SHELLMAPS_ANALYSIS_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/shellmaps/analysis)

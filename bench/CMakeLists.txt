@@ -1,0 +1,10 @@
+# Benchmarks: one executable per bench_<name>.cpp; each prints ratios against a baseline
+# measured in the same process (never timed tests). Run with `scripts/bench`.
+file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp")
+foreach(src IN LISTS bench_sources)
+  get_filename_component(n "${src}" NAME_WE)
+  add_executable(${n} ${src})
+  target_compile_definitions(${n} PRIVATE SHELLMAPS_SHARED_MESHES="${SHELLMAPS_SHARED_MESHES}")
+  target_link_libraries(${n} PRIVATE shellmaps_core shellmaps_analysis ShellMaps::Readers
+    SuiteSparse::CHOLMOD SuiteSparse::SPQR VTK::CommonCore shellmaps_build_flags)
+endforeach()

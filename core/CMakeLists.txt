@@ -1,0 +1,26 @@
+# shellmaps_core: the VTK-free library (plain Eigen arrays in, small result structs out).
+# One concept per file pair core/<name>.h + core/<name>.cpp; the glob keeps this list
+# from being a merge point. tests/core/no_vtk_in_core checks that nothing here includes VTK.
+file(GLOB SHELLMAPS_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+file(GLOB SHELLMAPS_CORE_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
+add_library(shellmaps_core ${SHELLMAPS_CORE_SOURCES} ${SHELLMAPS_CORE_HEADERS})
+add_library(ShellMaps::core ALIAS shellmaps_core)
+set_target_properties(shellmaps_core PROPERTIES EXPORT_NAME core OUTPUT_NAME shellmaps_core
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(shellmaps_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/shellmaps>)
+target_link_libraries(shellmaps_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE SuiteSparse::CHOLMOD SuiteSparse::SPQR CGAL::CGAL Threads::Threads
+  $<BUILD_INTERFACE:shellmaps_build_flags>)
+install(TARGETS shellmaps_core EXPORT ShellMapsTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${SHELLMAPS_CORE_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/shellmaps/core)
+
+# The build fails when core/ includes a VTK header (the same check runs as a test).
+add_custom_target(shellmaps_core_no_vtk ALL
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/CheckNoVTK.cmake
+  COMMENT "Checking that core/ includes no VTK header")
+set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS SHELLMAPS_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,2 @@
+include(ShellMapsVTKModule)
+shellmaps_add_vtk_module(ShellMaps::Filters LINK shellmaps_core shellmaps_analysis)

@@ -1,0 +1,6 @@
+include(ShellMapsVTKModule)
+set(readers_links shellmaps_core)
+if(TARGET shellmaps_parse)
+  list(APPEND readers_links shellmaps_parse)
+endif()
+shellmaps_add_vtk_module(ShellMaps::Readers LINK ${readers_links})

@@ -1,0 +1,31 @@
+#pragma once
+// Conversion between vtkPolyData and the core TriMesh. Polygons are fan-triangulated
+// and triangle strips split; per-corner UVs come from the 6-component cell array
+// "CornerUV" (written by the OFF/OBJ readers), or else from point texture coordinates.
+#include <string>
+#include <vector>
+
+#include "core/status.h"
+#include "core/tri_mesh.h"
+#include "shellmapsReadersModule.h"
+#include "vtkSmartPointer.h"
+
+class vtkPolyData;
+
+namespace shellmaps {
+
+namespace arrays {
+// Per-corner UVs of a triangle on vtkPolyData (6 doubles per cell: u0 v0 u1 v1 u2 v2),
+// written by the OFF/OBJ readers so UV seams survive with shared positions.
+inline constexpr const char* CornerUV = "CornerUV";
+}  // namespace arrays
+
+// Fails on a non-finite coordinate (naming the vertex) or on a cell with fewer than
+// three points (naming the cell). Vertices and lines are skipped with a warning.
+SHELLMAPSREADERS_EXPORT Status polydata_to_trimesh(vtkPolyData* poly, TriMesh& mesh,
+                                                   std::vector<std::string>* warnings = nullptr);
+
+// The polydata of `mesh`: double points, triangles, and "CornerUV" when it has UVs.
+SHELLMAPSREADERS_EXPORT vtkSmartPointer<vtkPolyData> trimesh_to_polydata(const TriMesh& mesh);
+
+}  // namespace shellmaps

@@ -1,0 +1,44 @@
+# One test executable per layer; test files are named after the concept they test
+# (tests/core/tet_stretch_test.cpp tests core/tet_stretch.h). Shared helpers in tests/support.
+set(shellmaps_test_defs
+  SHELLMAPS_SHARED_MESHES="${SHELLMAPS_SHARED_MESHES}"
+  SHELLMAPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SHELLMAPS_BASELINES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
+
+function(shellmaps_add_test_executable name folder)
+  file(GLOB srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp")
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(${name} ${srcs})
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/support")
+  target_compile_definitions(${name} PRIVATE ${shellmaps_test_defs})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main shellmaps_build_flags)
+  gtest_discover_tests(${name} TEST_PREFIX "${folder}." DISCOVERY_TIMEOUT 120
+    PROPERTIES ENVIRONMENT "SHELLMAPS_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp")
+endfunction()
+
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/tmp")
+shellmaps_add_test_executable(core_tests core shellmaps_core shellmaps_analysis)
+if(TARGET shellmaps_parse)
+  shellmaps_add_test_executable(parse_tests parse shellmaps_parse)
+endif()
+add_test(NAME core.no_vtk_include
+  COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/core -P ${PROJECT_SOURCE_DIR}/cmake/CheckNoVTK.cmake)
+
+if(SHELLMAPS_HAVE_VTK)
+  shellmaps_add_test_executable(readers_tests readers shellmaps_core ShellMaps::Readers
+    VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
+  shellmaps_add_test_executable(filters_tests filters shellmaps_core shellmaps_analysis
+    ShellMaps::Readers ShellMaps::Filters
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML VTK::FiltersCore)
+  shellmaps_add_test_executable(cli_tests cli shellmaps_core nlohmann_json::nlohmann_json)
+  if(TARGET cli_tests)
+    target_compile_definitions(cli_tests PRIVATE SHELLMAP_EXE="$<TARGET_FILE:shellmap>")
+    add_dependencies(cli_tests shellmap)
+  endif()
+endif()
+
+if(SHELLMAPS_HAVE_PARAVIEW)
+  add_subdirectory(python)
+endif()
