@@ -1,0 +1,56 @@
+#pragma once
+// Shell generation (spec §2-§5): the offset surface S' of a base mesh by one of the
+// methods, k stacked layers, and the tet shell with texture corners.
+#include <string>
+
+#include "core/progress.h"
+#include "core/shell.h"
+#include "core/status.h"
+#include "core/tri_mesh.h"
+
+namespace shellmaps {
+
+enum class OffsetMethod {
+  Poisson,           // spec §3.4 "energy": SPD system of kn unknowns, CHOLMOD
+  PoissonLsq,        // spec §3.4 "paper-lsq": the literal least-squares system, SPQR
+  Normal,            // spec §4, Cohen et al. 1996: angle-weighted vertex normals
+  DistanceGradient,  // spec §4, Peng et al. 2004: flow along the distance gradient
+};
+
+enum class TextureSpaceKind {
+  Intrinsic,  // each prism's detached right prism (spec §1)
+  UV,         // per-corner UVs, w = l H / k, H = h sigma (spec §1)
+};
+
+// "poisson", "poisson-lsq", "normal", "distance-gradient"; "intrinsic", "uv".
+const char* to_string(OffsetMethod m);
+const char* to_string(TextureSpaceKind t);
+bool parse_offset_method(const std::string& s, OffsetMethod& m);
+bool parse_texture_space(const std::string& s, TextureSpaceKind& t);
+
+struct ShellOptions {
+  OffsetMethod method = OffsetMethod::Poisson;
+  double height = 0.1;              // global h: absolute, or a fraction of the bbox diagonal
+  bool height_is_fraction = true;
+  Eigen::VectorXd vertex_height;    // optional per-vertex h_i (n values), read like `height`
+  int layers = 1;                   // k >= 1
+  TextureSpaceKind texture = TextureSpaceKind::Intrinsic;
+};
+
+struct ShellTimings {  // seconds
+  double assemble = 0, factor = 0, solve = 0, total = 0;
+};
+
+struct ShellResult {
+  Status status;
+  Shell shell;
+  ShellTimings time;
+  double height = 0;            // the absolute global height used
+  Eigen::VectorXd vertex_height;  // absolute h_i used per base vertex
+};
+
+// Builds the shell of `mesh` (which must pass validate_for_shell). On failure the
+// status names the problem and the shell is empty.
+ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, const Progress& progress = {});
+
+}  // namespace shellmaps
