@@ -1,7 +1,10 @@
 #include "core/procedural_meshes.h"
 
+#include "core/marching_cubes.h"
+
 #include <cmath>
 #include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -97,6 +100,88 @@ TriMesh make_planar_patch(int nx, int ny, double sx, double sy) {
       m.UV(t, 2 * c + 1) = m.V(m.F(t, c), 1) / sy;
     }
   return m;
+}
+
+TriMesh make_bumpy_sphere(int subdivisions, double amplitude, double frequency, double radius) {
+  TriMesh m = make_icosphere(subdivisions, 1.0);
+  for (int v = 0; v < m.num_vertices(); ++v) {
+    const Eigen::Vector3d p = m.V.row(v);
+    const double bump = std::sin(frequency * p[0]) * std::sin(frequency * p[1]) * std::sin(frequency * p[2]);
+    m.V.row(v) = radius * (1.0 + amplitude * bump) * p.transpose();
+  }
+  return m;
+}
+
+TriMesh make_implicit_blob(int resolution) {
+  struct Ball {
+    Eigen::Vector3d c;
+    double r;
+  };
+  const std::vector<Ball> balls = {{{0.0, 0.0, 0.0}, 1.0},
+                                   {{1.15, 0.15, 0.1}, 0.62},
+                                   {{-0.55, 0.95, 0.25}, 0.55},
+                                   {{-0.35, -0.6, 0.95}, 0.5}};
+  const double iso = std::exp(-1.0);  // one ball alone would give the sphere of radius r
+  auto field = [&](const Eigen::Vector3d& x) {
+    double s = 0;
+    for (const auto& b : balls) s += std::exp(-(x - b.c).squaredNorm() / (b.r * b.r));
+    return iso - s;
+  };
+  // A box with a margin; the grid corner is offset by an irrational fraction so that no
+  // sample lands on a symmetry plane of the field.
+  const Eigen::Vector3d lo(-1.6 - 0.0137, -1.6 - 0.0291, -1.4 - 0.0173), hi(2.2, 2.0, 1.9);
+  return marching_cubes(field, lo, hi, resolution);
+}
+
+TriMesh make_u_channel(double gap, double depth, double length, int arc, int wall, int along) {
+  arc = std::max(arc, 2);
+  wall = std::max(wall, 1);
+  along = std::max(along, 1);
+  const double pi = std::acos(-1.0);
+  const double rad = gap / 2;
+  // The cross-section polyline from the top of the left wall, down, around the bottom,
+  // up to the top of the right wall.
+  std::vector<Eigen::Vector2d> section;  // (x, z)
+  for (int i = 0; i < wall; ++i) section.emplace_back(-rad, depth - depth * i / wall);
+  for (int i = 0; i <= arc; ++i) {
+    const double a = pi + pi * i / arc;  // from angle pi (left) through 3pi/2 (bottom) to 2pi (right)
+    section.emplace_back(rad * std::cos(a), rad * std::sin(a));
+  }
+  for (int i = 1; i <= wall; ++i) section.emplace_back(rad, depth * i / wall);
+  const int ns = static_cast<int>(section.size());
+  std::vector<Eigen::Vector3d> v;
+  std::vector<Eigen::Vector3i> f;
+  for (int j = 0; j <= along; ++j)
+    for (int i = 0; i < ns; ++i) v.emplace_back(section[i][0], length * j / along, section[i][1]);
+  auto id = [&](int i, int j) { return j * ns + i; };
+  for (int j = 0; j < along; ++j)
+    for (int i = 0; i + 1 < ns; ++i) {
+      // The section runs along t (down the left wall first); (d/dt) x (d/dy) points into
+      // the channel: on the left wall t = -z and (0,0,-1) x (0,1,0) = (+1,0,0).
+      f.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      f.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return from_lists(v, f);
+}
+
+std::vector<std::string> named_meshes() {
+  return {"icosphere", "torus", "bumpy-sphere", "blob", "plane", "u-channel"};
+}
+
+TriMesh make_named_mesh(const std::string& name, Status* status) {
+  if (status) *status = Status::Success();
+  if (name == "icosphere") return make_icosphere(3);
+  if (name == "torus") return make_torus(1.0, 0.35, 64, 32);
+  if (name == "bumpy-sphere") return make_bumpy_sphere();
+  if (name == "blob") return make_implicit_blob();
+  if (name == "plane") return make_planar_patch(32, 32);
+  if (name == "u-channel") return make_u_channel();
+  if (status) {
+    std::string known;
+    for (const auto& n : named_meshes()) known += (known.empty() ? "" : ", ") + n;
+    *status = Status::Error(StatusCode::InvalidArgument, "unknown mesh name '" + name + "' (known: " + known + ")");
+  }
+  return {};
 }
 
 }  // namespace shellmaps
