@@ -1,0 +1,199 @@
+// Shell validity detection: valid shells give no findings, hand-made defects are found
+// exactly where they are, and the box-pair detector agrees with brute force O(F^2).
+#include "core/shell_intersections.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "core/exact_predicates.h"
+#include "core/procedural_meshes.h"
+#include "hand_shell.h"
+
+using namespace shellmaps;
+using shellmaps::test::hand_shell;
+
+namespace {
+
+MatrixX3d scaled(const MatrixX3d& V, double s) { return V * s; }
+
+bool contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+
+void expect_same(const ShellIntersections& a, const ShellIntersections& b) {
+  ASSERT_TRUE(a.status.ok()) << a.status.message;
+  ASSERT_TRUE(b.status.ok()) << b.status.message;
+  EXPECT_EQ(a.offset_pairs, b.offset_pairs);
+  EXPECT_EQ(a.base_pairs, b.base_pairs);
+  EXPECT_EQ(a.degenerate_faces, b.degenerate_faces);
+  EXPECT_EQ(a.inverted_tets, b.inverted_tets);
+  EXPECT_EQ(a.offending_faces, b.offending_faces);
+}
+
+}  // namespace
+
+TEST(ShellIntersections, ConcentricSpheresAreValid) {
+  const TriMesh m = make_icosphere(2);
+  const Shell s = hand_shell(m, {scaled(m.V, 1.2)});
+  const ShellIntersections r = detect_shell_intersections(s);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_TRUE(r.valid());
+  EXPECT_EQ(r.offset_self_intersections(), 0);
+  EXPECT_EQ(r.offset_base_intersections(), 0);
+  EXPECT_EQ(r.num_inverted_tets(), 0);
+  EXPECT_GT(r.candidate_pairs, m.num_faces());  // neighbours are candidates and were rejected
+  ASSERT_EQ(r.offending_faces.size(), 2u);
+  EXPECT_TRUE(r.offending_faces[0].empty() && r.offending_faces[1].empty());
+}
+
+TEST(ShellIntersections, FlatPatchOffsetIsValidDespiteCoplanarNeighbours) {
+  // Every offset face is coplanar with all others and shares edges and vertices.
+  const TriMesh m = make_planar_patch(6, 5);
+  MatrixX3d top = m.V;
+  top.col(2).array() += 0.25;
+  const ShellIntersections r = detect_shell_intersections(hand_shell(m, {top}));
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_TRUE(r.valid());
+}
+
+TEST(ShellIntersections, BaseFacesAreRecoveredFromTheTets) {
+  const TriMesh m = make_icosphere(1);
+  const Shell s = hand_shell(m, {scaled(m.V, 1.1)});
+  MatrixX3i F;
+  ASSERT_TRUE(shell_base_faces(s, F).ok());
+  for (int f = 0; f < m.num_faces(); ++f) {
+    std::array<int, 3> a{m.F(f, 0), m.F(f, 1), m.F(f, 2)};
+    std::sort(a.begin(), a.end());
+    EXPECT_EQ(F(f, 0), a[0]);
+    EXPECT_EQ(F(f, 1), a[1]);
+    EXPECT_EQ(F(f, 2), a[2]);
+  }
+}
+
+TEST(ShellIntersections, OffsetVertexPushedBelowTheBaseIsFound) {
+  const TriMesh m = make_icosphere(2);
+  MatrixX3d top = scaled(m.V, 1.2);
+  const int v = 7;
+  top.row(v) = m.V.row(v) * 0.7;  // far inside the base sphere
+  const Shell s = hand_shell(m, {top});
+  const ShellIntersections r = detect_shell_intersections(s);
+  ASSERT_TRUE(r.status.ok());
+  EXPECT_FALSE(r.valid());
+  EXPECT_GT(r.offset_base_intersections(), 0);
+  EXPECT_GT(r.num_inverted_tets(), 0);
+  // Every finding involves a face around v: the only vertex that moved.
+  auto has_v = [&](int f) { return m.F(f, 0) == v || m.F(f, 1) == v || m.F(f, 2) == v; };
+  for (const FacePair& p : r.base_pairs) {
+    EXPECT_EQ(p.layer_a, 1);
+    EXPECT_EQ(p.layer_b, 0);
+    EXPECT_TRUE(has_v(p.face_a)) << p.face_a;
+  }
+  for (int t : r.inverted_tets) {
+    bool uses_v = false;
+    for (int c = 0; c < 4; ++c) uses_v = uses_v || s.T(t, c) == m.num_vertices() + v;
+    EXPECT_TRUE(uses_v) << "tet " << t;
+  }
+  for (int f : r.offending_faces[1]) EXPECT_TRUE(has_v(f)) << f;
+  EXPECT_EQ(r.offending_faces[1].empty(), false);
+}
+
+TEST(ShellIntersections, ZeroVolumeTetIsInverted) {
+  // A flat patch whose offset vertex (0, 0) is lowered onto the base plane exactly: the
+  // tets with that corner over the corner's own base vertex's faces have zero volume.
+  const TriMesh m = make_planar_patch(3, 3);
+  MatrixX3d top = m.V;
+  top.col(2).array() += 0.5;
+  top(0, 2) = 0.0;
+  const Shell s = hand_shell(m, {top});
+  const ShellIntersections r = detect_shell_intersections(s);
+  ASSERT_TRUE(r.status.ok());
+  ASSERT_FALSE(r.inverted_tets.empty());
+  for (int t : r.inverted_tets) {
+    const int sign = orient3d(s.X.row(s.T(t, 0)), s.X.row(s.T(t, 1)), s.X.row(s.T(t, 2)), s.X.row(s.T(t, 3)));
+    EXPECT_LE(sign, 0);
+  }
+  // Some tet is exactly flat (volume 0), not merely negative.
+  bool some_zero = false;
+  for (int t : r.inverted_tets)
+    some_zero = some_zero || orient3d(s.X.row(s.T(t, 0)), s.X.row(s.T(t, 1)), s.X.row(s.T(t, 2)),
+                                      s.X.row(s.T(t, 3))) == 0;
+  EXPECT_TRUE(some_zero);
+  // The offset vertex now sits on base vertex 0: the offset face touches the base.
+  EXPECT_GT(r.offset_base_intersections(), 0);
+}
+
+TEST(ShellIntersections, FoldedOffsetOverlapsItsNeighbours) {
+  const TriMesh m = make_planar_patch(4, 4);
+  MatrixX3d top = m.V;
+  top.col(2).array() += 0.2;
+  const int v = 12;  // an interior vertex of the 5 x 5 grid
+  top(v, 0) += 0.6;  // slid past its neighbours within the plane: coplanar overlaps
+  const ShellIntersections r = detect_shell_intersections(hand_shell(m, {top}));
+  ASSERT_TRUE(r.status.ok());
+  EXPECT_GT(r.offset_self_intersections(), 0);
+  for (const FacePair& p : r.offset_pairs) EXPECT_EQ(p.layer_a, 1);
+  EXPECT_TRUE(r.base_pairs.empty());
+}
+
+TEST(ShellIntersections, DegenerateOffsetFaceIsReported) {
+  const TriMesh m = make_planar_patch(2, 2);
+  MatrixX3d top = m.V;
+  top.col(2).array() += 0.3;
+  // Collapse face 0 onto a segment: its third corner moves to the midpoint of the other two.
+  const int a = m.F(0, 0), b = m.F(0, 1), c = m.F(0, 2);
+  top.row(c) = 0.5 * (top.row(a) + top.row(b));
+  const ShellIntersections r = detect_shell_intersections(hand_shell(m, {top}));
+  ASSERT_TRUE(r.status.ok());
+  EXPECT_TRUE(contains(r.degenerate_faces, 1 * m.num_faces() + 0));
+  EXPECT_FALSE(r.valid());
+}
+
+TEST(ShellIntersections, AgreesWithBruteForceOnRandomPerturbedShells) {
+  const TriMesh m = make_icosphere(1);  // 80 faces
+  std::mt19937 rng(42);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  int with_findings = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const int k = 1 + trial % 3;
+    const double sigma = 0.02 * (trial % 6);
+    std::vector<MatrixX3d> layers;
+    for (int l = 1; l <= k; ++l) {
+      MatrixX3d P = scaled(m.V, 1.0 + 0.08 * l);
+      for (int i = 0; i < P.rows(); ++i)
+        for (int d = 0; d < 3; ++d) P(i, d) += sigma * noise(rng);
+      layers.push_back(P);
+    }
+    const Shell s = hand_shell(m, layers);
+    const ShellIntersections fast = detect_shell_intersections(s, 2);
+    const ShellIntersections slow = detect_shell_intersections_brute_force(s);
+    expect_same(fast, slow);
+    with_findings += !fast.valid();
+    // One thread gives the same lists as two.
+    expect_same(detect_shell_intersections(s, 1), fast);
+  }
+  EXPECT_GE(with_findings, 4);  // the noisy trials must actually produce findings
+}
+
+TEST(ShellIntersections, LayersAreTestedAgainstEachOther) {
+  const TriMesh m = make_icosphere(2);
+  // Layer 2 inside layer 1 (crossing it) but outside the base: only offset-vs-offset findings.
+  MatrixX3d l1 = scaled(m.V, 1.3), l2 = scaled(m.V, 1.3);
+  for (int i = 0; i < m.num_vertices(); ++i)
+    if (m.V(i, 2) > 0.5) l2.row(i) = m.V.row(i) * 1.1;  // a cap of layer 2 dips below layer 1
+  const ShellIntersections r = detect_shell_intersections(hand_shell(m, {l1, l2}));
+  ASSERT_TRUE(r.status.ok());
+  EXPECT_FALSE(r.valid());
+  EXPECT_TRUE(r.base_pairs.empty());
+  bool cross_layer = false;
+  for (const FacePair& p : r.offset_pairs) cross_layer = cross_layer || (p.layer_a == 2 && p.layer_b == 1);
+  EXPECT_TRUE(cross_layer);
+  EXPECT_GT(r.num_inverted_tets(), 0);  // the layer-1 prisms of the cap are turned inside out
+}
+
+TEST(ShellIntersections, InconsistentShellIsAnError) {
+  const TriMesh m = make_icosphere(1);
+  Shell s = hand_shell(m, {scaled(m.V, 1.2)});
+  s.T(5, 2) = 100000;
+  const ShellIntersections r = detect_shell_intersections(s);
+  EXPECT_FALSE(r.status.ok());
+  EXPECT_NE(r.status.message.find("tet 5"), std::string::npos) << r.status.message;
+}
