@@ -53,7 +53,8 @@ void write_dataset_atomically(vtkDataObject* data, const std::string& path) {
     else w = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
     w->SetInputDataObject(data);
     w->SetFileName(tmp.c_str());
-    w->SetDataModeToAppended();
+    // Inline binary: this VTK build (ParaView 5.11) fails to read back appended data past ~4 KB.
+    w->SetDataModeToBinary();
     w->SetCompressorTypeToZLib();
     ok = w->Write();
   } else if (ext == ".vtk") {

@@ -1,0 +1,20 @@
+#pragma once
+// OFF text (Geomview's Object File Format) from an in-memory buffer into a TriMesh.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/status.h"
+#include "core/tri_mesh.h"
+
+namespace shellmaps {
+
+// Parses OFF / COFF / NOFF / CNOFF / STOFF text ('#' comments, counts on the header
+// line or the next one, polygons of any size fan-triangulated, per-vertex colours,
+// normals and texture coordinates ignored). Fails, naming the line, on a bad header,
+// a truncated file, binary data, a non-finite coordinate (also naming the vertex), a
+// face index out of range or repeated, or no faces; `mesh` is then empty. Header counts
+// larger than the buffer could hold are rejected before anything is allocated.
+Status parse_off(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings = nullptr);
+
+}  // namespace shellmaps

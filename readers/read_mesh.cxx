@@ -1,0 +1,300 @@
+#include "readers/read_mesh.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "core/mesh_cleanup.h"
+#include "readers/parse/mesh_writers.h"
+#include "readers/parse/obj_parse.h"
+#include "readers/parse/off_parse.h"
+#include "readers/trimesh_polydata.h"
+#include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellType.h"
+#include "vtkCommand.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetReader.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkPLYReader.h"
+#include "vtkPLYWriter.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSTLReader.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLPolyDataWriter.h"
+
+namespace shellmaps {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+Status file_error(const std::string& path, const Status& s) {
+  Status out = s;
+  out.message = "'" + path + "': " + s.message;
+  return out;
+}
+
+Status file_error(const std::string& path, StatusCode code, const std::string& what) {
+  return Status::Error(code, "'" + path + "': " + what);
+}
+
+// Collects the messages of a VTK algorithm's ErrorEvent / WarningEvent instead of
+// letting them go to the output window.
+struct VTKMessages {
+  std::string error;
+  vtkNew<vtkCallbackCommand> callback;
+  explicit VTKMessages(vtkAlgorithm* algo) {
+    callback->SetClientData(this);
+    callback->SetCallback([](vtkObject*, unsigned long event, void* client, void* data) {
+      auto* self = static_cast<VTKMessages*>(client);
+      if (event == vtkCommand::ErrorEvent && self->error.empty() && data) {
+        std::string msg = static_cast<const char*>(data);
+        // VTK's messages span lines: keep the last non-empty one (the message itself).
+        std::istringstream lines(msg);
+        std::string line, last;
+        while (std::getline(lines, line))
+          if (!line.empty()) last = line;
+        self->error = last.empty() ? "the reader failed" : last;
+      }
+    });
+    algo->AddObserver(vtkCommand::ErrorEvent, callback);
+    algo->AddObserver(vtkCommand::WarningEvent, callback);
+  }
+};
+
+// The 2D cells of an unstructured grid as polydata (legacy .vtk files holding a surface
+// as an unstructured grid); fails on 3D cells.
+Status grid_surface(vtkUnstructuredGrid* grid, vtkPolyData* out) {
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c) {
+    const int type = grid->GetCellType(c);
+    if (type == VTK_VERTEX || type == VTK_POLY_VERTEX || type == VTK_LINE || type == VTK_POLY_LINE) continue;
+    if (type != VTK_TRIANGLE && type != VTK_QUAD && type != VTK_POLYGON)
+      return Status::Error(StatusCode::InvalidMesh, "cell " + std::to_string(c) +
+                                                        " is not a triangle or polygon: not a surface mesh");
+    grid->GetCellPoints(c, ids);
+    polys->InsertNextCell(ids);
+  }
+  out->SetPoints(grid->GetPoints());
+  out->SetPolys(polys);
+  return Status::Success();
+}
+
+Status read_with_vtk(const std::string& path, const std::string& ext, TriMesh& mesh,
+                     std::vector<std::string>* warnings) {
+  vtkSmartPointer<vtkPolyData> poly;
+  std::string error;
+  if (ext == ".ply") {
+    vtkNew<vtkPLYReader> r;
+    VTKMessages msgs(r);
+    r->SetFileName(path.c_str());
+    if (!r->CanReadFile(path.c_str()))
+      return file_error(path, StatusCode::InvalidMesh, "not a PLY file (bad or missing header)");
+    r->Update();
+    error = msgs.error;
+    poly = r->GetOutput();
+  } else if (ext == ".stl") {
+    vtkNew<vtkSTLReader> r;
+    VTKMessages msgs(r);
+    r->SetFileName(path.c_str());
+    r->MergingOn();
+    r->Update();
+    error = msgs.error;
+    poly = r->GetOutput();
+  } else if (ext == ".vtp") {
+    vtkNew<vtkXMLPolyDataReader> r;
+    VTKMessages msgs(r);
+    if (!r->CanReadFile(path.c_str()))
+      return file_error(path, StatusCode::InvalidMesh, "not a VTK XML PolyData file");
+    r->SetFileName(path.c_str());
+    r->Update();
+    error = msgs.error;
+    poly = r->GetOutput();
+  } else {  // .vtk
+    vtkNew<vtkDataSetReader> r;
+    VTKMessages msgs(r);
+    r->SetFileName(path.c_str());
+    r->Update();
+    error = msgs.error;
+    vtkDataSet* ds = r->GetOutput();
+    if (error.empty()) {
+      if (auto* p = vtkPolyData::SafeDownCast(ds)) {
+        poly = p;
+      } else if (auto* g = vtkUnstructuredGrid::SafeDownCast(ds)) {
+        poly = vtkSmartPointer<vtkPolyData>::New();
+        Status s = grid_surface(g, poly);
+        if (!s.ok()) return file_error(path, s);
+      } else {
+        return file_error(path, StatusCode::InvalidMesh,
+                          ds ? std::string("holds a ") + ds->GetClassName() + ", not a surface mesh"
+                             : "not a legacy VTK file");
+      }
+    }
+  }
+  if (!error.empty()) return file_error(path, StatusCode::InvalidMesh, error);
+  if (!poly) return file_error(path, StatusCode::InvalidMesh, "the reader produced nothing");
+  Status s = polydata_to_trimesh(poly, mesh, warnings);
+  if (!s.ok()) return file_error(path, s);
+  // polydata_to_trimesh does not check indices: do it here, naming the face.
+  const int nv = mesh.num_vertices();
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    for (int c = 0; c < 3; ++c) {
+      const int v = mesh.F(f, c);
+      if (v < 0 || v >= nv)
+        return file_error(path, Status::Error(StatusCode::InvalidMesh, "face " + std::to_string(f) + ": index " +
+                                                                           std::to_string(v) + " out of range (" +
+                                                                           std::to_string(nv) + " vertices)")
+                                    .at_face(f));
+    }
+    for (int c = 0; c < 3; ++c)
+      if (mesh.F(f, c) == mesh.F(f, (c + 1) % 3))
+        return file_error(path, Status::Error(StatusCode::InvalidMesh,
+                                              "face " + std::to_string(f) + " repeats vertex " +
+                                                  std::to_string(mesh.F(f, c)))
+                                    .at_face(f)
+                                    .at_vertex(mesh.F(f, c)));
+  }
+  return Status::Success();
+}
+
+Status read_text(const std::string& path, std::string& text) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return file_error(path, StatusCode::InvalidArgument, "cannot open the file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return file_error(path, StatusCode::InvalidArgument, "read error");
+  text = ss.str();
+  return Status::Success();
+}
+
+}  // namespace
+
+Status read_mesh(const std::string& path, TriMesh& mesh, std::vector<std::string>* warnings) {
+  return read_mesh(path, mesh, warnings, ReadMeshOptions());
+}
+
+Status read_mesh(const std::string& path, TriMesh& mesh, std::vector<std::string>* warnings,
+                 const ReadMeshOptions& options) {
+  mesh = TriMesh();
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return file_error(path, StatusCode::InvalidArgument, "no such file");
+  if (!fs::is_regular_file(path, ec)) return file_error(path, StatusCode::InvalidArgument, "not a regular file");
+  const auto size = fs::file_size(path, ec);
+  if (ec) return file_error(path, StatusCode::InvalidArgument, "cannot read the file: " + ec.message());
+  if (size == 0) return file_error(path, StatusCode::InvalidMesh, "empty file");
+  const std::string ext = lower_extension(path);
+
+  Status s;
+  if (ext == ".off" || ext == ".obj") {
+    std::string text;
+    s = read_text(path, text);
+    if (!s.ok()) return s;
+    s = ext == ".off" ? parse_off(text, mesh, warnings) : parse_obj(text, mesh, warnings);
+    if (!s.ok()) {
+      mesh = TriMesh();
+      return file_error(path, s);
+    }
+  } else if (ext == ".ply" || ext == ".stl" || ext == ".vtp" || ext == ".vtk") {
+    s = read_with_vtk(path, ext, mesh, warnings);
+    if (!s.ok()) {
+      mesh = TriMesh();
+      return s;
+    }
+  } else {
+    return file_error(path, StatusCode::Unsupported,
+                      "unknown extension '" + ext + "' (use .off, .obj, .ply, .stl, .vtp or .vtk)");
+  }
+  if (mesh.num_faces() == 0) {
+    mesh = TriMesh();
+    return file_error(path, StatusCode::InvalidMesh, "the file has no faces");
+  }
+  if (options.drop_unreferenced_vertices) {
+    const int before = mesh.num_vertices();
+    remove_unreferenced_vertices(mesh);
+    if (mesh.num_vertices() != before && warnings)
+      warnings->push_back(std::to_string(before - mesh.num_vertices()) + " of " + std::to_string(before) +
+                          " vertices are used by no face and were dropped");
+  }
+  return Status::Success();
+}
+
+Status write_mesh(const std::string& path, const TriMesh& mesh) {
+  const int nv = mesh.num_vertices();
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int c = 0; c < 3; ++c)
+      if (mesh.F(f, c) < 0 || mesh.F(f, c) >= nv)
+        return file_error(path, Status::Error(StatusCode::InvalidMesh, "cannot write: face " + std::to_string(f) +
+                                                                           " has index " + std::to_string(mesh.F(f, c)) +
+                                                                           " out of range")
+                                    .at_face(f));
+  const fs::path parent = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty() && !fs::is_directory(parent, ec))
+    return file_error(path, StatusCode::InvalidArgument, "cannot write: folder '" + parent.string() + "' does not exist");
+  const std::string ext = lower_extension(path);
+  // The temporary keeps the extension: VTK's PLY writer insists on ".ply".
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid()) + ext;
+  bool ok = false;
+  if (ext == ".obj" || ext == ".off") {
+    const std::string text = ext == ".obj" ? write_obj(mesh) : write_off(mesh);
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    ok = static_cast<bool>(out);
+  } else if (ext == ".vtp" || ext == ".ply") {
+    vtkSmartPointer<vtkPolyData> poly = trimesh_to_polydata(mesh);
+    if (ext == ".vtp") {
+      vtkNew<vtkXMLPolyDataWriter> w;
+      VTKMessages msgs(w);
+      w->SetInputData(poly);
+      w->SetFileName(tmp.c_str());
+      // Inline binary: this VTK build cannot read back appended data past ~4 KB.
+      w->SetDataModeToBinary();
+      w->SetCompressorTypeToZLib();
+      ok = w->Write() == 1 && msgs.error.empty();
+    } else {
+      vtkNew<vtkPLYWriter> w;
+      VTKMessages msgs(w);
+      w->SetInputData(poly);
+      w->SetFileName(tmp.c_str());
+      w->SetFileTypeToBinary();
+      ok = w->Write() == 1 && msgs.error.empty();
+      if (!msgs.error.empty()) fs::remove(tmp, ec);
+    }
+  } else {
+    return file_error(path, StatusCode::Unsupported,
+                      "cannot write extension '" + ext + "' (use .obj, .off, .vtp or .ply)");
+  }
+  if (!ok) {
+    fs::remove(tmp, ec);
+    return file_error(path, StatusCode::InvalidArgument, "cannot write: I/O error");
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    const std::string why = ec.message();
+    fs::remove(tmp, ec);
+    return file_error(path, StatusCode::InvalidArgument, "cannot write: " + why);
+  }
+  return Status::Success();
+}
+
+}  // namespace shellmaps

@@ -1,0 +1,36 @@
+#pragma once
+// One entry to read a mesh file into the core TriMesh (picked by extension) and one to
+// write it back, atomically. OFF and OBJ go through the project's parsers (shared
+// positions, per-corner UVs); PLY, STL, VTP and legacy VTK through VTK's readers.
+#include <string>
+#include <vector>
+
+#include "core/status.h"
+#include "core/tri_mesh.h"
+#include "shellmapsReadersModule.h"
+
+namespace shellmaps {
+
+struct ReadMeshOptions {
+  // Drop vertices no face uses (renumbering faces), with a warning. `shellmap info`
+  // turns this off to report the file as it is.
+  bool drop_unreferenced_vertices = true;
+};
+
+// Reads .off .obj .ply .stl .vtp .vtk (case-insensitive) into `mesh`: polygons are
+// fan-triangulated, unreferenced vertices dropped with a warning. Fails with a message
+// naming the file and the problem (missing or empty file, unknown extension, parse error
+// with its line, non-finite coordinate, face index out of range or repeated, no faces);
+// `mesh` is then empty.
+SHELLMAPSREADERS_EXPORT Status read_mesh(const std::string& path, TriMesh& mesh,
+                                         std::vector<std::string>* warnings = nullptr);
+SHELLMAPSREADERS_EXPORT Status read_mesh(const std::string& path, TriMesh& mesh, std::vector<std::string>* warnings,
+                                         const ReadMeshOptions& options);
+
+// Writes `mesh` to .obj (with per-corner UVs), .off, .vtp (CornerUV cell array) or .ply
+// (positions and faces) through "<path>.tmp-<pid>" renamed into place, so that nothing
+// half-written is left at `path`. Fails naming the path (bad extension, missing folder,
+// I/O error, face index out of range).
+SHELLMAPSREADERS_EXPORT Status write_mesh(const std::string& path, const TriMesh& mesh);
+
+}  // namespace shellmaps

@@ -1,0 +1,186 @@
+// read_mesh / write_mesh: every format round-trips, bad files give clear errors.
+#include "readers/read_mesh.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+
+#include "core/procedural_meshes.h"
+#include "support/test_paths.h"
+
+namespace shellmaps {
+namespace {
+
+namespace fs = std::filesystem;
+
+void write_file(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+}
+
+// A 2 x 1 grid of quads (6 vertices) cut along its middle edge in UV: the two halves
+// carry different (u, v) on the shared vertices 1 and 4, a UV seam with shared positions.
+TriMesh seam_mesh() {
+  TriMesh m;
+  m.V.resize(6, 3);
+  m.V << 0, 0, 0, 1, 0, 0, 2, 0, 0, 0, 1, 0, 1, 1, 0, 2, 1, 0;
+  m.F.resize(4, 3);
+  m.F << 0, 1, 4, 0, 4, 3, 1, 2, 5, 1, 5, 4;
+  m.UV.resize(4, 6);
+  m.UV << 0, 0, 0.5, 0, 0.5, 1,  //
+      0, 0, 0.5, 1, 0, 1,        //
+      0.6, 0, 1, 0, 1, 1,        //
+      0.6, 0, 1, 1, 0.6, 1;
+  return m;
+}
+
+void expect_same(const TriMesh& a, const TriMesh& b, bool uv) {
+  ASSERT_EQ(a.V.rows(), b.V.rows());
+  ASSERT_EQ(a.F.rows(), b.F.rows());
+  EXPECT_TRUE(a.V == b.V);
+  EXPECT_TRUE(a.F == b.F);
+  if (uv) {
+    ASSERT_TRUE(b.has_uv());
+    EXPECT_TRUE(a.UV == b.UV);
+  }
+}
+
+TEST(read_mesh, RoundTripsEveryWritableFormat) {
+  const fs::path dir = test::scratch_dir("read_mesh_roundtrip");
+  const TriMesh sphere = make_icosphere(2);
+  for (const char* ext : {".obj", ".off", ".vtp", ".ply"}) {
+    const std::string path = (dir / (std::string("sphere") + ext)).string();
+    const Status w = write_mesh(path, sphere);
+    ASSERT_TRUE(w.ok()) << ext << ": " << w.message;
+    TriMesh back;
+    std::vector<std::string> warnings;
+    const Status s = read_mesh(path, back, &warnings);
+    ASSERT_TRUE(s.ok()) << ext << ": " << s.message;
+    EXPECT_TRUE(warnings.empty()) << ext;
+    ASSERT_EQ(back.num_vertices(), sphere.num_vertices()) << ext;
+    EXPECT_TRUE(back.F == sphere.F) << ext;
+    // PLY stores float coordinates; the others keep doubles exactly.
+    const double tol = std::string(ext) == ".ply" ? 1e-6 : 0.0;
+    EXPECT_LE((back.V - sphere.V).cwiseAbs().maxCoeff(), tol) << ext;
+  }
+}
+
+TEST(read_mesh, KeepsUVSeamsThroughOBJAndVTP) {
+  const fs::path dir = test::scratch_dir("read_mesh_seams");
+  const TriMesh m = seam_mesh();
+  for (const char* ext : {".obj", ".vtp"}) {
+    const std::string path = (dir / (std::string("seam") + ext)).string();
+    ASSERT_TRUE(write_mesh(path, m).ok());
+    TriMesh back;
+    ASSERT_TRUE(read_mesh(path, back).ok());
+    expect_same(m, back, true);
+  }
+}
+
+TEST(read_mesh, DropsUnreferencedVerticesWithAWarning) {
+  const fs::path dir = test::scratch_dir("read_mesh_unref");
+  const std::string path = (dir / "extra.off").string();
+  write_file(path, "OFF\n5 1 0\n9 9 9\n0 0 0\n1 0 0\n0 1 0\n7 7 7\n3 1 2 3\n");
+  TriMesh m;
+  std::vector<std::string> warnings;
+  ASSERT_TRUE(read_mesh(path, m, &warnings).ok());
+  ASSERT_EQ(m.num_vertices(), 3);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("2 of 5"), std::string::npos) << warnings[0];
+  EXPECT_EQ(m.V(0, 0), 0.0);
+  EXPECT_EQ(m.V(1, 0), 1.0);
+  EXPECT_EQ(m.F(0, 0), 0);
+  EXPECT_EQ(m.F(0, 2), 2);
+  // Turned off, the file is kept as it is.
+  ReadMeshOptions keep;
+  keep.drop_unreferenced_vertices = false;
+  ASSERT_TRUE(read_mesh(path, m, nullptr, keep).ok());
+  EXPECT_EQ(m.num_vertices(), 5);
+}
+
+TEST(read_mesh, TriangulatesPolygonsOfLegacyVTK) {
+  const fs::path dir = test::scratch_dir("read_mesh_vtk");
+  const std::string path = (dir / "quad.vtk").string();
+  write_file(path,
+             "# vtk DataFile Version 3.0\nquad\nASCII\nDATASET POLYDATA\nPOINTS 4 double\n"
+             "0 0 0 1 0 0 1 1 0 0 1 0\nPOLYGONS 1 5\n4 0 1 2 3\n");
+  TriMesh m;
+  const Status s = read_mesh(path, m);
+  ASSERT_TRUE(s.ok()) << s.message;
+  EXPECT_EQ(m.num_faces(), 2);
+  EXPECT_EQ(m.num_vertices(), 4);
+}
+
+TEST(read_mesh, ReadsASCIISTLWithSharedPoints) {
+  const fs::path dir = test::scratch_dir("read_mesh_stl");
+  const std::string path = (dir / "two.stl").string();
+  write_file(path,
+             "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\nendfacet\n"
+             "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n");
+  TriMesh m;
+  const Status s = read_mesh(path, m);
+  ASSERT_TRUE(s.ok()) << s.message;
+  EXPECT_EQ(m.num_faces(), 2);
+  EXPECT_EQ(m.num_vertices(), 4);  // merged: the diagonal's two points are shared
+}
+
+struct BadCase {
+  const char* name;
+  const char* content;
+  const char* expect;  // a piece of the message
+};
+
+TEST(read_mesh, RejectsBadFilesNamingTheProblem) {
+  const fs::path dir = test::scratch_dir("read_mesh_bad");
+  const BadCase cases[] = {
+      {"empty.off", "", "empty file"},
+      {"truncated.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n", "truncated"},
+      {"nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n", "vertex 1"},
+      {"inf.obj", "v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n", "vertex 2"},
+      {"range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "out of range"},
+      {"range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "line 4"},
+      {"repeat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2\n", "repeats vertex"},
+      {"garbage.off", "\x7f\x45\x4c\x46\x02\x01\x01\x00\x00\x00", "OFF"},
+      {"garbage.ply", "\x7f\x45\x4c\x46\x02\x01\x01\x00\x00\x00", "PLY"},
+      {"garbage.vtp", "\x7f\x45\x4c\x46\x02\x01\x01\x00\x00\x00", "PolyData"},
+      {"mesh.xyz", "1 2 3\n", "unknown extension"},
+      {"repeat.vtk",
+       "# vtk DataFile Version 3.0\nr\nASCII\nDATASET POLYDATA\nPOINTS 3 double\n0 0 0 1 0 0 0 1 0\n"
+       "POLYGONS 1 4\n3 0 1 1\n",
+       "repeats vertex"},
+  };
+  for (const BadCase& c : cases) {
+    const fs::path p = dir / c.name;
+    write_file(p, std::string(c.content, std::char_traits<char>::length(c.content) +
+                                             (std::string(c.name).rfind("garbage", 0) == 0 ? 0 : 0)));
+    TriMesh m;
+    const Status s = read_mesh(p.string(), m);
+    EXPECT_FALSE(s.ok()) << c.name;
+    EXPECT_NE(s.message.find(c.expect), std::string::npos) << c.name << ": " << s.message;
+    EXPECT_NE(s.message.find(c.name), std::string::npos) << c.name << ": the file is not named: " << s.message;
+    EXPECT_EQ(m.num_faces(), 0) << c.name;
+  }
+  TriMesh m;
+  const Status missing = read_mesh((dir / "nope.obj").string(), m);
+  EXPECT_FALSE(missing.ok());
+  EXPECT_NE(missing.message.find("no such file"), std::string::npos) << missing.message;
+}
+
+TEST(write_mesh, LeavesNothingBehindOnFailure) {
+  const fs::path dir = test::scratch_dir("write_mesh_fail");
+  const TriMesh sphere = make_icosphere(0);
+  EXPECT_FALSE(write_mesh((dir / "no_folder" / "a.obj").string(), sphere).ok());
+  EXPECT_FALSE(write_mesh((dir / "a.stl").string(), sphere).ok());
+  TriMesh bad = sphere;
+  bad.F(3, 1) = 99;
+  const Status s = write_mesh((dir / "bad.obj").string(), bad);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message.find("face 3"), std::string::npos) << s.message;
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+}  // namespace
+}  // namespace shellmaps
