@@ -105,8 +105,9 @@ bool face_repeats(const TriMesh& m, int f) {
 
 // Counts simple cycles in the boundary-edge graph: walks along unused edges keeping the
 // current path on a stack and closes a loop whenever the walk comes back to a vertex of
-// the path (so two holes pinched at one vertex count as two loops). A dead end (odd
-// degree, only in non-manifold meshes) closes the open chain as one loop.
+// the path (so two holes pinched at one vertex count as two loops). Walks start at
+// odd-degree vertices first (only in non-manifold meshes) so that an open chain of
+// boundary edges counts as one loop.
 // Adds each loop to the count of the component of its first vertex.
 int count_boundary_loops(int n, const std::vector<std::array<int, 2>>& edges, const std::vector<int>& vertex_comp,
                          std::vector<int>& loops_per_comp) {
@@ -136,9 +137,7 @@ int count_boundary_loops(int n, const std::vector<std::array<int, 2>>& edges, co
     ++loops;
     if (vertex_comp[v] >= 0) ++loops_per_comp[vertex_comp[v]];
   };
-  for (int e0 = 0; e0 < static_cast<int>(edges.size()); ++e0) {
-    if (used[e0]) continue;
-    const int s = edges[e0][0];
+  auto walk_from = [&](int s) {
     stack.assign(1, s);
     on_stack[s] = 0;
     int cur = s;
@@ -148,7 +147,7 @@ int count_boundary_loops(int n, const std::vector<std::array<int, 2>>& edges, co
         if (stack.size() > 1) close_loop(stack.front());  // open chain (dead end)
         for (int v : stack) on_stack[v] = -1;
         stack.clear();
-        break;
+        return;
       }
       used[e] = 1;
       const int w = edges[e][0] == cur ? edges[e][1] : edges[e][0];
@@ -163,7 +162,13 @@ int count_boundary_loops(int n, const std::vector<std::array<int, 2>>& edges, co
       }
       cur = w;
     }
-  }
+  };
+  // Open chains first, from their odd-degree ends, so that a chain is walked whole.
+  for (int v = 0; v < n; ++v)
+    if ((start[v + 1] - start[v]) % 2 == 1)
+      while (next_edge(v) >= 0) walk_from(v);
+  for (int e0 = 0; e0 < static_cast<int>(edges.size()); ++e0)
+    if (!used[e0]) walk_from(edges[e0][0]);
   return loops;
 }
 
