@@ -1,0 +1,176 @@
+#include "core/shell_generation.h"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "core/mesh_checks.h"
+#include "core/normal_offset.h"
+#include "core/poisson_offset.h"
+#include "core/prism_split.h"
+#include "core/texture_space.h"
+
+namespace shellmaps {
+
+const char* to_string(OffsetMethod m) {
+  switch (m) {
+    case OffsetMethod::Poisson: return "poisson";
+    case OffsetMethod::PoissonLsq: return "poisson-lsq";
+    case OffsetMethod::Normal: return "normal";
+    case OffsetMethod::DistanceGradient: return "distance-gradient";
+  }
+  return "unknown";
+}
+
+const char* to_string(TextureSpaceKind t) {
+  switch (t) {
+    case TextureSpaceKind::Intrinsic: return "intrinsic";
+    case TextureSpaceKind::UV: return "uv";
+  }
+  return "unknown";
+}
+
+bool parse_offset_method(const std::string& s, OffsetMethod& m) {
+  for (OffsetMethod c : {OffsetMethod::Poisson, OffsetMethod::PoissonLsq, OffsetMethod::Normal,
+                         OffsetMethod::DistanceGradient})
+    if (s == to_string(c)) {
+      m = c;
+      return true;
+    }
+  return false;
+}
+
+bool parse_texture_space(const std::string& s, TextureSpaceKind& t) {
+  for (TextureSpaceKind c : {TextureSpaceKind::Intrinsic, TextureSpaceKind::UV})
+    if (s == to_string(c)) {
+      t = c;
+      return true;
+    }
+  return false;
+}
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double bbox_diagonal(const TriMesh& mesh) {
+  if (mesh.V.rows() == 0) return 0.0;
+  return (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
+}
+
+// Absolute heights h_i (spec §1): the per-vertex field when given, else the global height;
+// both absolute or fractions of the bounding-box diagonal. `global` gets the global height
+// used: options.height, or the mean of the field when a field is given.
+Status resolve_heights(const TriMesh& mesh, const ShellOptions& o, Eigen::VectorXd& h, double& global) {
+  const int n = mesh.num_vertices();
+  const double scale = o.height_is_fraction ? bbox_diagonal(mesh) : 1.0;
+  if (o.vertex_height.size() > 0) {
+    if (o.vertex_height.size() != n)
+      return Status::Error(StatusCode::InvalidArgument, "the per-vertex height field has " +
+                                                            std::to_string(o.vertex_height.size()) +
+                                                            " values for " + std::to_string(n) + " vertices");
+    for (int i = 0; i < n; ++i) {
+      const double v = o.vertex_height[i];
+      if (!std::isfinite(v) || !(v > 0))
+        return Status::Error(StatusCode::InvalidArgument, "height " + std::to_string(v) + " at vertex " +
+                                                              std::to_string(i) + " must be finite and > 0")
+            .at_vertex(i);
+    }
+    h = o.vertex_height * scale;
+    global = h.mean();
+  } else {
+    if (!std::isfinite(o.height) || !(o.height > 0))
+      return Status::Error(StatusCode::InvalidArgument,
+                           "height " + std::to_string(o.height) + " must be finite and > 0");
+    global = o.height * scale;
+    h = Eigen::VectorXd::Constant(n, global);
+  }
+  if (!std::isfinite(global) || !(global > 0))
+    return Status::Error(StatusCode::InvalidArgument, "the absolute height is not positive (bounding-box diagonal " +
+                                                          std::to_string(scale) + ")");
+  return Status::Success();
+}
+
+}  // namespace
+
+ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, const Progress& progress) {
+  const auto t_start = std::chrono::steady_clock::now();
+  ShellResult res;
+  if (options.layers < 1) {
+    res.status = Status::Error(StatusCode::InvalidArgument,
+                               "layers must be >= 1 (got " + std::to_string(options.layers) + ")");
+    return res;
+  }
+  res.status = validate_for_shell(mesh);
+  if (!res.status.ok()) return res;
+  Eigen::VectorXd h;
+  double height = 0;
+  res.status = resolve_heights(mesh, options, h, height);
+  if (!res.status.ok()) return res;
+  if (options.texture == TextureSpaceKind::UV && !mesh.has_uv()) {
+    res.status = Status::Error(StatusCode::InvalidArgument, "texture space 'uv' needs per-corner texture coordinates");
+    return res;
+  }
+  const int n = mesh.num_vertices(), nf = mesh.num_faces(), k = options.layers;
+
+  // The offset layers 1..k (k n x 3, row (l - 1) n + i).
+  MatrixX3d layer_points;
+  const Progress solve_progress = progress.sub(0.0, 0.85);
+  switch (options.method) {
+    case OffsetMethod::Poisson:
+    case OffsetMethod::PoissonLsq: {
+      PoissonOffsetResult p = poisson_offset(
+          mesh, h, k, options.method == OffsetMethod::Poisson ? PoissonReading::Energy : PoissonReading::PaperLsq,
+          solve_progress);
+      res.status = p.status;
+      res.time.assemble = p.time.assemble;
+      res.time.factor = p.time.factor;
+      res.time.solve = p.time.solve;
+      layer_points = std::move(p.layer_points);
+      break;
+    }
+    case OffsetMethod::Normal: {
+      const auto t0 = std::chrono::steady_clock::now();
+      res.status = normal_offset(mesh, h, k, layer_points);
+      res.time.solve = seconds_since(t0);
+      break;
+    }
+    case OffsetMethod::DistanceGradient:
+      res.status = Status::Error(StatusCode::Unsupported, "method 'distance-gradient' is not available in this build");
+      break;
+  }
+  if (!res.status.ok()) return res;
+  if (progress.should_abort()) {
+    res.status = Status::Error(StatusCode::Aborted, "aborted");
+    return res;
+  }
+  progress(0.85, "building the tet shell");
+
+  // The shell (core/shell.h): points layer-major, tets 3 (l F + f) + j by the spec §2 split.
+  Shell& s = res.shell;
+  s.base_vertices = n;
+  s.base_faces = nf;
+  s.layers = k;
+  s.height = height;
+  s.X.resize(static_cast<Eigen::Index>(k + 1) * n, 3);
+  s.X.topRows(n) = mesh.V;
+  s.X.bottomRows(static_cast<Eigen::Index>(k) * n) = layer_points;
+  s.T = split_prisms(mesh.F, n, k, &s.prism_id, &s.layer);
+  TextureCorners tc;
+  res.status = texture_corners(mesh, h, height, k, options.texture, s.T, s.prism_id, tc);
+  if (!res.status.ok()) {
+    res.shell = Shell{};
+    return res;
+  }
+  s.texture_corners = std::move(tc.corners);
+  s.texture_orientation = std::move(tc.orientation);
+  res.height = height;
+  res.vertex_height = h;
+  res.time.total = seconds_since(t_start);
+  progress(1.0, "done");
+  return res;
+}
+
+}  // namespace shellmaps

@@ -1,0 +1,60 @@
+#include "core/texture_space.h"
+
+#include <cmath>
+
+#include "core/detached_prisms.h"
+#include "core/uv_charts.h"
+#include "core/vertex_normals.h"
+
+namespace shellmaps {
+
+double uv_scale(const TriMesh& mesh) {
+  if (!mesh.has_uv()) return 0.0;
+  double a_uv = 0, a_3d = 0;
+  const Eigen::VectorXd area = face_areas(mesh);
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    a_uv += std::abs(signed_uv_area(mesh, f));
+    a_3d += area[f];
+  }
+  if (!(a_3d > 0) || !(a_uv > 0)) return 0.0;
+  return std::sqrt(a_uv / a_3d);  // spec §1
+}
+
+Status texture_corners(const TriMesh& mesh, const Eigen::VectorXd& h, double height, int layers,
+                       TextureSpaceKind kind, const MatrixX4i& T, const Eigen::VectorXi& prism_id, TextureCorners& out) {
+  const int n = mesh.num_vertices();
+  if (kind == TextureSpaceKind::Intrinsic) {
+    out.corners = detached_tet_corners(mesh, face_normals(mesh), h, layers, T, prism_id);  // spec §1, §3.1
+    out.orientation = Eigen::VectorXi::Ones(T.rows());
+    return Status::Success();
+  }
+  if (!mesh.has_uv())
+    return Status::Error(StatusCode::InvalidArgument, "texture space 'uv' needs per-corner texture coordinates");
+  const double sigma = uv_scale(mesh);
+  if (!(sigma > 0) || !std::isfinite(sigma))
+    return Status::Error(StatusCode::InvalidArgument, "texture space 'uv': the texture coordinates have zero area");
+  const double H = height * sigma;  // spec §1: H = h sigma
+  const UVCharts charts = compute_uv_charts(mesh);
+  out.corners.resize(T.rows(), 12);
+  out.orientation.resize(T.rows());
+  for (Eigen::Index t = 0; t < T.rows(); ++t) {
+    const int f = prism_id[t];
+    for (int q = 0; q < 4; ++q) {
+      const int g = T(t, q), l = g / n, i = g % n;
+      int c = 0;
+      while (c < 2 && mesh.F(f, c) != i) ++c;
+      out.corners(t, 3 * q + 0) = mesh.UV(f, 2 * c);
+      out.corners(t, 3 * q + 1) = mesh.UV(f, 2 * c + 1);
+      out.corners(t, 3 * q + 2) = static_cast<double>(l) * H / layers;  // w_l = (l / k) H
+    }
+    int sign = 1;
+    if (charts.face_chart.size() == mesh.num_faces()) {
+      const int ch = charts.face_chart[f];
+      if (ch >= 0 && ch < static_cast<int>(charts.chart_sign.size())) sign = charts.chart_sign[ch];
+    }
+    out.orientation[t] = sign < 0 ? -1 : 1;
+  }
+  return Status::Success();
+}
+
+}  // namespace shellmaps

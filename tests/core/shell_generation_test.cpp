@@ -1,0 +1,151 @@
+// Tests of core/shell_generation.h: names, heights, layout of the Shell, errors.
+#include "core/shell_generation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/detached_prisms.h"
+#include "core/prism_split.h"
+#include "core/procedural_meshes.h"
+
+namespace shellmaps {
+namespace {
+
+double diag(const TriMesh& m) { return (m.V.colwise().maxCoeff() - m.V.colwise().minCoeff()).norm(); }
+
+TEST(ShellGeneration, NamesRoundTrip) {
+  for (OffsetMethod m : {OffsetMethod::Poisson, OffsetMethod::PoissonLsq, OffsetMethod::Normal,
+                         OffsetMethod::DistanceGradient}) {
+    OffsetMethod back = OffsetMethod::Normal;
+    ASSERT_TRUE(parse_offset_method(to_string(m), back));
+    EXPECT_EQ(back, m);
+  }
+  for (TextureSpaceKind t : {TextureSpaceKind::Intrinsic, TextureSpaceKind::UV}) {
+    TextureSpaceKind back = TextureSpaceKind::Intrinsic;
+    ASSERT_TRUE(parse_texture_space(to_string(t), back));
+    EXPECT_EQ(back, t);
+  }
+  OffsetMethod m;
+  TextureSpaceKind t;
+  EXPECT_FALSE(parse_offset_method("Poisson", m));
+  EXPECT_FALSE(parse_offset_method("", m));
+  EXPECT_FALSE(parse_texture_space("UVW", t));
+}
+
+TEST(ShellGeneration, PlanarPatchShellHasTheContractLayout) {
+  const TriMesh mesh = make_planar_patch(5, 3, 2.0, 1.0);
+  const int n = mesh.num_vertices(), nf = mesh.num_faces(), k = 2;
+  for (OffsetMethod method : {OffsetMethod::Poisson, OffsetMethod::PoissonLsq, OffsetMethod::Normal}) {
+    ShellOptions o;
+    o.method = method;
+    o.height = 0.1;
+    o.height_is_fraction = true;
+    o.layers = k;
+    o.texture = TextureSpaceKind::UV;
+    const ShellResult r = generate_shell(mesh, o);
+    ASSERT_TRUE(r.status.ok()) << to_string(method) << ": " << r.status.message;
+    const Shell& s = r.shell;
+    const double h = 0.1 * diag(mesh);
+    EXPECT_NEAR(r.height, h, 1e-15);
+    EXPECT_EQ(s.base_vertices, n);
+    EXPECT_EQ(s.base_faces, nf);
+    EXPECT_EQ(s.layers, k);
+    ASSERT_EQ(s.num_points(), (k + 1) * n);
+    ASSERT_EQ(s.num_tets(), 3 * k * nf);
+    EXPECT_EQ(s.X.topRows(n), mesh.V);
+    for (int l = 0; l <= k; ++l)
+      for (int i = 0; i < n; ++i)
+        EXPECT_LT((s.X.row(s.point_id(l, i)) - mesh.V.row(i) - Eigen::RowVector3d(0, 0, h * l / k)).norm(), 1e-9);
+    Eigen::VectorXi pid, lay;
+    EXPECT_EQ(s.T, split_prisms(mesh.F, n, k, &pid, &lay));
+    EXPECT_EQ(s.prism_id, pid);
+    EXPECT_EQ(s.layer, lay);
+    ASSERT_EQ(s.texture_corners.rows(), s.num_tets());
+    ASSERT_EQ(s.texture_orientation.size(), s.num_tets());
+    // Shell tets of a flat patch are positive, and so are its texture tets.
+    for (int t = 0; t < s.num_tets(); ++t) {
+      const auto X = [&](int q) { return Eigen::Vector3d(s.X.row(s.T(t, q)).transpose()); };
+      EXPECT_GT(tet_signed_volume(X(0), X(1), X(2), X(3)), 0);
+      const auto C = [&](int q) { return Eigen::Vector3d(s.texture_corners.block<1, 3>(t, 3 * q).transpose()); };
+      EXPECT_GT(tet_signed_volume(C(0), C(1), C(2), C(3)), 0);
+    }
+  }
+}
+
+TEST(ShellGeneration, ConstantHeightFieldEqualsTheGlobalHeight) {
+  const TriMesh mesh = make_torus(2.0, 0.6, 12, 8);
+  ShellOptions a;
+  a.height = 0.15;
+  a.height_is_fraction = false;
+  a.layers = 2;
+  ShellOptions b = a;
+  b.height = 123.0;  // ignored when a field is given
+  b.vertex_height = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.15);
+  const ShellResult ra = generate_shell(mesh, a), rb = generate_shell(mesh, b);
+  ASSERT_TRUE(ra.status.ok() && rb.status.ok());
+  EXPECT_LT((ra.shell.X - rb.shell.X).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(rb.height, 0.15, 1e-15);
+  // A fraction field is scaled by the diagonal like the global fraction.
+  ShellOptions c = a;
+  c.height = 0.15 / diag(mesh);
+  c.height_is_fraction = true;
+  const ShellResult rc = generate_shell(mesh, c);
+  ASSERT_TRUE(rc.status.ok());
+  EXPECT_LT((ra.shell.X - rc.shell.X).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(ShellGeneration, BadRequestsAreNamed) {
+  const TriMesh mesh = make_planar_patch(3, 3);
+  ShellOptions o;
+  for (double bad : {0.0, -0.1, std::nan(""), HUGE_VAL}) {
+    o.height = bad;
+    const ShellResult r = generate_shell(mesh, o);
+    EXPECT_EQ(r.status.code, StatusCode::InvalidArgument);
+    EXPECT_NE(r.status.message.find("height"), std::string::npos);
+    EXPECT_EQ(r.shell.num_points(), 0);
+  }
+  o.height = 0.1;
+  o.layers = 0;
+  EXPECT_EQ(generate_shell(mesh, o).status.code, StatusCode::InvalidArgument);
+  EXPECT_NE(generate_shell(mesh, o).status.message.find("layers"), std::string::npos);
+  o.layers = 1;
+  o.vertex_height = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.1);
+  o.vertex_height[5] = -1;
+  const ShellResult r = generate_shell(mesh, o);
+  EXPECT_EQ(r.status.code, StatusCode::InvalidArgument);
+  EXPECT_EQ(r.status.vertex, 5);
+  o.vertex_height = Eigen::VectorXd::Constant(3, 0.1);
+  EXPECT_EQ(generate_shell(mesh, o).status.code, StatusCode::InvalidArgument);
+  o.vertex_height.resize(0);
+  o.texture = TextureSpaceKind::UV;
+  EXPECT_EQ(generate_shell(make_icosphere(1), o).status.code, StatusCode::InvalidArgument);
+  // A degenerate face is refused by validate_for_shell, naming it.
+  TriMesh bad = mesh;
+  bad.V.row(bad.F(2, 1)) = bad.V.row(bad.F(2, 0));
+  o.texture = TextureSpaceKind::Intrinsic;
+  const ShellResult rb = generate_shell(bad, o);
+  EXPECT_FALSE(rb.status.ok());
+  EXPECT_GE(rb.status.face, 0);
+}
+
+TEST(ShellGeneration, IcosphereShellIsOutsideWithPositiveTets) {
+  const TriMesh mesh = make_icosphere(3);
+  ShellOptions o;
+  o.height = 0.05;
+  o.layers = 2;
+  const ShellResult r = generate_shell(mesh, o);
+  ASSERT_TRUE(r.status.ok());
+  const Shell& s = r.shell;
+  const int n = mesh.num_vertices();
+  for (int l = 1; l <= 2; ++l)
+    for (int i = 0; i < n; ++i) EXPECT_GT(s.X.row(s.point_id(l, i)).norm(), s.X.row(s.point_id(l - 1, i)).norm());
+  for (int t = 0; t < s.num_tets(); ++t) {
+    const auto X = [&](int q) { return Eigen::Vector3d(s.X.row(s.T(t, q)).transpose()); };
+    ASSERT_GT(tet_signed_volume(X(0), X(1), X(2), X(3)), 0) << "tet " << t;
+  }
+  EXPECT_GE(r.time.total, r.time.assemble + r.time.factor + r.time.solve);
+}
+
+}  // namespace
+}  // namespace shellmaps
