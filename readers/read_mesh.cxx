@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -20,10 +21,13 @@
 #include "vtkCellArray.h"
 #include "vtkCellType.h"
 #include "vtkCommand.h"
-#include "vtkDataSet.h"
 #include "vtkDataSetReader.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
+#include "vtkPolyDataReader.h"
+#include "vtkUnstructuredGridReader.h"
 #include "vtkPLYReader.h"
 #include "vtkPLYWriter.h"
 #include "vtkPoints.h"
@@ -39,6 +43,46 @@ namespace shellmaps {
 namespace fs = std::filesystem;
 
 namespace {
+
+// Collects every message VTK would print while a reader runs (the pipeline's own
+// errors included), so that the caller reports one line instead of VTK's log.
+class CaptureOutputWindow : public vtkOutputWindow {
+ public:
+  static CaptureOutputWindow* New();
+  vtkTypeMacro(CaptureOutputWindow, vtkOutputWindow);
+  void DisplayText(const char*) override {}
+  void DisplayErrorText(const char* text) override {
+    if (first_error.empty() && text) first_error = text;
+  }
+  void DisplayWarningText(const char*) override {}
+  void DisplayGenericWarningText(const char*) override {}
+  void DisplayDebugText(const char*) override {}
+  std::string first_error;
+};
+vtkStandardNewMacro(CaptureOutputWindow);
+
+// Installs a CaptureOutputWindow for its lifetime and puts the previous one back.
+struct CaptureScope {
+  vtkSmartPointer<vtkOutputWindow> previous = vtkOutputWindow::GetInstance();
+  vtkNew<CaptureOutputWindow> window;
+  CaptureScope() { vtkOutputWindow::SetInstance(window); }
+  ~CaptureScope() { vtkOutputWindow::SetInstance(previous); }
+  CaptureScope(const CaptureScope&) = delete;
+  CaptureScope& operator=(const CaptureScope&) = delete;
+};
+
+// The readable part of a VTK message: its last non-empty line, without the
+// "vtkClass (0x...): " prefix.
+std::string clean_vtk_message(const std::string& msg) {
+  std::istringstream lines(msg);
+  std::string line, last;
+  while (std::getline(lines, line))
+    if (!line.empty()) last = line;
+  const size_t p = last.find("): ");
+  if (p != std::string::npos && last.find("(0x") != std::string::npos) last = last.substr(p + 3);
+  while (!last.empty() && (last.back() == ' ' || last.back() == '\r')) last.pop_back();
+  return last;
+}
 
 std::string lower_extension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
@@ -66,13 +110,8 @@ struct VTKMessages {
     callback->SetCallback([](vtkObject*, unsigned long event, void* client, void* data) {
       auto* self = static_cast<VTKMessages*>(client);
       if (event == vtkCommand::ErrorEvent && self->error.empty() && data) {
-        std::string msg = static_cast<const char*>(data);
-        // VTK's messages span lines: keep the last non-empty one (the message itself).
-        std::istringstream lines(msg);
-        std::string line, last;
-        while (std::getline(lines, line))
-          if (!line.empty()) last = line;
-        self->error = last.empty() ? "the reader failed" : last;
+        const std::string msg = clean_vtk_message(static_cast<const char*>(data));
+        self->error = msg.empty() ? "the reader failed" : msg;
       }
     });
     algo->AddObserver(vtkCommand::ErrorEvent, callback);
@@ -99,8 +138,90 @@ Status grid_surface(vtkUnstructuredGrid* grid, vtkPolyData* out) {
   return Status::Success();
 }
 
+Status read_text(const std::string& path, std::string& text);
+
+// Counts in a header that a file of `size` bytes cannot hold make VTK's readers try
+// giant allocations (and abort): reject them first. Every check below allows at least
+// one byte per counted item, so no valid file is refused.
+Status check_stl(const std::string& path, const std::string& data) {
+  const size_t size = data.size();
+  bool text = true;
+  for (size_t i = 0; i < size && i < 512; ++i) {
+    const unsigned char c = static_cast<unsigned char>(data[i]);
+    if (c == 0 || c > 127) text = false;
+  }
+  if (size >= 84) {
+    uint32_t n = 0;
+    for (int k = 3; k >= 0; --k) n = (n << 8) | static_cast<unsigned char>(data[80 + static_cast<size_t>(k)]);
+    if (84 + 50 * static_cast<uint64_t>(n) <= size) return Status::Success();  // a consistent binary STL
+    if (!text)
+      return file_error(path, StatusCode::InvalidMesh,
+                        "binary STL header says " + std::to_string(n) + " triangles, more than the " +
+                            std::to_string(size) + "-byte file holds (truncated or not an STL file)");
+  }
+  if (!text) return file_error(path, StatusCode::InvalidMesh, "not an STL file (binary data, too short for a header)");
+  if (data.find("solid") == std::string::npos || data.find("vertex") == std::string::npos)
+    return file_error(path, StatusCode::InvalidMesh, "not an STL file (no 'solid' / 'vertex' keywords)");
+  return Status::Success();
+}
+
+Status check_ply(const std::string& path, const std::string& data) {
+  const size_t end = data.find("end_header");
+  if (data.compare(0, 3, "ply") != 0 || end == std::string::npos)
+    return file_error(path, StatusCode::InvalidMesh, "not a PLY file (bad or missing header)");
+  std::istringstream header(data.substr(0, end));
+  std::string line;
+  while (std::getline(header, line)) {
+    std::istringstream words(line);
+    std::string kw, name;
+    long long count = -1;
+    if (words >> kw && kw == "element") {
+      words >> name >> count;
+      if (count < 0 || static_cast<unsigned long long>(count) > data.size())
+        return file_error(path, StatusCode::InvalidMesh,
+                          "PLY header says " + std::to_string(count) + " " + name + " elements, more than the " +
+                              std::to_string(data.size()) + "-byte file holds");
+    }
+  }
+  return Status::Success();
+}
+
+Status check_legacy_vtk(const std::string& path, const std::string& data) {
+  if (data.compare(0, 22, "# vtk DataFile Version") != 0)
+    return file_error(path, StatusCode::InvalidMesh, "not a legacy VTK file (no '# vtk DataFile Version' line)");
+  size_t pos = 0;
+  while (pos < data.size()) {
+    size_t eol = data.find('\n', pos);
+    if (eol == std::string::npos) eol = data.size();
+    std::istringstream words(data.substr(pos, std::min<size_t>(eol - pos, 200)));
+    std::string kw;
+    if (words >> kw &&
+        (kw == "POINTS" || kw == "POLYGONS" || kw == "CELLS" || kw == "TRIANGLE_STRIPS" || kw == "VERTICES" ||
+         kw == "LINES" || kw == "CELL_TYPES" || kw == "POINT_DATA" || kw == "CELL_DATA")) {
+      long long count = -1;
+      words >> count;
+      if (count < 0 || static_cast<unsigned long long>(count) > data.size())
+        return file_error(path, StatusCode::InvalidMesh,
+                          kw + " " + std::to_string(count) + " is more than the " + std::to_string(data.size()) +
+                              "-byte file holds");
+    }
+    pos = eol + 1;
+  }
+  return Status::Success();
+}
+
 Status read_with_vtk(const std::string& path, const std::string& ext, TriMesh& mesh,
                      std::vector<std::string>* warnings) {
+  {
+    std::string data;
+    Status s = read_text(path, data);
+    if (!s.ok()) return s;
+    if (ext == ".stl") s = check_stl(path, data);
+    else if (ext == ".ply") s = check_ply(path, data);
+    else if (ext == ".vtk") s = check_legacy_vtk(path, data);
+    if (!s.ok()) return s;
+  }
+  CaptureScope capture;
   vtkSmartPointer<vtkPolyData> poly;
   std::string error;
   if (ext == ".ply") {
@@ -129,27 +250,35 @@ Status read_with_vtk(const std::string& path, const std::string& ext, TriMesh& m
     r->Update();
     error = msgs.error;
     poly = r->GetOutput();
-  } else {  // .vtk
-    vtkNew<vtkDataSetReader> r;
-    VTKMessages msgs(r);
-    r->SetFileName(path.c_str());
-    r->Update();
-    error = msgs.error;
-    vtkDataSet* ds = r->GetOutput();
-    if (error.empty()) {
-      if (auto* p = vtkPolyData::SafeDownCast(ds)) {
-        poly = p;
-      } else if (auto* g = vtkUnstructuredGrid::SafeDownCast(ds)) {
+  } else {  // .vtk: polydata, or an unstructured grid of surface cells
+    vtkNew<vtkDataSetReader> probe;
+    probe->SetFileName(path.c_str());
+    const int type = probe->ReadOutputType();
+    if (type == VTK_POLY_DATA) {
+      vtkNew<vtkPolyDataReader> r;
+      VTKMessages msgs(r);
+      r->SetFileName(path.c_str());
+      r->Update();
+      error = msgs.error;
+      poly = r->GetOutput();
+    } else if (type == VTK_UNSTRUCTURED_GRID) {
+      vtkNew<vtkUnstructuredGridReader> r;
+      VTKMessages msgs(r);
+      r->SetFileName(path.c_str());
+      r->Update();
+      error = msgs.error;
+      if (error.empty()) {
         poly = vtkSmartPointer<vtkPolyData>::New();
-        Status s = grid_surface(g, poly);
+        Status s = grid_surface(r->GetOutput(), poly);
         if (!s.ok()) return file_error(path, s);
-      } else {
-        return file_error(path, StatusCode::InvalidMesh,
-                          ds ? std::string("holds a ") + ds->GetClassName() + ", not a surface mesh"
-                             : "not a legacy VTK file");
       }
+    } else {
+      return file_error(path, StatusCode::InvalidMesh,
+                        type < 0 ? "not a legacy VTK file (no DATASET line)"
+                                 : "holds no polydata or unstructured grid: not a surface mesh");
     }
   }
+  if (error.empty() && !capture.window->first_error.empty()) error = clean_vtk_message(capture.window->first_error);
   if (!error.empty()) return file_error(path, StatusCode::InvalidMesh, error);
   if (!poly) return file_error(path, StatusCode::InvalidMesh, "the reader produced nothing");
   Status s = polydata_to_trimesh(poly, mesh, warnings);

@@ -163,6 +163,23 @@ TEST(read_mesh, RejectsBadFilesNamingTheProblem) {
     EXPECT_NE(s.message.find(c.name), std::string::npos) << c.name << ": the file is not named: " << s.message;
     EXPECT_EQ(m.num_faces(), 0) << c.name;
   }
+  // Header counts no file of this size could hold: refused before VTK allocates them.
+  std::string stl(84, '\x01');
+  stl[80] = '\xff', stl[81] = '\xff', stl[82] = '\xff', stl[83] = '\x7f';
+  stl += std::string(200, '\x80');
+  const std::vector<std::pair<std::string, std::string>> huge = {
+      {"huge.stl", stl},
+      {"huge.ply", "ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\nproperty float y\n"
+                   "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n"},
+      {"huge.vtk", "# vtk DataFile Version 3.0\nh\nASCII\nDATASET POLYDATA\nPOINTS 3000000000 double\n0 0 0\n"},
+  };
+  for (const auto& [name, content] : huge) {
+    write_file(dir / name, content);
+    TriMesh m;
+    const Status s = read_mesh((dir / name).string(), m);
+    EXPECT_FALSE(s.ok()) << name;
+    EXPECT_NE(s.message.find("more than"), std::string::npos) << name << ": " << s.message;
+  }
   TriMesh m;
   const Status missing = read_mesh((dir / "nope.obj").string(), m);
   EXPECT_FALSE(missing.ok());

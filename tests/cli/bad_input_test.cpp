@@ -1,0 +1,94 @@
+// Bad input files through `shellmap info` and `make-mesh`: exit code 2, one line on
+// stderr naming the file and the problem, no crash, nothing written.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "support/run_command.h"
+#include "support/test_paths.h"
+
+namespace {
+
+using shellmaps::test::quoted;
+using shellmaps::test::run_command;
+namespace fs = std::filesystem;
+
+struct Case {
+  std::string file;
+  std::string content;
+  std::string expect;  // a piece of the message
+};
+
+std::string garbage(size_t n) {
+  std::string s(n, '\0');
+  unsigned x = 12345;
+  for (auto& c : s) {
+    x = x * 1103515245u + 12345u;
+    c = static_cast<char>(x >> 16);
+  }
+  return s;
+}
+
+TEST(bad_input, InfoRejectsEveryBadFileWithOneLine) {
+  const fs::path dir = shellmaps::test::scratch_dir("bad_input_info");
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  const std::vector<Case> cases = {
+      {"empty.obj", "", "empty file"},
+      {"empty.off", "", "empty file"},
+      {"blank.obj", "\n\n# only a comment\n", "no faces"},
+      {"truncated.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1", "truncated"},
+      {"truncated_header.off", "OFF\n40000", "vertex and face counts"},
+      {"huge_counts.off", "OFF\n2000000000 2000000000 0\n0 0 0\n", "more than"},
+      {"garbage.off", garbage(3000), "OFF"},
+      {"garbage.obj", garbage(3000), "binary"},
+      {"garbage.ply", garbage(3000), "PLY"},
+      {"garbage.stl", garbage(3000), "garbage.stl"},
+      {"garbage.vtp", garbage(3000), "PolyData"},
+      {"garbage.vtk", garbage(3000), "garbage.vtk"},
+      {"nan.obj", tri + "v nan 0 0\nf 1 2 3\n", "vertex 3"},
+      {"inf.off", "OFF\n3 1 0\n0 0 0\n1 -inf 0\n0 1 0\n3 0 1 2\n", "vertex 1"},
+      {"range.obj", tri + "f 1 2 7\n", "line 4: face index 7 out of range (3 vertices)"},
+      {"range_negative.obj", tri + "f -1 -2 -4\n", "out of range"},
+      {"range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "line 6: face index 3 out of range"},
+      {"repeat.obj", tri + "f 1 2 1\n", "repeats vertex"},
+      {"repeat.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 1\n", "repeats vertex"},
+      {"vt_range.obj", tri + "vt 0 0\nf 1/1 2/1 3/2\n", "texture index 2 out of range"},
+      {"mesh.xyz", tri, "unknown extension"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.file);
+    const fs::path p = dir / c.file;
+    std::ofstream(p, std::ios::binary) << c.content;
+    for (const char* flags : {"", " --json"}) {
+      const auto r = run_command(std::string(SHELLMAP_EXE) + " info" + flags + " " + quoted(p.string()), dir);
+      EXPECT_EQ(r.exit_code, 2) << r.err;
+      EXPECT_TRUE(r.out.empty()) << r.out;
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "not one line: " << r.err;
+      EXPECT_NE(r.err.find(c.file), std::string::npos) << "the file is not named: " << r.err;
+      EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+    }
+  }
+  const auto missing = run_command(std::string(SHELLMAP_EXE) + " info " + quoted((dir / "nope.off").string()), dir);
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("nope.off': no such file"), std::string::npos) << missing.err;
+  const auto no_arg = run_command(std::string(SHELLMAP_EXE) + " info", dir);
+  EXPECT_EQ(no_arg.exit_code, 2);
+}
+
+TEST(bad_input, NothingIsWrittenWhenTheOutputCannotBe) {
+  const fs::path dir = shellmaps::test::scratch_dir("bad_input_write");
+  fs::create_directories(dir / "ro");
+  fs::permissions(dir / "ro", fs::perms::owner_read | fs::perms::owner_exec);
+  const auto r = run_command(std::string(SHELLMAP_EXE) + " make-mesh icosphere -o " +
+                                 quoted((dir / "ro" / "x.obj").string()),
+                             dir);
+  // root may write anywhere; otherwise the error names the file and nothing is left.
+  if (r.exit_code != 0) {
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("x.obj"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::is_empty(dir / "ro"));
+  }
+  fs::permissions(dir / "ro", fs::perms::owner_all);
+}
+
+}  // namespace
