@@ -1,0 +1,158 @@
+// vtkShellGenerator: converts vtkPolyData to the core TriMesh, runs generate_shell
+// (core/shell_generation.h) and converts the shell back (filters/shell_grid.h). RequestData
+// follows vtkPolyDataNormals: validate, convert, run, convert back.
+#include "vtkShellGenerator.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/mesh_checks.h"
+#include "core/shell_generation.h"
+#include "readers/trimesh_polydata.h"
+#include "shell_array_names.h"
+#include "shell_grid.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkUnstructuredGrid.h"
+
+vtkStandardNewMacro(vtkShellGenerator);
+
+namespace {
+
+const char* method_label(int m) {
+  switch (m) {
+    case vtkShellGenerator::POISSON: return "poisson";
+    case vtkShellGenerator::POISSON_LSQ: return "poisson-lsq";
+    case vtkShellGenerator::NORMAL: return "normal";
+    case vtkShellGenerator::DISTANCE_GRADIENT: return "distance-gradient";
+    default: return "unknown";
+  }
+}
+
+void add_time(vtkFieldData* fd, const char* name, double seconds) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(seconds);
+  fd->AddArray(a);
+}
+
+}  // namespace
+
+vtkShellGenerator::vtkShellGenerator() { this->SetNumberOfOutputPorts(2); }
+
+vtkPolyData* vtkShellGenerator::GetOffsetSurface() { return vtkPolyData::SafeDownCast(this->GetOutputDataObject(1)); }
+
+void vtkShellGenerator::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Method: " << this->Method << " (" << method_label(this->Method) << ")\n";
+  os << indent << "Height: " << this->Height << "\n";
+  os << indent << "HeightIsFraction: " << (this->HeightIsFraction ? "on" : "off") << "\n";
+  os << indent << "HeightArrayName: " << (this->HeightArrayName.empty() ? "(none)" : this->HeightArrayName) << "\n";
+  os << indent << "Layers: " << this->Layers << "\n";
+  os << indent << "TextureSpace: " << this->TextureSpace << "\n";
+  os << indent << "LastErrorMessage: " << this->LastErrorMessage << "\n";
+}
+
+int vtkShellGenerator::FillInputPortInformation(int, vtkInformation* info) {
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkShellGenerator::FillOutputPortInformation(int port, vtkInformation* info) {
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkPolyData");
+  return 1;
+}
+
+int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                   vtkInformationVector* outputVector) {
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkUnstructuredGrid* grid_out = vtkUnstructuredGrid::GetData(outputVector, 0);
+  vtkPolyData* surface_out = vtkPolyData::GetData(outputVector, 1);
+  this->LastErrorMessage.clear();
+  auto fail = [this](const std::string& message) {
+    this->LastErrorMessage = message;
+    vtkErrorMacro(<< message);
+    return 0;
+  };
+  if (!input || !grid_out || !surface_out) return fail("vtkShellGenerator needs a vtkPolyData input");
+
+  // 1. Validate the parameters and convert the input (fails on non-finite points, short cells).
+  if (!(this->Height > 0.0) && this->HeightArrayName.empty())
+    return fail("height must be > 0, got " + std::to_string(this->Height));
+  shellmaps::TriMesh mesh;
+  std::vector<std::string> warnings;
+  shellmaps::Status st = shellmaps::polydata_to_trimesh(input, mesh, &warnings);
+  for (const auto& w : warnings) vtkWarningMacro(<< w);
+  if (!st.ok()) return fail(st.message);
+  if (mesh.num_faces() == 0) return fail("the input has no triangles");
+  // 2. The preconditions of shell generation, naming the offending face, edge or vertex.
+  st = shellmaps::validate_for_shell(mesh);
+  if (!st.ok()) return fail(st.message);
+
+  shellmaps::ShellOptions options;
+  options.method = static_cast<shellmaps::OffsetMethod>(this->Method);
+  if (this->Method > DISTANCE_GRADIENT) return fail("unknown method " + std::to_string(this->Method));
+  options.height = this->Height;
+  options.height_is_fraction = this->HeightIsFraction;
+  options.layers = this->Layers;
+  if (!this->HeightArrayName.empty()) {
+    vtkDataArray* a = input->GetPointData()->GetArray(this->HeightArrayName.c_str());
+    if (!a) return fail("the input has no point array '" + this->HeightArrayName + "' for the height");
+    if (a->GetNumberOfComponents() != 1 || a->GetNumberOfTuples() != mesh.num_vertices())
+      return fail("the height array '" + this->HeightArrayName + "' must have 1 component per point (" +
+                  std::to_string(mesh.num_vertices()) + " points)");
+    options.vertex_height.resize(mesh.num_vertices());
+    for (int i = 0; i < mesh.num_vertices(); ++i) {
+      const double v = a->GetTuple1(i);
+      if (!std::isfinite(v) || v <= 0.0)
+        return fail("height array '" + this->HeightArrayName + "' is " + std::to_string(v) + " at vertex " +
+                    std::to_string(i) + ", must be > 0");
+      options.vertex_height[i] = v;
+    }
+  }
+  if (this->TextureSpace == TEXTURE_UV && !mesh.has_uv())
+    return fail("texture space 'uv' needs per-corner UVs (cell array CornerUV or point texture coordinates)");
+  const bool uv = this->TextureSpace == TEXTURE_UV || (this->TextureSpace == TEXTURE_AUTO && mesh.has_uv());
+  options.texture = uv ? shellmaps::TextureSpaceKind::UV : shellmaps::TextureSpaceKind::Intrinsic;
+  this->UpdateProgress(0.05);
+  if (this->CheckAbort()) return 1;
+
+  // 3. Run.
+  shellmaps::Progress progress;
+  progress.report = [this](double f, const std::string&) { this->UpdateProgress(0.05 + 0.85 * f); };
+  progress.aborted = [this]() { return this->CheckAbort(); };
+  const shellmaps::ShellResult result = shellmaps::generate_shell(mesh, options, progress);
+  if (result.status.code == shellmaps::StatusCode::Aborted) return 1;
+  if (!result.status.ok()) return fail(result.status.message);
+  this->UpdateProgress(0.9);
+
+  // 4. Convert back: the tet grid of the contract and the offset surface (layer k).
+  shellmaps::ShellGridLabels labels;
+  labels.method = shellmaps::to_string(options.method);
+  labels.texture_space = shellmaps::to_string(options.texture);
+  vtkSmartPointer<vtkUnstructuredGrid> grid = shellmaps::shell_to_grid(result.shell, labels);
+  vtkFieldData* fd = grid->GetFieldData();
+  add_time(fd, "TimeAssemble", result.time.assemble);
+  add_time(fd, "TimeFactor", result.time.factor);
+  add_time(fd, "TimeSolve", result.time.solve);
+  add_time(fd, "TimeTotal", result.time.total);
+  add_time(fd, "HeightAbsolute", result.height);
+  grid_out->ShallowCopy(grid);
+
+  const int n = mesh.num_vertices(), k = result.shell.layers;
+  shellmaps::TriMesh top;
+  top.V = result.shell.X.middleRows(static_cast<Eigen::Index>(k) * n, n);
+  top.F = mesh.F;
+  top.UV = mesh.UV;
+  surface_out->ShallowCopy(shellmaps::trimesh_to_polydata(top));
+  this->UpdateProgress(1.0);
+  return 1;
+}

@@ -1,0 +1,85 @@
+#ifndef vtkShellGenerator_h
+#define vtkShellGenerator_h
+// vtkShellGenerator: the shell of a triangle mesh (spec §1-§4), a thin adapter over
+// core/shell_generation.h (generate_shell).
+// Input: vtkPolyData triangles (polygons fan-triangulated), optional per-corner UVs in the
+// 6-component cell array "CornerUV" (or point texture coordinates), optional point array
+// HeightArrayName as the per-vertex height.
+// Output port 0: vtkUnstructuredGrid of VTK_TETRA cells in the contract of
+// filters/shell_array_names.h (layer-major points, TextureCorners, PrismId, Layer,
+// BaseVertexId, field data Method, Height, Layers, TextureSpace, ...), plus field data
+// TimeAssemble, TimeFactor, TimeSolve, TimeTotal (seconds) and HeightAbsolute.
+// Output port 1: the offset surface S' (layer k) as vtkPolyData with the base connectivity.
+// Bad input (non-manifold, non-orientable, degenerate face, height <= 0, bad height array)
+// fails RequestData with a vtkErrorMacro naming the face, edge or vertex; the message is
+// also kept in GetLastErrorMessage().
+#include <string>
+
+#include "shellmapsFiltersModule.h"
+#include "vtkUnstructuredGridAlgorithm.h"
+
+class vtkPolyData;
+
+class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgorithm {
+ public:
+  static vtkShellGenerator* New();
+  vtkTypeMacro(vtkShellGenerator, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum MethodType { POISSON = 0, POISSON_LSQ = 1, NORMAL = 2, DISTANCE_GRADIENT = 3 };
+  enum TextureSpaceType { TEXTURE_AUTO = -1, TEXTURE_INTRINSIC = 0, TEXTURE_UV = 1 };
+
+  // The offset method (spec §3-§4): 0 poisson (default), 1 poisson-lsq, 2 normal,
+  // 3 distance-gradient. The range leaves room for more methods later.
+  vtkSetClampMacro(Method, int, 0, 15);
+  vtkGetMacro(Method, int);
+
+  // Global height h: a fraction of the bounding-box diagonal when HeightIsFraction is on
+  // (default, 0.1), else absolute (units of the input points). Must be > 0 at RequestData.
+  vtkSetClampMacro(Height, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Height, double);
+  vtkSetMacro(HeightIsFraction, bool);
+  vtkGetMacro(HeightIsFraction, bool);
+  vtkBooleanMacro(HeightIsFraction, bool);
+
+  // Name of a 1-component point array of the input holding h_i per vertex (read like
+  // Height: a fraction or absolute). Empty (default): the global Height.
+  vtkSetStdStringFromCharMacro(HeightArrayName);
+  vtkGetCharFromStdStringMacro(HeightArrayName);
+
+  // Number of layers k >= 1 (spec §2.4).
+  vtkSetClampMacro(Layers, int, 1, 1024);
+  vtkGetMacro(Layers, int);
+
+  // Texture space: -1 auto (uv when the input has UVs, else intrinsic; default),
+  // 0 intrinsic (detached right prisms), 1 uv (fails when the input has none).
+  vtkSetClampMacro(TextureSpace, int, -1, 1);
+  vtkGetMacro(TextureSpace, int);
+
+  // The message of the last failed RequestData ("" after a success).
+  const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
+
+  // Output port 1: the offset surface.
+  vtkPolyData* GetOffsetSurface();
+
+ protected:
+  vtkShellGenerator();
+  ~vtkShellGenerator() override = default;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Method = POISSON;
+  double Height = 0.1;
+  bool HeightIsFraction = true;
+  std::string HeightArrayName;
+  int Layers = 1;
+  int TextureSpace = TEXTURE_AUTO;
+  std::string LastErrorMessage;
+
+ private:
+  vtkShellGenerator(const vtkShellGenerator&) = delete;
+  void operator=(const vtkShellGenerator&) = delete;
+};
+
+#endif
