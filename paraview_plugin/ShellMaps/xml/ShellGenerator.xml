@@ -1,0 +1,69 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="ShellMapsShellGenerator" class="vtkShellGenerator" label="Shell Generator">
+      <Documentation short_help="Build the shell (offset surface and tets) of a triangle mesh."
+                     long_help="Builds the offset surface of a triangle mesh at a height and the shell of consistently split tetrahedra between them, with texture coordinates.">
+        Builds the offset surface S' of a triangle mesh at height h with the same
+        connectivity, by the Poisson method of Ye et al. 2007 (default), its literal
+        least-squares reading, the normal offset (Cohen et al. 1996) or the
+        distance-gradient offset (Peng et al. 2004), in one or more layers. Output 0
+        (Shell) is the tetrahedral shell: every prism between the layers split into three
+        tets consistently, with the cell array TextureCorners (the (u, v, w) of each tet
+        corner) that Tet Stretch measures against. Output 1 is the offset surface.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" optional="1"/>
+        <Documentation>A closed or open, manifold, consistently oriented triangle mesh (polygons are triangulated).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Poisson (Ye et al. 2007)"/>
+          <Entry value="1" text="Poisson, literal least squares"/>
+          <Entry value="2" text="Normal offset (Cohen et al. 1996)"/>
+          <Entry value="3" text="Distance gradient (Peng et al. 2004)"/>
+        </EnumerationDomain>
+        <Documentation>How the offset surface is built. Poisson offsets every triangle on its own and stitches the detached prisms by one sparse solve; the literal least-squares reading solves the paper's rectangular system; normal moves each vertex along its angle-weighted normal; distance gradient flows each vertex along the gradient of the distance to the surface.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Height" command="SetHeight" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>The shell's height h: a fraction of the bounding-box diagonal when Height Is Fraction is on (the paper uses 0.1), else in the units of the input points. Must be positive.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="HeightIsFraction" command="SetHeightIsFraction" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Read Height (and the height array) as a fraction of the bounding-box diagonal instead of an absolute length.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="HeightArrayName" command="SetHeightArrayName" number_of_elements="1" default_values="" label="Height Array">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array" none_string="None (global Height)">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>A point array of the input giving a height per vertex (variable thickness), read like Height. None uses the global Height.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Layers" command="SetLayers" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1" max="16"/>
+        <Documentation>Number k of stacked layers; the shell has 3 k F tets for F triangles.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TextureSpace" command="SetTextureSpace" number_of_elements="1" default_values="-1">
+        <EnumerationDomain name="enum">
+          <Entry value="-1" text="Automatic (UV when the mesh has UVs)"/>
+          <Entry value="0" text="Intrinsic (detached right prisms)"/>
+          <Entry value="1" text="UV (the mesh's texture coordinates)"/>
+        </EnumerationDomain>
+        <Documentation>The texture space the shell map is measured against: the mesh's own per-corner UVs with w from 0 to H, or each prism's detached right prism (needs no UVs and measures the offset alone).</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Shell" index="0"/>
+      <OutputPort name="Offset Surface" index="1"/>
+      <Hints>
+        <ShowInMenu category="Shell Maps"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
