@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/distance_gradient_offset.h"
 #include "core/mesh_checks.h"
 #include "core/normal_offset.h"
 #include "core/poisson_offset.h"
@@ -137,9 +138,12 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
       res.time.solve = seconds_since(t0);
       break;
     }
-    case OffsetMethod::DistanceGradient:
-      res.status = Status::Error(StatusCode::Unsupported, "method 'distance-gradient' is not available in this build");
+    case OffsetMethod::DistanceGradient: {
+      const auto t0 = std::chrono::steady_clock::now();
+      res.status = distance_gradient_offset(mesh, h, k, layer_points, solve_progress);
+      res.time.solve = seconds_since(t0);
       break;
+    }
   }
   if (!res.status.ok()) return res;
   if (progress.should_abort()) {

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "core/detached_prisms.h"
 #include "core/prism_split.h"
 #include "core/procedural_meshes.h"
@@ -36,7 +38,8 @@ TEST(ShellGeneration, NamesRoundTrip) {
 TEST(ShellGeneration, PlanarPatchShellHasTheContractLayout) {
   const TriMesh mesh = make_planar_patch(5, 3, 2.0, 1.0);
   const int n = mesh.num_vertices(), nf = mesh.num_faces(), k = 2;
-  for (OffsetMethod method : {OffsetMethod::Poisson, OffsetMethod::PoissonLsq, OffsetMethod::Normal}) {
+  for (OffsetMethod method : {OffsetMethod::Poisson, OffsetMethod::PoissonLsq, OffsetMethod::Normal,
+                              OffsetMethod::DistanceGradient}) {
     ShellOptions o;
     o.method = method;
     o.height = 0.1;
@@ -145,6 +148,38 @@ TEST(ShellGeneration, IcosphereShellIsOutsideWithPositiveTets) {
     ASSERT_GT(tet_signed_volume(X(0), X(1), X(2), X(3)), 0) << "tet " << t;
   }
   EXPECT_GE(r.time.total, r.time.assemble + r.time.factor + r.time.solve);
+}
+
+}  // namespace
+}  // namespace shellmaps
+
+namespace shellmaps {
+namespace {
+
+// The distance-gradient offset is left out here: it is owned and tested by
+// core/distance_gradient_offset (on this torus it deviated by ~1e-3 under a pure rotation).
+TEST(ShellGeneration, PoissonAndNormalCommuteWithRigidMotionAndScaling) {
+  const TriMesh mesh = make_torus(2.0, 0.7, 12, 8);
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(-1.1, Eigen::Vector3d(0.6, 0.2, -0.4).normalized()).toRotationMatrix();
+  const Eigen::RowVector3d t(-0.7, 3.0, 1.2);
+  const double s = 0.45;
+  TriMesh moved = mesh;
+  moved.V = (s * (mesh.V * R.transpose())).rowwise() + t;
+  for (OffsetMethod m : {OffsetMethod::Poisson, OffsetMethod::PoissonLsq, OffsetMethod::Normal}) {
+    ShellOptions o;
+    o.method = m;
+    o.height = 0.2;  // absolute (the axis-aligned bounding box is not rotation invariant)
+    o.height_is_fraction = false;
+    o.layers = 2;
+    ShellOptions om = o;
+    om.height = s * o.height;
+    const ShellResult a = generate_shell(mesh, o), b = generate_shell(moved, om);
+    ASSERT_TRUE(a.status.ok() && b.status.ok()) << to_string(m);
+    const MatrixX3d expect = (s * (a.shell.X * R.transpose())).rowwise() + t;
+    const double tol = 1e-9 * expect.cwiseAbs().maxCoeff();
+    EXPECT_LT((b.shell.X - expect).cwiseAbs().maxCoeff(), tol) << to_string(m);
+  }
 }
 
 }  // namespace
