@@ -1,0 +1,53 @@
+#include "analysis/method_comparison.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace shellmaps {
+
+MethodRow measure_shell(const TriMesh& mesh, const ShellResult& result, int threads) {
+  MethodRow row;
+  row.status = result.status;
+  row.seconds = result.time.total;
+  row.height = result.height;
+  if (!result.status.ok()) return row;
+  const Shell& s = result.shell;
+  const TetStretch st = compute_tet_stretch(s, {}, threads);
+  row.stretch = finalize_stretch(stretch_sums(st, threads));
+  row.histogram = stretch_histogram(st);
+  row.average_distance = shell_average_distance(s, mesh.F, threads).mean;
+  const int n = s.base_vertices, k = s.layers;
+  double sum = 0;
+  int counted = 0;
+  for (int i = 0; i < n; ++i) {
+    const double h = result.vertex_height.size() == n ? result.vertex_height[i] : result.height;
+    if (!(h > 0)) continue;
+    sum += (s.X.row(s.point_id(k, i)) - s.X.row(i)).norm() / h;
+    ++counted;
+  }
+  row.mean_offset_over_h = counted ? sum / counted : 0.0;
+  return row;
+}
+
+std::vector<MethodRow> compare_methods(const TriMesh& mesh, const ComparisonOptions& options,
+                                       const Progress& progress) {
+  std::vector<MethodRow> rows;
+  const size_t m = options.methods.size();
+  for (size_t i = 0; i < m; ++i) {
+    if (progress.should_abort()) break;
+    ShellOptions o = options.shell;
+    o.method = options.methods[i];
+    const auto t0 = std::chrono::steady_clock::now();
+    const ShellResult r = generate_shell(mesh, o, progress.sub(double(i) / m, (i + 0.8) / m));
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    MethodRow row = measure_shell(mesh, r, options.threads);
+    row.method = o.method;
+    row.name = to_string(o.method);
+    row.seconds = wall;
+    rows.push_back(std::move(row));
+    progress(double(i + 1) / m, std::string("compared ") + to_string(o.method));
+  }
+  return rows;
+}
+
+}  // namespace shellmaps
