@@ -11,7 +11,7 @@
 class SHELLMAPSREADERS_EXPORT vtkOBJMeshReader : public vtkPolyDataAlgorithm {
  public:
   static vtkOBJMeshReader* New();
-  vtkTypeMacro(vtkOBJMeshReader, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkOBJMeshReader, vtkPolyDataAlgorithm)
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   // The file to read.

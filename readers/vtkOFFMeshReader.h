@@ -9,7 +9,7 @@
 class SHELLMAPSREADERS_EXPORT vtkOFFMeshReader : public vtkPolyDataAlgorithm {
  public:
   static vtkOFFMeshReader* New();
-  vtkTypeMacro(vtkOFFMeshReader, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkOFFMeshReader, vtkPolyDataAlgorithm)
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   // The file to read.

@@ -28,7 +28,7 @@ add_test(NAME core.no_vtk_include
 
 if(SHELLMAPS_HAVE_VTK)
   shellmaps_add_test_executable(readers_tests readers shellmaps_core ShellMaps::Readers
-    VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy)
+    VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy VTK::IOGeometry)
   shellmaps_add_test_executable(filters_tests filters shellmaps_core shellmaps_analysis
     ShellMaps::Readers ShellMaps::Filters
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML VTK::FiltersCore)
