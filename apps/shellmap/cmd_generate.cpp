@@ -1,0 +1,132 @@
+// shellmap generate MESH -o SHELL.vtu [--method M] [--height H | --height-fraction F]
+// [--layers K] [--height-array NAME] [--texture intrinsic|uv] [--offset-surface OUT.vtp]
+// [--json] [--quiet]: the shell of a mesh file (vtkShellGenerator), written atomically.
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "atomic_write.h"
+#include "cli_options.h"
+#include "command.h"
+#include "filters/vtkShellGenerator.h"
+#include "readers/read_mesh.h"
+#include "readers/trimesh_polydata.h"
+#include "shell_generation_run.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataReader.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkUnstructuredGrid.h"
+
+namespace shellmap {
+
+namespace {
+
+vtkSmartPointer<vtkPolyData> read_polydata_with_arrays(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext != ".vtp" && ext != ".vtk") throw UsageError("--height-array needs a .vtp or .vtk mesh (point arrays), got '" + path + "'");
+  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");
+  vtkSmartPointer<vtkPolyData> out;
+  if (ext == ".vtp") {
+    vtkNew<vtkXMLPolyDataReader> r;
+    r->SetFileName(path.c_str());
+    r->Update();
+    out = r->GetOutput();
+  } else {
+    vtkNew<vtkPolyDataReader> r;
+    r->SetFileName(path.c_str());
+    r->Update();
+    out = r->GetOutput();
+  }
+  if (!out || out->GetNumberOfPolys() + out->GetNumberOfStrips() == 0) throw InputError(path + ": no triangles read");
+  return out;
+}
+
+int run_generate(const Args& args) {
+  po::options_description opts("generate options");
+  opts.add_options()("output,o", po::value<std::string>(), "output shell (.vtu)")(
+      "method", po::value<std::string>()->default_value("poisson"), "poisson | poisson-lsq | normal | distance-gradient")(
+      "height", po::value<double>(), "absolute height h (units of the mesh)")(
+      "height-fraction", po::value<double>(), "height as a fraction of the bounding-box diagonal (default 0.1)")(
+      "layers", po::value<int>()->default_value(1), "number of layers k >= 1")(
+      "height-array", po::value<std::string>(),
+      "per-vertex height: a point array of a .vtp/.vtk input (read like --height / --height-fraction)")(
+      "texture", po::value<std::string>(), "texture space: intrinsic | uv (default: uv when the mesh has UVs)")(
+      "offset-surface", po::value<std::string>(), "also write the offset surface S' (.vtp .obj .off .ply)")(
+      "json", "print a JSON summary on stdout")("quiet,q", "no progress bar or messages");
+  po::options_description hidden;
+  hidden.add_options()("mesh", po::value<std::string>(), "input mesh");
+  po::positional_options_description pos;
+  pos.add("mesh", 1);
+  ParsedOptions p = parse_options(args, "generate",
+                                  "MESH -o SHELL.vtu [options]\n\nBuilds the tet shell of a triangle mesh "
+                                  "(spec sections 2-4) and writes it as a .vtu.",
+                                  opts, pos, hidden);
+  if (p.help) return 0;
+  const auto& vm = p.vm;
+  if (!vm.count("mesh")) throw UsageError("no input mesh given");
+  if (!vm.count("output")) throw UsageError("no output file given (-o SHELL.vtu)");
+  if (vm.count("height") && vm.count("height-fraction"))
+    throw UsageError("give either --height or --height-fraction, not both");
+  GenerateRequest req;
+  req.method = parse_method_option(vm["method"].as<std::string>());
+  if (vm.count("height")) {
+    req.height = vm["height"].as<double>();
+    req.height_is_fraction = false;
+  } else if (vm.count("height-fraction")) {
+    req.height = vm["height-fraction"].as<double>();
+  }
+  if (!(req.height > 0)) throw UsageError("the height must be > 0, got " + std::to_string(req.height));
+  req.layers = vm["layers"].as<int>();
+  if (req.layers < 1 || req.layers > 1024) throw UsageError("--layers must be in 1..1024, got " + std::to_string(req.layers));
+  if (vm.count("texture")) {
+    const std::string t = vm["texture"].as<std::string>();
+    if (t == "intrinsic") req.texture = vtkShellGenerator::TEXTURE_INTRINSIC;
+    else if (t == "uv") req.texture = vtkShellGenerator::TEXTURE_UV;
+    else throw UsageError("unknown texture space '" + t + "' (intrinsic or uv)");
+  }
+  const bool quiet = vm.count("quiet") > 0, json = vm.count("json") > 0;
+  const std::string mesh_path = vm["mesh"].as<std::string>(), out = vm["output"].as<std::string>();
+
+  vtkSmartPointer<vtkPolyData> input;
+  if (!vm.count("height-array")) {
+    shellmaps::TriMesh mesh;
+    std::vector<std::string> warnings;
+    const shellmaps::Status st = shellmaps::read_mesh(mesh_path, mesh, &warnings);
+    if (!st.ok()) throw InputError(st.message);
+    if (!quiet)
+      for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+    input = shellmaps::trimesh_to_polydata(mesh);
+  } else {
+    // A per-vertex height lives in a point array: read the polydata as it is, so the array
+    // keeps its vertex order (read_mesh would drop unreferenced vertices and renumber).
+    req.height_array = vm["height-array"].as<std::string>();
+    input = read_polydata_with_arrays(mesh_path);
+  }
+
+  auto gen = run_shell_generator(input, req, mesh_path, quiet || json);
+  nlohmann::json summary = shell_summary(gen);
+  write_dataset_atomically(gen->GetOutput(), out);
+  if (vm.count("offset-surface")) write_dataset_atomically(gen->GetOffsetSurface(), vm["offset-surface"].as<std::string>());
+  if (json) {
+    summary["input"] = mesh_path;
+    summary["output"] = out;
+    std::cout << summary.dump(2) << "\n";
+  } else if (!quiet) {
+    std::cerr << "wrote " << out << ": " << summary["vertices"] << " points, " << summary["tets"] << " tets ("
+              << summary["method"].get<std::string>() << ", h = " << summary["height"] << ", "
+              << summary["inverted_tets"] << " inverted)\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+SHELLMAP_COMMAND("generate", "build the tet shell of a mesh (poisson, poisson-lsq, normal, distance-gradient)",
+                 run_generate);
+
+}  // namespace shellmap

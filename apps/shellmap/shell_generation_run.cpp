@@ -1,0 +1,94 @@
+#include "shell_generation_run.h"
+
+#include <string>
+
+#include "command.h"
+#include "core/tet_stretch.h"
+#include "filters/shell_array_names.h"
+#include "filters/shell_grid.h"
+#include "filters/vtkShellGenerator.h"
+#include "progress_bar.h"
+#include "readers/trimesh_polydata.h"
+#include "vtkCallbackCommand.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkUnstructuredGrid.h"
+
+namespace shellmap {
+
+namespace {
+const char* const kMethods[] = {"poisson", "poisson-lsq", "normal", "distance-gradient"};
+
+double field(vtkFieldData* fd, const char* name) {
+  vtkDataArray* a = fd ? fd->GetArray(name) : nullptr;
+  return a && a->GetNumberOfTuples() > 0 ? a->GetTuple1(0) : 0.0;
+}
+}  // namespace
+
+int parse_method_option(const std::string& name) {
+  for (int m = 0; m < 4; ++m)
+    if (name == kMethods[m]) return m;
+  throw UsageError("unknown method '" + name + "' (one of: poisson, poisson-lsq, normal, distance-gradient)");
+}
+
+vtkSmartPointer<vtkShellGenerator> run_shell_generator(vtkPolyData* input, const GenerateRequest& request,
+                                                       const std::string& what, bool quiet) {
+  auto gen = vtkSmartPointer<vtkShellGenerator>::New();
+  gen->SetInputData(input);
+  gen->SetMethod(request.method);
+  gen->SetHeight(request.height);
+  gen->SetHeightIsFraction(request.height_is_fraction);
+  gen->SetLayers(request.layers);
+  gen->SetTextureSpace(request.texture);
+  if (!request.height_array.empty()) gen->SetHeightArrayName(request.height_array.c_str());
+  // The CLI prints its own one-line message: keep VTK's multi-line error off stderr.
+  vtkNew<vtkCallbackCommand> swallow;
+  swallow->SetCallback([](vtkObject*, unsigned long, void*, void*) {});
+  gen->AddObserver(vtkCommand::ErrorEvent, swallow);
+  {
+    ProgressBar bar(gen, std::string(kMethods[request.method]) + " shell", quiet);
+    gen->Update();
+  }
+  if (*gen->GetLastErrorMessage()) throw InputError(what + ": " + gen->GetLastErrorMessage());
+  if (gen->GetOutput()->GetNumberOfCells() == 0) throw InputError(what + ": shell generation produced no tets");
+  return gen;
+}
+
+nlohmann::json shell_summary(vtkShellGenerator* generator) {
+  vtkUnstructuredGrid* grid = generator->GetOutput();
+  shellmaps::Shell shell;
+  shellmaps::ShellGridLabels labels;
+  const shellmaps::Status st = shellmaps::grid_to_shell(grid, shell, &labels);
+  if (!st.ok()) throw InputError("cannot read the generated shell back: " + st.message);
+  const int n = shell.base_vertices, k = shell.layers;
+  double mean_offset = 0;
+  for (int i = 0; i < n; ++i) mean_offset += (shell.X.row(static_cast<Eigen::Index>(k) * n + i) - shell.X.row(i)).norm();
+  mean_offset = n > 0 ? mean_offset / n : 0.0;
+  // Inverted tets: det J <= 0 of the map from the texture corners (spec §6).
+  const shellmaps::TetStretch s = shellmaps::compute_tet_stretch(shell);
+  long long inverted = 0;
+  for (Eigen::Index t = 0; t < s.det_j.size(); ++t) inverted += s.det_j[t] <= 0 ? 1 : 0;
+  vtkFieldData* fd = grid->GetFieldData();
+  nlohmann::json j;
+  j["method"] = labels.method;
+  j["texture_space"] = labels.texture_space;
+  j["vertices"] = grid->GetNumberOfPoints();
+  j["tets"] = grid->GetNumberOfCells();
+  j["base_vertices"] = n;
+  j["base_faces"] = shell.base_faces;
+  j["layers"] = k;
+  j["height"] = shell.height;
+  j["mean_offset"] = mean_offset;
+  j["inverted_tets"] = inverted;
+  j["time_s"] = {{"assemble", field(fd, "TimeAssemble")},
+                 {"factor", field(fd, "TimeFactor")},
+                 {"solve", field(fd, "TimeSolve")},
+                 {"total", field(fd, "TimeTotal")}};
+  return j;
+}
+
+}  // namespace shellmap

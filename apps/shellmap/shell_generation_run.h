@@ -1,0 +1,40 @@
+#pragma once
+// Running vtkShellGenerator for the CLI (shellmap generate, shellmap demo): one request,
+// a progress bar, errors turned into InputError, and the JSON summary of a shell.
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "core/tri_mesh.h"
+#include "vtkSmartPointer.h"
+
+class vtkPolyData;
+class vtkShellGenerator;
+
+namespace shellmap {
+
+struct GenerateRequest {
+  int method = 0;               // vtkShellGenerator::MethodType
+  double height = 0.1;          // fraction of the bbox diagonal or absolute
+  bool height_is_fraction = true;
+  int layers = 1;
+  std::string height_array;     // point array of the mesh's polydata ("" = global height)
+  int texture = -1;             // vtkShellGenerator::TextureSpaceType
+};
+
+// Parses "poisson|poisson-lsq|normal|distance-gradient" into vtkShellGenerator's Method;
+// throws UsageError listing the choices on anything else.
+int parse_method_option(const std::string& name);
+
+// Runs the generator on `input` (a triangle polydata; request.height_array, when set, names
+// one of its point arrays). Throws InputError("<what>: <message>") when it fails; the
+// message names the face, edge or vertex.
+vtkSmartPointer<vtkShellGenerator> run_shell_generator(vtkPolyData* input, const GenerateRequest& request,
+                                                       const std::string& what, bool quiet);
+
+// The summary of a finished generator: method, vertices, tets, layers, height (absolute),
+// mean_offset (mean |top vertex - base vertex|), inverted_tets (det J <= 0 against the
+// texture corners, spec §6), texture_space, time_s {assemble, factor, solve, total}.
+nlohmann::json shell_summary(vtkShellGenerator* generator);
+
+}  // namespace shellmap
