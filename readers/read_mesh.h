@@ -28,7 +28,7 @@ SHELLMAPSREADERS_EXPORT Status read_mesh(const std::string& path, TriMesh& mesh,
                                          const ReadMeshOptions& options);
 
 // Writes `mesh` to .obj (with per-corner UVs), .off, .vtp (CornerUV cell array) or .ply
-// (positions and faces) through "<path>.tmp-<pid>" renamed into place, so that nothing
+// (binary; positions as VTK's PLY writer stores them, faces, no UVs) through "<path>.tmp-<pid>" renamed into place, so that nothing
 // half-written is left at `path`. Fails naming the path (bad extension, missing folder,
 // I/O error, face index out of range).
 SHELLMAPSREADERS_EXPORT Status write_mesh(const std::string& path, const TriMesh& mesh);
