@@ -17,7 +17,7 @@
 class SHELLMAPSFILTERS_EXPORT vtkTetStretch : public vtkUnstructuredGridAlgorithm {
  public:
   static vtkTetStretch* New();
-  vtkTypeMacro(vtkTetStretch, vtkUnstructuredGridAlgorithm);
+  vtkTypeMacro(vtkTetStretch, vtkUnstructuredGridAlgorithm)
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   // Threads for the per-tet loop (0 = SHELLMAPS_NUM_THREADS or all cores). The results

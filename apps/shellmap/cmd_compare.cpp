@@ -1,0 +1,69 @@
+// shellmap compare MESH [--height-fraction F] [--layers K] [--json]: every offset method
+// on one mesh, one row each (the paper's Figure 5 table): L2n, L2 raw, Linf, inverted tets,
+// average distance (spec §9), mean offset / h, time.
+#include <iostream>
+#include <string>
+
+#include "cli_options.h"
+#include "command.h"
+#include "comparison_table.h"
+#include "readers/read_mesh.h"
+
+namespace shellmap {
+
+namespace {
+
+int run_compare(const Args& args) {
+  po::options_description opts("compare options");
+  opts.add_options()("height-fraction", po::value<double>()->default_value(0.1),
+                     "shell height h as a fraction of the bounding-box diagonal")(
+      "layers", po::value<int>()->default_value(1), "layers k >= 1")("json", "print one JSON object instead of text");
+  po::options_description hidden;
+  hidden.add_options()("mesh", po::value<std::string>(), "mesh file");
+  po::positional_options_description pos;
+  pos.add("mesh", 1);
+  ParsedOptions p = parse_options(args, "compare",
+                                  "MESH [--height-fraction F] [--layers K] [--json]\n\nRuns every offset method "
+                                  "(normal, distance-gradient, poisson, poisson-lsq) on MESH and prints one row each.",
+                                  opts, pos, hidden);
+  if (p.help) return 0;
+  if (!p.vm.count("mesh")) throw UsageError("no mesh file given");
+  const double f = p.vm["height-fraction"].as<double>();
+  const int k = p.vm["layers"].as<int>();
+  if (!(f > 0)) throw UsageError("--height-fraction must be > 0");
+  if (k < 1) throw UsageError("--layers must be >= 1");
+  const std::string path = p.vm["mesh"].as<std::string>();
+  shellmaps::TriMesh mesh;
+  const shellmaps::Status s = shellmaps::read_mesh(path, mesh);
+  if (!s.ok()) throw InputError(s.message);
+
+  shellmaps::ComparisonOptions o;
+  o.shell.height = f;
+  o.shell.height_is_fraction = true;
+  o.shell.layers = k;
+  const auto rows = shellmaps::compare_methods(mesh, o);
+  bool any = false;
+  for (const auto& r : rows) any = any || r.status.ok();
+  if (p.vm.count("json")) {
+    nlohmann::json j = comparison_json(rows);
+    j["file"] = path;
+    j["height_fraction"] = f;
+    j["layers"] = k;
+    j["vertices"] = mesh.num_vertices();
+    j["faces"] = mesh.num_faces();
+    std::cout << j.dump(2) << "\n";
+  } else {
+    print_comparison_table(std::cout,
+                           path + ": " + std::to_string(mesh.num_vertices()) + " vertices, h = " + std::to_string(f) +
+                               " of the diagonal, " + std::to_string(k) + " layer(s)",
+                           rows);
+  }
+  if (!any) throw InputError(path + ": no method produced a shell (" + (rows.empty() ? std::string("none ran") : rows[0].status.message) + ")");
+  return 0;
+}
+
+}  // namespace
+
+SHELLMAP_COMMAND("compare", "run every offset method on a mesh and print the Figure 5 table", run_compare);
+
+}  // namespace shellmap

@@ -1,0 +1,64 @@
+#include "comparison_table.h"
+
+#include <cstdio>
+
+namespace shellmap {
+
+void print_comparison_table(std::ostream& os, const std::string& title,
+                            const std::vector<shellmaps::MethodRow>& rows) {
+  os << title << "\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "%-18s %9s %9s %9s %9s %12s %10s %9s\n", "method", "L2n", "L2 raw", "Linf",
+                "inverted", "avg dist", "offset/h", "time s");
+  os << line;
+  for (const auto& r : rows) {
+    if (!r.status.ok()) {
+      os << r.name << std::string(r.name.size() < 19 ? 19 - r.name.size() : 1, ' ') << "failed: " << r.status.message
+         << "\n";
+      continue;
+    }
+    std::snprintf(line, sizeof line, "%-18s %9.4f %9.4f %9.4f %9lld %12.6g %10.4f %9.3f\n", r.name.c_str(),
+                  r.stretch.l2, r.stretch.l2_raw, r.stretch.linf, r.stretch.inverted, r.average_distance,
+                  r.mean_offset_over_h, r.seconds);
+    os << line;
+  }
+}
+
+nlohmann::json comparison_json(const std::vector<shellmaps::MethodRow>& rows) {
+  nlohmann::json methods = nlohmann::json::array();
+  for (const auto& r : rows) {
+    nlohmann::json j;
+    j["method"] = r.name;
+    j["ok"] = r.status.ok();
+    if (!r.status.ok()) j["error"] = r.status.message;
+    j["L2"] = r.stretch.l2;
+    j["L2_raw"] = r.stretch.l2_raw;
+    j["Linf"] = r.stretch.linf;
+    j["Linf_raw"] = r.stretch.linf_raw;
+    j["inverted"] = r.stretch.inverted;
+    j["tets"] = r.stretch.tets;
+    j["average_distance"] = r.average_distance;
+    j["mean_offset_over_h"] = r.mean_offset_over_h;
+    j["height"] = r.height;
+    j["seconds"] = r.seconds;
+    methods.push_back(j);
+  }
+  nlohmann::json out;
+  out["methods"] = methods;
+  return out;
+}
+
+bool print_method_comparison(std::ostream& os, const shellmaps::TriMesh& mesh, double height_fraction,
+                             int layers, const std::string& title) {
+  shellmaps::ComparisonOptions o;
+  o.shell.height = height_fraction;
+  o.shell.height_is_fraction = true;
+  o.shell.layers = layers;
+  const auto rows = shellmaps::compare_methods(mesh, o);
+  print_comparison_table(os, title, rows);
+  for (const auto& r : rows)
+    if (r.status.ok()) return true;
+  return false;
+}
+
+}  // namespace shellmap
