@@ -28,6 +28,7 @@ class OffsetResolver {
   Status solve(const Eigen::VectorXd& h, MatrixX3d& layer_points) {
     if (options_.method == OffsetMethod::Poisson) return solve_poisson(h, layer_points);
     ShellOptions o = options_;
+    o.prevent_intersections = false;
     o.vertex_height = h;
     o.height_is_fraction = false;
     ShellResult r = generate_shell(mesh_, o);
@@ -121,6 +122,7 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
   const auto t0 = std::chrono::steady_clock::now();
   PreventionResult out;
   ShellOptions base_options = options;
+  base_options.prevent_intersections = false;
 
   // Iteration 0: the full height, through the ordinary path (resolves the heights, checks the mesh).
   out.result = generate_shell(mesh, base_options, progress.sub(0.0, 0.2));

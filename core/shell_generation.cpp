@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/distance_gradient_offset.h"
+#include "core/intersection_prevention.h"
 #include "core/mesh_checks.h"
 #include "core/normal_offset.h"
 #include "core/poisson_offset.h"
@@ -97,6 +98,18 @@ Status resolve_heights(const TriMesh& mesh, const ShellOptions& o, Eigen::Vector
 }  // namespace
 
 ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, const Progress& progress) {
+  if (options.prevent_intersections) {  // spec §5: core/intersection_prevention.cpp
+    ShellOptions plain = options;
+    plain.prevent_intersections = false;
+    PreventionResult p = generate_valid_shell(mesh, plain, {}, progress);
+    ShellResult r = std::move(p.result);
+    r.achieved_vertex_height = p.achieved.vertex;
+    r.achieved_face_height = p.achieved.face;
+    r.min_achieved_height_fraction = p.achieved.min_fraction;
+    r.prevention_iterations = p.iterations;
+    r.prevention_stop = p.stop_reason;
+    return r;
+  }
   const auto t_start = std::chrono::steady_clock::now();
   ShellResult res;
   if (options.layers < 1) {

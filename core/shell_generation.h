@@ -35,6 +35,9 @@ struct ShellOptions {
   Eigen::VectorXd vertex_height;    // optional per-vertex h_i (n values), read like `height`
   int layers = 1;                   // k >= 1
   TextureSpaceKind texture = TextureSpaceKind::Intrinsic;
+  // Spec §5: detect self-intersections and lower the height where needed, by adaptive steps
+  // (core/intersection_prevention.h). Off here; vtkShellGenerator and `shellmap generate` turn it on.
+  bool prevent_intersections = false;
 };
 
 struct ShellTimings {  // seconds
@@ -47,6 +50,12 @@ struct ShellResult {
   ShellTimings time;
   double height = 0;            // the absolute global height used
   Eigen::VectorXd vertex_height;  // absolute h_i used per base vertex
+  // Filled when options.prevent_intersections (spec §5); empty / defaults otherwise.
+  Eigen::VectorXd achieved_vertex_height;  // absolute achieved h_i per base vertex (= vertex_height)
+  Eigen::VectorXd achieved_face_height;    // per base face: mean of its vertices' achieved h_i
+  double min_achieved_height_fraction = 1;  // min over vertices of achieved / requested
+  int prevention_iterations = 0;            // offset solves made by the prevention loop
+  std::string prevention_stop;              // why the loop stopped ("converged", ...)
 };
 
 // Builds the shell of `mesh` (which must pass validate_for_shell). On failure the

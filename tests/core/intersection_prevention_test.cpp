@@ -192,3 +192,22 @@ TEST(IntersectionPrevention, NormalOffsetOfBumpySphereIntersectsAtThisHeight) {
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   EXPECT_FALSE(detect_shell_intersections(r.shell).valid());
 }
+
+TEST(IntersectionPrevention, GenerateShellOptionRunsPrevention) {
+  const TriMesh m = make_trench(0.1, 0.5);
+  ShellOptions o = opts(OffsetMethod::Normal, 0.12, false);
+  const ShellResult plain = generate_shell(m, o);
+  ASSERT_TRUE(plain.status.ok());
+  EXPECT_FALSE(detect_shell_intersections(plain.shell).valid());
+  EXPECT_EQ(plain.prevention_iterations, 0);
+  o.prevent_intersections = true;
+  const ShellResult r = generate_shell(m, o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_TRUE(detect_shell_intersections(r.shell).valid());
+  EXPECT_GT(r.prevention_iterations, 1);
+  EXPECT_LT(r.min_achieved_height_fraction, 1.0);
+  ASSERT_EQ(r.achieved_vertex_height.size(), m.num_vertices());
+  ASSERT_EQ(r.achieved_face_height.size(), m.num_faces());
+  EXPECT_NEAR(r.achieved_vertex_height.maxCoeff(), 0.12, 1e-15);
+  EXPECT_DOUBLE_EQ(r.height, 0.12);
+}
