@@ -61,7 +61,7 @@ Status check_shape(const SparseMatrixL& A) {
 SparseCholesky::SparseCholesky() : impl_(std::make_unique<Impl>()) {}
 SparseCholesky::~SparseCholesky() = default;
 SparseCholesky::SparseCholesky(SparseCholesky&& o) noexcept
-    : impl_(std::move(o.impl_)), rows_(o.rows_), factorized_(o.factorized_) {
+    : impl_(std::move(o.impl_)), rows_(o.rows_), factorized_(o.factorized_), ordering_(o.ordering_) {
   o.rows_ = 0;
   o.factorized_ = false;
 }
@@ -70,11 +70,14 @@ SparseCholesky& SparseCholesky::operator=(SparseCholesky&& o) noexcept {
     impl_ = std::move(o.impl_);
     rows_ = o.rows_;
     factorized_ = o.factorized_;
+    ordering_ = o.ordering_;
     o.rows_ = 0;
     o.factorized_ = false;
   }
   return *this;
 }
+
+void SparseCholesky::set_ordering(Ordering o) { ordering_ = o; }
 
 bool SparseCholesky::analyzed() const { return impl_ && impl_->L != nullptr; }
 
@@ -90,6 +93,16 @@ Status SparseCholesky::analyze(const SparseMatrixL& A, Triangle tri) {
   if (impl_->L) cholmod_l_free_factor(&impl_->L, &impl_->c);
   factorized_ = false;
   rows_ = A.rows();
+  cholmod_common& c = impl_->c;
+  if (ordering_ == Ordering::Auto) {
+    c.nmethods = 0;
+  } else {
+    c.nmethods = 1;
+    c.method[0].ordering = ordering_ == Ordering::AMD     ? CHOLMOD_AMD
+                           : ordering_ == Ordering::METIS ? CHOLMOD_METIS
+                                                          : CHOLMOD_NESDIS;
+    c.postorder = 1;
+  }
   cholmod_sparse a = view(A, tri);
   impl_->L = cholmod_l_analyze(&a, &impl_->c);
   if (!impl_->L || impl_->c.status < CHOLMOD_OK)

@@ -1,0 +1,220 @@
+// Benchmark of shell generation (issue 3): the Poisson offset on the closed 30k bunny and
+// on a Loop-subdivided bunny, h = 10% of the bounding-box diagonal, k = 1 and k = 4.
+// Per phase: time and peak memory (VmHWM, reset through /proc/self/clear_refs), and the
+// ratio (assemble + factor + solve) / (one CHOLMOD analyze + factorize of the same matrix
+// in this process). Both readings side by side. Not a test: prints figures only.
+//
+// usage: bench_generate [mesh.obj] [loop_levels (default 2)] [--skip-lsq-big] [--skip-big] [--orderings]
+#include <chrono>
+#include <ctime>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "core/loop_subdivision.h"
+#include "core/poisson_offset.h"
+#include "core/shell_generation.h"
+#include "core/sparse_cholesky.h"
+#include "core/tet_laplacian.h"
+#include "readers/read_mesh.h"
+
+using namespace shellmaps;
+
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void reset_peak() {
+  std::ofstream f("/proc/self/clear_refs");
+  f << "5";
+}
+
+double peak_mb() {  // VmHWM
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return -1;
+}
+
+// Process CPU seconds (all threads): on a loaded machine a better estimate of the
+// unloaded wall time of single-threaded phases than the wall clock.
+double cpu() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+double diagonal(const TriMesh& m) { return (m.V.colwise().maxCoeff() - m.V.colwise().minCoeff()).norm(); }
+
+// Energy reading, phase by phase, then the baseline factorization of the same matrix.
+void bench_energy(const TriMesh& mesh, int k, const char* label) {
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.1 * diagonal(mesh));
+  ShellSystem sys;
+  reset_peak();
+  double t0 = now(), c0 = cpu();
+  Status s = assemble_shell_laplacian(mesh, h, k, ShellLaplacianPart::EnergyUnknowns, sys);
+  const double t_asm = now() - t0, m_asm = peak_mb(), c_asm = cpu() - c0;
+  if (!s.ok()) {
+    std::printf("%s: assemble failed: %s\n", label, s.message.c_str());
+    return;
+  }
+  SparseCholesky chol;
+  reset_peak();
+  t0 = now();
+  c0 = cpu();
+  s = chol.analyze(sys.M);
+  const double t_sym = now() - t0, c_sym = cpu() - c0;
+  t0 = now();
+  c0 = cpu();
+  if (s.ok()) s = chol.factorize(sys.M);
+  const double t_num = now() - t0, m_fac = peak_mb(), c_num = cpu() - c0;
+  if (!s.ok()) {
+    std::printf("%s: factor failed: %s\n", label, s.message.c_str());
+    return;
+  }
+  Eigen::MatrixXd X;
+  reset_peak();
+  t0 = now();
+  c0 = cpu();
+  s = chol.solve(Eigen::MatrixXd(sys.rhs), X);
+  const double t_sol = now() - t0, m_sol = peak_mb(), c_sol = cpu() - c0;
+  const double lnz = chol.factor_nonzeros();
+  // Baseline: one CHOLMOD analyze + factorize of the same matrix.
+  double t_base = 0, c_base = 0;
+  {
+    SparseCholesky base;
+    t0 = now();
+    c0 = cpu();
+    base.analyze(sys.M);
+    base.factorize(sys.M);
+    t_base = now() - t0;
+    c_base = cpu() - c0;
+  }
+  // End to end through poisson_offset and generate_shell.
+  reset_peak();
+  t0 = now();
+  const PoissonOffsetResult r = poisson_offset(mesh, h, k, PoissonReading::Energy);
+  const double t_e2e = now() - t0, m_e2e = peak_mb();
+  ShellOptions o;
+  o.height = 0.1;
+  o.layers = k;
+  t0 = now();
+  const ShellResult g = generate_shell(mesh, o);
+  const double t_gen = now() - t0;
+  const double total = t_asm + t_sym + t_num + t_sol;
+  std::printf(
+      "%-14s k=%d energy    n=%d unknowns=%lld nnz(L_UU upper)=%lld nnz(factor)=%.3g\n"
+      "    assemble %.3fs (peak %.0f MB) | analyze %.3fs + factorize %.3fs (peak %.0f MB) | solve x3 %.3fs (peak %.0f MB)\n"
+      "    total %.3fs, baseline CHOLMOD analyze+factorize %.3fs, ratio %.2f | poisson_offset %.3fs (peak %.0f MB, %s) "
+      "| generate_shell %.3fs (%s)\n"
+      "    cpu seconds: assemble %.3f analyze %.3f factorize %.3f solve %.3f total %.3f baseline %.3f ratio %.2f\n",
+      label, k, mesh.num_vertices(), static_cast<long long>(sys.M.rows()), static_cast<long long>(sys.M.nonZeros()),
+      lnz, t_asm, m_asm, t_sym, t_num, m_fac, t_sol, m_sol, total, t_base, total / t_base, t_e2e, m_e2e,
+      r.status.ok() ? "ok" : r.status.message.c_str(), t_gen, g.status.ok() ? "ok" : g.status.message.c_str(), c_asm,
+      c_sym, c_num, c_sol, c_asm + c_sym + c_num + c_sol, c_base, (c_asm + c_sym + c_num + c_sol) / c_base);
+  std::fflush(stdout);
+}
+
+// analyze + factorize of the energy matrix under each ordering.
+void bench_orderings(const TriMesh& mesh, int k, const char* label) {
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.1 * diagonal(mesh));
+  ShellSystem sys;
+  assemble_shell_laplacian(mesh, h, k, ShellLaplacianPart::EnergyUnknowns, sys);
+  const char* names[] = {"auto", "amd", "metis", "nesdis"};
+  int i = 0;
+  for (auto o : {SparseCholesky::Ordering::Auto, SparseCholesky::Ordering::AMD, SparseCholesky::Ordering::METIS,
+                 SparseCholesky::Ordering::NestedDissection}) {
+    SparseCholesky c;
+    c.set_ordering(o);
+    double t0 = now();
+    c.analyze(sys.M);
+    const double ta = now() - t0;
+    t0 = now();
+    c.factorize(sys.M);
+    std::printf("%-14s k=%d ordering %-6s analyze %.3fs factorize %.3fs nnz(factor) %.3g\n", label, k, names[i++], ta,
+                now() - t0, c.factor_nonzeros());
+  }
+  std::fflush(stdout);
+}
+
+// Paper-lsq reading end to end; the baseline is CHOLMOD on the same operator squared,
+// A^T A (sparse), the matrix whose factor the QR's R equals up to signs.
+void bench_lsq(const TriMesh& mesh, int k, const char* label) {
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.1 * diagonal(mesh));
+  reset_peak();
+  double t0 = now(), c0 = cpu();
+  const PoissonOffsetResult r = poisson_offset(mesh, h, k, PoissonReading::PaperLsq);
+  const double t_e2e = now() - t0, m_e2e = peak_mb(), c_e2e = cpu() - c0;
+  if (!r.status.ok()) {
+    std::printf("%s: paper-lsq failed: %s\n", label, r.status.message.c_str());
+    return;
+  }
+  ShellSystem sys;
+  assemble_shell_laplacian(mesh, h, k, ShellLaplacianPart::Full, sys);
+  const Eigen::Index n = mesh.num_vertices();
+  SparseMatrixL A = sys.M.rightCols(sys.M.cols() - n);
+  SparseMatrixL AtA = SparseMatrixL(A.transpose()) * A;
+  AtA.makeCompressed();
+  SparseCholesky base;
+  t0 = now();
+  c0 = cpu();
+  base.analyze(AtA);
+  base.factorize(AtA);
+  const double t_base = now() - t0, c_base = cpu() - c0;
+  const double total = r.time.assemble + r.time.factor + r.time.solve;
+  std::printf(
+      "%-14s k=%d paper-lsq n=%d rows=%lld cols=%lld nnz(R)=%.3g\n"
+      "    assemble %.3fs | QR factorize %.3fs | Q^T r + R solve %.3fs | total %.3fs (end to end %.3fs, peak %.0f MB)\n"
+      "    baseline CHOLMOD analyze+factorize of A^T A %.3fs, ratio %.2f | cpu seconds: end to end %.3f, baseline %.3f\n",
+      label, k, mesh.num_vertices(), static_cast<long long>(A.rows()), static_cast<long long>(A.cols()),
+      r.factor_nonzeros, r.time.assemble, r.time.factor, r.time.solve, total, t_e2e, m_e2e, t_base, total / t_base,
+      c_e2e, c_base);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string path = std::string(SHELLMAPS_SHARED_MESHES) + "/bunny_closed_30k.obj";
+  int levels = 2;
+  bool skip_lsq_big = false, skip_big = false, orderings = false;
+  std::vector<std::string> pos;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--skip-lsq-big")) skip_lsq_big = true;
+    else if (!std::strcmp(argv[i], "--skip-big")) skip_big = true;
+    else if (!std::strcmp(argv[i], "--orderings")) orderings = true;
+    else pos.push_back(argv[i]);
+  }
+  if (pos.size() > 0) path = pos[0];
+  if (pos.size() > 1) levels = std::stoi(pos[1]);
+  TriMesh mesh;
+  std::vector<std::string> warnings;
+  const Status s = read_mesh(path, mesh, &warnings);
+  if (!s.ok()) {
+    std::printf("cannot read %s: %s\n", path.c_str(), s.message.c_str());
+    return 1;
+  }
+  std::printf("mesh %s: %d vertices, %d faces; h = 10%% of the bbox diagonal\n", path.c_str(), mesh.num_vertices(),
+              mesh.num_faces());
+  if (orderings) {
+    for (int k : {1, 4}) bench_orderings(mesh, k, "bunny");
+    return 0;
+  }
+  for (int k : {1, 4}) {
+    bench_energy(mesh, k, "bunny");
+    bench_lsq(mesh, k, "bunny");
+  }
+  if (skip_big) return 0;
+  Status ls;
+  const double t0 = now();
+  const TriMesh big = loop_subdivide(mesh, levels, &ls);
+  std::printf("Loop subdivision x%d: %d vertices, %d faces (%.2fs)\n", levels, big.num_vertices(), big.num_faces(),
+              now() - t0);
+  if (!ls.ok()) return 1;
+  for (int k : {1, 4}) {
+    bench_energy(big, k, "bunny-loop");
+    if (!skip_lsq_big) bench_lsq(big, k, "bunny-loop");
+  }
+  return 0;
+}
