@@ -12,6 +12,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -49,6 +50,7 @@ vtkSmartPointer<vtkShellGenerator> run_shell_generator(vtkPolyData* input, const
   vtkNew<vtkCallbackCommand> swallow;
   swallow->SetCallback([](vtkObject*, unsigned long, void*, void*) {});
   gen->AddObserver(vtkCommand::ErrorEvent, swallow);
+  gen->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, swallow);  // "returned failure for request"
   {
     ProgressBar bar(gen, std::string(kMethods[request.method]) + " shell", quiet);
     gen->Update();
