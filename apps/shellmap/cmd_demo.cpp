@@ -10,6 +10,7 @@
 #include "atomic_write.h"
 #include "cli_options.h"
 #include "command.h"
+#include "comparison_table.h"
 #include "core/procedural_meshes.h"
 #include "filters/vtkShellGenerator.h"
 #include "readers/read_mesh.h"
@@ -84,6 +85,8 @@ int run_demo(const Args& args) {
     runs.push_back(std::move(run));
   }
   // More reports over `runs` (e.g. a stretch comparison table) go here.
+  std::cout << "\n";
+  print_method_comparison(std::cout, mesh, 0.1, 1, mesh_name + ": stretch by method (paper Figure 5), h = 10% of the diagonal, k = 1");
   return 0;
 }
 
