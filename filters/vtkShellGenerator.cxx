@@ -18,6 +18,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
+#include "vtkCellData.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -58,6 +59,7 @@ void vtkShellGenerator::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "HeightArrayName: " << (this->HeightArrayName.empty() ? "(none)" : this->HeightArrayName) << "\n";
   os << indent << "Layers: " << this->Layers << "\n";
   os << indent << "TextureSpace: " << this->TextureSpace << "\n";
+  os << indent << "PreventIntersections: " << (this->PreventIntersections ? "on" : "off") << "\n";
   os << indent << "LastErrorMessage: " << this->LastErrorMessage << "\n";
 }
 
@@ -103,6 +105,7 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   options.height = this->Height;
   options.height_is_fraction = this->HeightIsFraction;
   options.layers = this->Layers;
+  options.prevent_intersections = this->PreventIntersections;
   if (!this->HeightArrayName.empty()) {
     vtkDataArray* a = input->GetPointData()->GetArray(this->HeightArrayName.c_str());
     if (!a) return fail("the input has no point array '" + this->HeightArrayName + "' for the height");
@@ -145,6 +148,22 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   add_time(fd, "TimeSolve", result.time.solve);
   add_time(fd, "TimeTotal", result.time.total);
   add_time(fd, "HeightAbsolute", result.height);
+  if (this->PreventIntersections) {  // spec §5: the height each point and prism reached
+    const Eigen::Index nb = result.shell.base_vertices, nf = result.shell.base_faces;
+    vtkNew<vtkDoubleArray> ph, ch;
+    ph->SetName("AchievedHeight");
+    ph->SetNumberOfTuples(grid->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i)
+      ph->SetValue(i, result.achieved_vertex_height.size() == nb ? result.achieved_vertex_height[i % nb] : 0.0);
+    ch->SetName("AchievedHeight");
+    ch->SetNumberOfTuples(grid->GetNumberOfCells());
+    for (vtkIdType t = 0; t < grid->GetNumberOfCells(); ++t)
+      ch->SetValue(t, result.achieved_face_height.size() == nf ? result.achieved_face_height[(t / 3) % nf] : 0.0);
+    grid->GetPointData()->AddArray(ph);
+    grid->GetCellData()->AddArray(ch);
+    add_time(fd, "MinAchievedHeightFraction", result.min_achieved_height_fraction);
+    add_time(fd, "PreventionIterations", result.prevention_iterations);
+  }
   grid_out->ShallowCopy(grid);
 
   const int n = mesh.num_vertices(), k = result.shell.layers;

@@ -56,6 +56,15 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   vtkSetClampMacro(TextureSpace, int, -1, 1);
   vtkGetMacro(TextureSpace, int);
 
+  // Spec §5: detect self-intersections and inverted tets exactly and lower the height only
+  // where needed (core/intersection_prevention.h); default on. The output then carries the
+  // point array AchievedHeight (absolute, of each point's base vertex), the cell array
+  // AchievedHeight (its prism's base face: mean of the vertices'), and field data
+  // MinAchievedHeightFraction and PreventionIterations.
+  vtkSetMacro(PreventIntersections, bool);
+  vtkGetMacro(PreventIntersections, bool);
+  vtkBooleanMacro(PreventIntersections, bool);
+
   // The message of the last failed RequestData ("" after a success).
   const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
 
@@ -75,6 +84,7 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   std::string HeightArrayName;
   int Layers = 1;
   int TextureSpace = TEXTURE_AUTO;
+  bool PreventIntersections = true;
   std::string LastErrorMessage;
 
  private:

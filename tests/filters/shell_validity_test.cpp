@@ -92,3 +92,41 @@ TEST(ShellValidity, NonShellGridIsAnError) {
   f->GlobalWarningDisplayOn();
   EXPECT_EQ(f->GetOutput()->GetFieldData()->GetArray("Valid"), nullptr);
 }
+
+#include "filters/vtkShellGenerator.h"
+#include "readers/trimesh_polydata.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+TEST(ShellValidity, GeneratorPreventsIntersectionsByDefault) {
+  const TriMesh m = make_bumpy_sphere(3, 0.4, 3.0);
+  auto run = [&](bool prevent) {
+    vtkNew<vtkShellGenerator> gen;
+    vtkSmartPointer<vtkPolyData> pd = trimesh_to_polydata(m);
+    gen->SetInputData(pd);
+    gen->SetMethod(vtkShellGenerator::NORMAL);
+    gen->SetHeight(0.15);
+    if (!prevent) gen->PreventIntersectionsOff();
+    vtkNew<vtkShellValidity> check;
+    check->SetInputConnection(gen->GetOutputPort());
+    check->Update();
+    vtkSmartPointer<vtkUnstructuredGrid> out = check->GetOutput();
+    return out;
+  };
+  vtkNew<vtkShellGenerator> probe;
+  EXPECT_TRUE(probe->GetPreventIntersections());
+  auto on = run(true), off = run(false);
+  EXPECT_EQ(field(off, "Valid"), 0);  // the plain normal offset intersects at this height
+  EXPECT_EQ(field(on, "Valid"), 1);
+  vtkDataArray* ph = on->GetPointData()->GetArray("AchievedHeight");
+  vtkDataArray* ch = on->GetCellData()->GetArray("AchievedHeight");
+  ASSERT_TRUE(ph && ch);
+  const double h = field(on, "HeightAbsolute");
+  EXPECT_GT(h, 0);
+  EXPECT_NEAR(ph->GetRange()[1], h, 1e-12 * h);  // some vertices keep the full height
+  EXPECT_LT(ph->GetRange()[0], h);               // some were lowered
+  EXPECT_GT(ph->GetRange()[0], 0);
+  EXPECT_LT(field(on, "MinAchievedHeightFraction"), 1.0);
+  EXPECT_GT(field(on, "PreventionIterations"), 1);
+  EXPECT_EQ(off->GetPointData()->GetArray("AchievedHeight"), nullptr);
+}
