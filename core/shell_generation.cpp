@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/barrier_offset.h"
 #include "core/distance_gradient_offset.h"
 #include "core/intersection_prevention.h"
 #include "core/mesh_checks.h"
@@ -20,6 +21,7 @@ const char* to_string(OffsetMethod m) {
     case OffsetMethod::PoissonLsq: return "poisson-lsq";
     case OffsetMethod::Normal: return "normal";
     case OffsetMethod::DistanceGradient: return "distance-gradient";
+    case OffsetMethod::Barrier: return "barrier";
   }
   return "unknown";
 }
@@ -34,7 +36,7 @@ const char* to_string(TextureSpaceKind t) {
 
 bool parse_offset_method(const std::string& s, OffsetMethod& m) {
   for (OffsetMethod c : {OffsetMethod::Poisson, OffsetMethod::PoissonLsq, OffsetMethod::Normal,
-                         OffsetMethod::DistanceGradient})
+                         OffsetMethod::DistanceGradient, OffsetMethod::Barrier})
     if (s == to_string(c)) {
       m = c;
       return true;
@@ -155,6 +157,21 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
       const auto t0 = std::chrono::steady_clock::now();
       res.status = distance_gradient_offset(mesh, h, k, layer_points, solve_progress);
       res.time.solve = seconds_since(t0);
+      break;
+    }
+    case OffsetMethod::Barrier: {  // issue 9: certified valid by its own exact detection
+      BarrierOptions bo;
+      bo.max_iterations = options.barrier_iterations;
+      bo.tolerance = options.barrier_tolerance;
+      BarrierResult b = barrier_offset(mesh, h, k, bo, solve_progress);
+      res.status = b.status;
+      res.time.assemble = b.seconds_start;
+      res.time.factor = b.seconds_factor;
+      res.time.solve = b.seconds_descent + b.seconds_detect;
+      res.iterations = b.iterations;
+      res.energy_start = b.energy_start;
+      res.energy_end = b.energy_end;
+      layer_points = std::move(b.layer_points);
       break;
     }
   }

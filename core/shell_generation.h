@@ -15,6 +15,7 @@ enum class OffsetMethod {
   PoissonLsq,        // spec §3.4 "paper-lsq": the literal least-squares system, SPQR
   Normal,            // spec §4, Cohen et al. 1996: angle-weighted vertex normals
   DistanceGradient,  // spec §4, Peng et al. 2004: flow along the distance gradient
+  Barrier,           // issue 9: inversion-free barrier descent from a valid start (core/barrier_offset.h)
 };
 
 enum class TextureSpaceKind {
@@ -22,7 +23,7 @@ enum class TextureSpaceKind {
   UV,         // per-corner UVs, w = l H / k, H = h sigma (spec §1)
 };
 
-// "poisson", "poisson-lsq", "normal", "distance-gradient"; "intrinsic", "uv".
+// "poisson", "poisson-lsq", "normal", "distance-gradient", "barrier"; "intrinsic", "uv".
 const char* to_string(OffsetMethod m);
 const char* to_string(TextureSpaceKind t);
 bool parse_offset_method(const std::string& s, OffsetMethod& m);
@@ -38,6 +39,9 @@ struct ShellOptions {
   // Spec §5: detect self-intersections and lower the height where needed, by adaptive steps
   // (core/intersection_prevention.h). Off here; vtkShellGenerator and `shellmap generate` turn it on.
   bool prevent_intersections = false;
+  // Method Barrier (core/barrier_offset.h): descent iterations and relative energy tolerance.
+  int barrier_iterations = 60;
+  double barrier_tolerance = 1e-5;
 };
 
 struct ShellTimings {  // seconds
@@ -56,6 +60,9 @@ struct ShellResult {
   double min_achieved_height_fraction = 1;  // min over vertices of achieved / requested
   int prevention_iterations = 0;            // offset solves made by the prevention loop
   std::string prevention_stop;              // why the loop stopped ("converged", ...)
+  // Method Barrier: accepted descent steps and the energy per unit reference volume.
+  int iterations = 0;
+  double energy_start = 0, energy_end = 0;
 };
 
 // Builds the shell of `mesh` (which must pass validate_for_shell). On failure the

@@ -1,0 +1,434 @@
+// The barrier offset (issue 9): valid start, preconditioned flip-free descent, certification.
+#include "core/barrier_offset.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "core/detached_prisms.h"
+#include "core/extrusion_directions.h"
+#include "core/parallel_for.h"
+#include "core/shell.h"
+#include "core/shell_intersections.h"
+#include "core/sparse_cholesky.h"
+#include "core/tet_laplacian.h"
+#include "core/tet_stretch.h"
+#include "core/vertex_normals.h"
+
+namespace shellmaps {
+
+const char* to_string(BarrierEnergy e) {
+  switch (e) {
+    case BarrierEnergy::ArapInverse: return "arap";
+    case BarrierEnergy::SymmetricDirichlet: return "symmetric-dirichlet";
+  }
+  return "unknown";
+}
+
+bool parse_barrier_energy(const std::string& s, BarrierEnergy& e) {
+  for (BarrierEnergy c : {BarrierEnergy::ArapInverse, BarrierEnergy::SymmetricDirichlet})
+    if (s == to_string(c)) {
+      e = c;
+      return true;
+    }
+  return false;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The per-tet energy as a function of the singular values of J, and its derivative.
+struct Density {
+  BarrierEnergy kind;
+  double w;
+  double phi(double s) const {
+    if (kind == BarrierEnergy::ArapInverse) return (s - 1) * (s - 1) + w * (1 / s - 1) * (1 / s - 1);
+    return s * s + 1 / (s * s);
+  }
+  double dphi(double s) const {
+    if (kind == BarrierEnergy::ArapInverse) return 2 * (s - 1) - 2 * w * (1 / s - 1) / (s * s);
+    return 2 * s - 2 / (s * s * s);
+  }
+  double floor() const { return kind == BarrierEnergy::ArapInverse ? 0.0 : 6.0; }
+};
+
+Eigen::Matrix3d edge_matrix(const MatrixX3d& X, const MatrixX4i& T, Eigen::Index t) {
+  Eigen::Matrix3d Q;
+  const Eigen::RowVector3d p0 = X.row(T(t, 0));
+  for (int j = 0; j < 3; ++j) Q.col(j) = (X.row(T(t, j + 1)) - p0).transpose();
+  return Q;
+}
+
+// The energy sum_T |T| sum_i phi(sigma_i(J_T)) with J_T = Q_T P_T^-1 (spec §3.1 reference,
+// spec §6 Jacobian), J from the detached right prism of each tet to the shell.
+class BarrierProblem {
+ public:
+  BarrierProblem(const Shell& shell, Density density, int threads)
+      : shell_(shell), density_(density), threads_(threads) {}
+
+  // Reference (detached right prisms at target heights ht, spec §3.1).
+  Status set_reference(const TriMesh& mesh, const MatrixX3d& fn, const Eigen::VectorXd& ht) {
+    const MatrixX12d P = detached_tet_corners(mesh, fn, ht, shell_.layers, shell_.T, shell_.prism_id);
+    const Eigen::Index nt = shell_.T.rows();
+    pinv_.resize(nt);
+    vol_.resize(nt);
+    volume_ = 0;
+    for (Eigen::Index t = 0; t < nt; ++t) {
+      Eigen::Matrix3d M;
+      for (int j = 0; j < 3; ++j)
+        M.col(j) = (P.block<1, 3>(t, 3 * (j + 1)) - P.block<1, 3>(t, 0)).transpose();
+      const double det = M.determinant();
+      if (!(det > 0))
+        return Status::Error(StatusCode::InvalidMesh, "degenerate detached tet in prism of face " +
+                                                          std::to_string(shell_.prism_id[t]))
+            .at_face(shell_.prism_id[t]);
+      pinv_[t] = M.inverse();
+      vol_[t] = det / 6.0;
+      volume_ += vol_[t];
+    }
+    return Status::Success();
+  }
+
+  double volume() const { return volume_; }
+
+  // Energy at shell points X; +inf when any tet has det <= 0 (floating point).
+  double energy(const MatrixX3d& X) const {
+    const Eigen::Index nt = shell_.T.rows();
+    const long long bs = 2048;
+    std::vector<double> part((nt + bs - 1) / bs, 0.0);
+    parallel_for_blocks(nt, bs, threads_, [&](long long b, long long s, long long e) {
+      double acc = 0;
+      for (long long t = s; t < e; ++t) {
+        const Eigen::Matrix3d Q = edge_matrix(X, shell_.T, t);
+        if (!(Q.determinant() > 0)) {
+          acc = kInf;
+          break;
+        }
+        const Eigen::Matrix3d J = Q * pinv_[t];
+        Eigen::Matrix<double, 3, 3, Eigen::RowMajor> Jr = J;
+        double g[3];
+        singular_values_3x3(Jr.data(), g);
+        if (!(g[2] > 0)) {
+          acc = kInf;
+          break;
+        }
+        acc += vol_[t] * (density_.phi(g[0]) + density_.phi(g[1]) + density_.phi(g[2]));
+      }
+      part[b] = acc;
+    });
+    double sum = 0;
+    for (double p : part) sum += p;
+    return std::isfinite(sum) ? sum : kInf;
+  }
+
+  // Gradient with respect to the offset-layer points (k n x 3, row id - n).
+  void gradient(const MatrixX3d& X, Eigen::MatrixXd& G) const {
+    const Eigen::Index nt = shell_.T.rows();
+    const int n = shell_.base_vertices;
+    std::vector<Eigen::Matrix3d> dq(nt);
+    parallel_for_blocks(nt, 2048, threads_, [&](long long, long long s, long long e) {
+      for (long long t = s; t < e; ++t) {
+        const Eigen::Matrix3d J = edge_matrix(X, shell_.T, t) * pinv_[t];
+        Eigen::JacobiSVD<Eigen::Matrix3d> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+        const Eigen::Vector3d sv = svd.singularValues();
+        Eigen::Vector3d ds;
+        for (int i = 0; i < 3; ++i) ds[i] = density_.dphi(std::max(sv[i], 1e-300));
+        // dE/dJ = U diag(phi'(sigma)) V^T; dE/dQ = |T| dE/dJ P^-T.
+        dq[t] = vol_[t] * (svd.matrixU() * ds.asDiagonal() * svd.matrixV().transpose()) * pinv_[t].transpose();
+      }
+    });
+    G.setZero(static_cast<Eigen::Index>(shell_.layers) * n, 3);
+    for (Eigen::Index t = 0; t < nt; ++t) {
+      const Eigen::Matrix3d& D = dq[t];
+      const Eigen::Vector3d sum = D.rowwise().sum();
+      const int g0 = shell_.T(t, 0);
+      if (g0 >= n) G.row(g0 - n) -= sum.transpose();
+      for (int j = 0; j < 3; ++j) {
+        const int g = shell_.T(t, j + 1);
+        if (g >= n) G.row(g - n) += D.col(j).transpose();
+      }
+    }
+  }
+
+  // Largest a > 0 with every tet positive on [0, a) along X + a dX (per-tet cubic).
+  double max_step(const MatrixX3d& X, const MatrixX3d& dX) const {
+    const Eigen::Index nt = shell_.T.rows();
+    const long long bs = 2048;
+    std::vector<double> part((nt + bs - 1) / bs, kInf);
+    parallel_for_blocks(nt, bs, threads_, [&](long long b, long long s, long long e) {
+      double m = kInf;
+      for (long long t = s; t < e; ++t) {
+        Eigen::Vector3d A[3], B[3];
+        const Eigen::RowVector3d p0 = X.row(shell_.T(t, 0)), d0 = dX.row(shell_.T(t, 0));
+        for (int j = 0; j < 3; ++j) {
+          A[j] = (X.row(shell_.T(t, j + 1)) - p0).transpose();
+          B[j] = (dX.row(shell_.T(t, j + 1)) - d0).transpose();
+        }
+        double c[4];
+        det_cubic(A, B, c);
+        m = std::min(m, smallest_positive_cubic_root(c));
+      }
+      part[b] = m;
+    });
+    double m = kInf;
+    for (double p : part) m = std::min(m, p);
+    return m;
+  }
+
+ private:
+  const Shell& shell_;
+  Density density_;
+  int threads_;
+  std::vector<Eigen::Matrix3d> pinv_;
+  std::vector<double> vol_;
+  double volume_ = 0;
+};
+
+// Base vertices of the offending faces (any layer) and `ring` rings around them.
+std::vector<char> offending_vertices(const TriMesh& mesh, const ShellIntersections& found, int ring) {
+  const int n = mesh.num_vertices();
+  std::vector<char> mark(n, 0);
+  for (size_t l = 1; l < found.offending_faces.size(); ++l)
+    for (int f : found.offending_faces[l])
+      for (int j = 0; j < 3; ++j) mark[mesh.F(f, j)] = 1;
+  for (int r = 0; r < ring; ++r) {
+    std::vector<char> next = mark;
+    for (int f = 0; f < mesh.num_faces(); ++f)
+      if (mark[mesh.F(f, 0)] || mark[mesh.F(f, 1)] || mark[mesh.F(f, 2)])
+        for (int j = 0; j < 3; ++j) next[mesh.F(f, j)] = 1;
+    mark.swap(next);
+  }
+  return mark;
+}
+
+}  // namespace
+
+BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int layers, const BarrierOptions& o,
+                             const Progress& progress) {
+  BarrierResult res;
+  const int n = mesh.num_vertices(), k = layers;
+  if (k < 1) {
+    res.status = Status::Error(StatusCode::InvalidArgument, "layers must be >= 1 (got " + std::to_string(k) + ")");
+    return res;
+  }
+  if (h.size() != n) {
+    res.status = Status::Error(StatusCode::InvalidArgument, "the height field has " + std::to_string(h.size()) +
+                                                                " values for " + std::to_string(n) + " vertices");
+    return res;
+  }
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(h[i]) || !(h[i] > 0)) {
+      res.status = Status::Error(StatusCode::InvalidArgument,
+                                 "height " + std::to_string(h[i]) + " at vertex " + std::to_string(i) +
+                                     " must be finite and > 0")
+                       .at_vertex(i);
+      return res;
+    }
+  const int threads = o.threads > 0 ? o.threads : default_thread_count();
+  const int detect_threads = std::min(threads, 2);
+  auto aborted = [&]() {
+    if (!progress.should_abort()) return false;
+    res.status = Status::Error(StatusCode::Aborted, "aborted");
+    return true;
+  };
+
+  // 1. The valid start: extrusion directions, the largest uniform positive thickness, and
+  //    (certify) per-vertex lowering until the exact detection finds nothing (spec §5).
+  auto t0 = Clock::now();
+  progress(0.0, "barrier: extrusion directions");
+  const ExtrusionDirections ed = extrusion_directions(mesh);
+  if (!ed.status.ok()) {
+    res.status = ed.status;
+    return res;
+  }
+  const UniformThickness ut = max_uniform_thickness(mesh, ed.d, h, k);
+  if (!(ut.fraction > 0)) {
+    res.status = Status::Error(StatusCode::InvalidMesh, "no positive uniform extrusion thickness was certified");
+    return res;
+  }
+  double s0 = std::min(1.0, o.start_margin * ut.root_bound);
+  if (s0 > ut.fraction && !all_tets_positive(extruded_shell(mesh, ed.d, h, k, Eigen::VectorXd::Constant(n, s0))))
+    s0 = o.start_margin * ut.fraction;
+  if (ut.fraction == 1.0 && ut.root_bound > 1.0 / o.start_margin) s0 = 1.0;
+  res.start_fraction = s0;
+  Eigen::VectorXd s = Eigen::VectorXd::Constant(n, s0);
+  Shell shell = extruded_shell(mesh, ed.d, h, k, s);
+  if (o.certify) {
+    for (int it = 0;; ++it) {
+      const auto td = Clock::now();
+      ShellIntersections found = detect_shell_intersections(shell, detect_threads);
+      res.seconds_detect += seconds_since(td);
+      if (!found.status.ok()) {
+        res.status = found.status;
+        return res;
+      }
+      if (found.valid()) break;
+      if (it >= 30) {
+        const int f = !found.offending_faces.empty() && found.offending_faces.size() > 1 &&
+                              !found.offending_faces[1].empty()
+                          ? found.offending_faces[1].front()
+                          : -1;
+        res.status = Status::Error(StatusCode::InvalidMesh,
+                                   "no valid start shell: face " + std::to_string(f) +
+                                       " stays invalid at the lowest thickness (does the base touch itself?)")
+                         .at_face(f);
+        return res;
+      }
+      const std::vector<char> mark = offending_vertices(mesh, found, o.ring);
+      for (int i = 0; i < n; ++i)
+        if (mark[i]) s[i] *= 0.5;
+      shell = extruded_shell(mesh, ed.d, h, k, s);
+    }
+  }
+  res.seconds_start = seconds_since(t0);
+  if (aborted()) return res;
+
+  // 2. The preconditioner: the Poisson matrix L_UU of the detached prisms (spec §3.3-§3.4) at
+  //    the requested heights, factored once (a Sobolev gradient, as in SLIM).
+  t0 = Clock::now();
+  progress(0.1, "barrier: factoring the Poisson preconditioner");
+  ShellSystem sys;
+  res.status = assemble_shell_laplacian(mesh, h, k, ShellLaplacianPart::EnergyUnknowns, sys, threads);
+  if (!res.status.ok()) return res;
+  SparseCholesky chol;
+  res.status = chol.compute(sys.M, SparseCholesky::Triangle::Upper);
+  if (!res.status.ok()) return res;
+  res.seconds_factor = seconds_since(t0);
+
+  // 3. Descent rounds.
+  t0 = Clock::now();
+  const MatrixX3d fn = face_normals(mesh);
+  const Density density{o.energy, o.inverse_weight};
+  BarrierProblem problem(shell, density, threads);
+  Eigen::VectorXd target = Eigen::VectorXd::Ones(n);
+  res.status = problem.set_reference(mesh, fn, h);
+  if (!res.status.ok()) return res;
+  const Eigen::Index nu = static_cast<Eigen::Index>(k) * n;
+  MatrixX3d X = shell.X;  // current (valid) shell points
+  double E = problem.energy(X);
+  if (!std::isfinite(E)) {
+    res.status = Status::Error(StatusCode::NumericalFailure, "the start shell has a degenerate tet in floating point");
+    return res;
+  }
+  res.energy_start = E / problem.volume();
+  int iterations = 0;
+  bool certified = false;
+  std::string stop = "iteration limit";
+  for (int round = 0;; ++round) {
+    res.round_start.push_back(static_cast<int>(res.energy_history.size()));
+    res.energy_history.push_back(E / problem.volume());
+    std::vector<MatrixX3d> snaps{X};
+    bool converged = false;
+    while (iterations < o.max_iterations) {
+      if (aborted()) return res;
+      Eigen::MatrixXd G;
+      problem.gradient(X, G);
+      Eigen::MatrixXd D;
+      res.status = chol.solve(-0.5 * G, D);  // D = -(2 L_UU)^-1 G: Newton's step for |J - I|^2
+      if (!res.status.ok()) return res;
+      const double slope = (G.array() * D.array()).sum();
+      if (!(slope < 0)) {
+        converged = true;
+        stop = "converged (no descent direction)";
+        break;
+      }
+      MatrixX3d dX = MatrixX3d::Zero(X.rows(), 3);
+      dX.bottomRows(nu) = D;
+      const double amax = problem.max_step(X, dX);  // flip-free bound
+      double a = std::min(1.0, 0.9 * amax);
+      double En = kInf;
+      MatrixX3d Xn;
+      for (int bt = 0; bt < 40; ++bt) {  // Armijo backtracking
+        Xn = X + a * dX;
+        En = problem.energy(Xn);
+        if (En <= E + 1e-4 * a * slope) break;
+        a *= 0.5;
+        En = kInf;
+      }
+      if (!std::isfinite(En) || !(En <= E)) {
+        converged = true;
+        stop = "converged (line search)";
+        break;
+      }
+      const double drop = E - En;
+      X = std::move(Xn);
+      E = En;
+      ++iterations;
+      res.energy_history.push_back(E / problem.volume());
+      if (o.certify) snaps.push_back(X);
+      progress(0.15 + 0.8 * std::min(1.0, static_cast<double>(iterations) / o.max_iterations),
+               "barrier: iteration " + std::to_string(iterations));
+      if (drop <= o.tolerance * (E + drop - density.floor() * problem.volume())) {
+        converged = true;
+        stop = "converged";
+        break;
+      }
+    }
+    if (!converged) stop = "iteration limit";
+    if (!o.certify) break;
+    // Certification (spec §5): the final iterate, else the last valid one found by bisection
+    // over the iterates (iterate 0 is valid), and lower the target of the offending faces.
+    const auto td = Clock::now();
+    auto detect_at = [&](const MatrixX3d& P) {
+      shell.X = P;
+      return detect_shell_intersections(shell, detect_threads);
+    };
+    ShellIntersections last = detect_at(snaps.back());
+    if (!last.status.ok()) {
+      res.status = last.status;
+      return res;
+    }
+    if (last.valid()) {
+      res.seconds_detect += seconds_since(td);
+      certified = true;
+      break;
+    }
+    int lo = 0, hi = static_cast<int>(snaps.size()) - 1;
+    ShellIntersections bad = std::move(last);
+    while (hi - lo > 1) {
+      const int mid = (lo + hi) / 2;
+      ShellIntersections f = detect_at(snaps[mid]);
+      if (f.valid()) lo = mid;
+      else {
+        hi = mid;
+        bad = std::move(f);
+      }
+    }
+    res.seconds_detect += seconds_since(td);
+    X = snaps[lo];
+    shell.X = X;
+    if (round + 1 >= o.max_rounds || iterations >= o.max_iterations) {
+      certified = true;  // snaps[0] passed detection (the start or an earlier certified iterate)
+      stop = "round limit (last valid iterate)";
+      res.rounds = round + 1;
+      break;
+    }
+    const std::vector<char> mark = offending_vertices(mesh, bad, o.ring);
+    for (int i = 0; i < n; ++i)
+      if (mark[i]) target[i] *= o.lower_factor;
+    res.status = problem.set_reference(mesh, fn, h.cwiseProduct(target));
+    if (!res.status.ok()) return res;
+    E = problem.energy(X);
+    res.rounds = round + 1;
+  }
+  if (res.rounds == 0) res.rounds = 1;
+  res.seconds_descent = seconds_since(t0) - res.seconds_detect;
+  res.iterations = iterations;
+  res.energy_end = E / problem.volume();
+  res.target_fraction = target;
+  res.certified = certified || !o.certify;
+  res.stop_reason = stop;
+  res.layer_points = X.bottomRows(nu);
+  res.status = Status::Success();
+  progress(1.0, "barrier: done");
+  return res;
+}
+
+}  // namespace shellmaps

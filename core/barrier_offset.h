@@ -1,0 +1,72 @@
+#pragma once
+// The barrier offset (issue 9, beyond the paper): an inversion-free, full-thickness,
+// low-distortion shell. Start from a thin valid extrusion (core/extrusion_directions.h),
+// then minimize over the offset-layer vertices (layers 1..k) a per-tet energy of the
+// Jacobian J from the detached right prism (spec §3.1, the intrinsic texture space of spec
+// §1) to the shell that goes to infinity as a tet degenerates. Steps are preconditioned by
+// the Poisson matrix L_UU (spec §3.4, factored once: a Sobolev gradient), never invert a
+// tet (flip-free line search from the per-tet cubic det(J + a dJ) = 0, then Armijo
+// backtracking), and the result is certified by the exact detection of spec §5: where it
+// finds offending faces, the last valid iterate is kept and the target height of those
+// faces' vertices is lowered before the descent continues.
+#include <string>
+#include <vector>
+
+#include "core/eigen_types.h"
+#include "core/progress.h"
+#include "core/status.h"
+#include "core/tri_mesh.h"
+
+namespace shellmaps {
+
+enum class BarrierEnergy {
+  // Symmetric as-rigid-as-possible: sum_i (sigma_i - 1)^2 + w sum_i (1 / sigma_i - 1)^2
+  // = |J - R|_F^2 + w |J^-1 - R^T|_F^2 (R the rotation of J's polar decomposition). The
+  // issue's "ARAP plus a small weight on |J^-1|_F^2", with the barrier shifted so that a
+  // rigid J is the exact minimizer (a planar patch keeps v + h n).
+  ArapInverse,
+  // Symmetric Dirichlet: |J|_F^2 + |J^-1|_F^2 = sum_i sigma_i^2 + sigma_i^-2 (minimum 6 at rotations).
+  SymmetricDirichlet,
+};
+
+// "arap" / "symmetric-dirichlet".
+const char* to_string(BarrierEnergy e);
+bool parse_barrier_energy(const std::string& s, BarrierEnergy& e);
+
+struct BarrierOptions {
+  BarrierEnergy energy = BarrierEnergy::ArapInverse;
+  double inverse_weight = 0.02;  // w of ArapInverse
+  int max_iterations = 60;       // descent iterations in all, over every round
+  double tolerance = 1e-5;       // stop when the energy drops by less than tolerance * energy in one step
+  double start_margin = 0.9;     // the start uses this fraction of the largest valid uniform thickness
+  bool certify = true;           // exact self-intersection detection (spec §5) and height lowering
+  int max_rounds = 8;            // detection rounds (each lowers the target of offending vertices)
+  double lower_factor = 0.7;     // target height factor applied to offending vertices per round
+  int ring = 1;                  // vertex rings around offending faces also lowered
+  int threads = 0;               // 0 = default_thread_count()
+};
+
+struct BarrierResult {
+  Status status;
+  MatrixX3d layer_points;        // k n x 3: row (l - 1) n + i is shell vertex (l, i)
+  int iterations = 0;            // accepted descent steps
+  int rounds = 0;                // detection rounds made
+  double energy_start = 0;       // energy per unit reference volume at the start (first target)
+  double energy_end = 0;         // at the end (final target heights)
+  std::vector<double> energy_history;  // per accepted step (per unit volume); a reset at each new round
+  std::vector<int> round_start;        // index into energy_history where each round begins
+  double start_fraction = 0;     // uniform thickness fraction of the start
+  Eigen::VectorXd target_fraction;  // per base vertex: final target height / requested (<= 1)
+  bool certified = false;        // the result passed the exact detection with zero findings
+  std::string stop_reason;
+  double seconds_start = 0, seconds_factor = 0, seconds_descent = 0, seconds_detect = 0;
+};
+
+// Layer points of the barrier offset of `mesh` (must pass validate_for_shell) with absolute
+// per-vertex heights h (n values > 0, units of V) and k layers. Fails with InvalidArgument
+// (bad h or layers), InvalidMesh (a vertex without an extrusion direction, naming it; a face
+// that stays invalid), NumericalFailure (the factorization), Aborted (progress.aborted()).
+BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int layers,
+                             const BarrierOptions& options = {}, const Progress& progress = {});
+
+}  // namespace shellmaps

@@ -1,0 +1,56 @@
+#pragma once
+// A valid start for the barrier shell (issue 9): per base vertex an extrusion direction d_i
+// with d_i . n_t > 0 for every incident face t, chosen to maximize the smallest of those dot
+// products, and the largest uniform thickness fraction s at which the k-layer shell
+// x_(l,i) = v_i + (l / k) s h_i d_i has only positive tets (spec §2 split, exact orient3d).
+#include <vector>
+
+#include "core/eigen_types.h"
+#include "core/shell.h"
+#include "core/status.h"
+#include "core/tri_mesh.h"
+
+namespace shellmaps {
+
+struct ExtrusionDirections {
+  Status status;                      // InvalidMesh naming the first vertex without a direction
+  MatrixX3d d;                        // n x 3 unit directions (the angle-weighted normal where none exists)
+  Eigen::VectorXd min_dot;            // per vertex: min_t d . n_t (> 0 where a direction exists)
+  std::vector<int> infeasible;        // vertices with no d such that d . n_t > 0 for all incident t
+};
+
+// Per vertex the unit d maximizing min_t d . n_t over its incident faces (unit normals n_t).
+// Solved exactly as the QP min |x|^2 s.t. n_t . x >= 1 (d = x / |x|, min dot = 1 / |x|) by
+// enumerating active sets of 1-3 faces. Assumes validate_for_shell passed. Vertices where no
+// such d exists are listed (status InvalidMesh names the first); isolated vertices get d = 0.
+ExtrusionDirections extrusion_directions(const TriMesh& mesh);
+
+// Signed 6x volume coefficients of det(A + a B) = c[0] + c[1] a + c[2] a^2 + c[3] a^3 for 3x3
+// matrices given by columns (a0, a1, a2), (b0, b1, b2).
+void det_cubic(const Eigen::Vector3d a[3], const Eigen::Vector3d b[3], double c[4]);
+
+// Smallest root a > 0 of c[0] + c[1] a + c[2] a^2 + c[3] a^3 assuming c[0] > 0, or +inf when the
+// cubic stays positive on (0, inf). Exact up to floating-point rounding of the closed forms
+// (refined by a few bisection steps on a sign change).
+double smallest_positive_cubic_root(const double c[4]);
+
+// The shell (core/shell.h; texture corners left empty) whose layer l is v_i + (l / k) s_i h_i d_i.
+Shell extruded_shell(const TriMesh& mesh, const MatrixX3d& d, const Eigen::VectorXd& h, int layers,
+                     const Eigen::VectorXd& s);
+
+// True when every tet of `shell` is positively oriented by exact orient3d (spec §5).
+bool all_tets_positive(const Shell& shell);
+
+struct UniformThickness {
+  double fraction = 0;   // largest s in (0, 1] found with every tet positive (exactly)
+  double root_bound = 0; // min over tets of the first positive root of det in s (floating point; may exceed 1)
+};
+
+// The largest uniform thickness fraction s <= 1 at which the extrusion by s h_i d_i has only
+// positive tets: the per-tet cubic det(s) gives the first root (root_bound); s starts at
+// min(1, root_bound) and is lowered by bisection until exact orient3d certifies every tet.
+// Assumes d . n_t > 0 on every incident face. fraction = 0 when none was certified.
+UniformThickness max_uniform_thickness(const TriMesh& mesh, const MatrixX3d& d, const Eigen::VectorXd& h,
+                                       int layers);
+
+}  // namespace shellmaps

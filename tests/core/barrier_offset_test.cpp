@@ -1,0 +1,149 @@
+// The barrier offset (issue 9): every output on the generated meshes at 2%, 5% and 10% passes
+// the exact detection (spec §5) with zero findings; the energy never increases; no tet is
+// inverted at any accepted iterate (recomputed by exact orient3d); a planar patch gives the
+// exact offset v + h n; rigid motions commute with the method.
+#include "core/barrier_offset.h"
+
+#include <cmath>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "core/extrusion_directions.h"
+#include "core/procedural_meshes.h"
+#include "core/prism_split.h"
+#include "core/shell_generation.h"
+#include "core/shell_intersections.h"
+#include "core/vertex_normals.h"
+
+using namespace shellmaps;
+
+namespace {
+
+double diag(const TriMesh& m) { return (m.V.colwise().maxCoeff() - m.V.colwise().minCoeff()).norm(); }
+
+Shell as_shell(const TriMesh& mesh, const MatrixX3d& layer_points, int k) {
+  Shell s;
+  const int n = mesh.num_vertices();
+  s.base_vertices = n;
+  s.base_faces = mesh.num_faces();
+  s.layers = k;
+  s.X.resize((k + 1) * n, 3);
+  s.X.topRows(n) = mesh.V;
+  s.X.bottomRows(k * n) = layer_points;
+  s.T = split_prisms(mesh.F, n, k, &s.prism_id, &s.layer);
+  return s;
+}
+
+struct Case {
+  const char* name;
+  TriMesh mesh;
+};
+
+std::vector<Case> small_meshes() {
+  return {{"icosphere", make_icosphere(2)},
+          {"torus", make_torus(1.0, 0.35, 24, 12)},
+          {"bumpy", make_bumpy_sphere(2, 0.4, 3.0)},
+          {"blob", make_implicit_blob(10)},
+          {"u-channel", make_u_channel(0.1, 0.5, 0.5, 6, 6, 6)}};
+}
+
+}  // namespace
+
+TEST(BarrierOffset, EveryGeneratedMeshIsValidAtTwoFiveAndTenPercent) {
+  for (const Case& c : small_meshes()) {
+    for (double frac : {0.02, 0.05, 0.10}) {
+      const Eigen::VectorXd h = Eigen::VectorXd::Constant(c.mesh.num_vertices(), frac * diag(c.mesh));
+      BarrierOptions o;
+      o.max_iterations = 20;
+      const BarrierResult r = barrier_offset(c.mesh, h, 1, o);
+      ASSERT_TRUE(r.status.ok()) << c.name << " " << frac << ": " << r.status.message;
+      EXPECT_TRUE(r.certified) << c.name;
+      const ShellIntersections found = detect_shell_intersections(as_shell(c.mesh, r.layer_points, 1));
+      EXPECT_TRUE(found.valid()) << c.name << " at " << frac << ": " << found.offset_self_intersections() << " "
+                                 << found.offset_base_intersections() << " " << found.num_inverted_tets();
+      EXPECT_LE(r.energy_end, r.energy_start * (1 + 1e-12) + 1e-12) << c.name;
+    }
+  }
+}
+
+TEST(BarrierOffset, TwoLayersAreValid) {
+  const TriMesh mesh = make_bumpy_sphere(2, 0.4, 3.0);
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.1 * diag(mesh));
+  BarrierOptions o;
+  o.max_iterations = 15;
+  const BarrierResult r = barrier_offset(mesh, h, 2, o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_TRUE(detect_shell_intersections(as_shell(mesh, r.layer_points, 2)).valid());
+}
+
+TEST(BarrierOffset, EnergyNeverIncreasesAndNoIterateInverts) {
+  const TriMesh mesh = make_bumpy_sphere(2, 0.4, 3.0);
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.1 * diag(mesh));
+  for (BarrierEnergy e : {BarrierEnergy::ArapInverse, BarrierEnergy::SymmetricDirichlet}) {
+    // Run 1, 2, ..., 6 iterations (no certification, so every run continues the same path):
+    // each prefix ends inversion-free (exact orient3d) and the history is non-increasing.
+    BarrierOptions o;
+    o.energy = e;
+    o.certify = false;
+    o.max_iterations = 6;
+    o.tolerance = 0;
+    const BarrierResult full = barrier_offset(mesh, h, 1, o);
+    ASSERT_TRUE(full.status.ok()) << full.status.message;
+    ASSERT_GE(full.energy_history.size(), 3u);
+    for (size_t i = 1; i < full.energy_history.size(); ++i)
+      EXPECT_LE(full.energy_history[i], full.energy_history[i - 1]) << to_string(e) << " step " << i;
+    EXPECT_LT(full.energy_end, full.energy_start);
+    for (int it = 1; it <= full.iterations; ++it) {
+      o.max_iterations = it;
+      const BarrierResult r = barrier_offset(mesh, h, 1, o);
+      ASSERT_TRUE(r.status.ok());
+      EXPECT_TRUE(all_tets_positive(as_shell(mesh, r.layer_points, 1))) << to_string(e) << " iterate " << it;
+    }
+  }
+}
+
+TEST(BarrierOffset, PlanarPatchGivesTheExactOffset) {
+  const TriMesh mesh = make_planar_patch(8, 6, 1.0, 0.75);
+  const double hh = 0.1;
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), hh);
+  for (int k : {1, 3}) {
+    const BarrierResult r = barrier_offset(mesh, h, k, {});
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    EXPECT_LE(r.iterations, 1);
+    const int n = mesh.num_vertices();
+    for (int l = 1; l <= k; ++l)
+      for (int i = 0; i < n; ++i) {
+        const Eigen::RowVector3d want = mesh.V.row(i) + Eigen::RowVector3d(0, 0, hh * l / k);
+        EXPECT_LT((r.layer_points.row((l - 1) * n + i) - want).norm(), 1e-9);
+      }
+  }
+}
+
+TEST(BarrierOffset, RigidMotionsCommute) {
+  const TriMesh mesh = make_bumpy_sphere(2, 0.4, 3.0);
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.08 * diag(mesh));
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, -0.5).normalized()).toRotationMatrix();
+  const Eigen::RowVector3d tr(0.3, -1.2, 2.0);
+  TriMesh moved = mesh;
+  moved.V = (mesh.V * R.transpose()).rowwise() + tr;
+  BarrierOptions o;
+  o.max_iterations = 10;
+  const BarrierResult a = barrier_offset(mesh, h, 1, o);
+  const BarrierResult b = barrier_offset(moved, h, 1, o);
+  ASSERT_TRUE(a.status.ok() && b.status.ok());
+  EXPECT_EQ(a.iterations, b.iterations);
+  const MatrixX3d back = ((b.layer_points.rowwise() - tr) * R);
+  EXPECT_LT((back - a.layer_points).cwiseAbs().maxCoeff(), 1e-6 * diag(mesh));
+  EXPECT_NEAR(a.energy_end, b.energy_end, 1e-9 * std::max(1.0, a.energy_end));
+}
+
+TEST(BarrierOffset, RejectsBadInput) {
+  const TriMesh mesh = make_icosphere(1);
+  Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.1);
+  EXPECT_EQ(barrier_offset(mesh, h, 0).status.code, StatusCode::InvalidArgument);
+  h[5] = -1;
+  const BarrierResult r = barrier_offset(mesh, h, 1);
+  EXPECT_EQ(r.status.code, StatusCode::InvalidArgument);
+  EXPECT_EQ(r.status.vertex, 5);
+}

@@ -1,0 +1,133 @@
+// Extrusion directions and the largest uniform valid thickness (issue 9): the QP optimum
+// checked against a dense brute-force search over unit directions, closed forms on a cone
+// vertex, infeasible vertices reported, cubic roots against direct evaluation, and the
+// thickness certified by exact orient3d and tight (slightly thicker inverts a tet).
+#include "core/extrusion_directions.h"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "core/procedural_meshes.h"
+#include "core/vertex_normals.h"
+
+using namespace shellmaps;
+
+namespace {
+
+// A fan of m triangles around apex 0 at height z over a unit circle (a cone vertex when z > 0).
+TriMesh make_fan(int m, double z) {
+  TriMesh mesh;
+  mesh.V.resize(m + 1, 3);
+  mesh.V.row(0) << 0, 0, z;
+  for (int j = 0; j < m; ++j) mesh.V.row(j + 1) << std::cos(2 * M_PI * j / m), std::sin(2 * M_PI * j / m), 0;
+  mesh.F.resize(m, 3);
+  for (int j = 0; j < m; ++j) mesh.F.row(j) << 0, 1 + j, 1 + (j + 1) % m;
+  return mesh;
+}
+
+std::vector<int> faces_of(const TriMesh& mesh, int v) {
+  std::vector<int> f;
+  for (int t = 0; t < mesh.num_faces(); ++t)
+    if (mesh.F(t, 0) == v || mesh.F(t, 1) == v || mesh.F(t, 2) == v) f.push_back(t);
+  return f;
+}
+
+}  // namespace
+
+TEST(ExtrusionDirections, ConeApexIsTheAxisWithTheClosedFormDot) {
+  const double z = 0.7;
+  const TriMesh mesh = make_fan(7, z);
+  const ExtrusionDirections ed = extrusion_directions(mesh);
+  ASSERT_TRUE(ed.status.ok()) << ed.status.message;
+  // By symmetry the best direction at the apex is +z; every face normal makes the same angle.
+  EXPECT_NEAR(ed.d(0, 2), 1.0, 1e-9);
+  const MatrixX3d fn = face_normals(mesh);
+  EXPECT_NEAR(ed.min_dot[0], fn(0, 2), 1e-9);
+}
+
+TEST(ExtrusionDirections, MatchesBruteForceOverTheSphere) {
+  // Random bumpy vertices: compare min_t d . n_t with the best of many random unit directions.
+  const TriMesh mesh = make_bumpy_sphere(2, 0.5, 4.0);
+  const ExtrusionDirections ed = extrusion_directions(mesh);
+  ASSERT_TRUE(ed.status.ok()) << ed.status.message;
+  const MatrixX3d fn = face_normals(mesh);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g;
+  std::vector<Eigen::Vector3d> dirs(20000);
+  for (auto& d : dirs) d = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+  for (int v = 0; v < mesh.num_vertices(); v += 7) {
+    const std::vector<int> fs = faces_of(mesh, v);
+    double brute = -2;
+    for (const auto& d : dirs) {
+      double m = 2;
+      for (int f : fs) m = std::min(m, fn.row(f).dot(d));
+      brute = std::max(brute, m);
+    }
+    double mine = 2;
+    for (int f : fs) mine = std::min(mine, fn.row(f).dot(ed.d.row(v)));
+    EXPECT_NEAR(mine, ed.min_dot[v], 1e-12);
+    EXPECT_GE(mine, brute - 1e-12) << "vertex " << v;  // no sampled direction does better
+    EXPECT_NEAR(ed.d.row(v).norm(), 1.0, 1e-12);
+  }
+}
+
+TEST(ExtrusionDirections, ReportsAVertexWithoutDirection) {
+  // A fan folded over itself: two opposite faces around vertex 0 with opposite normals.
+  TriMesh mesh;
+  mesh.V.resize(5, 3);
+  mesh.V << 0, 0, 0, 1, 0, 0, 0, 1, 0, -1, 0, 0, 0, -1, 0;
+  mesh.F.resize(2, 3);
+  mesh.F << 0, 1, 2, 0, 4, 1;  // normals +z and ... (0,4,1): (0,-1,0)x(1,0,0) = +z
+  ExtrusionDirections ok = extrusion_directions(mesh);
+  EXPECT_TRUE(ok.status.ok());
+  mesh.F << 0, 1, 2, 0, 1, 4;  // normal of (0,1,4): (1,0,0)x(0,-1,0) = -z against +z
+  ExtrusionDirections bad = extrusion_directions(mesh);
+  EXPECT_FALSE(bad.status.ok());
+  ASSERT_FALSE(bad.infeasible.empty());
+  EXPECT_EQ(bad.infeasible.front(), 0);
+  EXPECT_EQ(bad.status.vertex, 0);
+}
+
+TEST(ExtrusionDirections, CubicRootAgreesWithEvaluation) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-2, 2);
+  for (int it = 0; it < 2000; ++it) {
+    double c[4] = {std::abs(u(rng)) + 1e-3, u(rng), u(rng), u(rng)};
+    if (it % 5 == 0) c[3] = 0;
+    const double r = smallest_positive_cubic_root(c);
+    auto p = [&](double a) { return c[0] + a * (c[1] + a * (c[2] + a * c[3])); };
+    // p stays positive on a fine grid below the root, and changes sign just above it.
+    const double top = std::isfinite(r) ? r : 50.0;
+    for (int j = 0; j < 200; ++j) {
+      EXPECT_GT(p(top * j / 200.0), 0) << it;
+    }
+    if (std::isfinite(r)) {
+      EXPECT_LE(p(r * (1 + 1e-9) + 1e-12), 1e-9 * (std::abs(c[1]) + std::abs(c[2]) + std::abs(c[3]) + c[0]));
+    }
+  }
+}
+
+TEST(ExtrusionDirections, UniformThicknessIsCertifiedAndTight) {
+  // The bumpy sphere's deep dents bound the uniform extrusion well below a large h.
+  const TriMesh mesh = make_bumpy_sphere(2, 0.5, 4.0);
+  const ExtrusionDirections ed = extrusion_directions(mesh);
+  ASSERT_TRUE(ed.status.ok());
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 2.0);
+  for (int k : {1, 2}) {
+    const UniformThickness ut = max_uniform_thickness(mesh, ed.d, h, k);
+    ASSERT_GT(ut.fraction, 0);
+    ASSERT_LT(ut.root_bound, 1.0);  // the test is meant to bind
+    EXPECT_TRUE(all_tets_positive(extruded_shell(mesh, ed.d, h, k, Eigen::VectorXd::Constant(mesh.num_vertices(), ut.fraction))));
+    // Slightly beyond the cubic's first root some tet is inverted (exactly).
+    EXPECT_FALSE(all_tets_positive(
+        extruded_shell(mesh, ed.d, h, k, Eigen::VectorXd::Constant(mesh.num_vertices(), ut.root_bound * 1.001))));
+    EXPECT_GE(ut.fraction, 0.99 * ut.root_bound);
+  }
+  // A convex mesh is never bounded: the full height is valid.
+  const TriMesh sphere = make_icosphere(2);
+  const ExtrusionDirections es = extrusion_directions(sphere);
+  const UniformThickness us = max_uniform_thickness(sphere, es.d, Eigen::VectorXd::Constant(sphere.num_vertices(), 0.5), 1);
+  EXPECT_EQ(us.fraction, 1.0);
+}
