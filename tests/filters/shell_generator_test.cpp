@@ -262,6 +262,22 @@ TEST(ShellGenerator, UvTextureSpaceWithoutUvsFails) {
   EXPECT_NE(rec.errors[0].find("uv"), std::string::npos);
 }
 
+TEST(ShellGenerator, AbortDuringTheRunLeavesAnEmptyOutputWithoutError) {
+  vtkNew<vtkShellGenerator> gen;
+  gen->SetInputData(poly(make_icosphere(3)));
+  gen->SetMethod(vtkShellGenerator::DISTANCE_GRADIENT);
+  vtkNew<vtkCallbackCommand> abort_at_start;
+  abort_at_start->SetClientData(gen.Get());
+  abort_at_start->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
+    if (*static_cast<double*>(data) > 0.0) static_cast<vtkShellGenerator*>(self)->SetAbortExecute(1);
+  });
+  gen->AddObserver(vtkCommand::ProgressEvent, abort_at_start);
+  Recorder rec(gen);
+  gen->Update();
+  EXPECT_TRUE(rec.errors.empty()) << rec.all();
+  EXPECT_EQ(gen->GetOutput()->GetNumberOfCells(), 0);
+}
+
 TEST(ShellGenerator, PropertiesClampAndPrint) {
   vtkNew<vtkShellGenerator> gen;
   gen->SetLayers(0);
