@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 #include <system_error>
 
 #include "core/mesh_cleanup.h"
@@ -23,6 +25,7 @@
 #include "vtkCommand.h"
 #include "vtkDataSetReader.h"
 #include "vtkIdList.h"
+#include "vtkLogger.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
@@ -65,8 +68,16 @@ vtkStandardNewMacro(CaptureOutputWindow);
 struct CaptureScope {
   vtkSmartPointer<vtkOutputWindow> previous = vtkOutputWindow::GetInstance();
   vtkNew<CaptureOutputWindow> window;
-  CaptureScope() { vtkOutputWindow::SetInstance(window); }
-  ~CaptureScope() { vtkOutputWindow::SetInstance(previous); }
+  // vtkLogger also prints each error straight to stderr: silenced for the same time.
+  vtkLogger::Verbosity previous_verbosity = vtkLogger::GetCurrentVerbosityCutoff();
+  CaptureScope() {
+    vtkOutputWindow::SetInstance(window);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  }
+  ~CaptureScope() {
+    vtkOutputWindow::SetInstance(previous);
+    vtkLogger::SetStderrVerbosity(previous_verbosity);
+  }
   CaptureScope(const CaptureScope&) = delete;
   CaptureScope& operator=(const CaptureScope&) = delete;
 };
@@ -165,24 +176,124 @@ Status check_stl(const std::string& path, const std::string& data) {
   return Status::Success();
 }
 
+// Size in bytes of a PLY scalar type, 0 when unknown.
+int ply_type_size(const std::string& t) {
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+  if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32") return 4;
+  if (t == "double" || t == "float64") return 8;
+  return 0;
+}
+
+// VTK's PLY reader asserts (aborts) on a body shorter than its header says, so the
+// whole body is walked here first: every element, scalar and list entry must be there.
 Status check_ply(const std::string& path, const std::string& data) {
   const size_t end = data.find("end_header");
   if (data.compare(0, 3, "ply") != 0 || end == std::string::npos)
     return file_error(path, StatusCode::InvalidMesh, "not a PLY file (bad or missing header)");
+  struct Prop {
+    int size = 0, count_size = 0;  // count_size > 0: a list
+  };
+  struct Element {
+    std::string name;
+    unsigned long long count = 0;
+    std::vector<Prop> props;
+  };
+  std::vector<Element> elements;
+  std::string format;
   std::istringstream header(data.substr(0, end));
   std::string line;
   while (std::getline(header, line)) {
     std::istringstream words(line);
-    std::string kw, name;
-    long long count = -1;
-    if (words >> kw && kw == "element") {
-      words >> name >> count;
+    std::string kw;
+    if (!(words >> kw)) continue;
+    if (kw == "format") {
+      words >> format;
+    } else if (kw == "element") {
+      Element e;
+      long long count = -1;
+      words >> e.name >> count;
       if (count < 0 || static_cast<unsigned long long>(count) > data.size())
         return file_error(path, StatusCode::InvalidMesh,
-                          "PLY header says " + std::to_string(count) + " " + name + " elements, more than the " +
+                          "PLY header says " + std::to_string(count) + " " + e.name + " elements, more than the " +
                               std::to_string(data.size()) + "-byte file holds");
+      e.count = static_cast<unsigned long long>(count);
+      elements.push_back(e);
+    } else if (kw == "property") {
+      if (elements.empty()) return file_error(path, StatusCode::InvalidMesh, "PLY property before any element");
+      std::string t;
+      words >> t;
+      Prop pr;
+      if (t == "list") {
+        std::string ct, it;
+        words >> ct >> it;
+        pr.count_size = ply_type_size(ct);
+        pr.size = ply_type_size(it);
+        if (!pr.count_size || !pr.size)
+          return file_error(path, StatusCode::InvalidMesh, "PLY list property of unknown type '" + ct + " " + it + "'");
+      } else {
+        pr.size = ply_type_size(t);
+        if (!pr.size) return file_error(path, StatusCode::InvalidMesh, "PLY property of unknown type '" + t + "'");
+      }
+      elements.back().props.push_back(pr);
     }
   }
+  size_t pos = data.find('\n', end);
+  pos = pos == std::string::npos ? data.size() : pos + 1;
+  const std::string short_body = "the PLY body is shorter than its header says (truncated file?)";
+  if (format == "ascii") {
+    // Tokens, in order; every element on its own line is not required.
+    auto next_token = [&](std::string_view& tok) {
+      while (pos < data.size() && std::isspace(static_cast<unsigned char>(data[pos]))) ++pos;
+      if (pos >= data.size()) return false;
+      const size_t b = pos;
+      while (pos < data.size() && !std::isspace(static_cast<unsigned char>(data[pos]))) ++pos;
+      tok = std::string_view(data).substr(b, pos - b);
+      return true;
+    };
+    std::string_view tok;
+    for (const Element& e : elements)
+      for (unsigned long long i = 0; i < e.count; ++i)
+        for (const Prop& pr : e.props) {
+          if (!next_token(tok)) return file_error(path, StatusCode::InvalidMesh, short_body);
+          if (pr.count_size) {
+            const std::string t(tok);
+            char* stop = nullptr;
+            const long long n = std::strtoll(t.c_str(), &stop, 10);
+            if (stop == t.c_str() || n < 0 || static_cast<unsigned long long>(n) > data.size())
+              return file_error(path, StatusCode::InvalidMesh, "PLY list with bad length '" + t + "' in " + e.name);
+            for (long long k = 0; k < n; ++k)
+              if (!next_token(tok)) return file_error(path, StatusCode::InvalidMesh, short_body);
+          }
+        }
+    return Status::Success();
+  }
+  const bool little = format == "binary_little_endian";
+  if (!little && format != "binary_big_endian")
+    return file_error(path, StatusCode::InvalidMesh, "unknown PLY format '" + format + "'");
+  for (const Element& e : elements)
+    for (unsigned long long i = 0; i < e.count; ++i)
+      for (const Prop& pr : e.props) {
+        if (!pr.count_size) {
+          if (data.size() - pos < static_cast<size_t>(pr.size))
+            return file_error(path, StatusCode::InvalidMesh, short_body);
+          pos += static_cast<size_t>(pr.size);
+          continue;
+        }
+        if (data.size() - pos < static_cast<size_t>(pr.count_size))
+          return file_error(path, StatusCode::InvalidMesh, short_body);
+        unsigned long long n = 0;
+        for (int k = 0; k < pr.count_size; ++k) {
+          const unsigned char byte = static_cast<unsigned char>(data[pos + static_cast<size_t>(little ? pr.count_size - 1 - k : k)]);
+          n = (n << 8) | byte;
+        }
+        if (pr.count_size > 1 && (n >> (8 * pr.count_size - 1)) & 1)  // a negative signed count
+          return file_error(path, StatusCode::InvalidMesh, "PLY list with a negative length in " + e.name);
+        pos += static_cast<size_t>(pr.count_size);
+        if (n > data.size() || (data.size() - pos) / static_cast<size_t>(pr.size) < n)
+          return file_error(path, StatusCode::InvalidMesh, short_body);
+        pos += static_cast<size_t>(n) * static_cast<size_t>(pr.size);
+      }
   return Status::Success();
 }
 
@@ -210,6 +321,27 @@ Status check_legacy_vtk(const std::string& path, const std::string& data) {
   return Status::Success();
 }
 
+// VTK XML: the Number* attributes of pieces and arrays. Compressed data may be far
+// smaller than what it holds (zlib stays under ~1:1032, and every item is at least 1
+// byte), hence the generous factor.
+Status check_vtp(const std::string& path, const std::string& data) {
+  const unsigned long long cap = 2048ull * data.size() + 4096;
+  for (const char* key : {"NumberOfPoints=\"", "NumberOfPolys=\"", "NumberOfStrips=\"", "NumberOfVerts=\"",
+                          "NumberOfLines=\"", "NumberOfTuples=\"", "NumberOfComponents=\""}) {
+    const std::string k = key;
+    for (size_t p = data.find(k); p != std::string::npos; p = data.find(k, p + 1)) {
+      const char* b = data.c_str() + p + k.size();
+      char* e = nullptr;
+      const unsigned long long n = std::strtoull(b, &e, 10);
+      if (e != b && n > cap)
+        return file_error(path, StatusCode::InvalidMesh,
+                          k.substr(0, k.size() - 2) + " " + std::to_string(n) + " is more than the " +
+                              std::to_string(data.size()) + "-byte file can hold");
+    }
+  }
+  return Status::Success();
+}
+
 Status read_with_vtk(const std::string& path, const std::string& ext, TriMesh& mesh,
                      std::vector<std::string>* warnings) {
   {
@@ -219,6 +351,7 @@ Status read_with_vtk(const std::string& path, const std::string& ext, TriMesh& m
     if (ext == ".stl") s = check_stl(path, data);
     else if (ext == ".ply") s = check_ply(path, data);
     else if (ext == ".vtk") s = check_legacy_vtk(path, data);
+    else if (ext == ".vtp") s = check_vtp(path, data);
     if (!s.ok()) return s;
   }
   CaptureScope capture;

@@ -39,6 +39,10 @@ TEST(bad_input, InfoRejectsEveryBadFileWithOneLine) {
       {"truncated.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1", "truncated"},
       {"truncated_header.off", "OFF\n40000", "vertex and face counts"},
       {"huge_counts.off", "OFF\n2000000000 2000000000 0\n0 0 0\n", "more than"},
+      {"truncated.stl", "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n", "truncated.stl"},
+      {"truncated.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n",
+       "truncated.ply"},
       {"garbage.off", garbage(3000), "OFF"},
       {"garbage.obj", garbage(3000), "binary"},
       {"garbage.ply", garbage(3000), "PLY"},

@@ -171,6 +171,10 @@ TEST(read_mesh, RejectsBadFilesNamingTheProblem) {
       {"huge.stl", stl},
       {"huge.ply", "ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\nproperty float y\n"
                    "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n"},
+      {"huge.vtp",
+       "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+       "<PolyData><Piece NumberOfPoints=\"4000000000\" NumberOfPolys=\"1\"><Points><DataArray type=\"Float64\" "
+       "NumberOfComponents=\"3\" format=\"ascii\">0 0 0</DataArray></Points></Piece></PolyData></VTKFile>\n"},
       {"huge.vtk", "# vtk DataFile Version 3.0\nh\nASCII\nDATASET POLYDATA\nPOINTS 3000000000 double\n0 0 0\n"},
   };
   for (const auto& [name, content] : huge) {
