@@ -1,0 +1,79 @@
+#pragma once
+// Point location in a set of tetrahedra (spec §8): a bounding-box hierarchy over tets given
+// by their 4 corner points, answering "which tet contains p, with which barycentric
+// coordinates" for arrays of points in parallel. Used over the texture tets
+// (Shell::texture_corners, forward map) and over the shell tets (Shell::X / T, inverse map).
+// A tet contains p when every barycentric coordinate is >= -eps (eps dimensionless). When
+// several tets do (shared faces, overlapping texture charts) the one with the largest
+// minimum coordinate wins, ties to the lowest tet id: the answer does not depend on the
+// hierarchy or the thread count. Points in no tet are reported as outside (-1), not guessed.
+// Mirrored (negative-volume) tets are handled: the coordinates do not depend on orientation.
+#include <vector>
+
+#include "core/eigen_types.h"
+#include "core/progress.h"
+#include "core/status.h"
+
+namespace shellmaps {
+
+using MatrixX4d = RowMatrix<double, 4>;  // per point: barycentric coordinates of the 4 corners
+
+struct PointLocations {
+  Eigen::VectorXi tet;  // per point: containing tet, or -1 when outside every tet
+  MatrixX4d lambda;     // per point: barycentric coordinates in `tet` (sum 1); zeros when outside
+  long long outside = 0;  // points with tet == -1
+  bool aborted = false;   // progress.aborted() returned true; the arrays are incomplete
+};
+
+// Barycentric coordinates of p in the tet with corners c (12 doubles: x y z of corners 0..3),
+// by ratios of signed volumes (either orientation). Returns false for a flat tet.
+bool tet_barycentric(const double c[12], const double p[3], double lambda[4]);
+
+class TetLocator {
+ public:
+  // Builds the index over tets with corners `corners` (t x 12: x y z of corners 0..3 per tet).
+  // Flat tets (|volume| <= 1e-14 * longest edge^3) are left out and counted. Fails
+  // (InvalidArgument, the tet in Status::face) on a non-finite corner; then the index is empty.
+  Status build(const MatrixX12d& corners, double eps = 1e-9);
+  // The same for tets T (t x 4) over points X; fails naming a tet whose index is out of range.
+  Status build(const MatrixX3d& X, const MatrixX4i& T, double eps = 1e-9);
+
+  // The containing tet of p (-1 when outside) and its barycentric coordinates (zeros when outside).
+  int locate(const double p[3], double lambda[4]) const;
+  // The same for every row of P, in parallel (threads 0 = default_thread_count()); the result
+  // does not depend on the thread count. Progress and abort are checked from one thread.
+  PointLocations locate(const MatrixX3d& P, const Progress& progress = {}, int threads = 0) const;
+
+  int num_tets() const { return num_tets_; }      // tets given to build()
+  int flat_tets() const { return flat_tets_; }    // of which left out as flat
+  int num_nodes() const { return static_cast<int>(nodes_.size()); }
+  double eps() const { return eps_; }
+
+ private:
+  struct Node {
+    double lo[3], hi[3];
+    int first = 0, count = 0;  // leaf: tets [first, first + count) of the order; inner: count = 0
+    int right = 0;             // inner: right child (left child is the next node)
+  };
+  struct TetData {  // lambda_{1,2,3} = inv (p - origin), lambda_0 = 1 - sum
+    double inv[9];
+    double origin[3];
+  };
+  int build_node(std::vector<int>& ids, int begin, int end, const std::vector<double>& centroid,
+                 const std::vector<double>& box);
+
+  std::vector<Node> nodes_;
+  std::vector<TetData> data_;  // in leaf order
+  std::vector<int> id_;        // leaf order -> tet id
+  int num_tets_ = 0, flat_tets_ = 0;
+  double eps_ = 1e-9;
+};
+
+// The reference search: every tet tested with the same rule as TetLocator (flat tets skipped).
+// O(t) per point; for tests and benchmarks. Returns the tet or -1.
+int locate_brute_force(const MatrixX12d& corners, const double p[3], double eps, double lambda[4]);
+
+// The corners of tets T over points X as a t x 12 array (no index check).
+MatrixX12d tet_corners(const MatrixX3d& X, const MatrixX4i& T);
+
+}  // namespace shellmaps
