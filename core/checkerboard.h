@@ -1,0 +1,17 @@
+#pragma once
+// The volumetric checkerboard of the paper's Figures 8-9: texture space cut into cubes of side
+// `cell`, coloured by the parity of floor(u / cell) + floor(v / cell) + floor(w / cell). Through
+// the inverse shell map (core/shell_map.h) it colours any point lying in the shell.
+#include "core/eigen_types.h"
+#include "core/status.h"
+
+namespace shellmaps {
+
+// Parity (0 or 1) of the checkerboard cube holding texture point p; -1 when p is not finite.
+// Cubes are anchored at the texture-space origin; `cell` must be > 0 (not checked here).
+int checkerboard_parity(const double p[3], double cell);
+
+// The parity of every row of P. Fails (InvalidArgument) when cell is not a positive length.
+Status checkerboard(const MatrixX3d& P, double cell, Eigen::VectorXi& parity);
+
+}  // namespace shellmaps
