@@ -5,6 +5,7 @@
 // in this process). Both readings side by side. Not a test: prints figures only.
 //
 // usage: bench_generate [mesh.obj] [loop_levels (default 2)] [--skip-lsq-big] [--skip-big] [--orderings]
+//        [--skip-lsq-k4] [--skip-k4-big]
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -61,14 +62,10 @@ void bench_energy(const TriMesh& mesh, int k, const char* label) {
   }
   SparseCholesky chol;
   reset_peak();
-  t0 = now();
   c0 = cpu();
-  s = chol.analyze(sys.M);
-  const double t_sym = now() - t0, c_sym = cpu() - c0;
-  t0 = now();
-  c0 = cpu();
-  if (s.ok()) s = chol.factorize(sys.M);
-  const double t_num = now() - t0, m_fac = peak_mb(), c_num = cpu() - c0;
+  double t_sym = 0, t_num = 0;
+  s = factor_energy_system(sys.M, mesh.num_vertices(), k, chol, &t_sym, &t_num);
+  const double m_fac = peak_mb(), c_fac = cpu() - c0;
   if (!s.ok()) {
     std::printf("%s: factor failed: %s\n", label, s.message.c_str());
     return;
@@ -86,8 +83,7 @@ void bench_energy(const TriMesh& mesh, int k, const char* label) {
     SparseCholesky base;
     t0 = now();
     c0 = cpu();
-    base.analyze(sys.M);
-    base.factorize(sys.M);
+    factor_energy_system(sys.M, mesh.num_vertices(), k, base);
     t_base = now() - t0;
     c_base = cpu() - c0;
   }
@@ -108,11 +104,11 @@ void bench_energy(const TriMesh& mesh, int k, const char* label) {
       "    assemble %.3fs (peak %.0f MB) | analyze %.3fs + factorize %.3fs (peak %.0f MB) | solve x3 %.3fs (peak %.0f MB)\n"
       "    total %.3fs, baseline CHOLMOD analyze+factorize %.3fs, ratio %.2f | poisson_offset %.3fs (peak %.0f MB, %s) "
       "| generate_shell %.3fs (%s)\n"
-      "    cpu seconds: assemble %.3f analyze %.3f factorize %.3f solve %.3f total %.3f baseline %.3f ratio %.2f\n",
+      "    cpu seconds: assemble %.3f analyze+factorize %.3f solve %.3f total %.3f baseline %.3f ratio %.2f\n",
       label, k, mesh.num_vertices(), static_cast<long long>(sys.M.rows()), static_cast<long long>(sys.M.nonZeros()),
       lnz, t_asm, m_asm, t_sym, t_num, m_fac, t_sol, m_sol, total, t_base, total / t_base, t_e2e, m_e2e,
       r.status.ok() ? "ok" : r.status.message.c_str(), t_gen, g.status.ok() ? "ok" : g.status.message.c_str(), c_asm,
-      c_sym, c_num, c_sol, c_asm + c_sym + c_num + c_sol, c_base, (c_asm + c_sym + c_num + c_sol) / c_base);
+      c_fac, c_sol, c_asm + c_fac + c_sol, c_base, (c_asm + c_fac + c_sol) / c_base);
   std::fflush(stdout);
 }
 
@@ -178,12 +174,14 @@ void bench_lsq(const TriMesh& mesh, int k, const char* label) {
 int main(int argc, char** argv) {
   std::string path = std::string(SHELLMAPS_SHARED_MESHES) + "/bunny_closed_30k.obj";
   int levels = 2;
-  bool skip_lsq_big = false, skip_big = false, orderings = false;
+  bool skip_lsq_big = false, skip_big = false, orderings = false, skip_lsq_k4 = false, skip_k4_big = false;
   std::vector<std::string> pos;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--skip-lsq-big")) skip_lsq_big = true;
     else if (!std::strcmp(argv[i], "--skip-big")) skip_big = true;
     else if (!std::strcmp(argv[i], "--orderings")) orderings = true;
+    else if (!std::strcmp(argv[i], "--skip-lsq-k4")) skip_lsq_k4 = true;
+    else if (!std::strcmp(argv[i], "--skip-k4-big")) skip_k4_big = true;
     else pos.push_back(argv[i]);
   }
   if (pos.size() > 0) path = pos[0];
@@ -203,7 +201,7 @@ int main(int argc, char** argv) {
   }
   for (int k : {1, 4}) {
     bench_energy(mesh, k, "bunny");
-    bench_lsq(mesh, k, "bunny");
+    if (k == 1 || !skip_lsq_k4) bench_lsq(mesh, k, "bunny");
   }
   if (skip_big) return 0;
   Status ls;
@@ -213,6 +211,7 @@ int main(int argc, char** argv) {
               now() - t0);
   if (!ls.ok()) return 1;
   for (int k : {1, 4}) {
+    if (k == 4 && skip_k4_big) break;
     bench_energy(big, k, "bunny-loop");
     if (!skip_lsq_big) bench_lsq(big, k, "bunny-loop");
   }

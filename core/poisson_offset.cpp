@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <string>
+#include <vector>
 
 #include <SuiteSparseQR.hpp>
 
@@ -99,6 +100,34 @@ Status solve_paper_lsq(const TriMesh& mesh, const ShellSystem& sys, Eigen::Matri
 
 }  // namespace
 
+Status factor_energy_system(const SparseMatrixL& M, int n, int layers, SparseCholesky& chol, double* analyze_seconds,
+                            double* factor_seconds) {
+  auto t0 = std::chrono::steady_clock::now();
+  Status st;
+  if (layers > 1) {
+    // Order the base graph once (the layer-1 block has the base mesh's pattern) and keep
+    // each vertex's k unknowns together: METIS on n nodes instead of k n.
+    std::vector<std::int64_t> base, perm;
+    SparseMatrixL B = M.topLeftCorner(n, n);
+    B.makeCompressed();
+    st = SparseCholesky::metis_ordering(B, SparseCholesky::Triangle::Upper, base);
+    if (st.ok()) {
+      perm.reserve(static_cast<size_t>(layers) * n);
+      for (std::int64_t i : base)
+        for (int l = 0; l < layers; ++l) perm.push_back(static_cast<std::int64_t>(l) * n + i);
+      st = chol.analyze(M, SparseCholesky::Triangle::Upper, perm);
+    }
+  } else {
+    st = chol.analyze(M, SparseCholesky::Triangle::Upper);
+  }
+  if (analyze_seconds) *analyze_seconds = seconds_since(t0);
+  if (!st.ok()) return st;
+  t0 = std::chrono::steady_clock::now();
+  st = chol.factorize(M, SparseCholesky::Triangle::Upper);
+  if (factor_seconds) *factor_seconds = seconds_since(t0);
+  return st;
+}
+
 PoissonOffsetResult poisson_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int layers,
                                    PoissonReading reading, const Progress& progress) {
   PoissonOffsetResult res;
@@ -126,7 +155,7 @@ PoissonOffsetResult poisson_offset(const TriMesh& mesh, const Eigen::VectorXd& h
     // spec §3.4 "energy": L_UU X_U = b_U - L_UB f_B, factor once, three solves.
     t0 = std::chrono::steady_clock::now();
     SparseCholesky chol;
-    res.status = chol.compute(sys.M, SparseCholesky::Triangle::Upper);
+    res.status = factor_energy_system(sys.M, static_cast<int>(n), layers, chol);
     res.time.factor = seconds_since(t0);
     if (!res.status.ok()) {
       if (res.status.vertex >= 0) {

@@ -4,7 +4,9 @@
 // sparse solve of the tetrahedral Poisson system, in either reading of spec §3.4.
 #include "core/eigen_types.h"
 #include "core/progress.h"
+#include "core/sparse_cholesky.h"
 #include "core/status.h"
+#include "core/tet_laplacian.h"
 #include "core/tri_mesh.h"
 
 namespace shellmaps {
@@ -32,5 +34,12 @@ struct PoissonOffsetResult {
 // Aborted (progress.aborted()). The matrix is factored once and solved for x, y, z.
 PoissonOffsetResult poisson_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int layers,
                                    PoissonReading reading = PoissonReading::Energy, const Progress& progress = {});
+
+// Analyze and factorize the energy matrix M (upper triangle of L_UU, k n unknowns, from
+// assemble_shell_laplacian EnergyUnknowns). For k > 1 the ordering is METIS on the base
+// graph (the layer-1 block) with each vertex's k unknowns kept together. Times in seconds
+// go to the optional outputs. Fails as SparseCholesky does (NumericalFailure, column).
+Status factor_energy_system(const SparseMatrixL& M, int n, int layers, SparseCholesky& chol,
+                            double* analyze_seconds = nullptr, double* factor_seconds = nullptr);
 
 }  // namespace shellmaps

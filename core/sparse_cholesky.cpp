@@ -111,6 +111,48 @@ Status SparseCholesky::analyze(const SparseMatrixL& A, Triangle tri) {
   return Status::Success();
 }
 
+Status SparseCholesky::analyze(const SparseMatrixL& A, Triangle tri, const std::vector<std::int64_t>& perm) {
+  if (!impl_) impl_ = std::make_unique<Impl>();
+  Status s = check_shape(A);
+  if (!s.ok()) return s;
+  if (static_cast<Eigen::Index>(perm.size()) != A.rows())
+    return Status::Error(StatusCode::InvalidArgument, "sparse Cholesky: permutation has " +
+                                                          std::to_string(perm.size()) + " entries for " +
+                                                          std::to_string(A.rows()) + " columns");
+  std::vector<char> seen(perm.size(), 0);
+  for (std::int64_t p : perm) {
+    if (p < 0 || p >= A.rows() || seen[p])
+      return Status::Error(StatusCode::InvalidArgument, "sparse Cholesky: not a permutation (entry " +
+                                                            std::to_string(p) + ")");
+    seen[p] = 1;
+  }
+  if (impl_->L) cholmod_l_free_factor(&impl_->L, &impl_->c);
+  factorized_ = false;
+  rows_ = A.rows();
+  cholmod_common& c = impl_->c;
+  c.nmethods = 1;
+  c.method[0].ordering = CHOLMOD_GIVEN;
+  c.postorder = 1;
+  cholmod_sparse a = view(A, tri);
+  impl_->L = cholmod_l_analyze_p(&a, const_cast<SuiteSparse_long*>(reinterpret_cast<const SuiteSparse_long*>(perm.data())),
+                                 nullptr, 0, &c);
+  if (!impl_->L || c.status < CHOLMOD_OK)
+    return Status::Error(StatusCode::NumericalFailure, "CHOLMOD analyze failed (status " + std::to_string(c.status) + ")");
+  return Status::Success();
+}
+
+Status SparseCholesky::metis_ordering(const SparseMatrixL& A, Triangle tri, std::vector<std::int64_t>& perm) {
+  Status s = check_shape(A);
+  if (!s.ok()) return s;
+  Impl impl;
+  cholmod_sparse a = view(A, tri);
+  perm.assign(static_cast<size_t>(A.rows()), 0);
+  if (!cholmod_l_metis(&a, nullptr, 0, 1, reinterpret_cast<SuiteSparse_long*>(perm.data()), &impl.c))
+    return Status::Error(StatusCode::NumericalFailure, "METIS ordering failed (status " +
+                                                           std::to_string(impl.c.status) + ")");
+  return Status::Success();
+}
+
 Status SparseCholesky::factorize(const SparseMatrixL& A, Triangle tri) {
   if (!analyzed()) return Status::Error(StatusCode::InvalidArgument, "sparse Cholesky: factorize before analyze");
   Status s = check_shape(A);

@@ -5,6 +5,7 @@
 // engine's re-solves. Errors are Status values; nothing aborts or prints.
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -36,6 +37,9 @@ class SparseCholesky {
   // compressed matrix A. Discards any previous factor. Fails (InvalidArgument) when A is
   // not square or not compressed, (NumericalFailure) when CHOLMOD fails (out of memory).
   Status analyze(const SparseMatrixL& A, Triangle tri = Triangle::Upper);
+  // The same with a given fill-reducing permutation (perm[p] = the column eliminated p-th,
+  // a permutation of 0..rows-1); fails (InvalidArgument) when perm is not one.
+  Status analyze(const SparseMatrixL& A, Triangle tri, const std::vector<std::int64_t>& perm);
   // Numeric factorization A = L L^T of a matrix with the pattern given to analyze().
   // Fails (NumericalFailure, naming the column in `vertex`) when A is not positive definite.
   Status factorize(const SparseMatrixL& A, Triangle tri = Triangle::Upper);
@@ -54,6 +58,10 @@ class SparseCholesky {
   // its factor is ~1.5x sparser than AMD's and analyze + factorize the fastest overall).
   void set_ordering(Ordering o);
   Ordering ordering() const { return ordering_; }
+
+  // A METIS nested-dissection ordering of the symmetric matrix A (perm as above), without
+  // a factorization: callers expand it over a block structure (the k layers of a shell).
+  static Status metis_ordering(const SparseMatrixL& A, Triangle tri, std::vector<std::int64_t>& perm);
 
   Eigen::Index rows() const { return rows_; }
   bool analyzed() const;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -117,6 +118,40 @@ TEST(SparseCholesky, ErrorsAreStatusValues) {
   EXPECT_EQ(chol.solve(Eigen::MatrixXd::Ones(5, 1), X).code, StatusCode::InvalidArgument);
   // A matrix of a different size than the analyzed one is refused by factorize.
   EXPECT_EQ(chol.factorize(grid_matrix(5, 1.0)).code, StatusCode::InvalidArgument);
+}
+
+TEST(SparseCholesky, GivenAndMetisOrderingsSolveTheSameSystem) {
+  const SparseMatrixL A = grid_matrix(9, 0.3);
+  const Eigen::MatrixXd B = Eigen::MatrixXd::Random(A.rows(), 3);
+  std::vector<std::int64_t> perm;
+  ASSERT_TRUE(SparseCholesky::metis_ordering(A, SparseCholesky::Triangle::Upper, perm).ok());
+  std::vector<std::int64_t> sorted = perm;
+  std::sort(sorted.begin(), sorted.end());
+  for (size_t i = 0; i < sorted.size(); ++i) ASSERT_EQ(sorted[i], static_cast<std::int64_t>(i));
+  std::vector<std::int64_t> reversed(A.rows());
+  for (Eigen::Index i = 0; i < A.rows(); ++i) reversed[i] = A.rows() - 1 - i;
+  Eigen::MatrixXd X0, X1, X2;
+  SparseCholesky a, b, c;
+  ASSERT_TRUE(a.compute(A).ok());
+  ASSERT_TRUE(b.analyze(A, SparseCholesky::Triangle::Upper, perm).ok());
+  ASSERT_TRUE(b.factorize(A).ok());
+  ASSERT_TRUE(c.analyze(A, SparseCholesky::Triangle::Upper, reversed).ok());
+  ASSERT_TRUE(c.factorize(A).ok());
+  ASSERT_TRUE(a.solve(B, X0).ok() && b.solve(B, X1).ok() && c.solve(B, X2).ok());
+  EXPECT_LT((X0 - X1).cwiseAbs().maxCoeff(), 1e-11);
+  EXPECT_LT((X0 - X2).cwiseAbs().maxCoeff(), 1e-11);
+  for (auto o : {SparseCholesky::Ordering::Auto, SparseCholesky::Ordering::AMD, SparseCholesky::Ordering::NestedDissection}) {
+    SparseCholesky d;
+    d.set_ordering(o);
+    ASSERT_TRUE(d.compute(A).ok());
+    ASSERT_TRUE(d.solve(B, X1).ok());
+    EXPECT_LT((X0 - X1).cwiseAbs().maxCoeff(), 1e-11);
+  }
+  std::vector<std::int64_t> bad = reversed;
+  bad[0] = bad[1];
+  EXPECT_EQ(c.analyze(A, SparseCholesky::Triangle::Upper, bad).code, StatusCode::InvalidArgument);
+  bad.pop_back();
+  EXPECT_EQ(c.analyze(A, SparseCholesky::Triangle::Upper, bad).code, StatusCode::InvalidArgument);
 }
 
 TEST(SparseCholesky, MovesKeepTheFactor) {
