@@ -39,12 +39,21 @@ struct MeshReport {
   bool closed() const { return boundary_edges == 0; }
 };
 
-// All checks; never fails (out-of-range indices are reported, not dereferenced).
+// All checks in O(F log F); never fails (out-of-range indices are reported, not
+// dereferenced). Faces with an out-of-range or repeated index take no part in edges,
+// components, orientation or genus; zero-area faces do. Orientation is judged on edges
+// with exactly 2 faces. Boundary loops are the simple cycles of the boundary-edge graph
+// (two holes pinched at a vertex are two loops; in non-manifold meshes an open chain of
+// boundary edges counts as one). Component genus is -1 when the component is not
+// manifold or not orientable. Zero area: twice the area at most 1e-12 of the squared
+// longest edge (scale-free), or not finite; the same rule in UV for degenerate UV faces.
 MeshReport check_mesh(const TriMesh& mesh);
 
 // The preconditions of shell generation: finite coordinates, no out-of-range or
 // repeated indices, no degenerate or duplicate faces, manifold, consistently oriented.
-// Returns the first violation, naming the face, edge or vertex.
+// Returns the first violation, in that order, naming the face, edge or vertex, e.g.
+// "edge (12, 40) is shared by 3 faces (non-manifold)"; InvalidMesh, or Ok. Unreferenced
+// vertices are not refused here (the readers drop them; see remove_unreferenced_vertices).
 Status validate_for_shell(const TriMesh& mesh);
 
 }  // namespace shellmaps
