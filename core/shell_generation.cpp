@@ -30,6 +30,7 @@ const char* to_string(TextureSpaceKind t) {
   switch (t) {
     case TextureSpaceKind::Intrinsic: return "intrinsic";
     case TextureSpaceKind::UV: return "uv";
+    case TextureSpaceKind::LSCM: return "lscm";
   }
   return "unknown";
 }
@@ -45,7 +46,7 @@ bool parse_offset_method(const std::string& s, OffsetMethod& m) {
 }
 
 bool parse_texture_space(const std::string& s, TextureSpaceKind& t) {
-  for (TextureSpaceKind c : {TextureSpaceKind::Intrinsic, TextureSpaceKind::UV})
+  for (TextureSpaceKind c : {TextureSpaceKind::Intrinsic, TextureSpaceKind::UV, TextureSpaceKind::LSCM})
     if (s == to_string(c)) {
       t = c;
       return true;

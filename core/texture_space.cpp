@@ -1,8 +1,12 @@
 #include "core/texture_space.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "core/detached_prisms.h"
+#include "core/lscm.h"
 #include "core/uv_charts.h"
 #include "core/vertex_normals.h"
 
@@ -28,8 +32,40 @@ Status texture_corners(const TriMesh& mesh, const Eigen::VectorXd& h, double hei
     out.orientation = Eigen::VectorXi::Ones(T.rows());
     return Status::Success();
   }
+  if (kind == TextureSpaceKind::LSCM) {  // a single conformal chart (core/lscm.h), then as 'uv'
+    const LSCMResult chart = lscm(mesh);
+    if (!chart.status.ok()) {
+      Status s = chart.status;
+      s.message = "texture space 'lscm': " + s.message;
+      return s;
+    }
+    TriMesh with_uv = mesh;
+    with_uv.UV = chart.uv;
+    return texture_corners(with_uv, h, height, layers, TextureSpaceKind::UV, T, prism_id, out);
+  }
   if (!mesh.has_uv())
     return Status::Error(StatusCode::InvalidArgument, "texture space 'uv' needs per-corner texture coordinates");
+  // Degenerate UV triangles make the stretch of their tets infinite (spec §6): refuse them,
+  // naming the faces (the rule of core/mesh_checks.h: twice the UV area at most 1e-12 of the
+  // squared longest UV edge, or not finite).
+  std::vector<int> degenerate;
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    const Eigen::Vector2d p0(mesh.UV(f, 0), mesh.UV(f, 1)), p1(mesh.UV(f, 2), mesh.UV(f, 3)),
+        p2(mesh.UV(f, 4), mesh.UV(f, 5));
+    const double a2 = 2.0 * signed_uv_area(mesh, f);
+    const double longest = std::max({(p1 - p0).squaredNorm(), (p2 - p1).squaredNorm(), (p0 - p2).squaredNorm()});
+    if (!(std::abs(a2) > 1e-12 * longest) || !std::isfinite(a2)) degenerate.push_back(f);
+  }
+  if (!degenerate.empty()) {
+    std::string list;
+    for (size_t j = 0; j < degenerate.size() && j < 10; ++j) list += (j ? ", " : "") + std::to_string(degenerate[j]);
+    if (degenerate.size() > 10) list += ", ...";
+    return Status::Error(StatusCode::InvalidArgument,
+                         "texture space 'uv': " + std::to_string(degenerate.size()) +
+                             " degenerate UV triangle(s) (zero UV area, infinite stretch): face " + list +
+                             "; fix the UVs or use --texture lscm / intrinsic")
+        .at_face(degenerate[0]);
+  }
   const double sigma = uv_scale(mesh);
   if (!(sigma > 0) || !std::isfinite(sigma))
     return Status::Error(StatusCode::InvalidArgument, "texture space 'uv': the texture coordinates have zero area");

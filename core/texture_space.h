@@ -22,8 +22,9 @@ double uv_scale(const TriMesh& mesh);
 // shell with absolute per-vertex heights h and global height `height` (both units of V).
 // Intrinsic: corner (l, i) of face t is p_i^t(l) = v_i + (l/k) h_i n_t, orientation +1.
 // UV: (u, v) of face t's corner at vertex i and w = l H / k, H = height * uv_scale(mesh);
-// orientation = the sign of the face's UV chart (core/uv_charts.h). Fails (InvalidArgument)
-// for UV without per-corner UVs or with zero UV area.
+// orientation = the sign of the face's UV chart (core/uv_charts.h). LSCM: the UVs of lscm(mesh)
+// (core/lscm.h), then as UV. Fails (InvalidArgument) for UV without per-corner UVs, with zero UV
+// area, or with degenerate UV triangles (named, first one in Status::face); LSCM fails as lscm().
 Status texture_corners(const TriMesh& mesh, const Eigen::VectorXd& h, double height, int layers,
                        TextureSpaceKind kind, const MatrixX4i& T, const Eigen::VectorXi& prism_id, TextureCorners& out);
 

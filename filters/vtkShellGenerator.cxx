@@ -125,6 +125,7 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
     return fail("texture space 'uv' needs per-corner UVs (cell array CornerUV or point texture coordinates)");
   const bool uv = this->TextureSpace == TEXTURE_UV || (this->TextureSpace == TEXTURE_AUTO && mesh.has_uv());
   options.texture = uv ? shellmaps::TextureSpaceKind::UV : shellmaps::TextureSpaceKind::Intrinsic;
+  if (this->TextureSpace == TEXTURE_LSCM) options.texture = shellmaps::TextureSpaceKind::LSCM;
   this->UpdateProgress(0.05);
   if (this->CheckAbort()) return 1;
 

@@ -27,7 +27,7 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum MethodType { POISSON = 0, POISSON_LSQ = 1, NORMAL = 2, DISTANCE_GRADIENT = 3 };
-  enum TextureSpaceType { TEXTURE_AUTO = -1, TEXTURE_INTRINSIC = 0, TEXTURE_UV = 1 };
+  enum TextureSpaceType { TEXTURE_AUTO = -1, TEXTURE_INTRINSIC = 0, TEXTURE_UV = 1, TEXTURE_LSCM = 2 };
 
   // The offset method (spec §3-§4): 0 poisson (default), 1 poisson-lsq, 2 normal,
   // 3 distance-gradient. The range leaves room for more methods later.
@@ -52,8 +52,9 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   vtkGetMacro(Layers, int);
 
   // Texture space: -1 auto (uv when the input has UVs, else intrinsic; default),
-  // 0 intrinsic (detached right prisms), 1 uv (fails when the input has none).
-  vtkSetClampMacro(TextureSpace, int, -1, 1);
+  // 0 intrinsic (detached right prisms), 1 uv (fails when the input has none), 2 lscm (a
+  // least-squares conformal chart computed from the geometry, core/lscm.h; disk-shaped inputs only).
+  vtkSetClampMacro(TextureSpace, int, -1, 2);
   vtkGetMacro(TextureSpace, int);
 
   // Spec §5: detect self-intersections and inverted tets exactly and lower the height only

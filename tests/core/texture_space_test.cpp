@@ -83,5 +83,25 @@ TEST(TextureSpace, UVWithoutCoordinatesIsRefused) {
             StatusCode::InvalidArgument);
 }
 
+TEST(TextureSpace, DegenerateUVTrianglesAreRefusedByFaceId) {
+  TriMesh mesh = make_planar_patch(3, 3);
+  const int n = mesh.num_vertices();
+  Eigen::VectorXi pid;
+  const MatrixX4i T = split_prisms(mesh.F, n, 1, &pid);
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(n, 0.1);
+  TextureCorners tc;
+  ASSERT_TRUE(texture_corners(mesh, h, 0.1, 1, TextureSpaceKind::UV, T, pid, tc).ok());
+  // Collapse the UVs of faces 4 and 11 onto a line (corner 2 onto corner 0).
+  for (int f : {4, 11}) {
+    mesh.UV(f, 4) = mesh.UV(f, 0);
+    mesh.UV(f, 5) = mesh.UV(f, 1);
+  }
+  const Status s = texture_corners(mesh, h, 0.1, 1, TextureSpaceKind::UV, T, pid, tc);
+  EXPECT_EQ(s.code, StatusCode::InvalidArgument);
+  EXPECT_EQ(s.face, 4);
+  EXPECT_NE(s.message.find("2 degenerate UV"), std::string::npos) << s.message;
+  EXPECT_NE(s.message.find("face 4, 11"), std::string::npos) << s.message;
+}
+
 }  // namespace
 }  // namespace shellmaps
