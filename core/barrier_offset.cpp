@@ -253,12 +253,12 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
     res.status = Status::Error(StatusCode::InvalidMesh, "no positive uniform extrusion thickness was certified");
     return res;
   }
-  double s0 = std::min(1.0, o.start_margin * ut.root_bound);
-  if (s0 > ut.fraction && !all_tets_positive(extruded_shell(mesh, ed.d, h, k, Eigen::VectorXd::Constant(n, s0))))
-    s0 = o.start_margin * ut.fraction;
-  if (ut.fraction == 1.0 && ut.root_bound > 1.0 / o.start_margin) s0 = 1.0;
-  res.start_fraction = s0;
-  Eigen::VectorXd s = Eigen::VectorXd::Constant(n, s0);
+  // Per vertex the uniform bound of its own tets (thicker than the global one almost
+  // everywhere); tets between vertices of different thickness are checked exactly below.
+  Eigen::VectorXd s(n);
+  for (int i = 0; i < n; ++i) s[i] = std::min(1.0, o.start_margin * ut.vertex_root[i]);
+  if (!o.certify && !all_tets_positive(extruded_shell(mesh, ed.d, h, k, s)))
+    s.setConstant(o.start_margin * ut.fraction);
   Shell shell = extruded_shell(mesh, ed.d, h, k, s);
   if (o.certify) {
     for (int it = 0;; ++it) {
@@ -283,10 +283,11 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
       }
       const std::vector<char> mark = offending_vertices(mesh, found, o.ring);
       for (int i = 0; i < n; ++i)
-        if (mark[i]) s[i] *= 0.5;
+        if (mark[i]) s[i] = std::min(s[i], o.start_margin * ut.fraction) * (it < 2 ? 1.0 : 0.5);
       shell = extruded_shell(mesh, ed.d, h, k, s);
     }
   }
+  res.start_fraction = s.mean();
   res.seconds_start = seconds_since(t0);
   if (aborted()) return res;
 

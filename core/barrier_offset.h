@@ -55,7 +55,7 @@ struct BarrierResult {
   double energy_end = 0;         // at the end (final target heights)
   std::vector<double> energy_history;  // per accepted step (per unit volume); a reset at each new round
   std::vector<int> round_start;        // index into energy_history where each round begins
-  double start_fraction = 0;     // uniform thickness fraction of the start
+  double start_fraction = 0;     // mean over vertices of the start thickness fraction
   Eigen::VectorXd target_fraction;  // per base vertex: final target height / requested (<= 1)
   bool certified = false;        // the result passed the exact detection with zero findings
   std::string stop_reason;

@@ -243,7 +243,14 @@ UniformThickness max_uniform_thickness(const TriMesh& mesh, const MatrixX3d& d, 
     }
   });
   double r = std::numeric_limits<double>::infinity();
-  for (double x : root) r = std::min(r, x);
+  out.vertex_root = Eigen::VectorXd::Constant(n, r);
+  for (int t = 0; t < nt; ++t) {
+    r = std::min(r, root[t]);
+    for (int q = 0; q < 4; ++q) {
+      double& vr = out.vertex_root[unit.T(t, q) % n];
+      vr = std::min(vr, root[t]);
+    }
+  }
   out.root_bound = r;
   if (!(r > 0)) return out;
   auto valid = [&](double s) { return all_tets_positive(extruded_shell(mesh, d, h, layers, Eigen::VectorXd::Constant(n, s))); };

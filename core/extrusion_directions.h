@@ -44,6 +44,7 @@ bool all_tets_positive(const Shell& shell);
 struct UniformThickness {
   double fraction = 0;   // largest s in (0, 1] found with every tet positive (exactly)
   double root_bound = 0; // min over tets of the first positive root of det in s (floating point; may exceed 1)
+  Eigen::VectorXd vertex_root;  // per base vertex: min of that root over the tets it is a corner of
 };
 
 // The largest uniform thickness fraction s <= 1 at which the extrusion by s h_i d_i has only
