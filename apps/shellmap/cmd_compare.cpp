@@ -17,7 +17,9 @@ int run_compare(const Args& args) {
   po::options_description opts("compare options");
   opts.add_options()("height-fraction", po::value<double>()->default_value(0.1),
                      "shell height h as a fraction of the bounding-box diagonal")(
-      "layers", po::value<int>()->default_value(1), "layers k >= 1")("json", "print one JSON object instead of text");
+      "layers", po::value<int>()->default_value(1), "layers k >= 1")(
+      "methods", po::value<std::string>(), "comma-separated subset, e.g. normal,poisson (default: all four)")(
+      "json", "print one JSON object instead of text");
   po::options_description hidden;
   hidden.add_options()("mesh", po::value<std::string>(), "mesh file");
   po::positional_options_description pos;
@@ -41,6 +43,18 @@ int run_compare(const Args& args) {
   o.shell.height = f;
   o.shell.height_is_fraction = true;
   o.shell.layers = k;
+  if (p.vm.count("methods")) {
+    o.methods.clear();
+    std::string list = p.vm["methods"].as<std::string>() + ",";
+    for (size_t at = 0, c; (c = list.find(',', at)) != std::string::npos; at = c + 1) {
+      const std::string name = list.substr(at, c - at);
+      if (name.empty()) continue;
+      shellmaps::OffsetMethod m;
+      if (!shellmaps::parse_offset_method(name, m)) throw UsageError("unknown method '" + name + "' in --methods");
+      o.methods.push_back(m);
+    }
+    if (o.methods.empty()) throw UsageError("--methods names no method");
+  }
   const auto rows = shellmaps::compare_methods(mesh, o);
   bool any = false;
   for (const auto& r : rows) any = any || r.status.ok();

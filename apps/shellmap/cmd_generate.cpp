@@ -12,9 +12,12 @@
 #include "cli_options.h"
 #include "command.h"
 #include "filters/vtkShellGenerator.h"
+#include "filters/vtkShellValidity.h"
 #include "readers/read_mesh.h"
 #include "readers/trimesh_polydata.h"
 #include "shell_generation_run.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
@@ -46,6 +49,25 @@ vtkSmartPointer<vtkPolyData> read_polydata_with_arrays(const std::string& path) 
   return out;
 }
 
+// The validity keys of `shellmap check` (spec §5, vtkShellValidity) and the prevention
+// figures of the generator's field data.
+void add_validity(nlohmann::json& summary, vtkUnstructuredGrid* shell) {
+  vtkNew<vtkShellValidity> check;
+  check->SetInputData(shell);
+  check->Update();
+  vtkFieldData* fd = check->GetOutput()->GetFieldData();
+  auto value = [fd](const char* name, double fallback) {
+    vtkDataArray* a = fd ? fd->GetArray(name) : nullptr;
+    return a && a->GetNumberOfTuples() > 0 ? a->GetTuple1(0) : fallback;
+  };
+  summary["offset_self_intersections"] = static_cast<long long>(value("OffsetSelfIntersections", -1));
+  summary["offset_base_intersections"] = static_cast<long long>(value("OffsetBaseIntersections", -1));
+  summary["degenerate_faces"] = static_cast<long long>(value("DegenerateFaces", -1));
+  summary["valid"] = value("Valid", 0) == 1;
+  summary["min_achieved_height_fraction"] = value("MinAchievedHeightFraction", 1.0);
+  summary["iterations"] = static_cast<long long>(value("PreventionIterations", 1));
+}
+
 int run_generate(const Args& args) {
   po::options_description opts("generate options");
   opts.add_options()("output,o", po::value<std::string>(), "output shell (.vtu)")(
@@ -57,6 +79,7 @@ int run_generate(const Args& args) {
       "per-vertex height: a point array of a .vtp/.vtk input (read like --height / --height-fraction)")(
       "texture", po::value<std::string>(), "texture space: intrinsic | uv (default: uv when the mesh has UVs)")(
       "offset-surface", po::value<std::string>(), "also write the offset surface S' (.vtp .obj .off .ply)")(
+      "no-prevent-intersections", "keep the full height everywhere, even where the shell self-intersects")(
       "json", "print a JSON summary on stdout")("quiet,q", "no progress bar or messages");
   po::options_description hidden;
   hidden.add_options()("mesh", po::value<std::string>(), "input mesh");
@@ -89,6 +112,7 @@ int run_generate(const Args& args) {
     else if (t == "uv") req.texture = vtkShellGenerator::TEXTURE_UV;
     else throw UsageError("unknown texture space '" + t + "' (intrinsic or uv)");
   }
+  req.prevent_intersections = vm.count("no-prevent-intersections") == 0;
   const bool quiet = vm.count("quiet") > 0, json = vm.count("json") > 0;
   const std::string mesh_path = vm["mesh"].as<std::string>(), out = vm["output"].as<std::string>();
 
@@ -110,6 +134,7 @@ int run_generate(const Args& args) {
 
   auto gen = run_shell_generator(input, req, mesh_path, quiet || json);
   nlohmann::json summary = shell_summary(gen);
+  add_validity(summary, gen->GetOutput());
   write_dataset_atomically(gen->GetOutput(), out);
   if (vm.count("offset-surface")) write_dataset_atomically(gen->GetOffsetSurface(), vm["offset-surface"].as<std::string>());
   if (json) {

@@ -45,6 +45,7 @@ vtkSmartPointer<vtkShellGenerator> run_shell_generator(vtkPolyData* input, const
   gen->SetHeightIsFraction(request.height_is_fraction);
   gen->SetLayers(request.layers);
   gen->SetTextureSpace(request.texture);
+  gen->SetPreventIntersections(request.prevent_intersections);
   if (!request.height_array.empty()) gen->SetHeightArrayName(request.height_array.c_str());
   // The CLI prints its own one-line message: keep VTK's multi-line error off stderr.
   vtkNew<vtkCallbackCommand> swallow;

@@ -20,6 +20,7 @@ struct GenerateRequest {
   int layers = 1;
   std::string height_array;     // point array of the mesh's polydata ("" = global height)
   int texture = -1;             // vtkShellGenerator::TextureSpaceType
+  bool prevent_intersections = true;  // spec §5 (vtkShellGenerator::PreventIntersections)
 };
 
 // Parses "poisson|poisson-lsq|normal|distance-gradient" into vtkShellGenerator's Method;

@@ -94,6 +94,48 @@ TEST(generate, HeightFractionIsOfTheDiagonal) {
   EXPECT_NEAR(j["mean_offset"].get<double>(), 0.2 * std::sqrt(2.0), 1e-12);
 }
 
+TEST(generate, HeightArrayGivesEachVertexItsHeight) {
+  // A legacy-VTK planar patch with a point array `thickness` h_i = 0.02 + 0.03 x_i: on a
+  // plane every method moves vertex i by exactly h_i, so mean_offset is the mean of h_i.
+  const fs::path dir = shellmaps::test::scratch_dir("generate_height_array");
+  const int nx = 4, ny = 3, n = (nx + 1) * (ny + 1), F = 2 * nx * ny;
+  std::ostringstream os;
+  os << "# vtk DataFile Version 3.0\npatch\nASCII\nDATASET POLYDATA\nPOINTS " << n << " double\n";
+  double mean_h = 0;
+  std::vector<double> h;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      os << double(i) / nx << " " << double(j) / ny << " 0\n";
+      h.push_back(0.02 + 0.03 * double(i) / nx);
+      mean_h += h.back() / n;
+    }
+  os << "POLYGONS " << F << " " << 4 * F << "\n";
+  auto id = [&](int i, int j) { return j * (nx + 1) + i; };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      os << "3 " << id(i, j) << " " << id(i + 1, j) << " " << id(i + 1, j + 1) << "\n3 " << id(i, j) << " "
+         << id(i + 1, j + 1) << " " << id(i, j + 1) << "\n";
+  os << "POINT_DATA " << n << "\nSCALARS thickness double 1\nLOOKUP_TABLE default\n";
+  for (double v : h) os << v << "\n";
+  const std::string mesh = (dir / "patch.vtk").string();
+  std::ofstream(mesh) << os.str();
+  for (const char* method : {"normal", "distance-gradient", "poisson"}) {
+    const auto r = run_command(kExe + " generate " + quoted(mesh) + " -o " + quoted((dir / "s.vtu").string()) +
+                                   " --method " + method + " --height 1 --height-array thickness --json",
+                               dir);
+    ASSERT_EQ(r.exit_code, 0) << method << ": " << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_NEAR(j["mean_offset"].get<double>(), mean_h, 1e-12) << method;
+    EXPECT_EQ(j["inverted_tets"], 0) << method;
+  }
+  const auto bad = run_command(kExe + " generate " + quoted(mesh) + " -o " + quoted((dir / "t.vtu").string()) +
+                                   " --height-array no_such_array",
+                               dir);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("no_such_array"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "t.vtu"));
+}
+
 TEST(generate, BadUsageExitsTwo) {
   const fs::path dir = shellmaps::test::scratch_dir("generate_usage");
   const std::string mesh = write_patch(dir, 2, 2), out = quoted((dir / "s.vtu").string());
