@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <map>
 #include <queue>
 #include <string>
 #include <utility>
@@ -249,6 +250,66 @@ ChartSegmentation segment_charts(const TriMesh& mesh, const ChartSegmentationOpt
     for (int f : members) pushes[f] = 0;
     face_dijkstra(mesh, adj, cen, members, [](int) { return true; }, seed_dist, nullptr);
     grown.push_back(std::move(members));
+  }
+
+  // Absorb holes and crumbs: a chart of at most 5 min_chart_faces faces all of whose boundary
+  // is shared with one other chart at least 4 times its size (an island, which makes that
+  // chart an annulus), or that has fewer than options.min_chart_faces faces, joins the
+  // neighbour it shares the most edges with among those whose mean normal is within 1.5
+  // times the threshold of its own.
+  const double cos_merge = std::cos(std::min(180.0, 1.5 * options.max_normal_deviation_deg) * M_PI / 180.0);
+  for (int pass = 0; pass < 8; ++pass) {
+    const int C = static_cast<int>(grown.size());
+    std::vector<Eigen::Vector3d> mean_normal(static_cast<size_t>(C), Eigen::Vector3d::Zero());
+    for (int c = 0; c < C; ++c) {
+      for (int f : grown[c]) mean_normal[c] += nrm_area[f];
+      mean_normal[c].normalize();
+    }
+    std::vector<int> into(static_cast<size_t>(C), -1);
+    std::vector<char> target(static_cast<size_t>(C), 0);
+    bool merged = false;
+    for (int c = 0; c < C; ++c) {
+      if (target[c]) continue;  // something merges into c this pass: c stays
+      std::map<int, int> shared;  // neighbour chart -> shared edges
+      int open_edges = 0;
+      for (int f : grown[c])
+        for (int k = 0; k < 3; ++k) {
+          const int g = adj(f, k);
+          if (g < 0) ++open_edges;
+          else if (chart[g] != c) ++shared[chart[g]];
+        }
+      if (shared.empty()) continue;
+      const bool island = shared.size() == 1 && open_edges == 0 &&
+                          static_cast<int>(grown[c].size()) <= 5 * options.min_chart_faces &&
+                          4 * grown[c].size() <= grown[shared.begin()->first].size();
+      if (!island && static_cast<int>(grown[c].size()) >= options.min_chart_faces) continue;
+      int best = -1, best_n = -1;
+      for (const auto& [d, n] : shared)
+        if (n > best_n && into[d] < 0 && mean_normal[c].dot(mean_normal[d]) > cos_merge) {  // never into a chart that is itself moving
+          best = d;
+          best_n = n;
+        }
+      if (best < 0) continue;
+      into[c] = best;
+      target[best] = 1;
+      merged = true;
+    }
+    if (!merged) break;
+    std::vector<std::vector<int>> next;
+    std::vector<int> new_id(static_cast<size_t>(C), -1);
+    for (int c = 0; c < C; ++c)
+      if (into[c] < 0) {
+        new_id[c] = static_cast<int>(next.size());
+        next.push_back(std::move(grown[c]));
+      }
+    for (int c = 0; c < C; ++c)
+      if (into[c] >= 0) {
+        auto& dst = next[new_id[into[c]]];
+        dst.insert(dst.end(), grown[c].begin(), grown[c].end());
+      }
+    grown = std::move(next);
+    for (int c = 0; c < static_cast<int>(grown.size()); ++c)
+      for (int f : grown[c]) chart[f] = c;
   }
 
   std::vector<std::vector<int>> disks;

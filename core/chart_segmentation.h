@@ -12,6 +12,7 @@ namespace shellmaps {
 
 struct ChartSegmentationOptions {
   double max_normal_deviation_deg = 50.0;  // a face joins a chart while angle(n_f, chart mean normal) < this
+  int min_chart_faces = 10;  // smaller grown charts, and small islands inside one other chart, join a neighbour
 };
 
 struct ChartSegmentation {
@@ -29,7 +30,11 @@ MatrixX3i face_adjacency(const TriMesh& mesh);
 // whose error is returned as is) into charts that are topological disks. Seeds are chosen
 // farthest-point style (the unassigned face farthest, through the face graph, from all
 // charts so far); a chart grows over edges, smallest normal deviation first, while the
-// deviation from its area-weighted mean normal stays under the threshold. InvalidArgument
+// deviation from its area-weighted mean normal stays under the threshold. Then charts with
+// fewer than min_chart_faces faces, or with at most 5 min_chart_faces faces enclosed by a single
+// other chart of at least 4 times their size, join the neighbour
+// they share the most edges with (among those whose mean normal is within 1.5 times the
+// threshold); finally non-disks are split (make_disk_charts). InvalidArgument
 // when the threshold is not in (0, 180].
 ChartSegmentation segment_charts(const TriMesh& mesh, const ChartSegmentationOptions& options = {});
 

@@ -180,11 +180,12 @@ TEST(ChartSegmentation, NarrowerThresholdGivesMoreChartsCloseToTheirMeanNormal) 
   expect_all_disks(m, a);
   expect_all_disks(m, b);
   EXPECT_GT(a.count, b.count);
-  // The mean normal of every chart is within the threshold of most of its area.
+  // Every face is near its chart's mean normal: grown within 20 degrees of the running mean,
+  // crumbs merged within 1.5 x 20 = 30 degrees; 35 allows for the drift of the mean.
   for (const auto& faces : chart_faces(a)) {
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     for (int f : faces) mean += unit_normal(m, f);
-    for (int f : faces) EXPECT_GT(unit_normal(m, f).dot(mean.normalized()), std::cos(25.0 * M_PI / 180)) << f;
+    for (int f : faces) EXPECT_GT(unit_normal(m, f).dot(mean.normalized()), std::cos(35.0 * M_PI / 180)) << f;
   }
 }
 
