@@ -1,10 +1,12 @@
-// Point location in tetrahedra (spec §8): a median-split bounding-box hierarchy over the
-// tets' boxes, padded by eps times the box size so that a point accepted with a coordinate
-// >= -eps is never pruned; every tet whose box contains the point is tested.
+// Point location in tetrahedra (spec §8): a median-split bounding-box hierarchy over boxes of
+// slabs of the tets, padded so that a point accepted with a coordinate >= -eps is never
+// pruned; every tet with a box containing the point is tested.
 #include "core/point_location.h"
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
+#include <utility>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -16,7 +18,7 @@
 namespace shellmaps {
 namespace {
 
-constexpr int kLeafSize = 4;
+constexpr int kLeafSize = 2;
 constexpr long long kBlock = 4096;
 
 struct Inverse {
@@ -77,6 +79,107 @@ double vol6(const double* a, const double* b, const double* c, const double* d) 
   return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
 }
 
+// Interleaves the low 21 bits of x, y, z into a 63-bit Morton code.
+std::uint64_t spread(std::uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+std::uint64_t morton3(std::uint64_t x, std::uint64_t y, std::uint64_t z) {
+  return spread(x) | spread(y) << 1 | spread(z) << 2;
+}
+
+// Single-precision bounds that contain the double ones.
+float round_down(double x) {
+  float f = static_cast<float>(x);
+  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+float round_up(double x) {
+  float f = static_cast<float>(x);
+  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+
+struct SlabBox {
+  double lo[3], hi[3];
+};
+
+// Boxes covering the tet with corners c: one box per slab of the tet cut across the axis of its
+// largest extent into s = ceil(extent / smallest height) slabs (at most 32), each the box
+// of the tet's part in the slab (corners inside it and edge crossings of its two planes), all
+// padded so that a point with coordinates >= -eps is never missed.
+std::vector<SlabBox> slab_boxes(const double* c, double eps) {
+  SlabBox whole;
+  for (int k = 0; k < 3; ++k) {
+    whole.lo[k] = std::min(std::min(c[k], c[3 + k]), std::min(c[6 + k], c[9 + k]));
+    whole.hi[k] = std::max(std::max(c[k], c[3 + k]), std::max(c[6 + k], c[9 + k]));
+  }
+  int axis = 0;
+  for (int k = 1; k < 3; ++k)
+    if (whole.hi[k] - whole.lo[k] > whole.hi[axis] - whole.lo[axis]) axis = k;
+  const double extent = whole.hi[axis] - whole.lo[axis];
+  // A point with coordinates >= -eps is within 4 eps diameter < 8 eps extent of the tet.
+  const double pad = 8.0 * std::max(eps, 1e-12) * extent;
+  // Smallest height 3 V / A_max of the tet.
+  const double v6 = std::abs(vol6(c, c + 3, c + 6, c + 9));
+  double amax = 0;
+  static const int faces[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  for (const auto& f : faces) {
+    const double* a = c + 3 * f[0];
+    const double* b = c + 3 * f[1];
+    const double* d = c + 3 * f[2];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+    const double x = u[1] * w[2] - u[2] * w[1], y = u[2] * w[0] - u[0] * w[2], z = u[0] * w[1] - u[1] * w[0];
+    amax = std::max(amax, std::sqrt(x * x + y * y + z * z));  // twice the area
+  }
+  const double height = amax > 0 ? v6 / amax : extent;  // (6V) / (2A) = 3V / A
+  const int slabs = static_cast<int>(std::min(32.0, std::max(1.0, std::ceil(extent / height))));
+  std::vector<SlabBox> out;
+  out.reserve(slabs);
+  static const int edges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  for (int s = 0; s < slabs; ++s) {
+    const double a = s == 0 ? whole.lo[axis] : whole.lo[axis] + extent * s / slabs;
+    const double b = s == slabs - 1 ? whole.hi[axis] : whole.lo[axis] + extent * (s + 1) / slabs;
+    SlabBox box;
+    for (int k = 0; k < 3; ++k) {
+      box.lo[k] = std::numeric_limits<double>::infinity();
+      box.hi[k] = -std::numeric_limits<double>::infinity();
+    }
+    auto add = [&box](const double* p) {
+      for (int k = 0; k < 3; ++k) {
+        box.lo[k] = std::min(box.lo[k], p[k]);
+        box.hi[k] = std::max(box.hi[k], p[k]);
+      }
+    };
+    for (int j = 0; j < 4; ++j)
+      if (c[3 * j + axis] >= a && c[3 * j + axis] <= b) add(c + 3 * j);
+    for (const auto& e : edges) {
+      const double* p = c + 3 * e[0];
+      const double* q = c + 3 * e[1];
+      for (double plane : {a, b}) {
+        const double dp = p[axis] - plane, dq = q[axis] - plane;
+        if ((dp < 0 && dq > 0) || (dp > 0 && dq < 0)) {
+          const double t = dp / (dp - dq);
+          double x[3];
+          for (int k = 0; k < 3; ++k) x[k] = p[k] + t * (q[k] - p[k]);
+          x[axis] = plane;
+          add(x);
+        }
+      }
+    }
+    if (!(box.lo[0] <= box.hi[0])) continue;  // the slab misses the tet (cannot happen for a proper cut)
+    for (int k = 0; k < 3; ++k) {
+      box.lo[k] = std::max(box.lo[k] - pad, whole.lo[k] - pad);
+      box.hi[k] = std::min(box.hi[k] + pad, whole.hi[k] + pad);
+    }
+    out.push_back(box);
+  }
+  return out;
+}
+
 }  // namespace
 
 bool tet_barycentric(const double c[12], const double p[3], double lambda[4]) {
@@ -134,10 +237,9 @@ Status TetLocator::build(const MatrixX12d& corners, double eps) {
   eps_ = eps;
   const int t = static_cast<int>(corners.rows());
   num_tets_ = t;
-  std::vector<int> ids;
-  ids.reserve(t);
-  std::vector<double> centroid(3 * static_cast<size_t>(t)), box(6 * static_cast<size_t>(t));
-  std::vector<Inverse> inv(t);
+  data_.resize(t);
+  std::vector<double> centroid, box;  // per box: 3 and 6 doubles
+  std::vector<int> box_tet;
   for (int i = 0; i < t; ++i) {
     const double* c = &corners(i, 0);
     for (int k = 0; k < 12; ++k)
@@ -147,35 +249,28 @@ Status TetLocator::build(const MatrixX12d& corners, double eps) {
                              "tet " + std::to_string(i) + " has a non-finite corner coordinate")
             .at_face(i);
       }
-    if (!make_inverse(c, inv[i])) {
+    Inverse inv;
+    if (!make_inverse(c, inv)) {
       ++flat_tets_;
       continue;
     }
-    ids.push_back(i);
-    double* b = &box[6 * static_cast<size_t>(i)];
-    double size = 0;
-    for (int k = 0; k < 3; ++k) {
-      b[k] = std::min(std::min(c[k], c[3 + k]), std::min(c[6 + k], c[9 + k]));
-      b[3 + k] = std::max(std::max(c[k], c[3 + k]), std::max(c[6 + k], c[9 + k]));
-      centroid[3 * static_cast<size_t>(i) + k] = 0.5 * (b[k] + b[3 + k]);
-      size = std::max(size, b[3 + k] - b[k]);
-    }
-    const double pad = std::max(eps, 1e-12) * size * 1.01;  // a point with lambda >= -eps is inside
-    for (int k = 0; k < 3; ++k) {
-      b[k] -= pad;
-      b[3 + k] += pad;
+    std::copy(inv.inv, inv.inv + 9, data_[i].inv);
+    std::copy(inv.origin, inv.origin + 3, data_[i].origin);
+    for (const SlabBox& b : slab_boxes(c, eps)) {
+      box_tet.push_back(i);
+      for (int k = 0; k < 3; ++k) centroid.push_back(0.5 * (b.lo[k] + b.hi[k]));
+      for (int k = 0; k < 3; ++k) box.push_back(b.lo[k]);
+      for (int k = 0; k < 3; ++k) box.push_back(b.hi[k]);
     }
   }
+  std::vector<int> ids(box_tet.size());
+  for (size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int>(i);
   if (!ids.empty()) {
     nodes_.reserve(2 * ids.size() / kLeafSize + 2);
     build_node(ids, 0, static_cast<int>(ids.size()), centroid, box);
   }
-  id_ = ids;
-  data_.resize(ids.size());
-  for (size_t i = 0; i < ids.size(); ++i) {
-    std::copy(inv[ids[i]].inv, inv[ids[i]].inv + 9, data_[i].inv);
-    std::copy(inv[ids[i]].origin, inv[ids[i]].origin + 3, data_[i].origin);
-  }
+  id_.resize(ids.size());
+  for (size_t i = 0; i < ids.size(); ++i) id_[i] = box_tet[ids[i]];
   return Status::Success();
 }
 
@@ -184,20 +279,24 @@ int TetLocator::build_node(std::vector<int>& ids, int begin, int end, const std:
   const int index = static_cast<int>(nodes_.size());
   nodes_.emplace_back();
   Node n;
-  double clo[3], chi[3];
+  double blo[3], bhi[3], clo[3], chi[3];
   for (int k = 0; k < 3; ++k) {
-    n.lo[k] = clo[k] = std::numeric_limits<double>::infinity();
-    n.hi[k] = chi[k] = -std::numeric_limits<double>::infinity();
+    blo[k] = clo[k] = std::numeric_limits<double>::infinity();
+    bhi[k] = chi[k] = -std::numeric_limits<double>::infinity();
   }
   for (int i = begin; i < end; ++i) {
     const double* b = &box[6 * static_cast<size_t>(ids[i])];
     const double* c = &centroid[3 * static_cast<size_t>(ids[i])];
     for (int k = 0; k < 3; ++k) {
-      n.lo[k] = std::min(n.lo[k], b[k]);
-      n.hi[k] = std::max(n.hi[k], b[3 + k]);
+      blo[k] = std::min(blo[k], b[k]);
+      bhi[k] = std::max(bhi[k], b[3 + k]);
       clo[k] = std::min(clo[k], c[k]);
       chi[k] = std::max(chi[k], c[k]);
     }
+  }
+  for (int k = 0; k < 3; ++k) {
+    n.lo[k] = round_down(blo[k]);
+    n.hi[k] = round_up(bhi[k]);
   }
   if (end - begin <= kLeafSize) {
     n.first = begin;
@@ -235,7 +334,7 @@ int TetLocator::locate(const double p[3], double lambda[4]) const {
       continue;
     if (n.count > 0) {
       for (int i = n.first; i < n.first + n.count; ++i) {
-        const TetData& d = data_[i];
+        const TetData& d = data_[id_[i]];
         const double m = eval(d.inv, d.origin, p, l);
         if (m >= -eps_ && better(m, id_[i], best_m, best)) {
           best = id_[i];
@@ -260,9 +359,32 @@ PointLocations TetLocator::locate(const MatrixX3d& P, const Progress& progress, 
   std::atomic<long long> done{0};
   const std::thread::id caller = std::this_thread::get_id();
   progress(0.0, "point location");
+  // Queries in Morton order of their position in the root box, so that consecutive queries
+  // walk the same part of the hierarchy (cache-friendly); each answer is independent of order.
+  std::vector<std::pair<std::uint64_t, long long>> order(np);
+  const Node* root = nodes_.empty() ? nullptr : &nodes_[0];
+  parallel_for_blocks(np, kBlock, threads, [&](long long, long long begin, long long end) {
+    for (long long i = begin; i < end; ++i) {
+      std::uint64_t code = ~std::uint64_t(0);
+      if (root && P.row(i).allFinite()) {
+        std::uint64_t q[3];
+        for (int k = 0; k < 3; ++k) {
+          const double ext = static_cast<double>(root->hi[k]) - root->lo[k];
+          const double f = ext > 0 ? (P(i, k) - root->lo[k]) / ext : 0.0;
+          q[k] = static_cast<std::uint64_t>(std::min(std::max(f, 0.0), 1.0) * 2097151.0);
+        }
+        code = morton3(q[0], q[1], q[2]);
+      }
+      order[i] = {code, i};
+    }
+  });
+  std::sort(order.begin(), order.end());
   parallel_for_blocks(np, kBlock, threads, [&](long long, long long begin, long long end) {
     if (stop.load(std::memory_order_relaxed)) return;
-    for (long long i = begin; i < end; ++i) r.tet[i] = locate(&P(i, 0), &r.lambda(i, 0));
+    for (long long j = begin; j < end; ++j) {
+      const long long i = order[j].second;
+      r.tet[i] = locate(&P(i, 0), &r.lambda(i, 0));
+    }
     const long long d = done.fetch_add(end - begin, std::memory_order_relaxed) + (end - begin);
     if (std::this_thread::get_id() == caller) {  // progress and abort from one thread only
       if (progress.should_abort()) stop.store(true);

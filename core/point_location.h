@@ -1,6 +1,7 @@
 #pragma once
 // Point location in a set of tetrahedra (spec §8): a bounding-box hierarchy over tets given
-// by their 4 corner points, answering "which tet contains p, with which barycentric
+// by their 4 corner points (a long thin tet is covered by the boxes of up to 32 slabs of it,
+// as shell tets span the shell's height over a small base triangle), answering "which tet contains p, with which barycentric
 // coordinates" for arrays of points in parallel. Used over the texture tets
 // (Shell::texture_corners, forward map) and over the shell tets (Shell::X / T, inverse map).
 // A tet contains p when every barycentric coordinate is >= -eps (eps dimensionless). When
@@ -51,7 +52,7 @@ class TetLocator {
 
  private:
   struct Node {
-    double lo[3], hi[3];
+    float lo[3], hi[3];  // rounded outwards
     int first = 0, count = 0;  // leaf: tets [first, first + count) of the order; inner: count = 0
     int right = 0;             // inner: right child (left child is the next node)
   };
@@ -63,8 +64,8 @@ class TetLocator {
                  const std::vector<double>& box);
 
   std::vector<Node> nodes_;
-  std::vector<TetData> data_;  // in leaf order
-  std::vector<int> id_;        // leaf order -> tet id
+  std::vector<TetData> data_;  // per tet (flat tets unused)
+  std::vector<int> id_;        // leaf order -> tet id of each box
   int num_tets_ = 0, flat_tets_ = 0;
   double eps_ = 1e-9;
 };
