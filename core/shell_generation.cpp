@@ -31,6 +31,7 @@ const char* to_string(TextureSpaceKind t) {
     case TextureSpaceKind::Intrinsic: return "intrinsic";
     case TextureSpaceKind::UV: return "uv";
     case TextureSpaceKind::LSCM: return "lscm";
+    case TextureSpaceKind::Atlas: return "atlas";
   }
   return "unknown";
 }
@@ -46,7 +47,8 @@ bool parse_offset_method(const std::string& s, OffsetMethod& m) {
 }
 
 bool parse_texture_space(const std::string& s, TextureSpaceKind& t) {
-  for (TextureSpaceKind c : {TextureSpaceKind::Intrinsic, TextureSpaceKind::UV, TextureSpaceKind::LSCM})
+  for (TextureSpaceKind c : {TextureSpaceKind::Intrinsic, TextureSpaceKind::UV, TextureSpaceKind::LSCM,
+                             TextureSpaceKind::Atlas})
     if (s == to_string(c)) {
       t = c;
       return true;

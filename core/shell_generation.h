@@ -22,9 +22,10 @@ enum class TextureSpaceKind {
   Intrinsic,  // each prism's detached right prism (spec §1)
   UV,         // per-corner UVs, w = l H / k, H = h sigma (spec §1)
   LSCM,       // UVs of a least-squares conformal map (core/lscm.h; disk-shaped meshes), then as UV
+  Atlas,      // UVs of a multi-chart texture atlas (core/texture_atlas.h; any manifold mesh), then as UV
 };
 
-// "poisson", "poisson-lsq", "normal", "distance-gradient", "barrier"; "intrinsic", "uv", "lscm".
+// "poisson", "poisson-lsq", "normal", "distance-gradient", "barrier"; "intrinsic", "uv", "lscm", "atlas".
 const char* to_string(OffsetMethod m);
 const char* to_string(TextureSpaceKind t);
 bool parse_offset_method(const std::string& s, OffsetMethod& m);

@@ -7,6 +7,7 @@
 
 #include "core/detached_prisms.h"
 #include "core/lscm.h"
+#include "core/texture_atlas.h"
 #include "core/uv_charts.h"
 #include "core/vertex_normals.h"
 
@@ -41,6 +42,17 @@ Status texture_corners(const TriMesh& mesh, const Eigen::VectorXd& h, double hei
     }
     TriMesh with_uv = mesh;
     with_uv.UV = chart.uv;
+    return texture_corners(with_uv, h, height, layers, TextureSpaceKind::UV, T, prism_id, out);
+  }
+  if (kind == TextureSpaceKind::Atlas) {  // a multi-chart atlas (core/texture_atlas.h), then as 'uv'
+    const TextureAtlas atlas = compute_texture_atlas(mesh);
+    if (!atlas.status.ok()) {
+      Status s = atlas.status;
+      s.message = "texture space 'atlas': " + s.message;
+      return s;
+    }
+    TriMesh with_uv = mesh;
+    with_uv.UV = atlas.uv;
     return texture_corners(with_uv, h, height, layers, TextureSpaceKind::UV, T, prism_id, out);
   }
   if (!mesh.has_uv())

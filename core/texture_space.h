@@ -25,6 +25,7 @@ double uv_scale(const TriMesh& mesh);
 // orientation = the sign of the face's UV chart (core/uv_charts.h). LSCM: the UVs of lscm(mesh)
 // (core/lscm.h), then as UV. Fails (InvalidArgument) for UV without per-corner UVs, with zero UV
 // area, or with degenerate UV triangles (named, first one in Status::face); LSCM fails as lscm().
+// Atlas: the UVs of compute_texture_atlas(mesh) with default options, then as UV.
 Status texture_corners(const TriMesh& mesh, const Eigen::VectorXd& h, double height, int layers,
                        TextureSpaceKind kind, const MatrixX4i& T, const Eigen::VectorXi& prism_id, TextureCorners& out);
 

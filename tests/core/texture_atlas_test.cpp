@@ -11,6 +11,8 @@
 
 #include "core/chart_stretch.h"
 #include "core/procedural_meshes.h"
+#include "core/shell_generation.h"
+#include "core/tet_stretch.h"
 #include "core/uv_charts.h"
 #include "core/uv_overlaps.h"
 
@@ -25,6 +27,12 @@ TriMesh make_cube12() {
   m.F.resize(12, 3);
   m.F << 0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5;
   return m;
+}
+
+TriMesh with_uv_of(const TriMesh& m) {
+  TriMesh t = m;
+  t.UV = compute_texture_atlas(m).uv;
+  return t;
 }
 
 TriMesh with_uv(const TriMesh& m, const MatrixX6d& uv) {
@@ -199,6 +207,36 @@ TEST(TextureAtlas, BadInputIsRefusedNamingTheProblem) {
   EXPECT_EQ(a.status.code, StatusCode::InvalidMesh);
   EXPECT_NE(a.status.message.find("face 3"), std::string::npos) << a.status.message;
   EXPECT_EQ(a.uv.rows(), 0);
+}
+
+TEST(TextureAtlas, TextureSpaceAtlasIsTheUVSpaceOfTheAtlas) {
+  // A closed torus has no UVs and no single disk chart: 'atlas' gives it a UV texture space.
+  const TriMesh m = make_torus(1.0, 0.35, 32, 12);
+  TextureSpaceKind parsed;
+  ASSERT_TRUE(parse_texture_space("atlas", parsed));
+  EXPECT_EQ(parsed, TextureSpaceKind::Atlas);
+  EXPECT_STREQ(to_string(TextureSpaceKind::Atlas), "atlas");
+  ShellOptions o;
+  o.method = OffsetMethod::Normal;
+  o.height = 0.02;
+  o.texture = TextureSpaceKind::Atlas;
+  const ShellResult a = generate_shell(m, o);
+  ASSERT_TRUE(a.status.ok()) << a.status.message;
+  const TriMesh with_uv = with_uv_of(m);
+  o.texture = TextureSpaceKind::UV;
+  const ShellResult b = generate_shell(with_uv, o);
+  ASSERT_TRUE(b.status.ok()) << b.status.message;
+  EXPECT_EQ(a.shell.texture_corners, b.shell.texture_corners);
+  EXPECT_EQ(a.shell.texture_orientation, b.shell.texture_orientation);
+  // Every texture tet is positively oriented: no inverted tet from the texture side.
+  const TetStretch s = compute_tet_stretch(a.shell);
+  EXPECT_EQ(stretch_sums(s).inverted, 0);
+  // A non-manifold mesh is refused, naming the texture space.
+  TriMesh bad = m;
+  bad.F(5, 2) = bad.F(5, 1);
+  o.texture = TextureSpaceKind::Atlas;
+  const ShellResult c = generate_shell(bad, o);
+  EXPECT_FALSE(c.status.ok());
 }
 
 }  // namespace
