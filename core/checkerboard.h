@@ -8,10 +8,12 @@
 namespace shellmaps {
 
 // Parity (0 or 1) of the checkerboard cube holding texture point p; -1 when p is not finite.
-// Cubes are anchored at the texture-space origin; `cell` must be > 0 (not checked here).
-int checkerboard_parity(const double p[3], double cell);
+// Cubes are anchored at `origin` (a corner of cube (0, 0, 0); null = the texture-space origin);
+// `cell` must be > 0 (not checked here).
+int checkerboard_parity(const double p[3], double cell, const double* origin = nullptr);
 
 // The parity of every row of P. Fails (InvalidArgument) when cell is not a positive length.
-Status checkerboard(const MatrixX3d& P, double cell, Eigen::VectorXi& parity);
+Status checkerboard(const MatrixX3d& P, double cell, Eigen::VectorXi& parity,
+                    const Eigen::Vector3d& origin = Eigen::Vector3d::Zero());
 
 }  // namespace shellmaps

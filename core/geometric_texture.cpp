@@ -114,6 +114,7 @@ GeometricTexture tile_geometric_texture(const MatrixX3d& V, const MatrixX3i& F, 
     g.V = std::move(s.V);
     g.F = std::move(s.F);
     g.origin = std::move(s.origin);
+    g.face_origin = std::move(s.face_origin);
   } else {
     if (!(o.edge_tolerance >= 0) || !std::isfinite(o.edge_tolerance)) {
       g.status = Status::Error(StatusCode::InvalidArgument,
@@ -122,6 +123,8 @@ GeometricTexture tile_geometric_texture(const MatrixX3d& V, const MatrixX3i& F, 
     }
     g.V = std::move(TV);
     g.F = std::move(TF);
+    g.face_origin.resize(g.F.rows());
+    for (Eigen::Index f = 0; f < g.F.rows(); ++f) g.face_origin[f] = static_cast<int>(f);
     const Eigen::Index nv_out = g.V.rows();
     g.origin.ids = MatrixX3i::Constant(nv_out, 3, -1);
     g.origin.weights = RowMatrix<double, 3>::Zero(nv_out, 3);
@@ -132,7 +135,10 @@ GeometricTexture tile_geometric_texture(const MatrixX3d& V, const MatrixX3i& F, 
       g.origin.nearest[i] = static_cast<int>(i);
     }
   }
-  // Ids so far are tiled vertices (copy c, tile vertex i) = c n + i; report tile vertices.
+  // Ids so far are tiled vertices (copy c, tile vertex i) = c n + i and tiled faces c F + f;
+  // report tile vertices and tile faces.
+  if (F.rows() > 0)
+    for (Eigen::Index f = 0; f < g.face_origin.size(); ++f) g.face_origin[f] %= static_cast<int>(F.rows());
   g.copy.resize(g.V.rows());
   for (Eigen::Index i = 0; i < g.V.rows(); ++i) {
     g.copy[i] = g.origin.nearest[i] / std::max(n, 1);

@@ -32,6 +32,7 @@ struct GeometricTexture {
   MatrixX3i F;        // triangles (empty for a point-only tile)
   VertexOrigin origin;     // per output vertex, in terms of tile vertices (ids into the tile's V)
   Eigen::VectorXi copy;    // per output vertex: its copy, i + copies_u * j (row-major over v)
+  Eigen::VectorXi face_origin;  // per output triangle: the tile face it is part of
   int copies_u = 0, copies_v = 0;
   long long copies() const { return static_cast<long long>(copies_u) * copies_v; }
 };

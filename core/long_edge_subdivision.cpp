@@ -80,7 +80,11 @@ SubdividedMesh subdivide_long_edges(const MatrixX3d& V, const MatrixX3i& F, doub
     origin[i].w[0] = 1.0;
   }
   std::vector<std::array<int, 3>> tris(F.rows());
-  for (int f = 0; f < F.rows(); ++f) tris[f] = {F(f, 0), F(f, 1), F(f, 2)};
+  std::vector<int> tri_face(F.rows());
+  for (int f = 0; f < F.rows(); ++f) {
+    tris[f] = {F(f, 0), F(f, 1), F(f, 2)};
+    tri_face[f] = f;
+  }
   const double tol2 = tolerance * tolerance;
   auto too_long = [&](int a, int b) { return (pos[a] - pos[b]).squaredNorm() > tol2; };
 
@@ -101,8 +105,11 @@ SubdividedMesh subdivide_long_edges(const MatrixX3d& V, const MatrixX3i& F, doub
     if (mid.empty()) break;
     ++r.rounds;
     std::vector<std::array<int, 3>> next;
+    std::vector<int> next_face;
     next.reserve(tris.size() * 2);
-    for (const auto& t : tris) {
+    next_face.reserve(tris.size() * 2);
+    for (size_t ti = 0; ti < tris.size(); ++ti) {
+      const auto& t = tris[ti];
       int m[3], count = 0;
       for (int e = 0; e < 3; ++e) {
         auto it = mid.find(key(t[e], t[(e + 1) % 3]));
@@ -137,6 +144,7 @@ SubdividedMesh subdivide_long_edges(const MatrixX3d& V, const MatrixX3i& F, doub
           }
         }
       }
+      next_face.resize(next.size(), tri_face[ti]);
       if (static_cast<long long>(next.size()) > max_triangles) {
         r.status = Status::Error(StatusCode::InvalidArgument,
                                  "edge tolerance " + std::to_string(tolerance) + " would make more than " +
@@ -145,6 +153,7 @@ SubdividedMesh subdivide_long_edges(const MatrixX3d& V, const MatrixX3i& F, doub
       }
     }
     tris.swap(next);
+    tri_face.swap(next_face);
   }
 
   const int nv = static_cast<int>(pos.size());
@@ -161,8 +170,11 @@ SubdividedMesh subdivide_long_edges(const MatrixX3d& V, const MatrixX3i& F, doub
     r.origin.nearest[i] = origin[i].id[0];  // sorted by weight, largest first
   }
   r.F.resize(static_cast<Eigen::Index>(tris.size()), 3);
-  for (size_t f = 0; f < tris.size(); ++f)
+  r.face_origin.resize(static_cast<Eigen::Index>(tris.size()));
+  for (size_t f = 0; f < tris.size(); ++f) {
     for (int k = 0; k < 3; ++k) r.F(static_cast<Eigen::Index>(f), k) = tris[f][k];
+    r.face_origin[static_cast<Eigen::Index>(f)] = tri_face[f];
+  }
   return r;
 }
 

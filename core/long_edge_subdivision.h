@@ -22,6 +22,7 @@ struct SubdividedMesh {
   MatrixX3d V;
   MatrixX3i F;
   VertexOrigin origin;  // per row of V, in terms of the input vertices
+  Eigen::VectorXi face_origin;  // per row of F: the input face it is part of
   int rounds = 0;       // refinement rounds made
 };
 

@@ -41,6 +41,13 @@ TEST(Checkerboard, ArrayVersionMatchesAndScalesWithTheCell) {
   ASSERT_TRUE(checkerboard((2.0 * P.array()).matrix(), 1.0, b).ok());  // scale invariance
   EXPECT_EQ(a, b);
   for (int i = 0; i < P.rows(); ++i) EXPECT_EQ(a[i], checkerboard_parity(&P(i, 0), 0.5));
+  // Moving the points and the origin together changes nothing (shift by a non-multiple of the cell).
+  const Eigen::Vector3d shift(0.13, -0.71, 0.29);
+  MatrixX3d Q = P;
+  Q.rowwise() += shift.transpose();
+  Eigen::VectorXi c;
+  ASSERT_TRUE(checkerboard(Q, 0.5, c, shift).ok());
+  EXPECT_EQ(a, c);
   // Roughly half of each colour (independent cells).
   EXPECT_GT(a.sum(), 150);
   EXPECT_LT(a.sum(), 350);

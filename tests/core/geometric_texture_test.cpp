@@ -76,6 +76,7 @@ TEST(GeometricTexture, TilingMakesTheStatedCopiesAndCountsWhatFallsOutside) {
     EXPECT_EQ(g.copies_v, per_axis) << S;
     ASSERT_EQ(g.V.rows(), g.copies() * V.rows());
     ASSERT_EQ(g.F.rows(), g.copies() * F.rows());
+    for (int f = 0; f < g.F.rows(); ++f) ASSERT_EQ(g.face_origin[f], f % F.rows());
     // Copy c of tile vertex i sits at S (i_c + x, j_c + y).
     for (int r = 0; r < g.V.rows(); ++r) {
       const int c = g.copy[r], i = g.origin.nearest[r];

@@ -48,6 +48,18 @@ TEST(LongEdgeSubdivision, NoEdgeIsLongerThanTheTolerance) {
       ASSERT_GT((p1 - p0).cross(p2 - p0).z(), 0) << "face " << f;
     }
   }
+  // Each output face names the input face it is part of: their areas add up per input face.
+  const SubdividedMesh s = subdivide_long_edges(m.V, m.F, 0.2);
+  ASSERT_EQ(s.face_origin.size(), s.F.rows());
+  Eigen::VectorXd area = Eigen::VectorXd::Zero(m.F.rows());
+  for (int f = 0; f < s.F.rows(); ++f) {
+    const Eigen::Vector3d p0 = s.V.row(s.F(f, 0)), p1 = s.V.row(s.F(f, 1)), p2 = s.V.row(s.F(f, 2));
+    area[s.face_origin[f]] += 0.5 * (p1 - p0).cross(p2 - p0).norm();
+  }
+  for (int f = 0; f < m.F.rows(); ++f) {
+    const Eigen::Vector3d p0 = m.V.row(m.F(f, 0)), p1 = m.V.row(m.F(f, 1)), p2 = m.V.row(m.F(f, 2));
+    EXPECT_NEAR(area[f], 0.5 * (p1 - p0).cross(p2 - p0).norm(), 1e-12) << "face " << f;
+  }
   // A tolerance above every edge changes nothing.
   const SubdividedMesh same = subdivide_long_edges(m.V, m.F, 10.0);
   EXPECT_EQ(same.F, m.F);
