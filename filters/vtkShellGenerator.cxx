@@ -34,6 +34,7 @@ const char* method_label(int m) {
     case vtkShellGenerator::POISSON_LSQ: return "poisson-lsq";
     case vtkShellGenerator::NORMAL: return "normal";
     case vtkShellGenerator::DISTANCE_GRADIENT: return "distance-gradient";
+    case vtkShellGenerator::BARRIER: return "barrier";
     default: return "unknown";
   }
 }
@@ -60,6 +61,8 @@ void vtkShellGenerator::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "Layers: " << this->Layers << "\n";
   os << indent << "TextureSpace: " << this->TextureSpace << "\n";
   os << indent << "PreventIntersections: " << (this->PreventIntersections ? "on" : "off") << "\n";
+  os << indent << "BarrierIterations: " << this->BarrierIterations << "\n";
+  os << indent << "BarrierTolerance: " << this->BarrierTolerance << "\n";
   os << indent << "LastErrorMessage: " << this->LastErrorMessage << "\n";
 }
 
@@ -87,7 +90,8 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   if (!input || !grid_out || !surface_out) return fail("vtkShellGenerator needs a vtkPolyData input");
 
   // 1. Validate the parameters and convert the input (fails on non-finite points, short cells).
-  if (!(this->Height > 0.0) && this->HeightArrayName.empty())
+  const std::string height_array = this->HeightArrayName == "None" ? std::string() : this->HeightArrayName;
+  if (!(this->Height > 0.0) && height_array.empty())
     return fail("height must be > 0, got " + std::to_string(this->Height));
   shellmaps::TriMesh mesh;
   std::vector<std::string> warnings;
@@ -101,22 +105,24 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
 
   shellmaps::ShellOptions options;
   options.method = static_cast<shellmaps::OffsetMethod>(this->Method);
-  if (this->Method > DISTANCE_GRADIENT) return fail("unknown method " + std::to_string(this->Method));
+  if (this->Method > BARRIER) return fail("unknown method " + std::to_string(this->Method));
   options.height = this->Height;
   options.height_is_fraction = this->HeightIsFraction;
   options.layers = this->Layers;
   options.prevent_intersections = this->PreventIntersections;
-  if (!this->HeightArrayName.empty()) {
-    vtkDataArray* a = input->GetPointData()->GetArray(this->HeightArrayName.c_str());
-    if (!a) return fail("the input has no point array '" + this->HeightArrayName + "' for the height");
+  options.barrier_iterations = this->BarrierIterations;
+  options.barrier_tolerance = this->BarrierTolerance;
+  if (!height_array.empty()) {
+    vtkDataArray* a = input->GetPointData()->GetArray(height_array.c_str());
+    if (!a) return fail("the input has no point array '" + height_array + "' for the height");
     if (a->GetNumberOfComponents() != 1 || a->GetNumberOfTuples() != mesh.num_vertices())
-      return fail("the height array '" + this->HeightArrayName + "' must have 1 component per point (" +
+      return fail("the height array '" + height_array + "' must have 1 component per point (" +
                   std::to_string(mesh.num_vertices()) + " points)");
     options.vertex_height.resize(mesh.num_vertices());
     for (int i = 0; i < mesh.num_vertices(); ++i) {
       const double v = a->GetTuple1(i);
       if (!std::isfinite(v) || v <= 0.0)
-        return fail("height array '" + this->HeightArrayName + "' is " + std::to_string(v) + " at vertex " +
+        return fail("height array '" + height_array + "' is " + std::to_string(v) + " at vertex " +
                     std::to_string(i) + ", must be > 0");
       options.vertex_height[i] = v;
     }
@@ -149,6 +155,11 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   add_time(fd, "TimeSolve", result.time.solve);
   add_time(fd, "TimeTotal", result.time.total);
   add_time(fd, "HeightAbsolute", result.height);
+  if (options.method == shellmaps::OffsetMethod::Barrier) {
+    add_time(fd, "BarrierIterations", result.iterations);
+    add_time(fd, "EnergyStart", result.energy_start);
+    add_time(fd, "EnergyEnd", result.energy_end);
+  }
   if (this->PreventIntersections) {  // spec §5: the height each point and prism reached
     const Eigen::Index nb = result.shell.base_vertices, nf = result.shell.base_faces;
     vtkNew<vtkDoubleArray> ph, ch;

@@ -26,11 +26,12 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   vtkTypeMacro(vtkShellGenerator, vtkUnstructuredGridAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum MethodType { POISSON = 0, POISSON_LSQ = 1, NORMAL = 2, DISTANCE_GRADIENT = 3 };
+  enum MethodType { POISSON = 0, POISSON_LSQ = 1, NORMAL = 2, DISTANCE_GRADIENT = 3, BARRIER = 4 };
   enum TextureSpaceType { TEXTURE_AUTO = -1, TEXTURE_INTRINSIC = 0, TEXTURE_UV = 1, TEXTURE_LSCM = 2 };
 
   // The offset method (spec §3-§4): 0 poisson (default), 1 poisson-lsq, 2 normal,
-  // 3 distance-gradient. The range leaves room for more methods later.
+  // 3 distance-gradient, 4 barrier (issue 9: inversion-free descent, certified valid).
+  // The range leaves room for more methods later; unknown ones fail in RequestData.
   vtkSetClampMacro(Method, int, 0, 15);
   vtkGetMacro(Method, int);
 
@@ -43,7 +44,8 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   vtkBooleanMacro(HeightIsFraction, bool);
 
   // Name of a 1-component point array of the input holding h_i per vertex (read like
-  // Height: a fraction or absolute). Empty (default): the global Height.
+  // Height: a fraction or absolute). Empty (default) or "None" (the plugin's choice for no
+  // array): the global Height.
   vtkSetStdStringFromCharMacro(HeightArrayName);
   vtkGetCharFromStdStringMacro(HeightArrayName);
 
@@ -62,6 +64,13 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   // point array AchievedHeight (absolute, of each point's base vertex), the cell array
   // AchievedHeight (its prism's base face: mean of the vertices'), and field data
   // MinAchievedHeightFraction and PreventionIterations.
+  // Method barrier (4, core/barrier_offset.h): descent iterations in all (>= 1) and the
+  // relative energy drop per step below which the descent stops.
+  vtkSetClampMacro(BarrierIterations, int, 1, 100000);
+  vtkGetMacro(BarrierIterations, int);
+  vtkSetClampMacro(BarrierTolerance, double, 0.0, 1.0);
+  vtkGetMacro(BarrierTolerance, double);
+
   vtkSetMacro(PreventIntersections, bool);
   vtkGetMacro(PreventIntersections, bool);
   vtkBooleanMacro(PreventIntersections, bool);
@@ -86,6 +95,8 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   int Layers = 1;
   int TextureSpace = TEXTURE_AUTO;
   bool PreventIntersections = true;
+  int BarrierIterations = 60;
+  double BarrierTolerance = 1e-5;
   std::string LastErrorMessage;
 
  private:

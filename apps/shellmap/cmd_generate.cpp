@@ -1,5 +1,6 @@
 // shellmap generate MESH -o SHELL.vtu [--method M] [--height H | --height-fraction F]
-// [--layers K] [--height-array NAME] [--texture intrinsic|uv] [--offset-surface OUT.vtp]
+// [--layers K] [--height-array NAME] [--texture intrinsic|uv|lscm] [--offset-surface OUT.vtp]
+// [--iterations N] [--tolerance T] (method barrier) [--no-prevent-intersections]
 // [--json] [--quiet]: the shell of a mesh file (vtkShellGenerator), written atomically.
 #include <algorithm>
 #include <cctype>
@@ -65,20 +66,25 @@ void add_validity(nlohmann::json& summary, vtkUnstructuredGrid* shell) {
   summary["degenerate_faces"] = static_cast<long long>(value("DegenerateFaces", -1));
   summary["valid"] = value("Valid", 0) == 1;
   summary["min_achieved_height_fraction"] = value("MinAchievedHeightFraction", 1.0);
-  summary["iterations"] = static_cast<long long>(value("PreventionIterations", 1));
+  // The method's own loop: the barrier's descent steps, else the prevention solves.
+  if (!summary.contains("iterations"))
+    summary["iterations"] = static_cast<long long>(value("PreventionIterations", 1));
 }
 
 int run_generate(const Args& args) {
   po::options_description opts("generate options");
   opts.add_options()("output,o", po::value<std::string>(), "output shell (.vtu)")(
-      "method", po::value<std::string>()->default_value("poisson"), "poisson | poisson-lsq | normal | distance-gradient")(
+      "method", po::value<std::string>()->default_value("poisson"), "poisson | poisson-lsq | normal | distance-gradient | barrier")(
       "height", po::value<double>(), "absolute height h (units of the mesh)")(
       "height-fraction", po::value<double>(), "height as a fraction of the bounding-box diagonal (default 0.1)")(
       "layers", po::value<int>()->default_value(1), "number of layers k >= 1")(
       "height-array", po::value<std::string>(),
       "per-vertex height: a point array of a .vtp/.vtk input (read like --height / --height-fraction)")(
-      "texture", po::value<std::string>(), "texture space: intrinsic | uv (default: uv when the mesh has UVs)")(
+      "texture", po::value<std::string>(), "texture space: intrinsic | uv | lscm (default: uv when the mesh has UVs)")(
       "offset-surface", po::value<std::string>(), "also write the offset surface S' (.vtp .obj .off .ply)")(
+      "iterations", po::value<int>()->default_value(60), "method barrier: descent iterations in all (>= 1)")(
+      "tolerance", po::value<double>()->default_value(1e-5),
+      "method barrier: stop when one step lowers the energy by less than this fraction")(
       "no-prevent-intersections", "keep the full height everywhere, even where the shell self-intersects")(
       "json", "print a JSON summary on stdout")("quiet,q", "no progress bar or messages");
   po::options_description hidden;
@@ -110,9 +116,14 @@ int run_generate(const Args& args) {
     const std::string t = vm["texture"].as<std::string>();
     if (t == "intrinsic") req.texture = vtkShellGenerator::TEXTURE_INTRINSIC;
     else if (t == "uv") req.texture = vtkShellGenerator::TEXTURE_UV;
-    else throw UsageError("unknown texture space '" + t + "' (intrinsic or uv)");
+    else if (t == "lscm") req.texture = vtkShellGenerator::TEXTURE_LSCM;
+    else throw UsageError("unknown texture space '" + t + "' (intrinsic, uv or lscm)");
   }
   req.prevent_intersections = vm.count("no-prevent-intersections") == 0;
+  req.iterations = vm["iterations"].as<int>();
+  req.tolerance = vm["tolerance"].as<double>();
+  if (req.iterations < 1) throw UsageError("--iterations must be >= 1");
+  if (!(req.tolerance >= 0.0 && req.tolerance < 1.0)) throw UsageError("--tolerance must be in [0, 1)");
   const bool quiet = vm.count("quiet") > 0, json = vm.count("json") > 0;
   const std::string mesh_path = vm["mesh"].as<std::string>(), out = vm["output"].as<std::string>();
 

@@ -1,5 +1,7 @@
 #include "shell_generation_run.h"
 
+#include <iterator>
+
 #include <string>
 
 #include "command.h"
@@ -22,7 +24,7 @@
 namespace shellmap {
 
 namespace {
-const char* const kMethods[] = {"poisson", "poisson-lsq", "normal", "distance-gradient"};
+const char* const kMethods[] = {"poisson", "poisson-lsq", "normal", "distance-gradient", "barrier"};
 
 double field(vtkFieldData* fd, const char* name) {
   vtkDataArray* a = fd ? fd->GetArray(name) : nullptr;
@@ -31,9 +33,9 @@ double field(vtkFieldData* fd, const char* name) {
 }  // namespace
 
 int parse_method_option(const std::string& name) {
-  for (int m = 0; m < 4; ++m)
+  for (int m = 0; m < static_cast<int>(std::size(kMethods)); ++m)
     if (name == kMethods[m]) return m;
-  throw UsageError("unknown method '" + name + "' (one of: poisson, poisson-lsq, normal, distance-gradient)");
+  throw UsageError("unknown method '" + name + "' (one of: poisson, poisson-lsq, normal, distance-gradient, barrier)");
 }
 
 vtkSmartPointer<vtkShellGenerator> run_shell_generator(vtkPolyData* input, const GenerateRequest& request,
@@ -46,6 +48,8 @@ vtkSmartPointer<vtkShellGenerator> run_shell_generator(vtkPolyData* input, const
   gen->SetLayers(request.layers);
   gen->SetTextureSpace(request.texture);
   gen->SetPreventIntersections(request.prevent_intersections);
+  gen->SetBarrierIterations(request.iterations);
+  gen->SetBarrierTolerance(request.tolerance);
   if (!request.height_array.empty()) gen->SetHeightArrayName(request.height_array.c_str());
   // The CLI prints its own one-line message: keep VTK's multi-line error off stderr.
   vtkNew<vtkCallbackCommand> swallow;
@@ -87,6 +91,11 @@ nlohmann::json shell_summary(vtkShellGenerator* generator) {
   j["height"] = shell.height;
   j["mean_offset"] = mean_offset;
   j["inverted_tets"] = inverted;
+  if (fd && fd->GetArray("BarrierIterations")) {  // issue 9
+    j["iterations"] = static_cast<long long>(field(fd, "BarrierIterations"));
+    j["energy_start"] = field(fd, "EnergyStart");
+    j["energy_end"] = field(fd, "EnergyEnd");
+  }
   j["time_s"] = {{"assemble", field(fd, "TimeAssemble")},
                  {"factor", field(fd, "TimeFactor")},
                  {"solve", field(fd, "TimeSolve")},

@@ -21,9 +21,11 @@ struct GenerateRequest {
   std::string height_array;     // point array of the mesh's polydata ("" = global height)
   int texture = -1;             // vtkShellGenerator::TextureSpaceType
   bool prevent_intersections = true;  // spec §5 (vtkShellGenerator::PreventIntersections)
+  int iterations = 60;                // method barrier: descent iterations in all
+  double tolerance = 1e-5;            // method barrier: relative energy drop that stops it
 };
 
-// Parses "poisson|poisson-lsq|normal|distance-gradient" into vtkShellGenerator's Method;
+// Parses "poisson|poisson-lsq|normal|distance-gradient|barrier" into vtkShellGenerator's Method;
 // throws UsageError listing the choices on anything else.
 int parse_method_option(const std::string& name);
 

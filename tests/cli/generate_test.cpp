@@ -69,13 +69,19 @@ TEST_P(GenerateMethods, JsonMatchesClosedFormsOnAPlanarPatch) {
   EXPECT_NEAR(j["height"].get<double>(), 0.05, 1e-15);
   EXPECT_NEAR(j["mean_offset"].get<double>(), 0.05, 1e-12);
   EXPECT_EQ(j["inverted_tets"], 0);
+  EXPECT_EQ(j["valid"], true);
+  if (GetParam() == "barrier") {  // issue 9: the descent's figures
+    ASSERT_TRUE(j.contains("energy_start") && j.contains("energy_end"));
+    EXPECT_LE(j["energy_end"].get<double>(), j["energy_start"].get<double>());
+    EXPECT_GE(j["iterations"].get<int>(), 1);
+  }
   EXPECT_TRUE(fs::file_size(out) > 0);
   EXPECT_TRUE(fs::file_size(dir / "top.vtp") > 0);
   EXPECT_EQ(files_besides(dir, {"patch.obj", "shell.vtu", "top.vtp"}), 0);  // no temp file left
 }
 
 INSTANTIATE_TEST_SUITE_P(AllMethods, GenerateMethods,
-                         ::testing::Values("poisson", "poisson-lsq", "normal", "distance-gradient"),
+                         ::testing::Values("poisson", "poisson-lsq", "normal", "distance-gradient", "barrier"),
                          [](const auto& info) {
                            std::string s = info.param;
                            std::replace(s.begin(), s.end(), '-', '_');

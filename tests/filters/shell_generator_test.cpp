@@ -105,7 +105,7 @@ TEST_P(ShellGeneratorMethods, OutputContractIsPresentAndSized) {
       }
     }
   vtkFieldData* fd = g->GetFieldData();
-  const char* names[] = {"poisson", "poisson-lsq", "normal", "distance-gradient"};
+  const char* names[] = {"poisson", "poisson-lsq", "normal", "distance-gradient", "barrier"};
   EXPECT_EQ(field_string(fd, arrays::Method), names[GetParam()]);
   EXPECT_EQ(field_string(fd, arrays::TextureSpace), "intrinsic");  // no UVs on the icosphere
   ASSERT_TRUE(fd->GetArray(arrays::Height) && fd->GetArray(arrays::Layers));
@@ -115,6 +115,13 @@ TEST_P(ShellGeneratorMethods, OutputContractIsPresentAndSized) {
   for (const char* t : {"TimeAssemble", "TimeFactor", "TimeSolve", "TimeTotal"}) {
     ASSERT_TRUE(fd->GetArray(t)) << t;
     EXPECT_GE(fd->GetArray(t)->GetTuple1(0), 0.0) << t;
+  }
+  if (GetParam() == vtkShellGenerator::BARRIER) {  // issue 9: the descent's figures
+    ASSERT_TRUE(fd->GetArray("BarrierIterations") && fd->GetArray("EnergyStart") && fd->GetArray("EnergyEnd"));
+    EXPECT_GE(fd->GetArray("BarrierIterations")->GetTuple1(0), 1.0);
+    EXPECT_LE(fd->GetArray("EnergyEnd")->GetTuple1(0), fd->GetArray("EnergyStart")->GetTuple1(0));
+  } else {
+    EXPECT_EQ(fd->GetArray("BarrierIterations"), nullptr);
   }
 
   // Port 1 is the top layer with the base connectivity.
@@ -143,7 +150,7 @@ TEST_P(ShellGeneratorMethods, OutputContractIsPresentAndSized) {
   EXPECT_EQ(rec.progress.back(), 1.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllMethods, ShellGeneratorMethods, ::testing::Values(0, 1, 2, 3));
+INSTANTIATE_TEST_SUITE_P(AllMethods, ShellGeneratorMethods, ::testing::Values(0, 1, 2, 3, 4));
 
 TEST(ShellGenerator, PlanarPatchUvShellIsExactlyVPlusHN) {
   const TriMesh m = make_planar_patch(4, 3);  // has per-corner UVs: texture space auto -> uv
@@ -172,16 +179,27 @@ TEST(ShellGenerator, ConstantHeightArrayEqualsTheGlobalHeight) {
   h->SetNumberOfTuples(m.num_vertices());
   h->Fill(0.2);
   p->GetPointData()->AddArray(h);
-  vtkNew<vtkShellGenerator> a, b;
-  for (vtkShellGenerator* gen : {a.Get(), b.Get()}) {
+  vtkNew<vtkShellGenerator> a, b, c;
+  for (vtkShellGenerator* gen : {a.Get(), b.Get(), c.Get()}) {
     gen->SetInputData(p);
     gen->SetMethod(vtkShellGenerator::DISTANCE_GRADIENT);
     gen->HeightIsFractionOff();
     gen->SetHeight(0.2);
   }
   b->SetHeightArrayName("thickness");
+  c->SetHeightArrayName("None");  // the plugin's "no array" choice: the global height
   a->Update();
   b->Update();
+  c->Update();
+  ASSERT_EQ(a->GetOutput()->GetNumberOfPoints(), c->GetOutput()->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < a->GetOutput()->GetNumberOfPoints(); ++i) {
+    double x[3], y[3];
+    a->GetOutput()->GetPoint(i, x);
+    c->GetOutput()->GetPoint(i, y);
+    EXPECT_EQ(x[0], y[0]);
+    EXPECT_EQ(x[1], y[1]);
+    EXPECT_EQ(x[2], y[2]);
+  }
   ASSERT_EQ(a->GetOutput()->GetNumberOfPoints(), b->GetOutput()->GetNumberOfPoints());
   for (vtkIdType i = 0; i < a->GetOutput()->GetNumberOfPoints(); ++i) {
     double x[3], y[3];
@@ -289,7 +307,8 @@ TEST(ShellGenerator, PropertiesClampAndPrint) {
   EXPECT_TRUE(gen->GetHeightIsFraction());
   std::ostringstream os;
   gen->Print(os);
-  for (const char* p : {"Method", "Height", "HeightIsFraction", "HeightArrayName", "Layers", "TextureSpace"})
+  for (const char* p : {"Method", "Height", "HeightIsFraction", "HeightArrayName", "Layers", "TextureSpace",
+                        "PreventIntersections", "BarrierIterations", "BarrierTolerance"})
     EXPECT_NE(os.str().find(p), std::string::npos) << p;
 }
 

@@ -28,8 +28,9 @@
           <Entry value="1" text="Poisson, literal least squares"/>
           <Entry value="2" text="Normal offset (Cohen et al. 1996)"/>
           <Entry value="3" text="Distance gradient (Peng et al. 2004)"/>
+          <Entry value="4" text="Barrier (inversion-free, full thickness)"/>
         </EnumerationDomain>
-        <Documentation>How the offset surface is built. Poisson offsets every triangle on its own and stitches the detached prisms by one sparse solve; the literal least-squares reading solves the paper's rectangular system; normal moves each vertex along its angle-weighted normal; distance gradient flows each vertex along the gradient of the distance to the surface.</Documentation>
+        <Documentation>How the offset surface is built. Poisson offsets every triangle on its own and stitches the detached prisms by one sparse solve; the literal least-squares reading solves the paper's rectangular system; normal moves each vertex along its angle-weighted normal; distance gradient flows each vertex along the gradient of the distance to the surface; barrier starts from a thin valid extrusion and descends an energy that never lets a tet invert, certified free of self-intersections.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Height" command="SetHeight" number_of_elements="1" default_values="0.1">
         <DoubleRangeDomain name="range" min="0" max="1"/>
@@ -40,13 +41,31 @@
         <Documentation>Read Height (and the height array) as a fraction of the bounding-box diagonal instead of an absolute length.</Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="HeightArrayName" command="SetHeightArrayName" number_of_elements="1" default_values="" label="Height Array">
-        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array" none_string="None (global Height)">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array" none_string="None">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
         <Documentation>A point array of the input giving a height per vertex (variable thickness), read like Height. None uses the global Height.</Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="PreventIntersections" command="SetPreventIntersections" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Detect self-intersections and inverted tets exactly and lower the height only where they occur, stepping back toward the requested height as far as validity allows. The height reached is in the AchievedHeight arrays.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="BarrierIterations" command="SetBarrierIterations" number_of_elements="1" default_values="60">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>Barrier method only: the number of descent iterations in all.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="4"/>
+        </Hints>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="BarrierTolerance" command="SetBarrierTolerance" number_of_elements="1" default_values="1e-05">
+        <DoubleRangeDomain name="range" min="0" max="0.01"/>
+        <Documentation>Barrier method only: the descent stops when one step lowers the energy by less than this fraction of it.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="4"/>
+        </Hints>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Layers" command="SetLayers" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="1" max="16"/>
         <Documentation>Number k of stacked layers; the shell has 3 k F tets for F triangles.</Documentation>
