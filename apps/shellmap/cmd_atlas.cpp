@@ -1,0 +1,106 @@
+// shellmap atlas MESH -o OUT.obj [--max-stretch S] [--max-charts N] [--json]: a texture
+// atlas for any mesh (issue 10, core/texture_atlas.h): disk charts flattened by LSCM,
+// split until their normalized 2D L2 stretch meets S, packed into [0, 1]^2 with a gutter;
+// the mesh is written with per-corner UVs (seams kept), atomically.
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli_options.h"
+#include "command.h"
+#include "core/texture_atlas.h"
+#include "readers/read_mesh.h"
+
+namespace shellmap {
+
+namespace {
+
+int run_atlas(const Args& args) {
+  const shellmaps::TextureAtlasOptions defaults;
+  po::options_description opts("atlas options");
+  opts.add_options()("output,o", po::value<std::string>(), "output mesh with per-corner UVs (.obj, or .vtp with CornerUV)")(
+      "max-stretch", po::value<double>()->default_value(defaults.max_stretch),
+      "split charts whose normalized 2D L2 stretch (Sander 2001) exceeds this (>= 1)")(
+      "max-charts", po::value<int>()->default_value(defaults.max_charts), "stop splitting at this many charts (0: no limit)")(
+      "max-normal-deviation", po::value<double>()->default_value(defaults.max_normal_deviation_deg),
+      "degrees: initial charts grow while a face's normal is this close to the chart's mean normal")(
+      "gutter", po::value<double>()->default_value(defaults.gutter), "gap between charts, fraction of the square's side")(
+      "no-rotate", "do not rotate charts to their minimal bounding box")("json", "print one JSON object instead of text");
+  po::options_description hidden;
+  hidden.add_options()("mesh", po::value<std::string>(), "input mesh");
+  po::positional_options_description pos;
+  pos.add("mesh", 1);
+  ParsedOptions p = parse_options(
+      args, "atlas",
+      "MESH -o OUT.obj [--max-stretch S] [--max-charts N] [--json]\n\nA texture atlas for any manifold, oriented "
+      "mesh: charts by region growing on normals cut into disks, each flattened by LSCM and split while its "
+      "normalized 2D L2 stretch exceeds S, then scaled to one texel density and packed into [0,1]^2. Existing UVs "
+      "are replaced.",
+      opts, pos, hidden);
+  if (p.help) return 0;
+  if (!p.vm.count("mesh")) throw UsageError("no mesh file given");
+  if (!p.vm.count("output")) throw UsageError("no output file given (-o OUT.obj)");
+  const std::string path = p.vm["mesh"].as<std::string>();
+  const std::string out = p.vm["output"].as<std::string>();
+  shellmaps::TextureAtlasOptions o;
+  o.max_stretch = p.vm["max-stretch"].as<double>();
+  o.max_charts = p.vm["max-charts"].as<int>();
+  o.max_normal_deviation_deg = p.vm["max-normal-deviation"].as<double>();
+  o.gutter = p.vm["gutter"].as<double>();
+  o.rotate_charts = p.vm.count("no-rotate") == 0;
+  if (!(o.max_stretch >= 1.0)) throw UsageError("--max-stretch must be >= 1, got " + std::to_string(o.max_stretch));
+  if (o.max_charts < 0) throw UsageError("--max-charts must be >= 0, got " + std::to_string(o.max_charts));
+  if (!(o.max_normal_deviation_deg > 0 && o.max_normal_deviation_deg <= 180))
+    throw UsageError("--max-normal-deviation must be in (0, 180] degrees");
+  if (!(o.gutter >= 0 && o.gutter < 0.1)) throw UsageError("--gutter must be in [0, 0.1)");
+  const std::string ext = std::filesystem::path(out).extension().string();
+  if (ext != ".obj" && ext != ".OBJ" && ext != ".vtp" && ext != ".VTP")
+    throw UsageError("the output must be .obj or .vtp (formats that keep per-corner UVs), got '" + out + "'");
+
+  shellmaps::TriMesh mesh;
+  std::vector<std::string> warnings;
+  shellmaps::Status st = shellmaps::read_mesh(path, mesh, &warnings);
+  if (!st.ok()) throw InputError(st.message);
+  const shellmaps::TextureAtlas a = shellmaps::compute_texture_atlas(mesh, o);
+  if (!a.status.ok()) throw InputError(path + ": " + a.status.message);
+  mesh.UV = a.uv;
+  st = shellmaps::write_mesh(out, mesh);
+  if (!st.ok()) throw InputError(st.message);
+
+  if (p.vm.count("json")) {
+    nlohmann::json j;
+    j["file"] = path;
+    j["output"] = out;
+    j["faces"] = mesh.num_faces();
+    j["charts"] = a.charts;
+    j["L2_stretch_2d"] = a.l2_stretch_2d;
+    j["Linf_stretch_2d"] = a.linf_stretch_2d;
+    j["max_chart_L2_stretch_2d"] = a.max_chart_l2;
+    j["packing_efficiency"] = a.packing_efficiency;
+    j["stretch_splits"] = a.stretch_splits;
+    j["validity_splits"] = a.validity_splits;
+    j["time_s"] = a.time_s;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    char line[160];
+    std::cout << path << " -> " << out << "\n";
+    std::snprintf(line, sizeof line, "  charts              %d\n  L2 stretch 2D       %.6f\n  Linf stretch 2D     %.6f\n",
+                  a.charts, a.l2_stretch_2d, a.linf_stretch_2d);
+    std::cout << line;
+    std::snprintf(line, sizeof line, "  packing efficiency  %.4f\n  time                %.3f s\n", a.packing_efficiency,
+                  a.time_s);
+    std::cout << line;
+  }
+  return 0;
+}
+
+}  // namespace
+
+SHELLMAP_COMMAND("atlas", "texture atlas of any mesh: charts, LSCM, stretch-driven splits, packing (.obj with UVs)",
+                 run_atlas);
+
+}  // namespace shellmap
