@@ -132,6 +132,7 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   const bool uv = this->TextureSpace == TEXTURE_UV || (this->TextureSpace == TEXTURE_AUTO && mesh.has_uv());
   options.texture = uv ? shellmaps::TextureSpaceKind::UV : shellmaps::TextureSpaceKind::Intrinsic;
   if (this->TextureSpace == TEXTURE_LSCM) options.texture = shellmaps::TextureSpaceKind::LSCM;
+  if (this->TextureSpace == TEXTURE_ATLAS) options.texture = shellmaps::TextureSpaceKind::Atlas;
   this->UpdateProgress(0.05);
   if (this->CheckAbort()) return 1;
 

@@ -27,7 +27,8 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum MethodType { POISSON = 0, POISSON_LSQ = 1, NORMAL = 2, DISTANCE_GRADIENT = 3, BARRIER = 4 };
-  enum TextureSpaceType { TEXTURE_AUTO = -1, TEXTURE_INTRINSIC = 0, TEXTURE_UV = 1, TEXTURE_LSCM = 2 };
+  enum TextureSpaceType { TEXTURE_AUTO = -1, TEXTURE_INTRINSIC = 0, TEXTURE_UV = 1, TEXTURE_LSCM = 2,
+                          TEXTURE_ATLAS = 3 };
 
   // The offset method (spec §3-§4): 0 poisson (default), 1 poisson-lsq, 2 normal,
   // 3 distance-gradient, 4 barrier (issue 9: inversion-free descent, certified valid).
@@ -55,8 +56,9 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
 
   // Texture space: -1 auto (uv when the input has UVs, else intrinsic; default),
   // 0 intrinsic (detached right prisms), 1 uv (fails when the input has none), 2 lscm (a
-  // least-squares conformal chart computed from the geometry, core/lscm.h; disk-shaped inputs only).
-  vtkSetClampMacro(TextureSpace, int, -1, 2);
+  // least-squares conformal chart computed from the geometry, core/lscm.h; disk-shaped inputs only),
+  // 3 atlas (a multi-chart texture atlas computed from the geometry, core/texture_atlas.h; any mesh).
+  vtkSetClampMacro(TextureSpace, int, -1, 3);
   vtkGetMacro(TextureSpace, int);
 
   // Spec §5: detect self-intersections and inverted tets exactly and lower the height only

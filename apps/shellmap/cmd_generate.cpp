@@ -80,7 +80,7 @@ int run_generate(const Args& args) {
       "layers", po::value<int>()->default_value(1), "number of layers k >= 1")(
       "height-array", po::value<std::string>(),
       "per-vertex height: a point array of a .vtp/.vtk input (read like --height / --height-fraction)")(
-      "texture", po::value<std::string>(), "texture space: intrinsic | uv | lscm (default: uv when the mesh has UVs)")(
+      "texture", po::value<std::string>(), "texture space: intrinsic | uv | lscm | atlas (default: uv when the mesh has UVs)")(
       "offset-surface", po::value<std::string>(), "also write the offset surface S' (.vtp .obj .off .ply)")(
       "iterations", po::value<int>()->default_value(60), "method barrier: descent iterations in all (>= 1)")(
       "tolerance", po::value<double>()->default_value(1e-5),
@@ -117,7 +117,8 @@ int run_generate(const Args& args) {
     if (t == "intrinsic") req.texture = vtkShellGenerator::TEXTURE_INTRINSIC;
     else if (t == "uv") req.texture = vtkShellGenerator::TEXTURE_UV;
     else if (t == "lscm") req.texture = vtkShellGenerator::TEXTURE_LSCM;
-    else throw UsageError("unknown texture space '" + t + "' (intrinsic, uv or lscm)");
+    else if (t == "atlas") req.texture = vtkShellGenerator::TEXTURE_ATLAS;
+    else throw UsageError("unknown texture space '" + t + "' (intrinsic, uv, lscm or atlas)");
   }
   req.prevent_intersections = vm.count("no-prevent-intersections") == 0;
   req.iterations = vm["iterations"].as<int>();

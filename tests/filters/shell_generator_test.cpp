@@ -301,7 +301,7 @@ TEST(ShellGenerator, PropertiesClampAndPrint) {
   gen->SetLayers(0);
   EXPECT_EQ(gen->GetLayers(), 1);
   gen->SetTextureSpace(7);
-  EXPECT_EQ(gen->GetTextureSpace(), vtkShellGenerator::TEXTURE_LSCM);  // the largest kind
+  EXPECT_EQ(gen->GetTextureSpace(), vtkShellGenerator::TEXTURE_ATLAS);  // the largest kind
   gen->SetHeight(-1);
   EXPECT_EQ(gen->GetHeight(), 0.0);
   EXPECT_TRUE(gen->GetHeightIsFraction());
