@@ -1,0 +1,188 @@
+// shellmap map SHELL.vtu TEXTURE -o OUT [--tile-size S] [--edge-tolerance T] [--no-subdivide]
+// [--inverse] [--json]: the shell map at work (spec §8) through vtkShellMapper. Forward: TEXTURE
+// is a tile in its own units over [0,1]^2 x [0,1] (a mesh file: .vtp .vtu .vtk .obj .off .ply
+// .stl), laid out over the UV domain (once, or in copies of side S), its long edges split, and
+// mapped into the shell. --inverse: TEXTURE lies in shell space and is mapped to texture space.
+// Exit 0 on success (points outside the shell are counted, not an error), 2 on bad input with
+// nothing written.
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "atomic_write.h"
+#include "cli_options.h"
+#include "command.h"
+#include "filters/vtkShellMapper.h"
+#include "progress_bar.h"
+#include "readers/read_mesh.h"
+#include "readers/trimesh_polydata.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkPointSet.h"
+#include "vtkPolyData.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLUnstructuredGridReader.h"
+
+namespace shellmap {
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+// The geometry of TEXTURE: .vtp / .vtu with their arrays through VTK's XML readers, other mesh
+// formats through read_mesh (positions and triangles).
+vtkSmartPointer<vtkPointSet> read_geometry(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");
+  const std::string ext = lower_extension(path);
+  if (ext == ".vtp" || ext == ".vtu") {
+    vtkSmartPointer<vtkPointSet> out;
+    if (ext == ".vtp") {
+      vtkNew<vtkXMLPolyDataReader> r;
+      if (!r->CanReadFile(path.c_str())) throw InputError(path + ": not a VTK XML polydata file (.vtp)");
+      r->SetFileName(path.c_str());
+      r->Update();
+      if (r->GetErrorCode() != 0 || !r->GetOutput()) throw InputError(path + ": could not be read as a .vtp file");
+      out = r->GetOutput();
+    } else {
+      vtkNew<vtkXMLUnstructuredGridReader> r;
+      if (!r->CanReadFile(path.c_str())) throw InputError(path + ": not a VTK XML unstructured grid (.vtu)");
+      r->SetFileName(path.c_str());
+      r->Update();
+      if (r->GetErrorCode() != 0 || !r->GetOutput()) throw InputError(path + ": could not be read as a .vtu file");
+      out = r->GetOutput();
+    }
+    if (out->GetNumberOfPoints() == 0) throw InputError(path + ": no points");
+    return out;
+  }
+  shellmaps::TriMesh mesh;
+  const shellmaps::Status st = shellmaps::read_mesh(path, mesh);
+  if (!st.ok()) throw InputError(st.message);
+  return shellmaps::trimesh_to_polydata(mesh);
+}
+
+long long field_count(vtkDataObject* d, const char* name) {
+  vtkDataArray* a = d->GetFieldData()->GetArray(name);
+  return a && a->GetNumberOfTuples() > 0 ? static_cast<long long>(a->GetTuple1(0)) : -1;
+}
+
+int run_map(const Args& args) {
+  po::options_description opts("map options");
+  opts.add_options()("output,o", po::value<std::string>(), "output file (.vtp for surfaces, .vtu for grids)")(
+      "tile-size", po::value<double>()->default_value(0.0), "UV side of one tile copy (0: place the tile once)")(
+      "edge-tolerance", po::value<double>()->default_value(0.0),
+      "longest texture-space edge after subdivision (0: the median texture-tet edge)")(
+      "no-subdivide", "do not split long edges")("inverse", "map shell space -> texture space")(
+      "json", "print one JSON object instead of text")("threads", po::value<int>()->default_value(0),
+                                                        "threads (0: all cores)")("quiet,q", "no progress bar");
+  po::options_description hidden;
+  hidden.add_options()("shell", po::value<std::string>(), "shell grid")("texture", po::value<std::string>(),
+                                                                        "geometry");
+  po::positional_options_description pos;
+  pos.add("shell", 1).add("texture", 1);
+  ParsedOptions p = parse_options(
+      args, "map",
+      "SHELL.vtu TEXTURE -o OUT.vtp [--tile-size S] [--inverse] [--json]\n\nThe shell map (spec §8). Forward: "
+      "TEXTURE is a tile over [0,1]^2 x [0,1] in its own units, laid out over the UV domain (once, or in copies "
+      "of side S), w scaled to the texture height, long edges split, mapped into the shell. --inverse: TEXTURE "
+      "lies in shell space and is mapped to texture space.\nPoints in no tet are flagged (point array Outside) "
+      "and counted.",
+      opts, pos, hidden);
+  if (p.help) return 0;
+  if (!p.vm.count("shell")) throw UsageError("no shell file given");
+  if (!p.vm.count("texture")) throw UsageError("no texture geometry given");
+  if (!p.vm.count("output")) throw UsageError("no output file given (-o OUT.vtp)");
+  const std::string shell_path = p.vm["shell"].as<std::string>(), texture_path = p.vm["texture"].as<std::string>(),
+                    out_path = p.vm["output"].as<std::string>();
+  const double tile = p.vm["tile-size"].as<double>(), tol = p.vm["edge-tolerance"].as<double>();
+  if (!(tile >= 0) || !std::isfinite(tile)) throw UsageError("--tile-size must be >= 0");
+  if (!(tol >= 0) || !std::isfinite(tol)) throw UsageError("--edge-tolerance must be >= 0");
+  if (p.vm["threads"].as<int>() < 0) throw UsageError("--threads must be >= 0");
+
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!std::filesystem::is_regular_file(shell_path)) throw InputError(shell_path + ": no such file");
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  if (!reader->CanReadFile(shell_path.c_str()))
+    throw InputError(shell_path + ": not a VTK XML unstructured grid (.vtu)");
+  reader->SetFileName(shell_path.c_str());
+  reader->Update();
+  if (reader->GetErrorCode() != 0 || !reader->GetOutput() || reader->GetOutput()->GetNumberOfCells() == 0)
+    throw InputError(shell_path + ": could not be read as a shell grid (.vtu with tets)");
+  vtkSmartPointer<vtkPointSet> geometry = read_geometry(texture_path);
+  const bool grid_out = vtkUnstructuredGrid::SafeDownCast(geometry) != nullptr;
+  const std::string out_ext = lower_extension(out_path);
+  if (grid_out && out_ext != ".vtu" && out_ext != ".vtk")
+    throw UsageError("the geometry is an unstructured grid: write it to .vtu or .vtk, not '" + out_path + "'");
+  if (!grid_out && out_ext != ".vtp" && out_ext != ".vtk")
+    throw UsageError("the geometry is a surface: write it to .vtp or .vtk, not '" + out_path + "'");
+
+  vtkNew<vtkShellMapper> mapper;
+  mapper->SetInputConnection(0, reader->GetOutputPort());
+  mapper->SetInputData(1, geometry);
+  mapper->SetTileSize(tile);
+  mapper->SetEdgeTolerance(tol);
+  mapper->SetSubdivideEdges(p.vm.count("no-subdivide") == 0);
+  mapper->SetInverse(p.vm.count("inverse") > 0);
+  mapper->SetNumberOfThreads(p.vm["threads"].as<int>());
+  {
+    ProgressBar bar(mapper, "map", p.vm.count("quiet") > 0);
+    mapper->GlobalWarningDisplayOff();
+    mapper->Update();
+    mapper->GlobalWarningDisplayOn();
+  }
+  if (!mapper->GetLastErrorMessage().empty()) {
+    // Name the file the filter's "input 0" (the shell) or "input 1" (the geometry) stands for.
+    const std::string& e = mapper->GetLastErrorMessage();
+    if (e.rfind("input 0", 0) == 0) throw InputError(shell_path + ": " + e.substr(e.find(' ', 6) + 1));
+    if (e.rfind("input 1", 0) == 0) throw InputError(texture_path + ": " + e.substr(e.find(' ', 6) + 1));
+    throw InputError(e);
+  }
+  vtkDataObject* out = mapper->GetOutputDataObject(0);
+  auto* ps = vtkPointSet::SafeDownCast(out);
+  if (!ps || field_count(out, "MappedPoints") < 0) throw InputError(shell_path + ": the map failed");
+  write_dataset_atomically(out, out_path);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const long long points = ps->GetNumberOfPoints(), mapped = field_count(out, "MappedPoints"),
+                  outside = field_count(out, "OutsidePoints"), copies = field_count(out, "TileCopies");
+  if (p.vm.count("json")) {
+    nlohmann::json j;
+    j["shell"] = shell_path;
+    j["texture"] = texture_path;
+    j["output"] = out_path;
+    j["mode"] = p.vm.count("inverse") ? "inverse" : "forward";
+    j["points"] = points;
+    j["cells"] = static_cast<long long>(ps->GetNumberOfCells());
+    j["mapped"] = mapped;
+    j["outside"] = outside;
+    j["tile_copies"] = copies;
+    j["time_s"] = seconds;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "%s -> %s\n  points        %lld\n  mapped        %lld\n  outside       %lld\n  tile copies   %lld\n"
+                  "  time          %.3f s\n",
+                  texture_path.c_str(), out_path.c_str(), points, mapped, outside, copies, seconds);
+    std::cout << line;
+  }
+  return 0;
+}
+
+}  // namespace
+
+SHELLMAP_COMMAND("map", "map a geometric texture into a shell (.vtu), or shell points back (--inverse)", run_map);
+
+}  // namespace shellmap
