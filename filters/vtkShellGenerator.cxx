@@ -9,6 +9,7 @@
 
 #include "core/mesh_checks.h"
 #include "core/shell_generation.h"
+#include "gather_pieces.h"
 #include "readers/trimesh_polydata.h"
 #include "shell_array_names.h"
 #include "shell_grid.h"
@@ -17,6 +18,7 @@
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkCellData.h"
 #include "vtkObjectFactory.h"
@@ -87,7 +89,20 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
     vtkErrorMacro(<< message);
     return 0;
   };
-  if (!input || !grid_out || !surface_out) return fail("vtkShellGenerator needs a vtkPolyData input");
+  if (!grid_out || !surface_out) return fail("vtkShellGenerator needs a vtkPolyData input");
+  // 0. MPI: the solve is global, so the pieces are gathered and the shell is built on rank 0;
+  // the other ranks output empty pieces (collective: before any early return).
+  vtkSmartPointer<vtkPolyData> whole;
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetNumberOfProcesses() > 1) {
+    whole = shellmaps::gather_pieces_on_root(input, controller);
+    if (controller->GetLocalProcessId() != 0) {
+      this->UpdateProgress(1.0);
+      return 1;
+    }
+    input = whole;
+  }
+  if (!input) return fail("vtkShellGenerator needs a vtkPolyData input");
 
   // 1. Validate the parameters and convert the input (fails on non-finite points, short cells).
   const std::string height_array = this->HeightArrayName == "None" ? std::string() : this->HeightArrayName;

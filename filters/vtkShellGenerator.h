@@ -13,6 +13,10 @@
 // Bad input (non-manifold, non-orientable, degenerate face, height <= 0, bad height array)
 // fails RequestData with a vtkErrorMacro naming the face, edge or vertex; the message is
 // also kept in GetLastErrorMessage().
+// In MPI runs (pvbatch, pvserver) the generator gathers the input's pieces on rank 0 and
+// builds the whole shell there (one global solve); ranks > 0 output empty pieces. Downstream
+// figures reduced across ranks (vtkTetStretch) equal the serial ones; apply ParaView's
+// Redistribute DataSet to spread the shell over the ranks.
 #include <string>
 
 #include "shellmapsFiltersModule.h"

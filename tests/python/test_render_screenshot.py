@@ -1,0 +1,56 @@
+"""Under xvfb-run: the shell coloured by L2 stretch renders to a PNG that is not blank (the
+shell covers a good part of the view and shows more than one colour)."""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from paraview.simple import *  # noqa: F401,F403
+from paraview.vtk.vtkIOImage import vtkPNGReader
+import shellmaps_test_util as u
+
+u.load_plugin(globals())
+sphere = Sphere(ThetaResolution=40, PhiResolution=20, Radius=1.0)
+gen = ShellGenerator(Input=sphere)
+gen.Method = "Normal offset (Cohen et al. 1996)"
+gen.Height = 0.1
+stretch = TetStretch(Input=gen)
+clip = Clip(Input=stretch)  # a cut through the shell shows its thickness
+clip.ClipType = "Plane"
+clip.ClipType.Normal = [1.0, 0.0, 0.0]
+view = CreateView("RenderView")
+view.ViewSize = [400, 300]
+view.Background = [1.0, 1.0, 1.0]
+view.OrientationAxesVisibility = 0
+display = Show(clip, view)
+ColorBy(display, ("CELLS", "L2Stretch"))
+display.RescaleTransferFunctionToDataRange(True)
+view.CameraPosition = [4.0, 2.0, 3.0]
+view.CameraFocalPoint = [0.0, 0.0, 0.0]
+view.CameraViewUp = [0.0, 0.0, 1.0]
+view.ResetCamera()
+path = os.path.join(u.scratch("render"), "shell.png")
+if os.path.exists(path):
+    os.remove(path)
+SaveScreenshot(path, view, ImageResolution=[400, 300])
+u.check(os.path.exists(path), "screenshot written: " + path)
+
+reader = vtkPNGReader()
+reader.SetFileName(path)
+reader.Update()
+img = reader.GetOutput()
+scalars = img.GetPointData().GetScalars()
+nx, ny, _ = img.GetDimensions()
+u.check((nx, ny) == (400, 300), "image is 400 x 300")
+comps = scalars.GetNumberOfComponents()
+background = 0
+colours = set()
+for i in range(0, nx * ny, 7):
+    px = tuple(int(scalars.GetComponent(i, c)) for c in range(min(3, comps)))
+    if all(c >= 250 for c in px):
+        background += 1
+    else:
+        colours.add(tuple(c // 16 for c in px))
+samples = len(range(0, nx * ny, 7))
+covered = 1.0 - background / samples
+u.check(covered > 0.1, "the shell covers %.0f%% of the image" % (100 * covered))
+u.check(len(colours) >= 5, "%d distinct colours (stretch is not uniform)" % len(colours))
