@@ -163,7 +163,7 @@ int run_generate(const Args& args) {
 
 }  // namespace
 
-SHELLMAP_COMMAND("generate", "build the tet shell of a mesh (poisson, poisson-lsq, normal, distance-gradient)",
+SHELLMAP_COMMAND("generate", "build the tet shell of a mesh (poisson, poisson-lsq, normal, distance-gradient, barrier)",
                  run_generate);
 
 }  // namespace shellmap
