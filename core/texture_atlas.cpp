@@ -326,29 +326,43 @@ TextureAtlas compute_texture_atlas(const TriMesh& mesh, const TextureAtlasOption
     box_area += p.w * p.h;
     uv_area += p.scale * p.scale * c.area_2d;
   }
-  std::vector<int> order(static_cast<size_t>(C));
-  for (int i = 0; i < C; ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    const double ha = std::max(pl[a].w, pl[a].h), hb = std::max(pl[b].w, pl[b].h);
-    return ha != hb ? ha > hb : a < b;
-  });
-  // The smallest square side L that holds the shelves, by bisection (the gutter scales with L).
-  double lo = std::sqrt(box_area), hi = std::max(lo, 1e-300);
-  auto fits = [&](double L) { return skyline_pack(pl, order, L, options.gutter * L); };
-  for (int grow = 0; !fits(hi); ++grow) {
-    if (grow == 200) {
-      out.status = Status::Error(StatusCode::InvalidArgument, std::to_string(C) + " charts do not fit in the unit square with a gutter of " +
-                                                                 std::to_string(options.gutter) + "; lower the gutter");
-      return out;
+  // Three orders (longest side, area, shortest side; all decreasing); for each, the smallest
+  // square side L that holds the skyline by bisection (the gutter scales with L); the best wins.
+  std::vector<std::vector<int>> orders(3, std::vector<int>(static_cast<size_t>(C)));
+  for (auto& o : orders)
+    for (int i = 0; i < C; ++i) o[i] = i;
+  auto sort_by = [&](std::vector<int>& o, auto key) {
+    std::sort(o.begin(), o.end(), [&](int a, int b) { return key(a) != key(b) ? key(a) > key(b) : a < b; });
+  };
+  sort_by(orders[0], [&](int i) { return std::max(pl[i].w, pl[i].h); });
+  sort_by(orders[1], [&](int i) { return pl[i].w * pl[i].h; });
+  sort_by(orders[2], [&](int i) { return std::min(pl[i].w, pl[i].h); });
+  double L = INFINITY;
+  size_t best_order = 0;
+  for (size_t k = 0; k < orders.size(); ++k) {
+    auto fits = [&](double side) { return skyline_pack(pl, orders[k], side, options.gutter * side); };
+    double lo = std::sqrt(box_area), hi = std::max(lo, 1e-300);
+    int grow = 0;
+    while (!fits(hi) && grow < 200) {
+      hi *= 1.5;
+      ++grow;
     }
-    hi *= 1.5;
+    if (grow == 200) continue;
+    for (int it = 0; it < 40 && hi - lo > 1e-6 * hi; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (fits(mid) ? hi : lo) = mid;
+    }
+    if (hi < L) {
+      L = hi;
+      best_order = k;
+    }
   }
-  for (int it = 0; it < 40 && hi - lo > 1e-6 * hi; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (fits(mid) ? hi : lo) = mid;
+  if (!std::isfinite(L)) {
+    out.status = Status::Error(StatusCode::InvalidArgument, std::to_string(C) + " charts do not fit in the unit square with a gutter of " +
+                                                               std::to_string(options.gutter) + "; lower the gutter");
+    return out;
   }
-  const double L = hi;
-  fits(L);
+  skyline_pack(pl, orders[best_order], L, options.gutter * L);
 
   out.charts = C;
   out.uv.resize(mesh.num_faces(), 6);
