@@ -108,7 +108,7 @@ struct SlabBox {
 };
 
 // Boxes covering the tet with corners c: one box per slab of the tet cut across the axis of its
-// largest extent into s = ceil(extent / smallest height) slabs (at most 32), each the box
+// largest extent into s = ceil(extent / (2 * smallest height)) slabs (at most 16), each the box
 // of the tet's part in the slab (corners inside it and edge crossings of its two planes), all
 // padded so that a point with coordinates >= -eps is never missed.
 std::vector<SlabBox> slab_boxes(const double* c, double eps) {
@@ -136,7 +136,7 @@ std::vector<SlabBox> slab_boxes(const double* c, double eps) {
     amax = std::max(amax, std::sqrt(x * x + y * y + z * z));  // twice the area
   }
   const double height = amax > 0 ? v6 / amax : extent;  // (6V) / (2A) = 3V / A
-  const int slabs = static_cast<int>(std::min(32.0, std::max(1.0, std::ceil(extent / height))));
+  const int slabs = static_cast<int>(std::min(16.0, std::max(1.0, std::ceil(extent / (2.0 * height)))));
   std::vector<SlabBox> out;
   out.reserve(slabs);
   static const int edges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};

@@ -1,6 +1,6 @@
 #pragma once
 // Point location in a set of tetrahedra (spec §8): a bounding-box hierarchy over tets given
-// by their 4 corner points (a long thin tet is covered by the boxes of up to 32 slabs of it,
+// by their 4 corner points (a long thin tet is covered by the boxes of up to 16 slabs of it,
 // as shell tets span the shell's height over a small base triangle), answering "which tet contains p, with which barycentric
 // coordinates" for arrays of points in parallel. Used over the texture tets
 // (Shell::texture_corners, forward map) and over the shell tets (Shell::X / T, inverse map).
