@@ -125,7 +125,7 @@ TEST(atlas, MaxChartsAndMaxStretchSteerTheSplitting) {
   EXPECT_GE(capped, loose);
 }
 
-TEST(atlas, BadInputExitsTwoAndWritesNothing) {
+TEST(atlas, BadInputFilesExitTwoAndWriteNothing) {
   const fs::path dir = shellmaps::test::scratch_dir("atlas_bad");
   const fs::path out = dir / "out.obj";
   // A non-manifold mesh: three triangles on one edge.
@@ -141,7 +141,14 @@ TEST(atlas, BadInputExitsTwoAndWritesNothing) {
   r = run_command(kExe + " atlas " + quoted((dir / "missing.obj").string()) + " -o " + quoted(out.string()), dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("missing.obj"), std::string::npos) << r.err;
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+TEST(atlas, BadOptionsExitTwoAndWriteNothing) {
+  const fs::path dir = shellmaps::test::scratch_dir("atlas_bad_options");
+  const fs::path out = dir / "out.obj";
   const fs::path in = make_mesh("icosphere", dir);
+  shellmaps::test::CommandResult r;
   for (const std::string bad : {"--max-stretch 0.5", "--max-charts -3", "--gutter 0.5", "--max-normal-deviation 0"}) {
     r = run_command(kExe + " atlas " + quoted(in.string()) + " -o " + quoted(out.string()) + " " + bad, dir);
     EXPECT_EQ(r.exit_code, 2) << bad;
@@ -155,6 +162,25 @@ TEST(atlas, BadInputExitsTwoAndWritesNothing) {
   EXPECT_EQ(r.exit_code, 2);
   // Nothing half-written anywhere in the folder.
   for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+TEST(atlas, GenerateWithTextureAtlasGivesAClosedMeshAUVTextureSpace) {
+  const fs::path dir = shellmaps::test::scratch_dir("atlas_generate");
+  const fs::path in = make_mesh("torus", dir), shell = dir / "shell.vtu";
+  auto r = run_command(kExe + " generate " + quoted(in.string()) + " -o " + quoted(shell.string()) +
+                           " --texture atlas --method poisson --height-fraction 0.02 --json -q",
+                       dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["texture_space"], "atlas");
+  EXPECT_EQ(j["inverted_tets"], 0);
+  EXPECT_TRUE(fs::exists(shell));
+  // 'lscm' refuses the same closed mesh; 'atlas' is what makes it work.
+  r = run_command(kExe + " generate " + quoted(in.string()) + " -o " + quoted((dir / "lscm.vtu").string()) +
+                      " --texture lscm -q",
+                  dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir / "lscm.vtu"));
 }
 
 }  // namespace
