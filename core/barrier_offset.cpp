@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 
@@ -25,12 +26,13 @@ const char* to_string(BarrierEnergy e) {
   switch (e) {
     case BarrierEnergy::ArapInverse: return "arap";
     case BarrierEnergy::SymmetricDirichlet: return "symmetric-dirichlet";
+    case BarrierEnergy::Conformal: return "conformal";
   }
   return "unknown";
 }
 
 bool parse_barrier_energy(const std::string& s, BarrierEnergy& e) {
-  for (BarrierEnergy c : {BarrierEnergy::ArapInverse, BarrierEnergy::SymmetricDirichlet})
+  for (BarrierEnergy c : {BarrierEnergy::ArapInverse, BarrierEnergy::SymmetricDirichlet, BarrierEnergy::Conformal})
     if (s == to_string(c)) {
       e = c;
       return true;
@@ -44,19 +46,57 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The per-tet energy as a function of the singular values of J, and its derivative.
+// The per-tet energy as a function of the singular values s of J, with its gradient and
+// Hessian in s (a full 3x3 for the conformal energy, diagonal for the separable ones).
 struct Density {
   BarrierEnergy kind;
   double w;
-  double phi(double s) const {
+  static double phi1(BarrierEnergy kind, double w, double s) {
     if (kind == BarrierEnergy::ArapInverse) return (s - 1) * (s - 1) + w * (1 / s - 1) * (1 / s - 1);
     return s * s + 1 / (s * s);
   }
-  double dphi(double s) const {
+  static double dphi1(BarrierEnergy kind, double w, double s) {
     if (kind == BarrierEnergy::ArapInverse) return 2 * (s - 1) - 2 * w * (1 / s - 1) / (s * s);
     return 2 * s - 2 / (s * s * s);
   }
-  double floor() const { return kind == BarrierEnergy::ArapInverse ? 0.0 : 6.0; }
+  static double d2phi1(BarrierEnergy kind, double w, double s) {
+    if (kind == BarrierEnergy::ArapInverse) return 2 + 2 * w * (3 / (s * s * s * s) - 2 / (s * s * s));
+    return 2 + 6 / (s * s * s * s);
+  }
+  double value(const double* s) const {
+    if (kind == BarrierEnergy::Conformal) {
+      const double S = s[0] * s[0] + s[1] * s[1] + s[2] * s[2], D = s[0] * s[1] * s[2];
+      return S / (3 * std::cbrt(D * D)) + w * (D + 1 / D - 2);
+    }
+    return phi1(kind, w, s[0]) + phi1(kind, w, s[1]) + phi1(kind, w, s[2]);
+  }
+  void grad(const double* s, double* g) const {
+    if (kind == BarrierEnergy::Conformal) {
+      const double S = s[0] * s[0] + s[1] * s[1] + s[2] * s[2], D = s[0] * s[1] * s[2];
+      const double c = 1 / std::cbrt(D * D), fp = w * (1 - 1 / (D * D));
+      for (int i = 0; i < 3; ++i) g[i] = (2.0 / 3.0) * c * (s[i] - S / (3 * s[i])) + fp * D / s[i];
+      return;
+    }
+    for (int i = 0; i < 3; ++i) g[i] = dphi1(kind, w, s[i]);
+  }
+  void hess(const double* s, Eigen::Matrix3d& H) const {
+    H.setZero();
+    if (kind == BarrierEnergy::Conformal) {
+      const double S = s[0] * s[0] + s[1] * s[1] + s[2] * s[2], D = s[0] * s[1] * s[2];
+      const double c = 1 / std::cbrt(D * D), fp = w * (1 - 1 / (D * D)), fpp = 2 * w / (D * D * D);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          double v = -(2 / (3 * s[j])) * (s[i] - S / (3 * s[i])) - 2 * s[j] / (3 * s[i]);
+          if (i == j) v += 1 + S / (3 * s[i] * s[i]);
+          H(i, j) = (2.0 / 3.0) * c * v + fpp * D * D / (s[i] * s[j]) + (i == j ? 0.0 : fp * D / (s[i] * s[j]));
+        }
+      return;
+    }
+    for (int i = 0; i < 3; ++i) H(i, i) = d2phi1(kind, w, s[i]);
+  }
+  double floor() const {
+    return kind == BarrierEnergy::ArapInverse ? 0.0 : kind == BarrierEnergy::Conformal ? 1.0 : 6.0;
+  }
 };
 
 Eigen::Matrix3d edge_matrix(const MatrixX3d& X, const MatrixX4i& T, Eigen::Index t) {
@@ -119,7 +159,7 @@ class BarrierProblem {
           acc = kInf;
           break;
         }
-        acc += vol_[t] * (density_.phi(g[0]) + density_.phi(g[1]) + density_.phi(g[2]));
+        acc += vol_[t] * density_.value(g);
       }
       part[b] = acc;
     });
@@ -138,8 +178,9 @@ class BarrierProblem {
         const Eigen::Matrix3d J = edge_matrix(X, shell_.T, t) * pinv_[t];
         Eigen::JacobiSVD<Eigen::Matrix3d> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
         const Eigen::Vector3d sv = svd.singularValues();
+        double sg[3] = {std::max(sv[0], 1e-300), std::max(sv[1], 1e-300), std::max(sv[2], 1e-300)};
         Eigen::Vector3d ds;
-        for (int i = 0; i < 3; ++i) ds[i] = density_.dphi(std::max(sv[i], 1e-300));
+        density_.grad(sg, ds.data());
         // dE/dJ = U diag(phi'(sigma)) V^T; dE/dQ = |T| dE/dJ P^-T.
         dq[t] = vol_[t] * (svd.matrixU() * ds.asDiagonal() * svd.matrixV().transpose()) * pinv_[t].transpose();
       }
@@ -156,6 +197,67 @@ class BarrierProblem {
       }
     }
   }
+
+
+  // Projected Newton (issue 9): the Hessian of the energy over the offset-layer coordinates
+  // (3 k n unknowns, row 3 u + c for unknown vertex u = id - n and coordinate c), with every
+  // per-tet Hessian made positive semidefinite through the analytic eigensystem of an isotropic
+  // energy of the singular values (3 scaling modes u_i v_i^T with eigenvalue phi''(s_i); per pair
+  // i < j a twist (u_i v_j^T - u_j v_i^T) / sqrt 2 with (phi'_i + phi'_j) / (s_i + s_j) and a flip
+  // (u_i v_j^T + u_j v_i^T) / sqrt 2 with (phi'_i - phi'_j) / (s_i - s_j); negative ones clamped
+  // to 0). The sparsity pattern (3x3 blocks of the vertex adjacency of the tets, both
+  // triangles) is built once, so the symbolic factorization is reused.
+  const SparseMatrixL& hessian_pattern() {
+    if (H_.rows() == 0) build_pattern();
+    return H_;
+  }
+
+  // Fills the gradient G (k n x 3) and the values of H (pattern of hessian_pattern()).
+  void newton_system(const MatrixX3d& X, Eigen::MatrixXd& G) {
+    if (H_.rows() == 0) build_pattern();
+    const Eigen::Index nt = shell_.T.rows();
+    const int n = shell_.base_vertices;
+    G.setZero(static_cast<Eigen::Index>(shell_.layers) * n, 3);
+    double* val = H_.valuePtr();
+    std::fill(val, val + H_.nonZeros(), 0.0);
+    const long long chunk = 8192;
+    std::vector<Eigen::Matrix<double, 12, 12>> hl(static_cast<size_t>(std::min<long long>(chunk, nt)));
+    std::vector<Eigen::Matrix<double, 12, 1>> gl(hl.size());
+    for (long long c0 = 0; c0 < nt; c0 += chunk) {
+      const long long c1 = std::min<long long>(nt, c0 + chunk);
+      parallel_for_blocks(c1 - c0, 512, threads_, [&](long long, long long s, long long e) {
+        for (long long i = s; i < e; ++i) local_system(X, c0 + i, hl[i], gl[i]);
+      });
+      for (long long t = c0; t < c1; ++t) {
+        const Eigen::Matrix<double, 12, 12>& Ht = hl[t - c0];
+        const Eigen::Matrix<double, 12, 1>& gt = gl[t - c0];
+        for (int a = 0; a < 4; ++a) {
+          const int ua = shell_.T(t, a) - n;
+          if (ua < 0) continue;
+          for (int c = 0; c < 3; ++c) G(ua, c) += gt[3 * a + c];
+          for (int b = 0; b < 4; ++b) {
+            if (shell_.T(t, b) < n) continue;
+            const std::int64_t* o = &off_[static_cast<size_t>(t) * 48 + (a * 4 + b) * 3];
+            for (int d = 0; d < 3; ++d)
+              for (int c = 0; c < 3; ++c) val[o[d] + c] += Ht(3 * a + c, 3 * b + d);
+          }
+        }
+      }
+    }
+  }
+
+  // Adds mu to the diagonal of H.
+  void add_diagonal(double mu) {
+    double* val = H_.valuePtr();
+    for (std::int64_t p : diag_) val[p] += mu;
+  }
+  double mean_diagonal() const {
+    const double* val = H_.valuePtr();
+    double s = 0;
+    for (std::int64_t p : diag_) s += val[p];
+    return diag_.empty() ? 0.0 : s / static_cast<double>(diag_.size());
+  }
+  const SparseMatrixL& hessian() const { return H_; }
 
   // Largest a > 0 with every tet positive on [0, a) along X + a dX (per-tet cubic).
   double max_step(const MatrixX3d& X, const MatrixX3d& dX) const {
@@ -189,6 +291,106 @@ class BarrierProblem {
   std::vector<Eigen::Matrix3d> pinv_;
   std::vector<double> vol_;
   double volume_ = 0;
+
+  // Per-tet gradient and PSD-projected Hessian over its 12 corner coordinates (3 a + c).
+  void local_system(const MatrixX3d& X, Eigen::Index t, Eigen::Matrix<double, 12, 12>& H,
+                    Eigen::Matrix<double, 12, 1>& g) const {
+    const Eigen::Matrix3d& D = pinv_[t];
+    Eigen::Matrix<double, 3, 4> B;  // J = sum_a x_a B.col(a)^T
+    for (int j = 0; j < 3; ++j) B.col(j + 1) = D.row(j).transpose();
+    B.col(0) = -(B.col(1) + B.col(2) + B.col(3));
+    const Eigen::Matrix3d J = edge_matrix(X, shell_.T, t) * D;
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::Vector3d sv = svd.singularValues().cwiseMax(1e-300);
+    const Eigen::Matrix3d& U = svd.matrixU();
+    const Eigen::Matrix3d& V = svd.matrixV();
+    double sg[3] = {sv[0], sv[1], sv[2]}, d1[3];
+    density_.grad(sg, d1);
+    Eigen::Matrix3d Hs;
+    density_.hess(sg, Hs);
+    const Eigen::Matrix3d GJ = U * Eigen::Vector3d(d1[0], d1[1], d1[2]).asDiagonal() * V.transpose();
+    for (int a = 0; a < 4; ++a) g.segment<3>(3 * a) = vol_[t] * (GJ * B.col(a));
+    H.setZero();
+    auto add_mode = [&](const Eigen::Matrix3d& M, double lambda) {
+      if (!(lambda > 0)) return;
+      Eigen::Matrix<double, 12, 1> w;
+      for (int a = 0; a < 4; ++a) w.segment<3>(3 * a) = M * B.col(a);
+      H.noalias() += (vol_[t] * lambda) * (w * w.transpose());
+    };
+    // Scaling modes: eigenvectors q of the Hessian in s give U diag(q) V^T.
+    if (density_.kind == BarrierEnergy::Conformal) {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(Hs);
+      for (int m = 0; m < 3; ++m)
+        add_mode(U * es.eigenvectors().col(m).asDiagonal() * V.transpose(), es.eigenvalues()[m]);
+    } else {
+      for (int i = 0; i < 3; ++i) add_mode(U.col(i) * V.col(i).transpose(), Hs(i, i));
+    }
+    const double r2 = std::sqrt(0.5);
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 3; ++j) {
+        const Eigen::Matrix3d A = U.col(i) * V.col(j).transpose(), Bm = U.col(j) * V.col(i).transpose();
+        add_mode(r2 * (A - Bm), (d1[i] + d1[j]) / (sv[i] + sv[j]));
+        const double gap = sv[i] - sv[j];
+        const double flip = std::abs(gap) > 1e-7 * (sv[i] + sv[j]) ? (d1[i] - d1[j]) / gap : Hs(i, i) - Hs(i, j);
+        add_mode(r2 * (A + Bm), flip);
+      }
+  }
+
+  void build_pattern() {
+    const Eigen::Index nt = shell_.T.rows();
+    const int n = shell_.base_vertices;
+    const Eigen::Index nu = static_cast<Eigen::Index>(shell_.layers) * n;
+    std::vector<std::vector<int>> nb(static_cast<size_t>(nu));
+    for (Eigen::Index t = 0; t < nt; ++t)
+      for (int a = 0; a < 4; ++a) {
+        const int ua = shell_.T(t, a) - n;
+        if (ua < 0) continue;
+        for (int b = 0; b < 4; ++b) {
+          const int ub = shell_.T(t, b) - n;
+          if (ub >= 0) nb[ua].push_back(ub);
+        }
+      }
+    std::int64_t nnz = 0;
+    for (auto& v : nb) {
+      std::sort(v.begin(), v.end());
+      v.erase(std::unique(v.begin(), v.end()), v.end());
+      nnz += 9 * static_cast<std::int64_t>(v.size());
+    }
+    H_ = SparseMatrixL(3 * nu, 3 * nu);
+    H_.resizeNonZeros(nnz);
+    std::int64_t* outer = H_.outerIndexPtr();
+    std::int64_t* inner = H_.innerIndexPtr();
+    std::int64_t p = 0;
+    diag_.assign(static_cast<size_t>(3 * nu), 0);
+    for (Eigen::Index ub = 0; ub < nu; ++ub)
+      for (int d = 0; d < 3; ++d) {
+        outer[3 * ub + d] = p;
+        for (int ua : nb[ub])
+          for (int c = 0; c < 3; ++c) {
+            if (ua == ub && c == d) diag_[3 * ub + d] = p;
+            inner[p++] = 3 * static_cast<std::int64_t>(ua) + c;
+          }
+      }
+    outer[3 * nu] = p;
+    std::fill(H_.valuePtr(), H_.valuePtr() + nnz, 0.0);
+    off_.assign(static_cast<size_t>(nt) * 48, -1);
+    for (Eigen::Index t = 0; t < nt; ++t)
+      for (int a = 0; a < 4; ++a) {
+        const int ua = shell_.T(t, a) - n;
+        if (ua < 0) continue;
+        for (int b = 0; b < 4; ++b) {
+          const int ub = shell_.T(t, b) - n;
+          if (ub < 0) continue;
+          const auto& v = nb[ub];
+          const std::int64_t pos = std::lower_bound(v.begin(), v.end(), ua) - v.begin();
+          for (int d = 0; d < 3; ++d)
+            off_[static_cast<size_t>(t) * 48 + (a * 4 + b) * 3 + d] = outer[3 * ub + d] + 3 * pos;
+        }
+      }
+  }
+
+  SparseMatrixL H_;
+  std::vector<std::int64_t> off_, diag_;
 };
 
 // Base vertices of the offending faces (any layer) and `ring` rings around them.
@@ -253,12 +455,13 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
     res.status = Status::Error(StatusCode::InvalidMesh, "no positive uniform extrusion thickness was certified");
     return res;
   }
-  // Per vertex the uniform bound of its own tets (thicker than the global one almost
-  // everywhere); tets between vertices of different thickness are checked exactly below.
-  Eigen::VectorXd s(n);
-  for (int i = 0; i < n; ++i) s[i] = std::min(1.0, o.start_margin * ut.vertex_root[i]);
-  if (!o.certify && !all_tets_positive(extruded_shell(mesh, ed.d, h, k, s)))
-    s.setConstant(o.start_margin * ut.fraction);
+  // The thickest per-vertex start (issue 9): each vertex starts at the root of its own tets,
+  // neighbours limited to a thickness ratio, the vertices of non-positive tets lowered until
+  // exact orient3d finds every tet positive; then (certify) the vertices of faces the exact
+  // detection flags (spec §5) are lowered until it finds nothing.
+  Eigen::VectorXd s = thickest_extrusion(mesh, ed.d, h, k, ut.vertex_root * o.start_margin, o.start_ratio,
+                                         o.start_lower_factor);
+  if (!(s.minCoeff() > 0)) s.setConstant(o.start_margin * ut.fraction);
   Shell shell = extruded_shell(mesh, ed.d, h, k, s);
   if (o.certify) {
     for (int it = 0;; ++it) {
@@ -270,7 +473,7 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
         return res;
       }
       if (found.valid()) break;
-      if (it >= 30) {
+      if (it >= 40) {
         const int f = !found.offending_faces.empty() && found.offending_faces.size() > 1 &&
                               !found.offending_faces[1].empty()
                           ? found.offending_faces[1].front()
@@ -283,7 +486,7 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
       }
       const std::vector<char> mark = offending_vertices(mesh, found, o.ring);
       for (int i = 0; i < n; ++i)
-        if (mark[i]) s[i] = std::min(s[i], o.start_margin * ut.fraction) * (it < 2 ? 1.0 : 0.5);
+        if (mark[i]) s[i] = it < 20 ? s[i] * o.start_lower_factor : std::min(s[i], ut.fraction) * 0.5;
       shell = extruded_shell(mesh, ed.d, h, k, s);
     }
   }
@@ -295,12 +498,14 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
   //    the requested heights, factored once (a Sobolev gradient, as in SLIM).
   t0 = Clock::now();
   progress(0.1, "barrier: factoring the Poisson preconditioner");
-  ShellSystem sys;
-  res.status = assemble_shell_laplacian(mesh, h, k, ShellLaplacianPart::EnergyUnknowns, sys, threads);
-  if (!res.status.ok()) return res;
-  SparseCholesky chol;
-  res.status = chol.compute(sys.M, SparseCholesky::Triangle::Upper);
-  if (!res.status.ok()) return res;
+  SparseCholesky chol, hchol;
+  if (o.solver == BarrierSolver::Sobolev) {
+    ShellSystem sys;
+    res.status = assemble_shell_laplacian(mesh, h, k, ShellLaplacianPart::EnergyUnknowns, sys, threads);
+    if (!res.status.ok()) return res;
+    res.status = chol.compute(sys.M, SparseCholesky::Triangle::Upper);
+    if (!res.status.ok()) return res;
+  }
   res.seconds_factor = seconds_since(t0);
 
   // 3. Descent rounds.
@@ -329,11 +534,37 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
     bool converged = false;
     while (iterations < o.max_iterations) {
       if (aborted()) return res;
-      Eigen::MatrixXd G;
-      problem.gradient(X, G);
-      Eigen::MatrixXd D;
-      res.status = chol.solve(-0.5 * G, D);  // D = -(2 L_UU)^-1 G: Newton's step for |J - I|^2
-      if (!res.status.ok()) return res;
+      Eigen::MatrixXd G, D;
+      if (o.solver == BarrierSolver::Newton) {
+        problem.newton_system(X, G);
+        // A tiny shift keeps the projected (semidefinite) Hessian definite; raised on failure.
+        double mu = 1e-8 * std::max(problem.mean_diagonal(), 1e-300);
+        problem.add_diagonal(mu);
+        if (!hchol.analyzed()) {
+          res.status = hchol.analyze(problem.hessian(), SparseCholesky::Triangle::Upper);
+          if (!res.status.ok()) return res;
+        }
+        Eigen::MatrixXd rhs(G.rows() * 3, 1);
+        for (Eigen::Index u = 0; u < G.rows(); ++u)
+          for (int c = 0; c < 3; ++c) rhs(3 * u + c, 0) = -G(u, c);
+        for (int attempt = 0;; ++attempt) {
+          res.status = hchol.factorize(problem.hessian(), SparseCholesky::Triangle::Upper);
+          if (res.status.ok()) break;
+          if (attempt >= 8) return res;
+          problem.add_diagonal(99 * mu);
+          mu *= 100;
+        }
+        Eigen::MatrixXd sol;
+        res.status = hchol.solve(rhs, sol);
+        if (!res.status.ok()) return res;
+        D.resize(G.rows(), 3);
+        for (Eigen::Index u = 0; u < G.rows(); ++u)
+          for (int c = 0; c < 3; ++c) D(u, c) = sol(3 * u + c, 0);
+      } else {
+        problem.gradient(X, G);
+        res.status = chol.solve(-0.5 * G, D);  // D = -(2 L_UU)^-1 G: Newton's step for |J - I|^2
+        if (!res.status.ok()) return res;
+      }
       const double slope = (G.array() * D.array()).sum();
       if (!(slope < 0)) {
         converged = true;
@@ -359,6 +590,8 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
         break;
       }
       const double drop = E - En;
+      res.step_history.push_back(a);
+      res.step_bound_history.push_back(amax);
       X = std::move(Xn);
       E = En;
       ++iterations;

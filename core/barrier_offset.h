@@ -3,12 +3,15 @@
 // low-distortion shell. Start from a thin valid extrusion (core/extrusion_directions.h),
 // then minimize over the offset-layer vertices (layers 1..k) a per-tet energy of the
 // Jacobian J from the detached right prism (spec §3.1, the intrinsic texture space of spec
-// §1) to the shell that goes to infinity as a tet degenerates. Steps are preconditioned by
-// the Poisson matrix L_UU (spec §3.4, factored once: a Sobolev gradient), never invert a
-// tet (flip-free line search from the per-tet cubic det(J + a dJ) = 0, then Armijo
-// backtracking), and the result is certified by the exact detection of spec §5: where it
-// finds offending faces, the last valid iterate is kept and the target height of those
-// faces' vertices is lowered before the descent continues.
+// §1) to the shell that goes to infinity as a tet degenerates. The start is the thickest
+// per-vertex extrusion that exact orient3d and the exact detection accept (not one uniform
+// thickness: a single deep concavity would make the whole start thin and its barrier huge).
+// Steps are projected Newton (per-tet Hessians made positive semidefinite, CHOLMOD on a fixed
+// pattern analysed once) or, as an option, the Sobolev gradient of the Poisson matrix L_UU
+// (spec §3.4, factored once); they never invert a tet (flip-free line search from the per-tet
+// cubic det(J + a dJ) = 0, then Armijo backtracking), and the result is certified by the exact
+// detection of spec §5: where it finds offending faces, the last valid iterate is kept and the
+// target height of those faces' vertices is lowered before the descent continues.
 #include <string>
 #include <vector>
 
@@ -27,18 +30,29 @@ enum class BarrierEnergy {
   ArapInverse,
   // Symmetric Dirichlet: |J|_F^2 + |J^-1|_F^2 = sum_i sigma_i^2 + sigma_i^-2 (minimum 6 at rotations).
   SymmetricDirichlet,
+  // Conformal (MIPS, the per-tet L2 stretch of spec §6 normalized by its volume change) plus a
+  // volume term: |J|_F^2 / (3 det(J)^(2/3)) + w (det J + 1 / det J - 2); minimum 1 at rotations.
+  Conformal,
 };
 
-// "arap" / "symmetric-dirichlet".
+// The descent direction: projected Newton (per-tet Hessians made positive semidefinite, one
+// CHOLMOD factorization per step on a fixed pattern) or the Sobolev gradient (the Poisson matrix
+// L_UU factored once, as SLIM does; cheaper steps, many more of them).
+enum class BarrierSolver { Newton, Sobolev };
+
+// "arap" / "symmetric-dirichlet" / "conformal".
 const char* to_string(BarrierEnergy e);
 bool parse_barrier_energy(const std::string& s, BarrierEnergy& e);
 
 struct BarrierOptions {
   BarrierEnergy energy = BarrierEnergy::ArapInverse;
-  double inverse_weight = 0.02;  // w of ArapInverse
+  double inverse_weight = 0.02;  // w of ArapInverse and of Conformal
+  BarrierSolver solver = BarrierSolver::Newton;
   int max_iterations = 60;       // descent iterations in all, over every round
   double tolerance = 1e-5;       // stop when the energy drops by less than tolerance * energy in one step
-  double start_margin = 0.9;     // the start uses this fraction of the largest valid uniform thickness
+  double start_margin = 0.9;     // the start uses this fraction of each vertex's largest valid thickness
+  double start_ratio = 2.0;      // start thicknesses of neighbouring vertices differ by at most this factor
+  double start_lower_factor = 0.8;  // start thickness factor per lowering round (inverted tets, findings)
   bool certify = true;           // exact self-intersection detection (spec §5) and height lowering
   int max_rounds = 8;            // detection rounds (each lowers the target of offending vertices)
   double lower_factor = 0.7;     // target height factor applied to offending vertices per round
@@ -55,6 +69,8 @@ struct BarrierResult {
   double energy_end = 0;         // at the end (final target heights)
   std::vector<double> energy_history;  // per accepted step (per unit volume); a reset at each new round
   std::vector<int> round_start;        // index into energy_history where each round begins
+  std::vector<double> step_history;    // per accepted step: the step length a taken along the direction
+  std::vector<double> step_bound_history;  // per accepted step: the flip-free bound (first tet root) on a
   double start_fraction = 0;     // mean over vertices of the start thickness fraction
   Eigen::VectorXd target_fraction;  // per base vertex: final target height / requested (<= 1)
   bool certified = false;        // the result passed the exact detection with zero findings

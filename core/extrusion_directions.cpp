@@ -204,6 +204,62 @@ bool all_tets_positive(const Shell& shell) {
   return ok;
 }
 
+std::vector<int> nonpositive_tets(const Shell& shell) {
+  const int nt = shell.num_tets();
+  std::vector<char> bad(static_cast<size_t>(nt), 0);
+  parallel_for_blocks(nt, 4096, 0, [&](long long, long long b, long long e) {
+    for (long long t = b; t < e; ++t) {
+      const auto p = [&](int q) -> Eigen::Vector3d { return shell.X.row(shell.T(t, q)).transpose(); };
+      bad[t] = orient3d(p(0), p(1), p(2), p(3)) <= 0;
+    }
+  });
+  std::vector<int> out;
+  for (int t = 0; t < nt; ++t)
+    if (bad[t]) out.push_back(t);
+  return out;
+}
+
+Eigen::VectorXd thickest_extrusion(const TriMesh& mesh, const MatrixX3d& d, const Eigen::VectorXd& h, int layers,
+                                   const Eigen::VectorXd& vertex_root, double max_ratio, double lower_factor) {
+  const int n = mesh.num_vertices();
+  Eigen::VectorXd s(n);
+  for (int i = 0; i < n; ++i) s[i] = std::clamp(vertex_root[i], 0.0, 1.0);
+  // Lipschitz limit along edges (a few sweeps; each only lowers).
+  for (int sweep = 0; sweep < 50; ++sweep) {
+    bool changed = false;
+    for (int f = 0; f < mesh.num_faces(); ++f)
+      for (int j = 0; j < 3; ++j) {
+        const int a = mesh.F(f, j), b = mesh.F(f, (j + 1) % 3);
+        if (s[a] > max_ratio * s[b]) {
+          s[a] = max_ratio * s[b];
+          changed = true;
+        } else if (s[b] > max_ratio * s[a]) {
+          s[b] = max_ratio * s[a];
+          changed = true;
+        }
+      }
+    if (!changed) break;
+  }
+  for (int round = 0;; ++round) {
+    const std::vector<int> bad = nonpositive_tets(extruded_shell(mesh, d, h, layers, s));
+    if (bad.empty()) break;
+    if (round >= 200) {
+      const Shell sh = extruded_shell(mesh, d, h, layers, s);
+      for (int t : bad)
+        for (int q = 0; q < 4; ++q) s[sh.T(t, q) % n] = 0;
+      break;
+    }
+    const Shell sh = extruded_shell(mesh, d, h, layers, s);
+    std::vector<char> mark(static_cast<size_t>(n), 0);
+    for (int t : bad)
+      for (int q = 0; q < 4; ++q)
+        if (sh.T(t, q) >= n) mark[sh.T(t, q) % n] = 1;
+    for (int i = 0; i < n; ++i)
+      if (mark[i]) s[i] *= lower_factor;
+  }
+  return s;
+}
+
 UniformThickness max_uniform_thickness(const TriMesh& mesh, const MatrixX3d& d, const Eigen::VectorXd& h,
                                        int layers) {
   UniformThickness out;

@@ -41,6 +41,19 @@ Shell extruded_shell(const TriMesh& mesh, const MatrixX3d& d, const Eigen::Vecto
 // True when every tet of `shell` is positively oriented by exact orient3d (spec §5).
 bool all_tets_positive(const Shell& shell);
 
+// The tets of `shell` that exact orient3d does not find positive, ascending.
+std::vector<int> nonpositive_tets(const Shell& shell);
+
+// The thickest per-vertex extrusion found by lowering from s_i = min(1, vertex_root_i)
+// (UniformThickness::vertex_root): neighbouring thicknesses are first limited to a ratio of
+// `max_ratio` along edges, then the vertices of every tet that exact orient3d does not find
+// positive are lowered by `lower_factor` until none is left (at most 200 rounds; fewer than
+// that leave s = 0 at the offending vertices, which callers must treat as a failure).
+// Returns s (n values in [0, 1]).
+Eigen::VectorXd thickest_extrusion(const TriMesh& mesh, const MatrixX3d& d, const Eigen::VectorXd& h, int layers,
+                                   const Eigen::VectorXd& vertex_root, double max_ratio = 2.0,
+                                   double lower_factor = 0.8);
+
 struct UniformThickness {
   double fraction = 0;   // largest s in (0, 1] found with every tet positive (exactly)
   double root_bound = 0; // min over tets of the first positive root of det in s (floating point; may exceed 1)

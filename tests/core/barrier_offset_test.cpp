@@ -5,6 +5,7 @@
 #include "core/barrier_offset.h"
 
 #include <cmath>
+#include <utility>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -80,11 +81,16 @@ TEST(BarrierOffset, TwoLayersAreValid) {
 TEST(BarrierOffset, EnergyNeverIncreasesAndNoIterateInverts) {
   const TriMesh mesh = make_bumpy_sphere(2, 0.4, 3.0);
   const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.1 * diag(mesh));
-  for (BarrierEnergy e : {BarrierEnergy::ArapInverse, BarrierEnergy::SymmetricDirichlet}) {
+  const std::pair<BarrierEnergy, BarrierSolver> runs[] = {{BarrierEnergy::ArapInverse, BarrierSolver::Newton},
+                                                          {BarrierEnergy::SymmetricDirichlet, BarrierSolver::Newton},
+                                                          {BarrierEnergy::Conformal, BarrierSolver::Newton},
+                                                          {BarrierEnergy::ArapInverse, BarrierSolver::Sobolev}};
+  for (const auto& [e, solver] : runs) {
     // Run 1, 2, ..., 6 iterations (no certification, so every run continues the same path):
     // each prefix ends inversion-free (exact orient3d) and the history is non-increasing.
     BarrierOptions o;
     o.energy = e;
+    o.solver = solver;
     o.certify = false;
     o.max_iterations = 6;
     o.tolerance = 0;
@@ -101,6 +107,59 @@ TEST(BarrierOffset, EnergyNeverIncreasesAndNoIterateInverts) {
       EXPECT_TRUE(all_tets_positive(as_shell(mesh, r.layer_points, 1))) << to_string(e) << " iterate " << it;
     }
   }
+}
+
+TEST(BarrierOffset, NewtonConvergesWhereTheSobolevGradientStalls) {
+  // The deep dents of the bumpy sphere force thin start tets: the barrier's curvature there
+  // dwarfs the Poisson matrix, so Sobolev steps are cut to tiny lengths by the flip-free
+  // bound, while projected Newton scales each tet's own stiffness and converges.
+  const TriMesh mesh = make_bumpy_sphere(2, 0.5, 4.0);
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.3 * diag(mesh));
+  const ExtrusionDirections ed = extrusion_directions(mesh);
+  const UniformThickness ut = max_uniform_thickness(mesh, ed.d, h, 1);
+  ASSERT_LT(ut.fraction, 1.0);  // the dents bind
+  BarrierOptions o;
+  o.certify = false;
+  o.max_iterations = 40;
+  o.tolerance = 1e-7;
+  const BarrierResult newton = barrier_offset(mesh, h, 1, o);
+  ASSERT_TRUE(newton.status.ok()) << newton.status.message;
+  EXPECT_EQ(newton.stop_reason.rfind("converged", 0), 0u) << newton.stop_reason;
+  EXPECT_LT(newton.iterations, 40);
+  // Full Newton steps near the optimum (the step bound is not what limits it there).
+  ASSERT_FALSE(newton.step_history.empty());
+  EXPECT_EQ(newton.step_history.back(), 1.0);
+  o.solver = BarrierSolver::Sobolev;
+  o.max_iterations = newton.iterations;
+  const BarrierResult sobolev = barrier_offset(mesh, h, 1, o);
+  ASSERT_TRUE(sobolev.status.ok()) << sobolev.status.message;
+  EXPECT_LT(newton.energy_end, sobolev.energy_end);
+  EXPECT_DOUBLE_EQ(newton.energy_start, sobolev.energy_start);
+  // The thickest per-vertex start is thicker than the largest uniform one.
+  EXPECT_GT(newton.start_fraction, ut.fraction);
+}
+
+TEST(BarrierOffset, ConformalEnergyIsValidAndKeepsMoreThicknessThanArap) {
+  // The conformal energy lets a tet's thickness follow its tangential stretch, so it keeps
+  // more of the requested height than as-rigid-as-possible on a curved surface.
+  const TriMesh mesh = make_bumpy_sphere(2, 0.4, 3.0);
+  const int n = mesh.num_vertices();
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(n, 0.1 * diag(mesh));
+  auto mean_offset = [&](const BarrierResult& r) {
+    double sum = 0;
+    for (int i = 0; i < n; ++i) sum += (r.layer_points.row(i) - mesh.V.row(i)).norm() / h[i];
+    return sum / n;
+  };
+  BarrierOptions o;
+  o.max_iterations = 30;
+  const BarrierResult arap = barrier_offset(mesh, h, 1, o);
+  o.energy = BarrierEnergy::Conformal;
+  const BarrierResult conf = barrier_offset(mesh, h, 1, o);
+  ASSERT_TRUE(arap.status.ok() && conf.status.ok());
+  EXPECT_TRUE(conf.certified);
+  EXPECT_TRUE(detect_shell_intersections(as_shell(mesh, conf.layer_points, 1)).valid());
+  EXPECT_GT(mean_offset(conf), mean_offset(arap));
+  EXPECT_LE(mean_offset(conf), 1.5);
 }
 
 TEST(BarrierOffset, PlanarPatchGivesTheExactOffset) {

@@ -131,3 +131,53 @@ TEST(ExtrusionDirections, UniformThicknessIsCertifiedAndTight) {
   const UniformThickness us = max_uniform_thickness(sphere, es.d, Eigen::VectorXd::Constant(sphere.num_vertices(), 0.5), 1);
   EXPECT_EQ(us.fraction, 1.0);
 }
+
+TEST(ExtrusionDirections, NonpositiveTetsListsExactlyTheInvertedOnes) {
+  const TriMesh mesh = make_icosphere(2);
+  const int n = mesh.num_vertices();
+  const ExtrusionDirections ed = extrusion_directions(mesh);
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(n, 0.2);
+  Shell sh = extruded_shell(mesh, ed.d, h, 1, Eigen::VectorXd::Ones(n));
+  EXPECT_TRUE(nonpositive_tets(sh).empty());
+  // Push offset vertex 7 far below the base: some of its tets invert, no tet without it does.
+  sh.X.row(n + 7) = mesh.V.row(7) - 0.5 * ed.d.row(7);
+  const std::vector<int> bad = nonpositive_tets(sh);
+  ASSERT_FALSE(bad.empty());
+  EXPECT_FALSE(all_tets_positive(sh));
+  for (size_t j = 1; j < bad.size(); ++j) EXPECT_LT(bad[j - 1], bad[j]);
+  for (int t : bad) {
+    bool has = false;
+    for (int q = 0; q < 4; ++q) has = has || sh.T(t, q) == n + 7;
+    EXPECT_TRUE(has) << "tet " << t;
+  }
+}
+
+TEST(ExtrusionDirections, ThickestExtrusionIsPositiveAndThickerThanUniform) {
+  // Deep dents bind the uniform thickness far below the full height; per vertex most of the
+  // surface can go much thicker.
+  const TriMesh mesh = make_bumpy_sphere(2, 0.5, 4.0);
+  const int n = mesh.num_vertices();
+  const ExtrusionDirections ed = extrusion_directions(mesh);
+  ASSERT_TRUE(ed.status.ok());
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(n, 2.0);
+  for (int k : {1, 2}) {
+    const UniformThickness ut = max_uniform_thickness(mesh, ed.d, h, k);
+    ASSERT_LT(ut.fraction, 1.0);
+    const double ratio = 1.5;
+    const Eigen::VectorXd s = thickest_extrusion(mesh, ed.d, h, k, ut.vertex_root, ratio);
+    ASSERT_EQ(s.size(), n);
+    EXPECT_GT(s.minCoeff(), 0);
+    EXPECT_LE(s.maxCoeff(), 1.0);
+    for (int i = 0; i < n; ++i) EXPECT_LE(s[i], std::min(1.0, ut.vertex_root[i]));
+    const Shell sh = extruded_shell(mesh, ed.d, h, k, s);
+    EXPECT_TRUE(all_tets_positive(sh));
+    EXPECT_TRUE(nonpositive_tets(sh).empty());
+    EXPECT_GT(s.mean(), 1.1 * ut.fraction);
+  }
+  // A convex mesh keeps the full height everywhere.
+  const TriMesh sphere = make_icosphere(2);
+  const ExtrusionDirections es = extrusion_directions(sphere);
+  const Eigen::VectorXd hs = Eigen::VectorXd::Constant(sphere.num_vertices(), 0.5);
+  const UniformThickness us = max_uniform_thickness(sphere, es.d, hs, 1);
+  EXPECT_EQ(thickest_extrusion(sphere, es.d, hs, 1, us.vertex_root).minCoeff(), 1.0);
+}
