@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/shell_intersections.h"
+
 namespace shellmaps {
 
 MethodRow measure_shell(const TriMesh& mesh, const ShellResult& result, int threads) {
@@ -16,11 +18,20 @@ MethodRow measure_shell(const TriMesh& mesh, const ShellResult& result, int thre
   row.stretch = finalize_stretch(stretch_sums(st, threads));
   row.histogram = stretch_histogram(st);
   row.average_distance = shell_average_distance(s, mesh.F, threads).mean;
+  const ShellIntersections found = detect_shell_intersections(s, threads);  // spec §5, exact
+  if (found.status.ok()) {
+    row.self_intersections = found.offset_self_intersections();
+    row.base_intersections = found.offset_base_intersections();
+    row.valid = found.valid();
+  }
   const int n = s.base_vertices, k = s.layers;
   double sum = 0;
   int counted = 0;
   for (int i = 0; i < n; ++i) {
-    const double h = result.vertex_height.size() == n ? result.vertex_height[i] : result.height;
+    // Against the requested height: prevention (spec §5) lowers vertex_height where it must.
+    const Eigen::VectorXd& asked =
+        result.requested_vertex_height.size() == n ? result.requested_vertex_height : result.vertex_height;
+    const double h = asked.size() == n ? asked[i] : result.height;
     if (!(h > 0)) continue;
     sum += (s.X.row(s.point_id(k, i)) - s.X.row(i)).norm() / h;
     ++counted;

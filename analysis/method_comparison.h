@@ -2,7 +2,8 @@
 // Side-by-side comparison of the offset methods on one mesh (the paper's Figure 5 table):
 // for every method of core/shell_generation.h, generate the shell and measure the
 // normalized and raw L2 stretch, Linf, inverted tets (spec §6), the average distance
-// between S and S' (spec §9), the mean offset / h and the generation time.
+// between S and S' (spec §9), the exact self-intersection counts (spec §5), the mean
+// offset / h and the generation time.
 #include <string>
 #include <vector>
 
@@ -19,14 +20,17 @@ struct MethodRow {
   Status status;          // generation status; the figures below are 0 when it failed
   GlobalStretch stretch;  // L2n, L2 raw, Linf (raw, normalized), inverted, tets
   double average_distance = 0;  // spec §9, absolute units
-  double mean_offset_over_h = 0;  // mean over base vertices of |x_{k,i} - x_{0,i}| / h_i
+  long long self_intersections = -1;  // offset-offset intersecting face pairs (-1: not measured)
+  long long base_intersections = -1;  // offset-base intersecting face pairs
+  bool valid = false;                 // spec §5: no intersection, inversion or degenerate face
+  double mean_offset_over_h = 0;  // mean over base vertices of |x_{k,i} - x_{0,i}| / requested h_i
   double height = 0;      // absolute global h used
   double seconds = 0;     // wall time of generate_shell
   StretchHistogram histogram;  // volume-weighted L2 histogram (normalized values)
 };
 
 struct ComparisonOptions {
-  ShellOptions shell;  // height, layers, texture space; `method` is overwritten per row
+  ShellOptions shell;  // height, layers, texture space, prevention; `method` is overwritten per row
   std::vector<OffsetMethod> methods = {OffsetMethod::Normal, OffsetMethod::DistanceGradient,
                                        OffsetMethod::Poisson, OffsetMethod::PoissonLsq};
   int threads = 0;     // for stretch and distances (0: all cores)

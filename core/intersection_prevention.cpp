@@ -299,6 +299,7 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
   final_result.shell.height = requested_global;
   final_result.height = requested_global;
   final_result.vertex_height = requested.cwiseProduct(valid_phi);
+  final_result.requested_vertex_height = requested;
   final_result.time.total = seconds_since(t0);
   out.result = std::move(final_result);
   out.final_check = detect_shell_intersections(out.result.shell, detect_threads);

@@ -205,6 +205,7 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
   s.texture_orientation = std::move(tc.orientation);
   res.height = height;
   res.vertex_height = h;
+  res.requested_vertex_height = h;
   res.time.total = seconds_since(t_start);
   progress(1.0, "done");
   return res;

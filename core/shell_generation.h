@@ -56,6 +56,7 @@ struct ShellResult {
   ShellTimings time;
   double height = 0;            // the absolute global height used
   Eigen::VectorXd vertex_height;  // absolute h_i used per base vertex
+  Eigen::VectorXd requested_vertex_height;  // absolute h_i asked for (> vertex_height where prevention lowered it)
   // Filled when options.prevent_intersections (spec §5); empty / defaults otherwise.
   Eigen::VectorXd achieved_vertex_height;  // absolute achieved h_i per base vertex (= vertex_height)
   Eigen::VectorXd achieved_face_height;    // per base face: mean of its vertices' achieved h_i

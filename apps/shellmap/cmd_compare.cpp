@@ -1,4 +1,4 @@
-// shellmap compare MESH [--height-fraction F] [--layers K] [--json]: every offset method
+// shellmap compare MESH [--height-fraction F] [--layers K] [--subdivide N] [--methods a,b] [--json]: every offset method
 // on one mesh, one row each (the paper's Figure 5 table): L2n, L2 raw, Linf, inverted tets,
 // average distance (spec §9), mean offset / h, time.
 #include <iostream>
@@ -7,6 +7,7 @@
 #include "cli_options.h"
 #include "command.h"
 #include "comparison_table.h"
+#include "core/loop_subdivision.h"
 #include "readers/read_mesh.h"
 
 namespace shellmap {
@@ -18,6 +19,8 @@ int run_compare(const Args& args) {
   opts.add_options()("height-fraction", po::value<double>()->default_value(0.1),
                      "shell height h as a fraction of the bounding-box diagonal")(
       "layers", po::value<int>()->default_value(1), "layers k >= 1")(
+      "subdivide", po::value<int>()->default_value(0), "rounds of Loop subdivision of MESH first (0-6)")(
+      "no-prevent-intersections", "keep every method at full height, even where its shell self-intersects")(
       "methods", po::value<std::string>(), "comma-separated subset, e.g. normal,poisson (default: all four)")(
       "json", "print one JSON object instead of text");
   po::options_description hidden;
@@ -25,7 +28,7 @@ int run_compare(const Args& args) {
   po::positional_options_description pos;
   pos.add("mesh", 1);
   ParsedOptions p = parse_options(args, "compare",
-                                  "MESH [--height-fraction F] [--layers K] [--json]\n\nRuns every offset method "
+                                  "MESH [--height-fraction F] [--layers K] [--subdivide N] [--methods a,b] [--json]\n\nRuns every offset method "
                                   "(normal, distance-gradient, poisson, poisson-lsq) on MESH and prints one row each.",
                                   opts, pos, hidden);
   if (p.help) return 0;
@@ -38,11 +41,19 @@ int run_compare(const Args& args) {
   shellmaps::TriMesh mesh;
   const shellmaps::Status s = shellmaps::read_mesh(path, mesh);
   if (!s.ok()) throw InputError(s.message);
+  const int levels = p.vm["subdivide"].as<int>();
+  if (levels < 0 || levels > 6) throw UsageError("--subdivide must be in 0..6");
+  if (levels > 0) {
+    shellmaps::Status ls;
+    mesh = shellmaps::loop_subdivide(mesh, levels, &ls);
+    if (!ls.ok()) throw InputError(ls.message);
+  }
 
   shellmaps::ComparisonOptions o;
   o.shell.height = f;
   o.shell.height_is_fraction = true;
   o.shell.layers = k;
+  o.shell.prevent_intersections = p.vm.count("no-prevent-intersections") == 0;  // spec §5, on by default
   if (p.vm.count("methods")) {
     o.methods.clear();
     std::string list = p.vm["methods"].as<std::string>() + ",";
