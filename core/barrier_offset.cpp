@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include <Eigen/Dense>
 
@@ -27,12 +28,14 @@ const char* to_string(BarrierEnergy e) {
     case BarrierEnergy::ArapInverse: return "arap";
     case BarrierEnergy::SymmetricDirichlet: return "symmetric-dirichlet";
     case BarrierEnergy::Conformal: return "conformal";
+    case BarrierEnergy::Stretch: return "stretch";
   }
   return "unknown";
 }
 
 bool parse_barrier_energy(const std::string& s, BarrierEnergy& e) {
-  for (BarrierEnergy c : {BarrierEnergy::ArapInverse, BarrierEnergy::SymmetricDirichlet, BarrierEnergy::Conformal})
+  for (BarrierEnergy c : {BarrierEnergy::ArapInverse, BarrierEnergy::SymmetricDirichlet, BarrierEnergy::Conformal,
+                          BarrierEnergy::Stretch})
     if (s == to_string(c)) {
       e = c;
       return true;
@@ -51,6 +54,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 struct Density {
   BarrierEnergy kind;
   double w;
+  // Stretch: the frozen coefficients of the linearized objective at the current iterate,
+  // cA |J|^2 det J / 3 - cB det J (see BarrierProblem::prepare).
+  double cA = 0, cB = 0;
   static double phi1(BarrierEnergy kind, double w, double s) {
     if (kind == BarrierEnergy::ArapInverse) return (s - 1) * (s - 1) + w * (1 / s - 1) * (1 / s - 1);
     return s * s + 1 / (s * s);
@@ -63,7 +69,11 @@ struct Density {
     if (kind == BarrierEnergy::ArapInverse) return 2 + 2 * w * (3 / (s * s * s * s) - 2 / (s * s * s));
     return 2 + 6 / (s * s * s * s);
   }
+  static double bar(double w, double s) { return w * (1 / s - 1) * (1 / s - 1); }
   double value(const double* s) const {
+    if (kind == BarrierEnergy::Stretch) {  // only the barrier part; the rest is global (energy())
+      return bar(w, s[0]) + bar(w, s[1]) + bar(w, s[2]);
+    }
     if (kind == BarrierEnergy::Conformal) {
       const double S = s[0] * s[0] + s[1] * s[1] + s[2] * s[2], D = s[0] * s[1] * s[2];
       return S / (3 * std::cbrt(D * D)) + w * (D + 1 / D - 2);
@@ -71,6 +81,12 @@ struct Density {
     return phi1(kind, w, s[0]) + phi1(kind, w, s[1]) + phi1(kind, w, s[2]);
   }
   void grad(const double* s, double* g) const {
+    if (kind == BarrierEnergy::Stretch) {
+      const double S = s[0] * s[0] + s[1] * s[1] + s[2] * s[2], P = s[0] * s[1] * s[2];
+      for (int i = 0; i < 3; ++i)
+        g[i] = cA / 3 * (2 * s[i] * P + S * P / s[i]) - cB * P / s[i] - 2 * w * (1 / s[i] - 1) / (s[i] * s[i]);
+      return;
+    }
     if (kind == BarrierEnergy::Conformal) {
       const double S = s[0] * s[0] + s[1] * s[1] + s[2] * s[2], D = s[0] * s[1] * s[2];
       const double c = 1 / std::cbrt(D * D), fp = w * (1 - 1 / (D * D));
@@ -81,6 +97,19 @@ struct Density {
   }
   void hess(const double* s, Eigen::Matrix3d& H) const {
     H.setZero();
+    if (kind == BarrierEnergy::Stretch) {
+      const double S = s[0] * s[0] + s[1] * s[1] + s[2] * s[2], P = s[0] * s[1] * s[2];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          if (i == j) {
+            H(i, i) = cA / 3 * 6 * P + 2 * w * (3 / (s[i] * s[i] * s[i] * s[i]) - 2 / (s[i] * s[i] * s[i]));
+          } else {
+            const double pij = P / (s[i] * s[j]);
+            H(i, j) = cA / 3 * (2 * s[i] * P / s[j] + 2 * s[j] * P / s[i] + S * pij) - cB * pij;
+          }
+        }
+      return;
+    }
     if (kind == BarrierEnergy::Conformal) {
       const double S = s[0] * s[0] + s[1] * s[1] + s[2] * s[2], D = s[0] * s[1] * s[2];
       const double c = 1 / std::cbrt(D * D), fp = w * (1 - 1 / (D * D)), fpp = 2 * w / (D * D * D);
@@ -95,7 +124,7 @@ struct Density {
     for (int i = 0; i < 3; ++i) H(i, i) = d2phi1(kind, w, s[i]);
   }
   double floor() const {
-    return kind == BarrierEnergy::ArapInverse ? 0.0 : kind == BarrierEnergy::Conformal ? 1.0 : 6.0;
+    return kind == BarrierEnergy::ArapInverse ? 0.0 : kind == BarrierEnergy::SymmetricDirichlet ? 6.0 : 1.0;
   }
 };
 
@@ -139,12 +168,13 @@ class BarrierProblem {
   double volume() const { return volume_; }
 
   // Energy at shell points X; +inf when any tet has det <= 0 (floating point).
-  double energy(const MatrixX3d& X) const {
+  double energy(const MatrixX3d& X, std::pair<double, double>* sums = nullptr) const {
     const Eigen::Index nt = shell_.T.rows();
     const long long bs = 2048;
-    std::vector<double> part((nt + bs - 1) / bs, 0.0);
+    const bool stretch = density_.kind == BarrierEnergy::Stretch;
+    std::vector<double> part((nt + bs - 1) / bs, 0.0), part_a(part.size(), 0.0), part_b(part.size(), 0.0);
     parallel_for_blocks(nt, bs, threads_, [&](long long b, long long s, long long e) {
-      double acc = 0;
+      double acc = 0, acc_a = 0, acc_b = 0;
       for (long long t = s; t < e; ++t) {
         const Eigen::Matrix3d Q = edge_matrix(X, shell_.T, t);
         if (!(Q.determinant() > 0)) {
@@ -160,16 +190,45 @@ class BarrierProblem {
           break;
         }
         acc += vol_[t] * density_.value(g);
+        if (stretch) {
+          const double dj = g[0] * g[1] * g[2];
+          acc_a += vol_[t] * (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]) * dj / 3;
+          acc_b += vol_[t] * dj;
+        }
       }
       part[b] = acc;
+      part_a[b] = acc_a;
+      part_b[b] = acc_b;
     });
-    double sum = 0;
-    for (double p : part) sum += p;
+    double sum = 0, A = 0, B = 0;
+    for (size_t b = 0; b < part.size(); ++b) {
+      sum += part[b];
+      A += part_a[b];
+      B += part_b[b];
+    }
+    if (stretch && std::isfinite(sum)) {
+      // Spec §6: L2n^2 = (A / B) (V' / B)^(2/3), A = sum V' |J|^2 det J / 3, B = sum V' det J.
+      sum += volume_ * (A / B) * std::cbrt((volume_ / B) * (volume_ / B));
+      if (sums) *sums = {A, B};
+    }
     return std::isfinite(sum) ? sum : kInf;
   }
 
+  // Stretch: freeze the coefficients of the linearized global term at X (gradient exact,
+  // Hessian without the global rank-one terms).
+  void prepare(const MatrixX3d& X) {
+    if (density_.kind != BarrierEnergy::Stretch) return;
+    std::pair<double, double> ab{0, 0};
+    energy(X, &ab);
+    const double A = ab.first, B = ab.second;
+    const double E1 = volume_ * (A / B) * std::cbrt((volume_ / B) * (volume_ / B));
+    density_.cA = E1 / A;
+    density_.cB = (5.0 / 3.0) * E1 / B;
+  }
+
   // Gradient with respect to the offset-layer points (k n x 3, row id - n).
-  void gradient(const MatrixX3d& X, Eigen::MatrixXd& G) const {
+  void gradient(const MatrixX3d& X, Eigen::MatrixXd& G) {
+    prepare(X);
     const Eigen::Index nt = shell_.T.rows();
     const int n = shell_.base_vertices;
     std::vector<Eigen::Matrix3d> dq(nt);
@@ -215,6 +274,7 @@ class BarrierProblem {
   // Fills the gradient G (k n x 3) and the values of H (pattern of hessian_pattern()).
   void newton_system(const MatrixX3d& X, Eigen::MatrixXd& G) {
     if (H_.rows() == 0) build_pattern();
+    prepare(X);
     const Eigen::Index nt = shell_.T.rows();
     const int n = shell_.base_vertices;
     G.setZero(static_cast<Eigen::Index>(shell_.layers) * n, 3);
@@ -318,7 +378,7 @@ class BarrierProblem {
       H.noalias() += (vol_[t] * lambda) * (w * w.transpose());
     };
     // Scaling modes: eigenvectors q of the Hessian in s give U diag(q) V^T.
-    if (density_.kind == BarrierEnergy::Conformal) {
+    if (density_.kind == BarrierEnergy::Conformal || density_.kind == BarrierEnergy::Stretch) {
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(Hs);
       for (int m = 0; m < 3; ++m)
         add_mode(U * es.eigenvectors().col(m).asDiagonal() * V.transpose(), es.eigenvalues()[m]);

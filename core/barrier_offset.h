@@ -33,6 +33,11 @@ enum class BarrierEnergy {
   // Conformal (MIPS, the per-tet L2 stretch of spec §6 normalized by its volume change) plus a
   // volume term: |J|_F^2 / (3 det(J)^(2/3)) + w (det J + 1 / det J - 2); minimum 1 at rotations.
   Conformal,
+  // The metric itself: V' L2n(M)^2 (spec §6, intrinsic texture space: a global ratio of sums)
+  // plus the barrier w sum_i (1 / sigma_i - 1)^2 per tet. Newton steps freeze the ratio's
+  // coefficients at the iterate (exact gradient, per-tet Hessians without the global
+  // rank-one terms); minimum V' (1 at every tet a rotation).
+  Stretch,
 };
 
 // The descent direction: projected Newton (per-tet Hessians made positive semidefinite, one
@@ -40,13 +45,13 @@ enum class BarrierEnergy {
 // L_UU factored once, as SLIM does; cheaper steps, many more of them).
 enum class BarrierSolver { Newton, Sobolev };
 
-// "arap" / "symmetric-dirichlet" / "conformal".
+// "arap" / "symmetric-dirichlet" / "conformal" / "stretch".
 const char* to_string(BarrierEnergy e);
 bool parse_barrier_energy(const std::string& s, BarrierEnergy& e);
 
 struct BarrierOptions {
   BarrierEnergy energy = BarrierEnergy::ArapInverse;
-  double inverse_weight = 0.02;  // w of ArapInverse and of Conformal
+  double inverse_weight = 0.02;  // w of ArapInverse, Conformal and Stretch
   BarrierSolver solver = BarrierSolver::Newton;
   int max_iterations = 60;       // descent iterations in all, over every round
   double tolerance = 1e-5;       // stop when the energy drops by less than tolerance * energy in one step

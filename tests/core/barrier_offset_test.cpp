@@ -10,11 +10,13 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "core/detached_prisms.h"
 #include "core/extrusion_directions.h"
 #include "core/procedural_meshes.h"
 #include "core/prism_split.h"
 #include "core/shell_generation.h"
 #include "core/shell_intersections.h"
+#include "core/tet_stretch.h"
 #include "core/vertex_normals.h"
 
 using namespace shellmaps;
@@ -84,6 +86,7 @@ TEST(BarrierOffset, EnergyNeverIncreasesAndNoIterateInverts) {
   const std::pair<BarrierEnergy, BarrierSolver> runs[] = {{BarrierEnergy::ArapInverse, BarrierSolver::Newton},
                                                           {BarrierEnergy::SymmetricDirichlet, BarrierSolver::Newton},
                                                           {BarrierEnergy::Conformal, BarrierSolver::Newton},
+                                                          {BarrierEnergy::Stretch, BarrierSolver::Newton},
                                                           {BarrierEnergy::ArapInverse, BarrierSolver::Sobolev}};
   for (const auto& [e, solver] : runs) {
     // Run 1, 2, ..., 6 iterations (no certification, so every run continues the same path):
@@ -160,6 +163,33 @@ TEST(BarrierOffset, ConformalEnergyIsValidAndKeepsMoreThicknessThanArap) {
   EXPECT_TRUE(detect_shell_intersections(as_shell(mesh, conf.layer_points, 1)).valid());
   EXPECT_GT(mean_offset(conf), mean_offset(arap));
   EXPECT_LE(mean_offset(conf), 1.5);
+}
+
+TEST(BarrierOffset, StretchEnergyIsTheMetricAndLowersIt) {
+  // Energy Stretch is V' L2n^2 (spec §6, the intrinsic texture space) plus the barrier: its
+  // per-volume value bounds the measured L2n^2 from above, and descending it lowers L2n below
+  // the start's.
+  const TriMesh mesh = make_bumpy_sphere(2, 0.4, 3.0);
+  const int n = mesh.num_vertices();
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(n, 0.1 * diag(mesh));
+  BarrierOptions o;
+  o.energy = BarrierEnergy::Stretch;
+  o.max_iterations = 0;
+  const BarrierResult start = barrier_offset(mesh, h, 1, o);
+  o.max_iterations = 30;
+  const BarrierResult r = barrier_offset(mesh, h, 1, o);
+  ASSERT_TRUE(start.status.ok() && r.status.ok()) << r.status.message;
+  auto l2n = [&](const BarrierResult& b) {
+    const Shell s = as_shell(mesh, b.layer_points, 1);
+    const MatrixX12d TC = detached_tet_corners(mesh, face_normals(mesh), h, 1, s.T, s.prism_id);
+    return finalize_stretch(stretch_sums(compute_tet_stretch(s.X, s.T, TC, Eigen::VectorXi()))).l2;
+  };
+  const double l0 = l2n(start), l1 = l2n(r);
+  EXPECT_LE(l0 * l0, start.energy_end * (1 + 1e-9));
+  EXPECT_LE(l1 * l1, r.energy_end * (1 + 1e-9));
+  EXPECT_GE(l1, 1.0);
+  EXPECT_LT(l1, l0);
+  EXPECT_TRUE(r.certified);
 }
 
 TEST(BarrierOffset, PlanarPatchGivesTheExactOffset) {
