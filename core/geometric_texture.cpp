@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -22,10 +23,14 @@ TextureDomain texture_domain(const MatrixX12d& tc) {
 
 double median_texture_edge(const MatrixX12d& tc) {
   std::vector<double> len;
-  len.reserve(6 * static_cast<size_t>(tc.rows()));
-  for (Eigen::Index t = 0; t < tc.rows(); ++t)
+  len.reserve(static_cast<size_t>(tc.rows()));
+  for (Eigen::Index t = 0; t < tc.rows(); ++t) {
+    double shortest = std::numeric_limits<double>::infinity();
     for (int a = 0; a < 4; ++a)
-      for (int b = a + 1; b < 4; ++b) len.push_back((tc.block<1, 3>(t, 3 * a) - tc.block<1, 3>(t, 3 * b)).norm());
+      for (int b = a + 1; b < 4; ++b)
+        shortest = std::min(shortest, (tc.block<1, 3>(t, 3 * a) - tc.block<1, 3>(t, 3 * b)).norm());
+    len.push_back(shortest);
+  }
   if (len.empty()) return 0;
   std::nth_element(len.begin(), len.begin() + len.size() / 2, len.end());
   return len[len.size() / 2];

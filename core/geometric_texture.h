@@ -40,7 +40,8 @@ struct GeometricTexture {
 // The bounding box of texture corners (t x 12): the UV domain and the w range of a shell.
 TextureDomain texture_domain(const MatrixX12d& texture_corners);
 
-// The median edge length of the texture tets (t x 12): the local tet size, a default edge tolerance.
+// The median over the texture tets (t x 12) of each tet's shortest edge: the local tet size
+// (the base triangles' size rather than the shell height), a default edge tolerance. 0 if no tets.
 double median_texture_edge(const MatrixX12d& texture_corners);
 
 // Lays the tile (V, F) out over options.domain and subdivides (see TilingOptions). Fails

@@ -7,7 +7,7 @@
 //   over the texture domain (the box of the texture corners) — copies of side TileSize in UV,
 //   or once over the whole domain when TileSize = 0 — with w scaled to the texture height;
 //   triangles of a vtkPolyData (polygons are triangulated) get their edges longer than
-//   EdgeTolerance split (0 = the median texture-tet edge, the local tet size) when
+//   EdgeTolerance split (0 = the median shortest texture-tet edge, the local tet size) when
 //   SubdivideEdges is on; then every point is mapped texture -> shell. Point data is
 //   interpolated from the tile's points, cell data copied from the tile's cells. Cells of a
 //   vtkUnstructuredGrid are copied per tile, not subdivided; lines and vertices of a
@@ -37,7 +37,7 @@ class SHELLMAPSFILTERS_EXPORT vtkShellMapper : public vtkPointSetAlgorithm {
   vtkSetClampMacro(TileSize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(TileSize, double);
 
-  // Longest texture-space edge left after subdivision; 0 = the median texture-tet edge.
+  // Longest texture-space edge left after subdivision; 0 = the median shortest texture-tet edge.
   vtkSetClampMacro(EdgeTolerance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(EdgeTolerance, double);
 

@@ -83,7 +83,7 @@ int run_map(const Args& args) {
   opts.add_options()("output,o", po::value<std::string>(), "output file (.vtp for surfaces, .vtu for grids)")(
       "tile-size", po::value<double>()->default_value(0.0), "UV side of one tile copy (0: place the tile once)")(
       "edge-tolerance", po::value<double>()->default_value(0.0),
-      "longest texture-space edge after subdivision (0: the median texture-tet edge)")(
+      "longest texture-space edge after subdivision (0: the median shortest texture-tet edge)")(
       "no-subdivide", "do not split long edges")("inverse", "map shell space -> texture space")(
       "json", "print one JSON object instead of text")("threads", po::value<int>()->default_value(0),
                                                         "threads (0: all cores)")("quiet,q", "no progress bar");

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/procedural_meshes.h"
@@ -58,6 +59,18 @@ TEST(GeometricTexture, FlatTileOnAPlanarPatchMapsOntoTheOffsetPlane) {
     EXPECT_NEAR(m.points(i, 0), 2.0 * g.V(i, 0), 1e-9);
     EXPECT_NEAR(m.points(i, 1), 2.0 * g.V(i, 1), 1e-9);
   }
+}
+
+TEST(GeometricTexture, LocalTetSizeIsTheMedianShortestEdge) {
+  // Unit patch of 6 x 6 squares: every tet has a vertical edge of length H and a grid edge of
+  // length 1/6 (no shorter edge), so its shortest edge is min(1/6, H).
+  for (double fraction : {0.05, 0.1, 0.2}) {
+    const Shell s = plane_shell(1.0, fraction);
+    const TextureDomain d = texture_domain(s.texture_corners);
+    const double H = d.hi[2] - d.lo[2];
+    EXPECT_NEAR(median_texture_edge(s.texture_corners), std::min(1.0 / 6.0, H), 1e-12) << fraction;
+  }
+  EXPECT_EQ(median_texture_edge(MatrixX12d(0, 12)), 0.0);
 }
 
 TEST(GeometricTexture, TilingMakesTheStatedCopiesAndCountsWhatFallsOutside) {

@@ -6,7 +6,7 @@
         Forward: the Geometry input is a tile in its own units over [0,1]^2 x [0,1]. It is
         laid out over the texture domain of the Shell input (copies of side TileSize in UV, or
         once over the whole domain when TileSize is 0), w scaled to the texture height, the
-        edges of its triangles split down to EdgeTolerance (0: the median texture-tet edge),
+        edges of its triangles split down to EdgeTolerance (0: the median shortest texture-tet edge),
         and every point mapped into the shell by the barycentric coordinates of its texture
         tet. Inverse: the Geometry input lies in shell space and is mapped to texture space.
         Point data is interpolated, cell data copied. Point arrays Outside (1 where the point
@@ -44,7 +44,7 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="EdgeTolerance" command="SetEdgeTolerance" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Longest texture-space edge after subdivision; 0 uses the median texture-tet edge (the local tet size).</Documentation>
+        <Documentation>Longest texture-space edge after subdivision; 0 uses the median shortest texture-tet edge (the local tet size).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Inverse" command="SetInverse" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
