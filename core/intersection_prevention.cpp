@@ -1,6 +1,9 @@
 // Adaptive stepping against self-intersection (spec §5).
 #include "core/intersection_prevention.h"
 
+#include "core/extrusion_directions.h"
+#include "core/vertex_normals.h"
+
 #include <algorithm>
 #include <chrono>
 #include <string>
@@ -19,6 +22,34 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 // Re-solves the offset layers for new absolute heights. The Poisson energy reading keeps
 // one CHOLMOD symbolic analysis (the pattern of L_UU does not depend on h, spec §3.3) and
 // refactorizes numerically; the other methods go through generate_shell.
+// Redirects the vertices whose displacement is invalid at every height: where the lifted
+// vertex's corner tet over an incident face t (base triangle plus the vertex moved by u_i) has
+// u_i . n_t <= 0, no lowering of h_i can make it positive. Those vertices keep the length of
+// their displacement in every layer but move along a valid extrusion direction d_i
+// (d_i . n_t > 0 for every incident face, core/extrusion_directions.h). Returns how many.
+int redirect_invalid_displacements(const TriMesh& mesh, const MatrixX3d& unit_face_normals,
+                                   const ExtrusionDirections& directions, int layers, MatrixX3d& layer_points) {
+  const int n = mesh.num_vertices();
+  std::vector<char> bad(static_cast<size_t>(n), 0);
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      const int i = mesh.F(f, c);
+      const Eigen::RowVector3d u = layer_points.row(static_cast<Eigen::Index>(layers - 1) * n + i) - mesh.V.row(i);
+      if (u.dot(unit_face_normals.row(f)) <= 0) bad[i] = 1;
+    }
+  int count = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!bad[i] || !(directions.min_dot.size() == n && directions.min_dot[i] > 0)) continue;
+    ++count;
+    for (int l = 1; l <= layers; ++l) {
+      const Eigen::Index row = static_cast<Eigen::Index>(l - 1) * n + i;
+      const double length = (layer_points.row(row) - mesh.V.row(i)).norm();
+      layer_points.row(row) = mesh.V.row(i) + length * directions.d.row(i);
+    }
+  }
+  return count;
+}
+
 class OffsetResolver {
  public:
   OffsetResolver(const TriMesh& mesh, const ShellOptions& options, int threads)
@@ -137,6 +168,15 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
   const Eigen::VectorXd requested = out.result.vertex_height;
   const double requested_global = out.result.height;
   Shell probe = out.result.shell;  // the shell tested; its X changes per iteration
+  // Vertices no height can fix are redirected along valid directions first (see above).
+  const MatrixX3d unit_normals = face_normals(mesh);
+  const ExtrusionDirections directions = extrusion_directions(mesh);
+  const int k = base_options.layers;
+  {
+    MatrixX3d layer_points = probe.X.bottomRows(probe.X.rows() - n);
+    out.redirected_vertices = redirect_invalid_displacements(mesh, unit_normals, directions, k, layer_points);
+    probe.X.bottomRows(probe.X.rows() - n) = layer_points;
+  }
   out.initial = detect_shell_intersections(probe, detect_threads);
   if (!out.initial.status.ok()) {
     out.result.status = out.initial.status;
@@ -146,6 +186,7 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
   }
   Eigen::VectorXd phi = Eigen::VectorXd::Ones(n);
   if (out.initial.valid()) {
+    out.result.shell.X = probe.X;  // with any redirected vertex
     out.final_check = out.initial;
     out.achieved = summarize_achieved_height(mesh, requested, phi);
     out.seconds = seconds_since(t0);
@@ -259,6 +300,8 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
       out.stop_reason = "offset failed";
       break;
     }
+    out.redirected_vertices =
+        std::max(out.redirected_vertices, redirect_invalid_displacements(mesh, unit_normals, directions, k, layer_points));
     probe.X.bottomRows(probe.X.rows() - n) = layer_points;
     det = detect_shell_intersections(probe, detect_threads);
     if (!det.status.ok()) {

@@ -4,7 +4,10 @@
 // height of the offending faces' vertices (and a ring around them) only, re-solve, and
 // step adaptively back toward the requested height (per-vertex bisection between the
 // highest valid and the lowest invalid fraction) as far as validity allows. Stops when
-// no vertex can move, or at the iteration / time bound. The returned shell always passes
+// no vertex can move, or at the iteration / time bound. A vertex whose displacement u_i is
+// invalid at every height (u_i . n_t <= 0 for an incident face t, e.g. an angle-weighted
+// normal facing away from a face at a fold) keeps its length but is moved along a valid
+// extrusion direction (core/extrusion_directions.h) instead. The returned shell always passes
 // detection with zero findings, or the status says why none was found.
 // Poisson ("energy") re-solves reuse one symbolic CHOLMOD analysis (core/sparse_cholesky.h):
 // only the numeric factorization changes with the heights. Other methods re-run the offset.
@@ -18,7 +21,7 @@ namespace shellmaps {
 struct PreventionOptions {
   int max_iterations = 40;         // offset solves, the first (full height) included
   double max_seconds = 300;        // wall-clock bound
-  double min_fraction = 1.0 / 64;  // lowest height fraction a vertex may be lowered to
+  double min_fraction = 1.0 / 1024;  // lowest height fraction a vertex may be lowered to
   double tolerance = 1.0 / 32;     // bisection stops when hi - lo <= tolerance (fractions)
   int ring = 1;                    // rings of vertices around the offending faces also lowered
   int threads = 0;                 // detection / assembly threads (0 = 2 for detection, default for assembly)
@@ -41,6 +44,7 @@ struct PreventionResult {
   ShellIntersections initial;       // findings at the full height
   ShellIntersections final_check;   // findings on the returned shell (empty when valid)
   int iterations = 0;               // offset solves made
+  int redirected_vertices = 0;      // moved along a valid direction instead of the method's (most in one solve)
   double seconds = 0;
   std::string stop_reason;          // "valid at full height", "converged", "iteration limit", "time limit", ...
 };

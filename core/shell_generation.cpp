@@ -113,6 +113,7 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
     r.min_achieved_height_fraction = p.achieved.min_fraction;
     r.prevention_iterations = p.iterations;
     r.prevention_stop = p.stop_reason;
+    r.redirected_vertices = p.redirected_vertices;
     return r;
   }
   const auto t_start = std::chrono::steady_clock::now();

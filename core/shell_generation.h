@@ -63,6 +63,7 @@ struct ShellResult {
   double min_achieved_height_fraction = 1;  // min over vertices of achieved / requested
   int prevention_iterations = 0;            // offset solves made by the prevention loop
   std::string prevention_stop;              // why the loop stopped ("converged", ...)
+  int redirected_vertices = 0;              // moved along a valid direction instead of the method's
   // Method Barrier: accepted descent steps and the energy per unit reference volume.
   int iterations = 0;
   double energy_start = 0, energy_end = 0;

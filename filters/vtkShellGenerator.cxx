@@ -191,6 +191,7 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
     grid->GetCellData()->AddArray(ch);
     add_time(fd, "MinAchievedHeightFraction", result.min_achieved_height_fraction);
     add_time(fd, "PreventionIterations", result.prevention_iterations);
+    add_time(fd, "RedirectedVertices", result.redirected_vertices);
   }
   grid_out->ShallowCopy(grid);
 

@@ -69,7 +69,8 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   // where needed (core/intersection_prevention.h); default on. The output then carries the
   // point array AchievedHeight (absolute, of each point's base vertex), the cell array
   // AchievedHeight (its prism's base face: mean of the vertices'), and field data
-  // MinAchievedHeightFraction and PreventionIterations.
+  // MinAchievedHeightFraction, PreventionIterations and RedirectedVertices (vertices whose
+  // method direction no height could fix, moved along a valid extrusion direction).
   // Method barrier (4, core/barrier_offset.h): descent iterations in all (>= 1) and the
   // relative energy drop per step below which the descent stops.
   vtkSetClampMacro(BarrierIterations, int, 1, 100000);

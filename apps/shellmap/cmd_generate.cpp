@@ -66,6 +66,7 @@ void add_validity(nlohmann::json& summary, vtkUnstructuredGrid* shell) {
   summary["degenerate_faces"] = static_cast<long long>(value("DegenerateFaces", -1));
   summary["valid"] = value("Valid", 0) == 1;
   summary["min_achieved_height_fraction"] = value("MinAchievedHeightFraction", 1.0);
+  summary["redirected_vertices"] = static_cast<long long>(value("RedirectedVertices", 0));
   // The method's own loop: the barrier's descent steps, else the prevention solves.
   if (!summary.contains("iterations"))
     summary["iterations"] = static_cast<long long>(value("PreventionIterations", 1));

@@ -242,3 +242,29 @@ TEST(demo, WritesTheBaseMeshAndEveryMethodsShell) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(generate, FoldedVerticesAreRedirectedAndTheShellIsValid) {
+  // The decimated bunny has vertices where the Poisson displacement points away from an
+  // incident face (folds): no height makes those corners' tets positive. Prevention moves
+  // them along a valid extrusion direction; `shellmap check` confirms the result independently.
+  const std::string mesh = shellmaps::test::shared_mesh("bunny_closed_10k_decimated.obj");
+  if (mesh.empty()) GTEST_SKIP() << "shared meshes not present";
+  const fs::path dir = shellmaps::test::scratch_dir("generate_folds");
+  const std::string out = (dir / "bunny.vtu").string();
+  const auto r = run_command(kExe + " generate " + quoted(mesh) + " -o " + quoted(out) + " --json -q", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j["redirected_vertices"].get<int>(), 0);
+  EXPECT_EQ(j["valid"], true);
+  const auto c = run_command(kExe + " check " + quoted(out) + " --json", dir);
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const auto k = nlohmann::json::parse(c.out);
+  EXPECT_EQ(k["valid"], true);
+  EXPECT_EQ(k["inverted_tets"], 0);
+  EXPECT_EQ(k["offset_self_intersections"], 0);
+  EXPECT_EQ(k["offset_base_intersections"], 0);
+}
+
+}  // namespace
