@@ -1,4 +1,4 @@
-"""Under xvfb-run: the shell coloured by L2 stretch renders to a PNG that is not blank (the
+"""Under Xvfb (scripts/with-xvfb): the shell coloured by L2 stretch renders to a PNG that is not blank (the
 shell covers a good part of the view and shows more than one colour)."""
 import os
 import sys
@@ -19,6 +19,8 @@ clip.ClipType = "Plane"
 clip.ClipType.Normal = [1.0, 0.0, 0.0]
 view = CreateView("RenderView")
 view.ViewSize = [400, 300]
+if hasattr(view, "UseColorPaletteForBackground"):
+    view.UseColorPaletteForBackground = 0
 view.Background = [1.0, 1.0, 1.0]
 view.OrientationAxesVisibility = 0
 display = Show(clip, view)
