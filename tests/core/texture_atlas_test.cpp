@@ -90,7 +90,9 @@ void expect_valid_atlas(const TriMesh& mesh, const TextureAtlas& a, const Textur
       }
     }
     const ChartStretch s = compute_chart_stretch(sub);
-    if (o.max_charts == 0) EXPECT_LE(s.l2, o.max_stretch + 1e-9) << "chart " << c;
+    if (o.max_charts == 0) {
+      EXPECT_LE(s.l2, o.max_stretch + 1e-9) << "chart " << c;
+    }
     const double d = s.area_2d.sum() / s.area_3d.sum();
     if (density < 0) density = d;
     EXPECT_NEAR(d, density, 1e-9 * density) << "chart " << c;
@@ -104,7 +106,9 @@ void expect_valid_atlas(const TriMesh& mesh, const TextureAtlas& a, const Textur
   EXPECT_NEAR(a.l2_stretch_2d, all.l2, 1e-12);
   EXPECT_NEAR(a.linf_stretch_2d, all.linf, 1e-12);
   EXPECT_GE(a.l2_stretch_2d, 1.0 - 1e-12);
-  if (o.max_charts == 0) EXPECT_LE(a.l2_stretch_2d, o.max_stretch + 1e-9);
+  if (o.max_charts == 0) {
+    EXPECT_LE(a.l2_stretch_2d, o.max_stretch + 1e-9);
+  }
 }
 
 TEST(TextureAtlas, CubeGetsAtMostSixChartsWithStretchOne) {
