@@ -96,6 +96,8 @@ struct Bad {
 };
 
 TEST(obj_parse, RejectsBadInputNamingTheLine) {
+  // A NUL inside line 2 (the whole literal, without its terminating NUL).
+  static const char kBinary[] = "v 0 0 0\nv 1\0 0 0\n";
   const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
   const std::vector<Bad> cases = {
       {"", "no vertices and no faces"},
@@ -113,7 +115,7 @@ TEST(obj_parse, RejectsBadInputNamingTheLine) {
       {tri + "vt 0 0\nf 1/1 2/1 3/2\n", "line 5: texture index 2 out of range"},
       {tri + "vt 0 0\nf 1/1 2/1 3\n", "mixes corners"},
       {tri + "f 99999999999999999999 1 2\n", "cannot read"},
-      {std::string("v 0 0 0\nv 1\0 0 0\n", 18), "line 2: binary data"},
+      {std::string(kBinary, sizeof kBinary - 1), "line 2: binary data"},
   };
   for (const Bad& c : cases) {
     TriMesh m;

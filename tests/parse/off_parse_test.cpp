@@ -94,6 +94,8 @@ struct Bad {
 };
 
 TEST(off_parse, RejectsBadInputNamingTheLine) {
+  // A NUL inside line 4 (the whole literal, without its terminating NUL).
+  static const char kBinary[] = "OFF\n3 1 0\n0 0 0\n1 0\0 0\n0 1 0\n3 0 1 2\n";
   const std::vector<Bad> cases = {
       {"", "empty file"},
       {"\n# nothing\n", "empty file"},
@@ -116,7 +118,7 @@ TEST(off_parse, RejectsBadInputNamingTheLine) {
       {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "at least 3"},
       {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n", "lists 3 of its 4 corners"},
       {"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n999999999 0 1 2\n", "more than the line holds"},
-      {std::string("OFF\n3 1 0\n0 0 0\n1 0\0 0\n0 1 0\n3 0 1 2\n", 40), "line 4: binary data"},
+      {std::string(kBinary, sizeof kBinary - 1), "line 4: binary data"},
   };
   for (const Bad& c : cases) {
     TriMesh m;
