@@ -14,34 +14,7 @@ import sys
 from paraview.simple import *  # noqa: F401,F403
 from paraview import servermanager
 
-METHODS = {
-    "poisson": "Poisson (Ye et al. 2007)",
-    "poisson-lsq": "Poisson, literal least squares",
-    "normal": "Normal offset (Cohen et al. 1996)",
-    "distance-gradient": "Distance gradient (Peng et al. 2004)",
-    "barrier": "Barrier (inversion-free, full thickness)",
-}
-
-
-def find_plugin(explicit):
-    here = os.path.dirname(os.path.abspath(__file__))
-    for path in [explicit, os.environ.get("SHELLMAPS_PLUGIN"),
-                 os.path.join(here, "..", "build", "lib", "paraview-plugins", "ShellMaps", "ShellMaps.so")]:
-        if path and os.path.exists(path):
-            return os.path.abspath(path)
-    sys.exit("compare_methods: the ShellMaps plugin was not found; build it or pass --plugin PATH")
-
-
-def open_mesh(path):
-    ext = os.path.splitext(path)[1].lower()
-    if ext == ".off":
-        return ShellMapsOFFMeshReader(FileName=path)
-    if ext == ".obj":
-        return ShellMapsOBJMeshReader(FileName=path)
-    reader = OpenDataFile(path)
-    if reader is None:
-        sys.exit("compare_methods: cannot read " + path)
-    return reader
+from shellmaps_pv import METHODS, load_plugin, open_mesh
 
 
 def field(data, name):
@@ -74,9 +47,9 @@ def main():
         sys.exit("compare_methods: unknown method(s) %s (one of %s)" % (", ".join(unknown), ", ".join(METHODS)))
     if not os.path.exists(args.mesh):
         sys.exit("compare_methods: no such mesh " + args.mesh)
-    LoadPlugin(find_plugin(args.plugin), remote=False, ns=globals())
+    load_plugin(args.plugin, globals(), "compare_methods")
     os.makedirs(args.out, exist_ok=True)
-    mesh = open_mesh(os.path.abspath(args.mesh))
+    mesh = open_mesh(os.path.abspath(args.mesh), globals(), "compare_methods")
     base = os.path.splitext(os.path.basename(args.mesh))[0]
     rows, written = [], []
     for m in methods:

@@ -17,34 +17,9 @@ import sys
 from paraview.simple import *  # noqa: F401,F403
 from paraview import servermanager
 
-METHODS = {
-    "poisson": "Poisson (Ye et al. 2007)",
-    "poisson-lsq": "Poisson, literal least squares",
-    "normal": "Normal offset (Cohen et al. 1996)",
-    "distance-gradient": "Distance gradient (Peng et al. 2004)",
-    "barrier": "Barrier (inversion-free, full thickness)",
-}
+from shellmaps_pv import METHODS, load_plugin, open_mesh
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-def find_plugin(explicit):
-    for path in [explicit, os.environ.get("SHELLMAPS_PLUGIN"),
-                 os.path.join(HERE, "..", "build", "lib", "paraview-plugins", "ShellMaps", "ShellMaps.so")]:
-        if path and os.path.exists(path):
-            return os.path.abspath(path)
-    sys.exit("figures: the ShellMaps plugin was not found; build it or pass --plugin PATH")
-
-
-def open_mesh(path):
-    ext = os.path.splitext(path)[1].lower()
-    if ext == ".off":
-        return ShellMapsOFFMeshReader(FileName=path)
-    if ext == ".obj":
-        return ShellMapsOBJMeshReader(FileName=path)
-    reader = OpenDataFile(path)
-    if reader is None:
-        sys.exit("figures: cannot read " + path)
-    return reader
 
 
 def shell_of(mesh, method, fraction, texture=-1):
@@ -162,10 +137,10 @@ def main():
     if not os.path.exists(args.mesh):
         sys.exit("figures: no such mesh " + args.mesh)
     size = [int(v) for v in args.size.lower().split("x")]
-    LoadPlugin(find_plugin(args.plugin), remote=False, ns=globals())
+    load_plugin(args.plugin, globals(), "figures")
     os.makedirs(args.out, exist_ok=True)
     base = os.path.splitext(os.path.basename(args.mesh))[0]
-    mesh = open_mesh(os.path.abspath(args.mesh))
+    mesh = open_mesh(os.path.abspath(args.mesh), globals(), "figures")
     written, rows = [], []
     for m in methods:
         gen = shell_of(mesh, m, args.height_fraction)
@@ -201,7 +176,7 @@ def main():
     if args.tile and os.path.exists(args.tile):
         # Figure 10: the tile repeated over the mesh's atlas, mapped into the Poisson shell.
         gen = shell_of(mesh, "poisson", args.height_fraction, texture=3)
-        mapper = ShellMapper(Shell=gen, Geometry=unit_tile(open_mesh(os.path.abspath(args.tile))))
+        mapper = ShellMapper(Shell=gen, Geometry=unit_tile(open_mesh(os.path.abspath(args.tile), globals(), "figures")))
         mapper.TileSize = args.tile_size
         inside = Threshold(Input=mapper)
         inside.Scalars = ["POINTS", "Outside"]
