@@ -24,3 +24,7 @@ add_custom_target(shellmaps_core_no_vtk ALL
   COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/CheckNoVTK.cmake
   COMMENT "Checking that core/ includes no VTK header")
 set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS SHELLMAPS_VERSION="${PROJECT_VERSION}")
+# The stretch kernel's lanes vectorize only when sqrt need not set errno and comparisons may
+# be evaluated unconditionally (no floating-point traps; neither is used here), and without
+# CGAL's -frounding-math (this file does no interval arithmetic).
+set_source_files_properties(tet_stretch.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fno-rounding-math")

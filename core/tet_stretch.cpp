@@ -162,6 +162,106 @@ inline TetValues tet_values(const double* x0, const double* x1, const double* x2
   return out;
 }
 
+// The common case in lanes of kLanes tets, branch-free so that the compiler vectorizes it:
+// J, |J|_F, det J and the largest two eigenvalues of A = J^T J by the trigonometric closed
+// form, with beta = 2 cos(acos(r) / 3) (the largest root of beta^3 - 3 beta - 2 r) from a
+// polynomial in sqrt(1 + r) refined by one Halley and one Newton step instead of acos/cos.
+// A lane is `ok` when none of the special cases applies (flat texture tet, A a multiple of
+// the identity, |r| > 1 - 1e-6, |J|_F^2 outside [1e-150, 1e150]); the others go through
+// tet_values, which handles them all. Near |r| = 1 two eigenvalues meet and a rounding
+// error e in r moves them by about p e / sqrt(1 - |r|): at 1e-6 that is 1e-13 relative,
+// where tet_values' threshold (2e-3, ~1e-15) sends 2.5% of a bunny shell's tets to Jacobi
+// and this one almost none. Results agree with tet_values to that accuracy.
+constexpr int kLanes = 8;
+
+struct Lanes {
+  double p[9][kLanes], q[9][kLanes];  // edge matrices P (texture) and Q (shell), row-major
+  double l2[kLanes], linf[kLanes], gmin[kLanes], det_j[kLanes], v[kLanes], v_tex[kLanes];
+  double ok[kLanes];  // 1: the values above hold; 0: the lane needs tet_values
+};
+
+inline double lane_det3(const double (*m)[kLanes], int k) {
+  return m[0][k] * (m[4][k] * m[8][k] - m[5][k] * m[7][k]) - m[1][k] * (m[3][k] * m[8][k] - m[5][k] * m[6][k]) +
+         m[2][k] * (m[3][k] * m[7][k] - m[4][k] * m[6][k]);
+}
+
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))  // 4 lanes per instruction where the CPU has AVX2
+#endif
+void stretch_lanes(Lanes& L, int n) {
+  for (int k = 0; k < n; ++k) {
+    const double detP = lane_det3(L.p, k), detQ = lane_det3(L.q, k);
+    const double P[9] = {L.p[0][k], L.p[1][k], L.p[2][k], L.p[3][k], L.p[4][k],
+                         L.p[5][k], L.p[6][k], L.p[7][k], L.p[8][k]};
+    const double Q[9] = {L.q[0][k], L.q[1][k], L.q[2][k], L.q[3][k], L.q[4][k],
+                         L.q[5][k], L.q[6][k], L.q[7][k], L.q[8][k]};
+    const double id = 1.0 / detP;
+    const double Pi[9] = {(P[4] * P[8] - P[5] * P[7]) * id, (P[2] * P[7] - P[1] * P[8]) * id,
+                          (P[1] * P[5] - P[2] * P[4]) * id, (P[5] * P[6] - P[3] * P[8]) * id,
+                          (P[0] * P[8] - P[2] * P[6]) * id, (P[2] * P[3] - P[0] * P[5]) * id,
+                          (P[3] * P[7] - P[4] * P[6]) * id, (P[1] * P[6] - P[0] * P[7]) * id,
+                          (P[0] * P[4] - P[1] * P[3]) * id};
+    const double J[9] = {Q[0] * Pi[0] + Q[1] * Pi[3] + Q[2] * Pi[6],
+                         Q[0] * Pi[1] + Q[1] * Pi[4] + Q[2] * Pi[7],
+                         Q[0] * Pi[2] + Q[1] * Pi[5] + Q[2] * Pi[8],
+                         Q[3] * Pi[0] + Q[4] * Pi[3] + Q[5] * Pi[6],
+                         Q[3] * Pi[1] + Q[4] * Pi[4] + Q[5] * Pi[7],
+                         Q[3] * Pi[2] + Q[4] * Pi[5] + Q[5] * Pi[8],
+                         Q[6] * Pi[0] + Q[7] * Pi[3] + Q[8] * Pi[6],
+                         Q[6] * Pi[1] + Q[7] * Pi[4] + Q[8] * Pi[7],
+                         Q[6] * Pi[2] + Q[7] * Pi[5] + Q[8] * Pi[8]};
+    const double a00 = J[0] * J[0] + J[3] * J[3] + J[6] * J[6];
+    const double a01 = J[0] * J[1] + J[3] * J[4] + J[6] * J[7];
+    const double a02 = J[0] * J[2] + J[3] * J[5] + J[6] * J[8];
+    const double a11 = J[1] * J[1] + J[4] * J[4] + J[7] * J[7];
+    const double a12 = J[1] * J[2] + J[4] * J[5] + J[7] * J[8];
+    const double a22 = J[2] * J[2] + J[5] * J[5] + J[8] * J[8];
+    const double fro2 = a00 + a11 + a22;
+    const double detJ = detQ * id;
+    // Eigenvalues q + p beta of A (symmetric_eigenvalues, without the special cases).
+    const double qv = fro2 / 3.0;
+    const double b00 = a00 - qv, b11 = a11 - qv, b22 = a22 - qv;
+    const double p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (a01 * a01 + a02 * a02 + a12 * a12);
+    const double pv = std::sqrt(p2 / 6.0);
+    const double ip = 1.0 / pv;
+    const double c00 = b00 * ip, c11 = b11 * ip, c22 = b22 * ip;
+    const double c01 = a01 * ip, c02 = a02 * ip, c12 = a12 * ip;
+    const double r = 0.5 * (c00 * (c11 * c22 - c12 * c12) - c01 * (c01 * c22 - c12 * c02) +
+                            c02 * (c01 * c12 - c11 * c02));
+    const double t = std::sqrt(r > -1.0 ? 1.0 + r : 0.0);
+    // beta(t) to about 8e-07 on [0, sqrt 2] (least-squares fit of 2 cos(acos(t^2 - 1) / 3)).
+    double beta = -5.3050941482e-04;
+    for (double c : {3.7193554428e-03, -1.3183822378e-02, 3.6360286114e-02, -1.1077947336e-01, 8.1646415701e-01,
+                     1.0000007787e+00})
+      beta = beta * t + c;
+    {  // Halley, then Newton, on f = beta^3 - 3 beta - 2 r
+      const double f = (beta * beta - 3.0) * beta - 2.0 * r, d1 = 3.0 * (beta * beta - 1.0), d2 = 6.0 * beta;
+      beta -= 2.0 * f * d1 / (2.0 * d1 * d1 - f * d2);
+      const double g = (beta * beta - 3.0) * beta - 2.0 * r;
+      beta -= g / (3.0 * (beta * beta - 1.0));
+    }
+    const double disc = 12.0 - 3.0 * beta * beta;
+    const double beta3 = -0.5 * (beta + std::sqrt(disc > 0.0 ? disc : 0.0));
+    const double beta2 = -beta - beta3;
+    const double l1 = qv + pv * beta, l2 = qv + pv * beta2;
+    const double g1 = std::sqrt(l1 > 0.0 ? l1 : 0.0), g2 = std::sqrt(l2 > 0.0 ? l2 : 0.0);
+    const double g12 = g1 * g2;
+    const double g3q = std::abs(detJ) / g12;
+    const double g3 = g3q < g2 ? g3q : g2;
+    L.l2[k] = std::sqrt(qv);  // ||J||_F / sqrt(3)
+    L.linf[k] = g1;
+    L.gmin[k] = g3;
+    L.det_j[k] = detJ;
+    L.v[k] = std::abs(detQ) * (1.0 / 6.0);
+    L.v_tex[k] = std::abs(detP) * (1.0 / 6.0);
+    double ok = detP != 0.0 ? 1.0 : 0.0;  // (a chain of selects, so that the loop has no branch)
+    ok = std::abs(r) < 1.0 - 1e-6 ? ok : 0.0;
+    ok = fro2 >= 1e-150 && fro2 <= 1e150 ? ok : 0.0;
+    ok = p2 > 0.0 && g12 > 0.0 ? ok : 0.0;
+    L.ok[k] = detJ - detJ == 0.0 ? ok : 0.0;  // det J finite
+  }
+}
+
 }  // namespace
 
 void singular_values_3x3(const double m[9], double g[3]) {
@@ -189,17 +289,42 @@ TetStretch compute_tet_stretch(const MatrixX3d& X, const MatrixX4i& T, const Mat
   progress(0.0, "tet stretch");
   parallel_for_blocks(t, kBlock, threads, [&](long long, long long begin, long long end) {
     if (stop.load(std::memory_order_relaxed)) return;
-    for (long long i = begin; i < end; ++i) {
-      const int* tet = tp + 4 * i;
-      const TetValues v = tet_values(xp + 3 * static_cast<long long>(tet[0]), xp + 3 * static_cast<long long>(tet[1]),
-                                     xp + 3 * static_cast<long long>(tet[2]), xp + 3 * static_cast<long long>(tet[3]),
-                                     cp + 12 * i, has_orientation ? orientation[i] : 1);
-      s.l2[i] = v.l2;
-      s.linf[i] = v.linf;
-      s.min_singular[i] = v.gmin;
-      s.det_j[i] = v.det_j;
-      s.shell_volume[i] = v.v;
-      s.texture_volume[i] = v.v_tex;
+    Lanes L;
+    for (long long first = begin; first < end; first += kLanes) {
+      const int n = static_cast<int>(std::min<long long>(kLanes, end - first));
+      for (int k = 0; k < n; ++k) {  // gather the edge matrices (columns: edges from corner 0)
+        const long long i = first + k;
+        const int* tet = tp + 4 * i;
+        const double* x0 = xp + 3 * static_cast<long long>(tet[0]);
+        const double* tc = cp + 12 * i;
+        for (int j = 0; j < 3; ++j) {
+          const double* xj = xp + 3 * static_cast<long long>(tet[j + 1]);
+          for (int c = 0; c < 3; ++c) {
+            L.q[3 * c + j][k] = xj[c] - x0[c];
+            L.p[3 * c + j][k] = tc[3 * (j + 1) + c] - tc[c];
+          }
+        }
+      }
+      stretch_lanes(L, n);
+      for (int k = 0; k < n; ++k) {
+        const long long i = first + k;
+        const int o = has_orientation ? orientation[i] : 1;
+        TetValues v;
+        if (L.ok[k] != 0.0) {
+          v = {L.l2[k], L.linf[k], L.gmin[k], L.det_j[k] * (o < 0 ? -1.0 : 1.0), L.v[k], L.v_tex[k]};
+        } else {
+          const int* tet = tp + 4 * i;
+          v = tet_values(xp + 3 * static_cast<long long>(tet[0]), xp + 3 * static_cast<long long>(tet[1]),
+                         xp + 3 * static_cast<long long>(tet[2]), xp + 3 * static_cast<long long>(tet[3]),
+                         cp + 12 * i, o);
+        }
+        s.l2[i] = v.l2;
+        s.linf[i] = v.linf;
+        s.min_singular[i] = v.gmin;
+        s.det_j[i] = v.det_j;
+        s.shell_volume[i] = v.v;
+        s.texture_volume[i] = v.v_tex;
+      }
     }
     const long long d = done.fetch_add(end - begin, std::memory_order_relaxed) + (end - begin);
     if (std::this_thread::get_id() == caller) {  // progress and abort from one thread only

@@ -241,6 +241,37 @@ TetSet random_valid_set(int t, unsigned seed) {
   return make_set(tex, maps);
 }
 
+// Maps with two (nearly) equal singular values, the largest pair or the smallest pair, and
+// with all three equal: the cases where the closed form on J^T J is ill-conditioned and the
+// kernel must switch to its careful path at the right moment. Many tets, so that the
+// vectorized lanes mix both paths.
+TEST(TetStretch, NearlyEqualSingularValuesMatchJacobiSVD) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> lg(-1.0, 1.0);
+  std::vector<Eigen::Matrix<double, 4, 3>> tex;
+  std::vector<Eigen::Matrix3d> maps;
+  const double gaps[] = {1e-1, 1e-3, 1e-5, 1e-7, 1e-9, 1e-12, 0.0};
+  for (int rep = 0; rep < 12; ++rep)
+    for (double gap : gaps)
+      for (int pair = 0; pair < 3; ++pair) {  // 0: largest two equal, 1: smallest two, 2: all three
+        const double a = std::pow(10.0, lg(rng)), b = a * (pair == 0 ? 0.3 : 3.0);
+        const Eigen::Vector3d d = pair == 2 ? Eigen::Vector3d(a, a * (1 + gap), a * (1 - gap))
+                                            : Eigen::Vector3d(a, a * (1 + gap), b);
+        tex.push_back(random_tet(rng));
+        maps.push_back(random_rotation(rng) * d.asDiagonal() * random_rotation(rng).transpose());
+      }
+  const TetSet s = make_set(tex, maps);
+  const TetStretch st = compute_tet_stretch(s.X, s.T, s.TC, {});
+  for (int i = 0; i < static_cast<int>(tex.size()); ++i) {
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(maps[i]);
+    const Eigen::Vector3d e = svd.singularValues();
+    EXPECT_NEAR(st.l2[i], std::sqrt(e.squaredNorm() / 3.0), 1e-10 * e[0]) << "tet " << i;
+    EXPECT_NEAR(st.linf[i], e[0], 1e-10 * e[0]) << "tet " << i;
+    EXPECT_NEAR(st.min_singular[i], e[2], 1e-10 * e[0]) << "tet " << i;
+    EXPECT_NEAR(st.det_j[i], maps[i].determinant(), 1e-10 * std::abs(maps[i].determinant())) << "tet " << i;
+  }
+}
+
 TEST(TetStretch, NormalizedL2IsAtLeastOne) {
   for (unsigned seed = 0; seed < 50; ++seed) {
     TetSet s = random_valid_set(1 + static_cast<int>(seed % 7) * 10, 100 + seed);
