@@ -5,6 +5,7 @@
 // in this process). Both readings side by side. Not a test: prints figures only.
 //
 // usage: bench_generate [mesh.obj] [loop_levels (default 2)] [--skip-lsq-big] [--skip-big] [--orderings]
+//        (--orderings: analyze + factorize per CHOLMOD ordering instead of the phases)
 //        [--skip-lsq-k4] [--skip-k4-big]
 #include <chrono>
 #include <ctime>
@@ -197,11 +198,11 @@ int main(int argc, char** argv) {
               mesh.num_faces());
   if (orderings) {
     for (int k : {1, 4}) bench_orderings(mesh, k, "bunny");
-    return 0;
-  }
-  for (int k : {1, 4}) {
-    bench_energy(mesh, k, "bunny");
-    if (k == 1 || !skip_lsq_k4) bench_lsq(mesh, k, "bunny");
+  } else {
+    for (int k : {1, 4}) {
+      bench_energy(mesh, k, "bunny");
+      if (k == 1 || !skip_lsq_k4) bench_lsq(mesh, k, "bunny");
+    }
   }
   if (skip_big) return 0;
   Status ls;
@@ -212,6 +213,10 @@ int main(int argc, char** argv) {
   if (!ls.ok()) return 1;
   for (int k : {1, 4}) {
     if (k == 4 && skip_k4_big) break;
+    if (orderings) {
+      bench_orderings(big, k, "bunny-loop");
+      continue;
+    }
     bench_energy(big, k, "bunny-loop");
     if (!skip_lsq_big) bench_lsq(big, k, "bunny-loop");
   }

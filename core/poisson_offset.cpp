@@ -118,6 +118,11 @@ Status factor_energy_system(const SparseMatrixL& M, int n, int layers, SparseCho
       st = chol.analyze(M, SparseCholesky::Triangle::Upper, perm);
     }
   } else {
+    // One factorization: AMD analyses several times faster than METIS, which more than pays
+    // for its extra fill (OpenBLAS, 2 cores: bunny 30k 0.03 + 0.09 s against 0.12 + 0.05 s;
+    // Loop x2, 477k vertices, 0.5 + 1.9 s against 2.8 + 1.1 s). Prevention, which factors
+    // the same pattern many times, keeps METIS.
+    chol.set_ordering(SparseCholesky::Ordering::AMD);
     st = chol.analyze(M, SparseCholesky::Triangle::Upper);
   }
   if (analyze_seconds) *analyze_seconds = seconds_since(t0);

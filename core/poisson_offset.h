@@ -37,7 +37,8 @@ PoissonOffsetResult poisson_offset(const TriMesh& mesh, const Eigen::VectorXd& h
 
 // Analyze and factorize the energy matrix M (upper triangle of L_UU, k n unknowns, from
 // assemble_shell_laplacian EnergyUnknowns). For k > 1 the ordering is METIS on the base
-// graph (the layer-1 block) with each vertex's k unknowns kept together. Times in seconds
+// graph (the layer-1 block) with each vertex's k unknowns kept together; for k = 1, AMD
+// (cheaper to analyse, for a single factorization). Times in seconds
 // go to the optional outputs. Fails as SparseCholesky does (NumericalFailure, column).
 Status factor_energy_system(const SparseMatrixL& M, int n, int layers, SparseCholesky& chol,
                             double* analyze_seconds = nullptr, double* factor_seconds = nullptr);
