@@ -21,7 +21,7 @@ namespace shellmaps {
 struct PreventionOptions {
   int max_iterations = 40;         // offset solves, the first (full height) included
   double max_seconds = 300;        // wall-clock bound
-  double min_fraction = 1.0 / 1024;  // lowest height fraction a vertex may be lowered to
+  double min_fraction = 1.0 / 65536;  // lowest height fraction a vertex may be lowered to
   double tolerance = 1.0 / 32;     // bisection stops when hi - lo <= tolerance (fractions)
   int ring = 1;                    // rings of vertices around the offending faces also lowered
   int threads = 0;                 // detection / assembly threads (0 = 2 for detection, default for assembly)

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/procedural_meshes.h"
+#include "core/vertex_normals.h"
 
 using namespace shellmaps;
 
@@ -119,9 +120,38 @@ TEST(IntersectionPrevention, SurfaceTouchingItselfIsReportedNotLoopedOn) {
   EXPECT_GT(p.initial.offset_base_intersections(), 0);
   EXPECT_FALSE(p.result.status.ok());
   EXPECT_EQ(p.stop_reason, "cannot move");
-  // Halving from 1 down to 1/64 takes 7 solves; a few more for unrelated faces at most.
+  // Halving from 1 to 1/16, then quartering down to 1/65536, takes 11 solves.
   EXPECT_LE(p.iterations, 12);
   EXPECT_GE(p.result.status.vertex, 0);
+}
+
+TEST(IntersectionPrevention, FoldedFaceIsReportedByVertexBeforeAnySolve) {
+  // A fan of six triangles around vertex 0 in the plane z = 0 whose ring vertex 1 was moved
+  // across the line through vertices 0 and 2: face (0, 1, 2) now faces down, the others up.
+  // At vertices 0, 1 and 2 no direction leaves all incident faces on one side, so some
+  // corner tet is flat or inverted at every height: refused at once, naming the fold.
+  TriMesh m;
+  m.V.resize(7, 3);
+  m.V.row(0) << 0, 0, 0;
+  for (int k = 0; k < 6; ++k) m.V.row(1 + k) << std::cos(k * M_PI / 3), std::sin(k * M_PI / 3), 0;
+  m.V.row(1) << 0.5, 1.2, 0;
+  m.F.resize(6, 3);
+  for (int k = 0; k < 6; ++k) m.F.row(k) << 0, 1 + k, 1 + (k + 1) % 6;
+  const MatrixX3d n = face_normals(m);
+  ASSERT_LT(n(0, 2), 0);  // the fold is there
+  for (int f = 1; f < 6; ++f) ASSERT_GT(n(f, 2), 0);
+  // (The normal offset stops earlier: vertex 1's two faces cancel in its normal, an error of its own.)
+  for (OffsetMethod method : {OffsetMethod::Poisson, OffsetMethod::PoissonLsq}) {
+    const PreventionResult p = generate_valid_shell(m, opts(method, 0.05, false));
+    EXPECT_EQ(p.result.status.code, StatusCode::InvalidMesh) << p.result.status.message;
+    EXPECT_EQ(p.stop_reason, "no valid direction");
+    EXPECT_EQ(p.iterations, 1);
+    EXPECT_GE(p.result.status.vertex, 0);
+    EXPECT_LE(p.result.status.vertex, 2);
+    EXPECT_EQ(p.result.status.face, 0);  // the folded face is one of the two named
+    EXPECT_NE(p.result.status.message.find("folds back"), std::string::npos) << p.result.status.message;
+    EXPECT_EQ(p.result.shell.num_tets(), 0);
+  }
 }
 
 TEST(IntersectionPrevention, PoissonResolveMatchesAnIndependentSolve) {
