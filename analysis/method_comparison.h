@@ -3,7 +3,8 @@
 // for every method of core/shell_generation.h, generate the shell and measure the
 // normalized and raw L2 stretch, Linf, inverted tets (spec §6), the average distance
 // between S and S' (spec §9), the exact self-intersection counts (spec §5), the mean
-// offset / h and the generation time.
+// offset / h, the share of faces at full height, the prevention iterations and the
+// generation time.
 #include <string>
 #include <vector>
 
@@ -24,6 +25,8 @@ struct MethodRow {
   long long base_intersections = -1;  // offset-base intersecting face pairs
   bool valid = false;                 // spec §5: no intersection, inversion or degenerate face
   double mean_offset_over_h = 0;  // mean over base vertices of |x_{k,i} - x_{0,i}| / requested h_i
+  double full_height_face_share = 1;  // base faces whose three vertices kept the requested h_i
+  int iterations = 0;     // offset solves of the prevention loop (spec §5; 0 without prevention)
   double height = 0;      // absolute global h used
   double seconds = 0;     // wall time of generate_shell
   StretchHistogram histogram;  // volume-weighted L2 histogram (normalized values)

@@ -32,6 +32,8 @@ TEST(compare, PreventionMakesEveryRowValid) {
   EXPECT_GT(p["methods"][0]["self_intersections"].get<long long>() + p["methods"][0]["base_intersections"].get<long long>(), 0);
   EXPECT_EQ(p["methods"][0]["valid"], false);
   EXPECT_NEAR(p["methods"][0]["mean_offset_over_h"].get<double>(), 1.0, 1e-12);
+  EXPECT_EQ(p["methods"][0]["full_height_face_share"].get<double>(), 1.0);
+  EXPECT_EQ(p["methods"][0]["iterations"].get<int>(), 0);  // no prevention loop
 
   const auto r = run_command(kExe + " compare " + quoted(mesh) + " --methods normal,poisson,distance-gradient --json", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -48,6 +50,8 @@ TEST(compare, PreventionMakesEveryRowValid) {
     const double offset = row["mean_offset_over_h"].get<double>();
     EXPECT_GT(offset, 0.0) << names[m];
     EXPECT_LT(offset, 1.0) << names[m];  // lowered where the channel is too narrow
+    EXPECT_LT(row["full_height_face_share"].get<double>(), 1.0) << names[m];
+    EXPECT_GT(row["iterations"].get<int>(), 1) << names[m];
   }
 }
 
