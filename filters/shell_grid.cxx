@@ -1,6 +1,7 @@
 #include "shell_grid.h"
 
 #include "shell_array_names.h"
+#include "field_data.h"
 #include "vtkCellArray.h"
 #include "vtkCellType.h"
 #include "vtkDoubleArray.h"
@@ -25,20 +26,6 @@ vtkSmartPointer<vtkIntArray> int_array(const char* name, const Eigen::VectorXi& 
   a->SetNumberOfTuples(values.size());
   for (Eigen::Index i = 0; i < values.size(); ++i) a->SetValue(i, values[i]);
   return a;
-}
-
-void add_field(vtkFieldData* fd, const char* name, double value) {
-  auto a = vtkSmartPointer<vtkDoubleArray>::New();
-  a->SetName(name);
-  a->InsertNextValue(value);
-  fd->AddArray(a);
-}
-
-void add_field(vtkFieldData* fd, const char* name, const std::string& value) {
-  auto a = vtkSmartPointer<vtkStringArray>::New();
-  a->SetName(name);
-  a->InsertNextValue(value);
-  fd->AddArray(a);
 }
 
 double field_number(vtkFieldData* fd, const char* name, double fallback) {
@@ -102,12 +89,12 @@ vtkSmartPointer<vtkUnstructuredGrid> shell_to_grid(const Shell& shell, const She
   }
 
   vtkFieldData* fd = grid->GetFieldData();
-  add_field(fd, arrays::Method, labels.method);
-  add_field(fd, arrays::TextureSpace, labels.texture_space);
-  add_field(fd, arrays::Height, shell.height);
-  add_field(fd, arrays::Layers, shell.layers);
-  add_field(fd, arrays::BaseVertices, shell.base_vertices);
-  add_field(fd, arrays::BaseFaces, shell.base_faces);
+  set_field_text(fd, arrays::Method, labels.method);
+  set_field_text(fd, arrays::TextureSpace, labels.texture_space);
+  set_field_value(fd, arrays::Height, shell.height);
+  set_field_value(fd, arrays::Layers, shell.layers);
+  set_field_value(fd, arrays::BaseVertices, shell.base_vertices);
+  set_field_value(fd, arrays::BaseFaces, shell.base_faces);
   return grid;
 }
 

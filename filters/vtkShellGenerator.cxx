@@ -9,6 +9,7 @@
 
 #include "core/mesh_checks.h"
 #include "core/shell_generation.h"
+#include "field_data.h"
 #include "gather_pieces.h"
 #include "readers/trimesh_polydata.h"
 #include "shell_array_names.h"
@@ -39,13 +40,6 @@ const char* method_label(int m) {
     case vtkShellGenerator::BARRIER: return "barrier";
     default: return "unknown";
   }
-}
-
-void add_time(vtkFieldData* fd, const char* name, double seconds) {
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(seconds);
-  fd->AddArray(a);
 }
 
 }  // namespace
@@ -166,15 +160,15 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   labels.texture_space = shellmaps::to_string(options.texture);
   vtkSmartPointer<vtkUnstructuredGrid> grid = shellmaps::shell_to_grid(result.shell, labels);
   vtkFieldData* fd = grid->GetFieldData();
-  add_time(fd, "TimeAssemble", result.time.assemble);
-  add_time(fd, "TimeFactor", result.time.factor);
-  add_time(fd, "TimeSolve", result.time.solve);
-  add_time(fd, "TimeTotal", result.time.total);
-  add_time(fd, "HeightAbsolute", result.height);
+  shellmaps::set_field_value(fd, "TimeAssemble", result.time.assemble);
+  shellmaps::set_field_value(fd, "TimeFactor", result.time.factor);
+  shellmaps::set_field_value(fd, "TimeSolve", result.time.solve);
+  shellmaps::set_field_value(fd, "TimeTotal", result.time.total);
+  shellmaps::set_field_value(fd, "HeightAbsolute", result.height);
   if (options.method == shellmaps::OffsetMethod::Barrier) {
-    add_time(fd, "BarrierIterations", result.iterations);
-    add_time(fd, "EnergyStart", result.energy_start);
-    add_time(fd, "EnergyEnd", result.energy_end);
+    shellmaps::set_field_value(fd, "BarrierIterations", result.iterations);
+    shellmaps::set_field_value(fd, "EnergyStart", result.energy_start);
+    shellmaps::set_field_value(fd, "EnergyEnd", result.energy_end);
   }
   if (this->PreventIntersections) {  // spec §5: the height each point and prism reached
     const Eigen::Index nb = result.shell.base_vertices, nf = result.shell.base_faces;
@@ -189,9 +183,9 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
       ch->SetValue(t, result.achieved_face_height.size() == nf ? result.achieved_face_height[(t / 3) % nf] : 0.0);
     grid->GetPointData()->AddArray(ph);
     grid->GetCellData()->AddArray(ch);
-    add_time(fd, "MinAchievedHeightFraction", result.min_achieved_height_fraction);
-    add_time(fd, "PreventionIterations", result.prevention_iterations);
-    add_time(fd, "RedirectedVertices", result.redirected_vertices);
+    shellmaps::set_field_value(fd, "MinAchievedHeightFraction", result.min_achieved_height_fraction);
+    shellmaps::set_field_value(fd, "PreventionIterations", result.prevention_iterations);
+    shellmaps::set_field_value(fd, "RedirectedVertices", result.redirected_vertices);
   }
   grid_out->ShallowCopy(grid);
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "field_data.h"
 #include "core/geometric_texture.h"
 #include "core/shell_map.h"
 #include "shell_grid.h"
@@ -30,14 +31,6 @@
 vtkStandardNewMacro(vtkShellMapper);
 
 namespace {
-
-void set_count(vtkFieldData* fd, const char* name, long long value) {
-  fd->RemoveArray(name);
-  vtkNew<vtkIdTypeArray> a;
-  a->SetName(name);
-  a->InsertNextValue(static_cast<vtkIdType>(value));
-  fd->AddArray(a);
-}
 
 shellmaps::MatrixX3d points_of(vtkPointSet* ps) {
   shellmaps::MatrixX3d P(ps->GetNumberOfPoints(), 3);
@@ -153,9 +146,9 @@ int vtkShellMapper::RequestData(vtkInformation*, vtkInformationVector** inputVec
     output->ShallowCopy(geometry);
     output->SetPoints(to_points(m.points));
     add_mapping_arrays(output->GetPointData(), m);
-    set_count(fd, "MappedPoints", m.tet.size() - m.outside);
-    set_count(fd, "OutsidePoints", m.outside);
-    set_count(fd, "TileCopies", 0);
+    shellmaps::set_field_count(fd, "MappedPoints", m.tet.size() - m.outside);
+    shellmaps::set_field_count(fd, "OutsidePoints", m.outside);
+    shellmaps::set_field_count(fd, "TileCopies", 0);
     output->SetFieldData(fd);
     this->UpdateProgress(1.0);
     return 1;
@@ -266,9 +259,9 @@ int vtkShellMapper::RequestData(vtkInformation*, vtkInformationVector** inputVec
         out_cd->CopyData(geometry->GetCellData(), cell, id);
       }
   }
-  set_count(fd, "MappedPoints", nv - m.outside);
-  set_count(fd, "OutsidePoints", m.outside);
-  set_count(fd, "TileCopies", copies);
+  shellmaps::set_field_count(fd, "MappedPoints", nv - m.outside);
+  shellmaps::set_field_count(fd, "OutsidePoints", m.outside);
+  shellmaps::set_field_count(fd, "TileCopies", copies);
   output->SetFieldData(fd);
   this->UpdateProgress(1.0);
   return 1;

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "field_data.h"
 #include "core/texture_optimizer.h"
 #include "shell_array_names.h"
 #include "shell_grid.h"
@@ -17,26 +18,6 @@
 #include "vtkUnstructuredGrid.h"
 
 vtkStandardNewMacro(vtkShellTextureOptimizer);
-
-namespace {
-
-void set_field(vtkFieldData* fd, const char* name, double value) {
-  fd->RemoveArray(name);
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  fd->AddArray(a);
-}
-
-void set_field_id(vtkFieldData* fd, const char* name, long long value) {
-  fd->RemoveArray(name);
-  vtkNew<vtkIdTypeArray> a;
-  a->SetName(name);
-  a->InsertNextValue(static_cast<vtkIdType>(value));
-  fd->AddArray(a);
-}
-
-}  // namespace
 
 vtkShellTextureOptimizer::vtkShellTextureOptimizer() = default;
 
@@ -98,17 +79,17 @@ int vtkShellTextureOptimizer::RequestData(vtkInformation*, vtkInformationVector*
   output->GetCellData()->AddArray(tc);
   vtkNew<vtkFieldData> fd;
   if (input->GetFieldData()) fd->DeepCopy(input->GetFieldData());
-  set_field(fd, "L2Before", r.before.l2);
-  set_field(fd, "L2After", r.after.l2);
-  set_field(fd, "LinfBefore", r.before.linf);
-  set_field(fd, "LinfAfter", r.after.linf);
-  set_field_id(fd, "InvertedBefore", r.before.inverted);
-  set_field_id(fd, "InvertedAfter", r.after.inverted);
-  set_field_id(fd, "OptimizerIterations", r.iterations);
-  set_field_id(fd, "MovedVertices", r.moved_vertices);
-  set_field_id(fd, "MovableVertices", r.movable_vertices);
-  set_field_id(fd, "AcceptedMoves", r.accepted_moves);
-  set_field(fd, "OptimizerTime", r.time_s);
+  shellmaps::set_field_value(fd, "L2Before", r.before.l2);
+  shellmaps::set_field_value(fd, "L2After", r.after.l2);
+  shellmaps::set_field_value(fd, "LinfBefore", r.before.linf);
+  shellmaps::set_field_value(fd, "LinfAfter", r.after.linf);
+  shellmaps::set_field_count(fd, "InvertedBefore", r.before.inverted);
+  shellmaps::set_field_count(fd, "InvertedAfter", r.after.inverted);
+  shellmaps::set_field_count(fd, "OptimizerIterations", r.iterations);
+  shellmaps::set_field_count(fd, "MovedVertices", r.moved_vertices);
+  shellmaps::set_field_count(fd, "MovableVertices", r.movable_vertices);
+  shellmaps::set_field_count(fd, "AcceptedMoves", r.accepted_moves);
+  shellmaps::set_field_value(fd, "OptimizerTime", r.time_s);
   output->SetFieldData(fd);
   this->UpdateProgress(1.0);
   return 1;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/shell_intersections.h"
+#include "field_data.h"
 #include "shell_grid.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
@@ -27,15 +28,6 @@ vtkSmartPointer<vtkUnsignedCharArray> flag_array(const char* name, vtkIdType n) 
   a->SetNumberOfTuples(n);
   a->FillValue(0);
   return a;
-}
-
-template <typename A, typename V>
-void set_field(vtkFieldData* fd, const char* name, V value) {
-  fd->RemoveArray(name);
-  vtkNew<A> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  fd->AddArray(a);
 }
 
 // Flags the three tets of the prism whose top is face f of layer l (l >= 1).
@@ -108,12 +100,12 @@ int vtkShellValidity::RequestData(vtkInformation*, vtkInformationVector** inputV
   }
   vtkNew<vtkFieldData> fd;
   if (input->GetFieldData()) fd->DeepCopy(input->GetFieldData());
-  set_field<vtkIdTypeArray>(fd, "OffsetSelfIntersections", static_cast<vtkIdType>(r.offset_self_intersections()));
-  set_field<vtkIdTypeArray>(fd, "OffsetBaseIntersections", static_cast<vtkIdType>(r.offset_base_intersections()));
-  set_field<vtkIdTypeArray>(fd, "InvertedTets", static_cast<vtkIdType>(r.num_inverted_tets()));
-  set_field<vtkIdTypeArray>(fd, "DegenerateFaces", static_cast<vtkIdType>(r.degenerate_faces.size()));
-  set_field<vtkIntArray>(fd, "Valid", r.valid() ? 1 : 0);
-  set_field<vtkDoubleArray>(fd, "DetectionSeconds", r.seconds);
+  shellmaps::set_field_count(fd, "OffsetSelfIntersections", static_cast<vtkIdType>(r.offset_self_intersections()));
+  shellmaps::set_field_count(fd, "OffsetBaseIntersections", static_cast<vtkIdType>(r.offset_base_intersections()));
+  shellmaps::set_field_count(fd, "InvertedTets", static_cast<vtkIdType>(r.num_inverted_tets()));
+  shellmaps::set_field_count(fd, "DegenerateFaces", static_cast<vtkIdType>(r.degenerate_faces.size()));
+  shellmaps::set_field_flag(fd, "Valid", r.valid());
+  shellmaps::set_field_value(fd, "DetectionSeconds", r.seconds);
   output->SetFieldData(fd);
   this->UpdateProgress(1.0);
   return 1;

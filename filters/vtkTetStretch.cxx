@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <string>
 
+#include "field_data.h"
 #include "core/tet_stretch.h"
 #include "shell_array_names.h"
 #include "vtkCellData.h"
@@ -30,22 +31,6 @@ vtkSmartPointer<vtkDoubleArray> cell_array(const char* name, const Eigen::Vector
   a->SetNumberOfTuples(v.size());
   std::copy(v.data(), v.data() + v.size(), a->GetPointer(0));
   return a;
-}
-
-void set_field(vtkFieldData* fd, const char* name, double value) {
-  fd->RemoveArray(name);
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  fd->AddArray(a);
-}
-
-void set_field_id(vtkFieldData* fd, const char* name, long long value) {
-  fd->RemoveArray(name);
-  vtkNew<vtkIdTypeArray> a;
-  a->SetName(name);
-  a->InsertNextValue(static_cast<vtkIdType>(value));
-  fd->AddArray(a);
 }
 
 }  // namespace
@@ -139,12 +124,12 @@ int vtkTetStretch::RequestData(vtkInformation*, vtkInformationVector** inputVect
   cd->SetActiveScalars("L2Stretch");
   vtkNew<vtkFieldData> fd;
   if (input->GetFieldData()) fd->DeepCopy(input->GetFieldData());
-  set_field(fd, "GlobalL2Stretch", g.l2);
-  set_field(fd, "GlobalL2StretchRaw", g.l2_raw);
-  set_field(fd, "GlobalLinfStretch", g.linf);
-  set_field(fd, "GlobalLinfStretchRaw", g.linf_raw);
-  set_field_id(fd, "InvertedTetCount", g.inverted);
-  set_field_id(fd, "TetCount", g.tets);
+  shellmaps::set_field_value(fd, "GlobalL2Stretch", g.l2);
+  shellmaps::set_field_value(fd, "GlobalL2StretchRaw", g.l2_raw);
+  shellmaps::set_field_value(fd, "GlobalLinfStretch", g.linf);
+  shellmaps::set_field_value(fd, "GlobalLinfStretchRaw", g.linf_raw);
+  shellmaps::set_field_count(fd, "InvertedTetCount", g.inverted);
+  shellmaps::set_field_count(fd, "TetCount", g.tets);
   output->SetFieldData(fd);
   this->UpdateProgress(1.0);
   return 1;

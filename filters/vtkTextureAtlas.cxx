@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "field_data.h"
 #include "core/texture_atlas.h"
 #include "core/chart_stretch.h"
 #include "readers/trimesh_polydata.h"
@@ -18,18 +19,6 @@
 #include "vtkPolyData.h"
 
 vtkStandardNewMacro(vtkTextureAtlas);
-
-namespace {
-
-void set_field(vtkFieldData* fd, const char* name, double value) {
-  fd->RemoveArray(name);
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  fd->AddArray(a);
-}
-
-}  // namespace
 
 vtkTextureAtlas::vtkTextureAtlas() = default;
 
@@ -98,10 +87,10 @@ int vtkTextureAtlas::RequestData(vtkInformation*, vtkInformationVector** inputVe
   output->GetCellData()->AddArray(l2);
   output->GetCellData()->SetActiveScalars("ChartId");
   vtkNew<vtkFieldData> fd;
-  set_field(fd, "Charts", a.charts);
-  set_field(fd, "GlobalL2Stretch2D", a.l2_stretch_2d);
-  set_field(fd, "GlobalLinfStretch2D", a.linf_stretch_2d);
-  set_field(fd, "PackingEfficiency", a.packing_efficiency);
+  shellmaps::set_field_value(fd, "Charts", a.charts);
+  shellmaps::set_field_value(fd, "GlobalL2Stretch2D", a.l2_stretch_2d);
+  shellmaps::set_field_value(fd, "GlobalLinfStretch2D", a.linf_stretch_2d);
+  shellmaps::set_field_value(fd, "PackingEfficiency", a.packing_efficiency);
   output->SetFieldData(fd);
   this->UpdateProgress(1.0);
   return 1;
