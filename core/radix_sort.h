@@ -1,0 +1,11 @@
+#pragma once
+// Stable least-significant-digit radix sort of 64-bit values by their high 32 bits (a key
+// above a 32-bit payload such as an index): three passes of 11 bits, O(n) time, n extra values.
+#include <cstdint>
+#include <vector>
+
+namespace shellmaps {
+
+void radix_sort_by_high32(std::vector<std::uint64_t>& values);
+
+}  // namespace shellmaps
