@@ -54,8 +54,8 @@ void location_figures(const char* label, const MatrixX12d& C, long long n, unsig
     std::printf("%s: build failed: %s\n", label, st.message.c_str());
     return;
   }
-  std::printf("%s: %d tets (%d flat), %d nodes, build %.3f s\n", label, index.num_tets(), index.flat_tets(),
-              index.num_nodes(), build);
+  std::printf("%s: %d tets (%d flat), %lld cells, %lld entries, build %.3f s\n", label, index.num_tets(), index.flat_tets(),
+              index.num_cells(), index.num_entries(), build);
   // Half inside tets, half uniform in the bounding box (mostly outside for a thin shell).
   MatrixX3d P = points_in_tets(C, n, seed);
   std::mt19937_64 rng(seed + 1);
@@ -77,7 +77,7 @@ void location_figures(const char* label, const MatrixX12d& C, long long n, unsig
                 rate[threads] / 1e6, r.outside);
   }
   // Brute force on a subset, same rule.
-  const long long m = std::min<long long>(n, 2000);
+  const long long m = std::min<long long>(n, 500);
   int agree = 0;
   t0 = now();
   for (long long i = 0; i < m; ++i) {

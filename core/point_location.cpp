@@ -1,6 +1,8 @@
-// Point location in tetrahedra (spec §8): a median-split bounding-box hierarchy over boxes of
-// slabs of the tets, padded so that a point accepted with a coordinate >= -eps is never
-// pruned; every tet with a box containing the point is tested.
+// Point location in tetrahedra (spec §8): a uniform grid whose cells list every tet whose
+// eps-widened region meets the (slightly widened) cell; the cells of a tet are enumerated
+// through the boxes of slabs of it, padded so that a point accepted with a coordinate >= -eps
+// is never missed, and kept when the maximum of each barycentric coordinate over the cell is
+// >= -eps (with a rounding margin). Every tet listed in the point's cell is tested.
 #include "core/point_location.h"
 
 #include <algorithm>
@@ -14,11 +16,13 @@
 #include <vector>
 
 #include "core/parallel_for.h"
+#include "core/radix_sort.h"
 
 namespace shellmaps {
 namespace {
 
-constexpr int kLeafSize = 2;
+constexpr double kCellScale = 0.5;      // cell size / median largest extent of a slab box
+constexpr double kCellsPerEntry = 16.0;  // cap on the cells: this many per slab box (and 2^26)
 constexpr long long kBlock = 4096;
 
 struct Inverse {
@@ -91,16 +95,6 @@ std::uint64_t spread(std::uint64_t v) {
 }
 std::uint64_t morton3(std::uint64_t x, std::uint64_t y, std::uint64_t z) {
   return spread(x) | spread(y) << 1 | spread(z) << 2;
-}
-
-// Single-precision bounds that contain the double ones.
-float round_down(double x) {
-  float f = static_cast<float>(x);
-  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
-}
-float round_up(double x) {
-  float f = static_cast<float>(x);
-  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
 }
 
 struct SlabBox {
@@ -237,9 +231,10 @@ Status TetLocator::build(const MatrixX12d& corners, double eps) {
   eps_ = eps;
   const int t = static_cast<int>(corners.rows());
   num_tets_ = t;
-  data_.resize(t);
-  std::vector<double> centroid, box;  // per box: 3 and 6 doubles
-  std::vector<int> box_tet;
+  std::vector<int> listed;             // non-flat tets
+  std::vector<Inverse> inverse;        // per listed tet
+  std::vector<SlabBox> boxes;          // per listed tet: boxes [box_first[k], box_first[k + 1])
+  std::vector<int> box_first{0};
   for (int i = 0; i < t; ++i) {
     const double* c = &corners(i, 0);
     for (int k = 0; k < 12; ++k)
@@ -254,100 +249,157 @@ Status TetLocator::build(const MatrixX12d& corners, double eps) {
       ++flat_tets_;
       continue;
     }
-    std::copy(inv.inv, inv.inv + 9, data_[i].inv);
-    std::copy(inv.origin, inv.origin + 3, data_[i].origin);
-    for (const SlabBox& b : slab_boxes(c, eps)) {
-      box_tet.push_back(i);
-      for (int k = 0; k < 3; ++k) centroid.push_back(0.5 * (b.lo[k] + b.hi[k]));
-      for (int k = 0; k < 3; ++k) box.push_back(b.lo[k]);
-      for (int k = 0; k < 3; ++k) box.push_back(b.hi[k]);
+    listed.push_back(i);
+    inverse.push_back(inv);
+    for (const SlabBox& b : slab_boxes(c, eps)) boxes.push_back(b);
+    box_first.push_back(static_cast<int>(boxes.size()));
+  }
+  const int nl = static_cast<int>(listed.size());
+  if (nl == 0) return Status::Success();
+  double ulo[3], uhi[3];
+  for (int k = 0; k < 3; ++k) {
+    ulo[k] = std::numeric_limits<double>::infinity();
+    uhi[k] = -std::numeric_limits<double>::infinity();
+  }
+  std::vector<double> size(boxes.size());
+  for (size_t b = 0; b < boxes.size(); ++b) {
+    double s = 0;
+    for (int k = 0; k < 3; ++k) {
+      ulo[k] = std::min(ulo[k], boxes[b].lo[k]);
+      uhi[k] = std::max(uhi[k], boxes[b].hi[k]);
+      s = std::max(s, boxes[b].hi[k] - boxes[b].lo[k]);
+    }
+    size[b] = s;
+  }
+  // Cell size: about the median box, coarsened while there would be too many cells.
+  std::nth_element(size.begin(), size.begin() + size.size() / 2, size.end());
+  const double emax = std::max(std::max(uhi[0] - ulo[0], uhi[1] - ulo[1]), uhi[2] - ulo[2]);
+  double h = kCellScale * size[size.size() / 2];
+  if (!(h > 1e-9 * emax)) h = std::max(1e-9 * emax, 1e-300);
+  const double cap = std::min(kCellsPerEntry * static_cast<double>(boxes.size()) + 64.0, 67108864.0);
+  for (;;) {
+    double cells = 1;
+    for (int k = 0; k < 3; ++k) cells *= std::floor((uhi[k] - ulo[k]) / h + 1.0) + 1.0;
+    if (cells <= cap) break;
+    h *= 1.1;
+  }
+  inv_h_ = 1.0 / h;
+  for (int k = 0; k < 3; ++k) {
+    lo_[k] = ulo[k] - 0.5 * h;
+    n_[k] = static_cast<int>(std::floor((uhi[k] - ulo[k]) / h + 1.0)) + 1;
+  }
+  // Listed tets in Morton order of their centroids: the tets of nearby cells are near in memory.
+  std::vector<std::pair<std::uint64_t, int>> order(nl);
+  for (int k = 0; k < nl; ++k) {
+    const double* c = &corners(listed[k], 0);
+    std::uint64_t q[3];
+    for (int a = 0; a < 3; ++a) {
+      const double f = ((c[a] + c[3 + a] + c[6 + a] + c[9 + a]) * 0.25 - lo_[a]) * inv_h_ / n_[a];
+      q[a] = static_cast<std::uint64_t>(std::min(std::max(f, 0.0), 1.0) * 2097151.0);
+    }
+    order[k] = {morton3(q[0], q[1], q[2]), k};
+  }
+  std::sort(order.begin(), order.end());
+  data_.resize(nl);
+  id_.resize(nl);
+
+  // (cell, listed tet) pairs, then bucketed by cell.
+  std::vector<long long> pair_cell;
+  std::vector<int> pair_tet, cells;
+  const long long nx = n_[0], nxy = static_cast<long long>(n_[0]) * n_[1];
+  for (int j = 0; j < nl; ++j) {
+    const int k = order[j].second;
+    TetData& d = data_[j];
+    std::copy(inverse[k].inv, inverse[k].inv + 9, d.inv);
+    std::copy(inverse[k].origin, inverse[k].origin + 3, d.origin);
+    id_[j] = listed[k];
+    // Gradients of the coordinates: rows of inv for 1..3, minus their sum for 0.
+    double g[4][3];
+    for (int a = 0; a < 3; ++a) {
+      g[1][a] = d.inv[a];
+      g[2][a] = d.inv[3 + a];
+      g[3][a] = d.inv[6 + a];
+      g[0][a] = -(g[1][a] + g[2][a] + g[3][a]);
+    }
+    double s[4], omax = 0;
+    for (int a = 0; a < 3; ++a) omax = std::max(omax, std::abs(d.origin[a]));
+    for (int i = 0; i < 4; ++i) s[i] = std::abs(g[i][0]) + std::abs(g[i][1]) + std::abs(g[i][2]);
+    const double r = 0.52 * h;  // half a cell, widened for the rounding of the query's cell
+    cells.clear();
+    for (int b = box_first[k]; b < box_first[k + 1]; ++b) {
+      int i0[3], i1[3];
+      for (int a = 0; a < 3; ++a) {
+        i0[a] = std::max(0, static_cast<int>(std::floor((boxes[b].lo[a] - lo_[a]) * inv_h_ - 0.05)));
+        i1[a] = std::min(n_[a] - 1, static_cast<int>(std::floor((boxes[b].hi[a] - lo_[a]) * inv_h_ + 0.05)));
+      }
+      for (int z = i0[2]; z <= i1[2]; ++z)
+        for (int y = i0[1]; y <= i1[1]; ++y)
+          for (int x = i0[0]; x <= i1[0]; ++x) {
+            const double ctr[3] = {lo_[0] + (x + 0.5) * h, lo_[1] + (y + 0.5) * h, lo_[2] + (z + 0.5) * h};
+            double l[4];
+            eval(d.inv, d.origin, ctr, l);
+            const double xmax = std::max(std::max(std::abs(ctr[0] - d.origin[0]), std::abs(ctr[1] - d.origin[1])),
+                                         std::abs(ctr[2] - d.origin[2]));
+            bool meets = true;
+            for (int i = 0; i < 4 && meets; ++i) {
+              // The largest coordinate i over the cell, against -eps less a rounding margin.
+              const double margin = 1e-6 + 1e-10 * s[i] * (xmax + r + omax);
+              meets = l[i] + r * s[i] >= -eps - margin;
+            }
+            if (meets) cells.push_back(static_cast<int>(x + nx * y + nxy * z));
+          }
+    }
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    for (int cell : cells) {
+      pair_cell.push_back(cell);
+      pair_tet.push_back(j);
     }
   }
-  std::vector<int> ids(box_tet.size());
-  for (size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int>(i);
-  if (!ids.empty()) {
-    nodes_.reserve(2 * ids.size() / kLeafSize + 2);
-    build_node(ids, 0, static_cast<int>(ids.size()), centroid, box);
-  }
-  id_.resize(ids.size());
-  for (size_t i = 0; i < ids.size(); ++i) id_[i] = box_tet[ids[i]];
+  const long long nc = nxy * n_[2];
+  cell_start_.assign(nc + 1, 0);
+  for (long long c : pair_cell) ++cell_start_[c + 1];
+  for (long long c = 0; c < nc; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_tets_.resize(pair_tet.size());
+  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (size_t e = 0; e < pair_tet.size(); ++e) cell_tets_[fill[pair_cell[e]]++] = pair_tet[e];
   return Status::Success();
 }
 
-int TetLocator::build_node(std::vector<int>& ids, int begin, int end, const std::vector<double>& centroid,
-                           const std::vector<double>& box) {
-  const int index = static_cast<int>(nodes_.size());
-  nodes_.emplace_back();
-  Node n;
-  double blo[3], bhi[3], clo[3], chi[3];
-  for (int k = 0; k < 3; ++k) {
-    blo[k] = clo[k] = std::numeric_limits<double>::infinity();
-    bhi[k] = chi[k] = -std::numeric_limits<double>::infinity();
+long long TetLocator::cell_of(const double p[3]) const {
+  if (cell_start_.empty()) return -1;
+  int i[3];
+  for (int a = 0; a < 3; ++a) {
+    const double f = (p[a] - lo_[a]) * inv_h_;
+    if (!(f >= 0.0 && f < static_cast<double>(n_[a]))) return -1;  // also NaN
+    i[a] = std::min(static_cast<int>(f), n_[a] - 1);
   }
-  for (int i = begin; i < end; ++i) {
-    const double* b = &box[6 * static_cast<size_t>(ids[i])];
-    const double* c = &centroid[3 * static_cast<size_t>(ids[i])];
-    for (int k = 0; k < 3; ++k) {
-      blo[k] = std::min(blo[k], b[k]);
-      bhi[k] = std::max(bhi[k], b[3 + k]);
-      clo[k] = std::min(clo[k], c[k]);
-      chi[k] = std::max(chi[k], c[k]);
+  return i[0] + static_cast<long long>(n_[0]) * (i[1] + static_cast<long long>(n_[1]) * i[2]);
+}
+
+int TetLocator::locate_in_cell(long long cell, const double p[3], double lambda[4]) const {
+  int best = -1, best_id = -1;
+  double best_m = -std::numeric_limits<double>::infinity();
+  if (cell >= 0) {
+    double l[4];
+    for (int e = cell_start_[cell], end = cell_start_[cell + 1]; e < end; ++e) {
+      const int j = cell_tets_[e];
+      const TetData& d = data_[j];
+      const double m = eval(d.inv, d.origin, p, l);
+      if (m >= -eps_ && better(m, id_[j], best_m, best_id)) {
+        best = j;
+        best_id = id_[j];
+        best_m = m;
+        std::copy(l, l + 4, lambda);
+      }
     }
   }
-  for (int k = 0; k < 3; ++k) {
-    n.lo[k] = round_down(blo[k]);
-    n.hi[k] = round_up(bhi[k]);
-  }
-  if (end - begin <= kLeafSize) {
-    n.first = begin;
-    n.count = end - begin;
-    nodes_[index] = n;
-    return index;
-  }
-  int axis = 0;
-  for (int k = 1; k < 3; ++k)
-    if (chi[k] - clo[k] > chi[axis] - clo[axis]) axis = k;
-  const int mid = begin + (end - begin) / 2;
-  std::nth_element(ids.begin() + begin, ids.begin() + mid, ids.begin() + end, [&](int a, int b) {
-    const double ca = centroid[3 * static_cast<size_t>(a) + axis], cb = centroid[3 * static_cast<size_t>(b) + axis];
-    return ca < cb || (ca == cb && a < b);
-  });
-  build_node(ids, begin, mid, centroid, box);
-  n.right = build_node(ids, mid, end, centroid, box);
-  n.count = 0;
-  nodes_[index] = n;
-  return index;
+  if (best < 0) std::fill(lambda, lambda + 4, 0.0);
+  return best_id;
 }
 
 int TetLocator::locate(const double p[3], double lambda[4]) const {
-  int best = -1;
-  double best_m = -std::numeric_limits<double>::infinity();
-  std::fill(lambda, lambda + 4, 0.0);
-  if (nodes_.empty() || !std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) return -1;
-  int stack[128];
-  int top = 0;
-  stack[top++] = 0;
-  double l[4];
-  while (top > 0) {
-    const Node& n = nodes_[stack[--top]];
-    if (p[0] < n.lo[0] || p[0] > n.hi[0] || p[1] < n.lo[1] || p[1] > n.hi[1] || p[2] < n.lo[2] || p[2] > n.hi[2])
-      continue;
-    if (n.count > 0) {
-      for (int i = n.first; i < n.first + n.count; ++i) {
-        const TetData& d = data_[id_[i]];
-        const double m = eval(d.inv, d.origin, p, l);
-        if (m >= -eps_ && better(m, id_[i], best_m, best)) {
-          best = id_[i];
-          best_m = m;
-          std::copy(l, l + 4, lambda);
-        }
-      }
-    } else {
-      stack[top++] = n.right;
-      stack[top++] = static_cast<int>(&n - nodes_.data()) + 1;
-    }
-  }
-  return best;
+  return locate_in_cell(cell_of(p), p, lambda);
 }
 
 PointLocations TetLocator::locate(const MatrixX3d& P, const Progress& progress, int threads) const {
@@ -359,30 +411,32 @@ PointLocations TetLocator::locate(const MatrixX3d& P, const Progress& progress, 
   std::atomic<long long> done{0};
   const std::thread::id caller = std::this_thread::get_id();
   progress(0.0, "point location");
-  // Queries in Morton order of their position in the root box, so that consecutive queries
-  // walk the same part of the hierarchy (cache-friendly); each answer is independent of order.
-  std::vector<std::pair<std::uint64_t, long long>> order(np);
-  const Node* root = nodes_.empty() ? nullptr : &nodes_[0];
-  parallel_for_blocks(np, kBlock, threads, [&](long long, long long begin, long long end) {
-    for (long long i = begin; i < end; ++i) {
-      std::uint64_t code = ~std::uint64_t(0);
-      if (root && P.row(i).allFinite()) {
-        std::uint64_t q[3];
-        for (int k = 0; k < 3; ++k) {
-          const double ext = static_cast<double>(root->hi[k]) - root->lo[k];
-          const double f = ext > 0 ? (P(i, k) - root->lo[k]) / ext : 0.0;
-          q[k] = static_cast<std::uint64_t>(std::min(std::max(f, 0.0), 1.0) * 2097151.0);
+  // Queries in Morton order of their position in the grid, so that consecutive queries read
+  // nearby cells and tets (cache-friendly); each answer is independent of the order.
+  // 30-bit codes (10 bits per axis of the grid) above 32-bit indices; points outside the grid last.
+  const bool sorted = np <= 0xffffffffLL;
+  std::vector<std::uint64_t> order(sorted ? np : 0);
+  if (sorted) {
+    parallel_for_blocks(np, kBlock, threads, [&](long long, long long begin, long long end) {
+      for (long long i = begin; i < end; ++i) {
+        std::uint64_t code = 0xffffffffULL;
+        if (cell_of(&P(i, 0)) >= 0) {
+          std::uint64_t q[3];
+          for (int k = 0; k < 3; ++k) {
+            const double f = (P(i, k) - lo_[k]) * inv_h_ / n_[k];
+            q[k] = static_cast<std::uint64_t>(std::min(std::max(f, 0.0), 1.0) * 1023.0);
+          }
+          code = morton3(q[0], q[1], q[2]);
         }
-        code = morton3(q[0], q[1], q[2]);
+        order[i] = code << 32 | static_cast<std::uint64_t>(i);
       }
-      order[i] = {code, i};
-    }
-  });
-  std::sort(order.begin(), order.end());
+    });
+  }
+  radix_sort_by_high32(order);
   parallel_for_blocks(np, kBlock, threads, [&](long long, long long begin, long long end) {
     if (stop.load(std::memory_order_relaxed)) return;
     for (long long j = begin; j < end; ++j) {
-      const long long i = order[j].second;
+      const long long i = sorted ? static_cast<long long>(order[j] & 0xffffffffULL) : j;
       r.tet[i] = locate(&P(i, 0), &r.lambda(i, 0));
     }
     const long long d = done.fetch_add(end - begin, std::memory_order_relaxed) + (end - begin);

@@ -1,8 +1,9 @@
 #pragma once
-// Point location in a set of tetrahedra (spec §8): a bounding-box hierarchy over tets given
-// by their 4 corner points (a long thin tet is covered by the boxes of up to 16 slabs of it,
-// as shell tets span the shell's height over a small base triangle), answering "which tet contains p, with which barycentric
-// coordinates" for arrays of points in parallel. Used over the texture tets
+// Point location in a set of tetrahedra (spec §8): a uniform grid over tets given by their 4
+// corner points (each tet is listed in the cells that its eps-widened region meets; a long
+// thin tet is enumerated through the boxes of up to 16 slabs of it, as shell tets span the
+// shell's height over a small base triangle), answering "which tet contains p, with which
+// barycentric coordinates" for arrays of points in parallel. Used over the texture tets
 // (Shell::texture_corners, forward map) and over the shell tets (Shell::X / T, inverse map).
 // A tet contains p when every barycentric coordinate is >= -eps (eps dimensionless). When
 // several tets do (shared faces, overlapping texture charts) the one with the largest
@@ -47,25 +48,26 @@ class TetLocator {
 
   int num_tets() const { return num_tets_; }      // tets given to build()
   int flat_tets() const { return flat_tets_; }    // of which left out as flat
-  int num_nodes() const { return static_cast<int>(nodes_.size()); }
+  long long num_cells() const { return cell_start_.empty() ? 0 : static_cast<long long>(cell_start_.size()) - 1; }
+  long long num_entries() const { return static_cast<long long>(cell_tets_.size()); }  // (cell, tet) pairs
   double eps() const { return eps_; }
 
  private:
-  struct Node {
-    float lo[3], hi[3];  // rounded outwards
-    int first = 0, count = 0;  // leaf: tets [first, first + count) of the order; inner: count = 0
-    int right = 0;             // inner: right child (left child is the next node)
-  };
   struct TetData {  // lambda_{1,2,3} = inv (p - origin), lambda_0 = 1 - sum
     double inv[9];
     double origin[3];
   };
-  int build_node(std::vector<int>& ids, int begin, int end, const std::vector<double>& centroid,
-                 const std::vector<double>& box);
+  // The grid cell of p (-1 when p is outside the grid, which then is outside every tet).
+  long long cell_of(const double p[3]) const;
+  int locate_in_cell(long long cell, const double p[3], double lambda[4]) const;
 
-  std::vector<Node> nodes_;
-  std::vector<TetData> data_;  // per tet (flat tets unused)
-  std::vector<int> id_;        // leaf order -> tet id of each box
+  std::vector<TetData> data_;     // per listed tet, in spatial (Morton) order
+  std::vector<int> id_;           // listed tet -> tet id
+  std::vector<int> cell_start_;   // per cell (x fastest): first entry in cell_tets_; one more at the end
+  std::vector<int> cell_tets_;    // listed tets of each cell
+  double lo_[3] = {0, 0, 0};      // grid corner
+  double inv_h_ = 0;              // 1 / cell size
+  int n_[3] = {0, 0, 0};          // cells per axis
   int num_tets_ = 0, flat_tets_ = 0;
   double eps_ = 1e-9;
 };

@@ -213,7 +213,7 @@ TEST(PointLocation, BadInputIsNamed) {
   st = loc.build(X, T);
   EXPECT_EQ(st.face, 1);
   EXPECT_NE(st.message.find("out of range"), std::string::npos);
-  EXPECT_EQ(loc.num_nodes(), 0);
+  EXPECT_EQ(loc.num_cells(), 0);
 }
 
 }  // namespace
