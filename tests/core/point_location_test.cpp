@@ -185,6 +185,139 @@ TEST(PointLocation, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(one.outside, two.outside);
 }
 
+// Tets of a k^3 grid of unit cubes, each split into 6 tets around its diagonal (Kuhn): every
+// interior face is shared, and grid-aligned query points fall exactly on faces and edges.
+MatrixX12d kuhn_cubes(int k) {
+  static const int perm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  MatrixX12d C(6 * k * k * k, 12);
+  int t = 0;
+  for (int x = 0; x < k; ++x)
+    for (int y = 0; y < k; ++y)
+      for (int z = 0; z < k; ++z)
+        for (const auto& p : perm) {
+          double c[3] = {static_cast<double>(x), static_cast<double>(y), static_cast<double>(z)};
+          for (int j = 0; j < 4; ++j) {
+            if (j > 0) c[p[j - 1]] += 1.0;
+            for (int a = 0; a < 3; ++a) C(t, 3 * j + a) = 0.37 * c[a];
+          }
+          ++t;
+        }
+  return C;
+}
+
+// Random tets of random sizes and shapes (some long and thin) in a box: many overlap.
+MatrixX12d random_tets(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  MatrixX12d C(n, 12);
+  for (int t = 0; t < n; ++t) {
+    const double size = 0.02 + 0.3 * u(rng) * u(rng), stretch = u(rng) < 0.3 ? 8.0 : 1.0;
+    for (int a = 0; a < 3; ++a) {
+      const double centre = 2.0 * u(rng);
+      for (int j = 0; j < 4; ++j) C(t, 3 * j + a) = centre + size * (u(rng) - 0.5) * (a == 0 ? stretch : 1.0);
+    }
+  }
+  return C;
+}
+
+MatrixX12d mirrored(const MatrixX12d& C) {
+  MatrixX12d M = C;
+  for (Eigen::Index t = 0; t < C.rows(); ++t)
+    for (int j = 0; j < 4; ++j) M(t, 3 * j) = -C(t, 3 * j);
+  return M;
+}
+
+// Query points for tets C: inside random tets, on their faces (one coordinate 0), at their
+// corners, just outside their faces, and uniform in the widened bounding box.
+MatrixX3d probe_points(const MatrixX12d& C, int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, static_cast<int>(C.rows()) - 1), corner(0, 3);
+  Eigen::RowVector3d lo = C.leftCols<3>().colwise().minCoeff(), hi = C.leftCols<3>().colwise().maxCoeff();
+  for (int j = 1; j < 4; ++j) {
+    lo = lo.cwiseMin(C.middleCols<3>(3 * j).colwise().minCoeff());
+    hi = hi.cwiseMax(C.middleCols<3>(3 * j).colwise().maxCoeff());
+  }
+  const Eigen::RowVector3d pad = 0.1 * (hi - lo);
+  MatrixX3d P(n, 3);
+  for (int i = 0; i < n; ++i) {
+    const int t = pick(rng), kind = i % 5;
+    double l[4], s = 0;
+    for (double& x : l) s += (x = u(rng));
+    for (double& x : l) x /= s;
+    if (kind == 1) {  // on a face
+      const int j = corner(rng);
+      for (int q = 0; q < 4; ++q)
+        if (q != j) l[q] /= 1.0 - l[j];
+      l[j] = 0.0;
+    } else if (kind == 2) {  // a corner
+      const int j = corner(rng);
+      for (int q = 0; q < 4; ++q) l[q] = q == j ? 1.0 : 0.0;
+    } else if (kind == 3) {  // just outside a face, within and beyond eps
+      const int j = corner(rng);
+      const double d = u(rng) < 0.5 ? 1e-10 : 1e-7;
+      const double moved = l[j] + d;
+      l[j] = -d;
+      for (int q = 0; q < 4; ++q)
+        if (q != j) l[q] += moved / 3.0;
+    }
+    for (int a = 0; a < 3; ++a) {
+      if (kind == 4) {
+        P(i, a) = lo[a] - pad[a] + (hi[a] - lo[a] + 2 * pad[a]) * u(rng);
+        continue;
+      }
+      double v = 0;
+      for (int j = 0; j < 4; ++j) v += l[j] * C(t, 3 * j + a);
+      P(i, a) = v;
+    }
+  }
+  return P;
+}
+
+TEST(PointLocation, EveryQueryMatchesTheBruteForceOnSeveralTetSets) {
+  const Shell s = sphere_shell(1);
+  const MatrixX12d shell_tets = tet_corners(s.X, s.T);
+  const std::vector<std::pair<const char*, MatrixX12d>> sets = {
+      {"sphere shell", shell_tets},
+      {"mirrored sphere shell", mirrored(shell_tets)},
+      {"shell texture tets", s.texture_corners},
+      {"Kuhn cubes", kuhn_cubes(4)},
+      {"mirrored Kuhn cubes", mirrored(kuhn_cubes(4))},
+      {"random overlapping tets", random_tets(300, 21)},
+      {"one tet", random_tets(1, 22)}};
+  for (const auto& set : sets) {
+    const MatrixX12d& C = set.second;
+    TetLocator loc;
+    ASSERT_TRUE(loc.build(C).ok()) << set.first;
+    MatrixX3d P = probe_points(C, 2500, 23);
+    if (set.first == std::string("Kuhn cubes")) {  // grid-aligned points: on faces, edges, corners
+      std::mt19937 rng(24);
+      std::uniform_int_distribution<int> g(0, 8);
+      for (int i = 0; i < 500; ++i)
+        for (int a = 0; a < 3; ++a) P(i, a) = 0.37 * 0.5 * g(rng);
+    }
+    const PointLocations one = loc.locate(P, {}, 1), two = loc.locate(P, {}, 2);
+    long long outside = 0;
+    for (int i = 0; i < P.rows(); ++i) {
+      double expected[4], single[4];
+      const int t = locate_brute_force(C, &P(i, 0), loc.eps(), expected);
+      outside += t < 0;
+      ASSERT_EQ(one.tet[i], t) << set.first << ", point " << i;
+      ASSERT_EQ(two.tet[i], t) << set.first << ", point " << i;
+      ASSERT_EQ(loc.locate(&P(i, 0), single), t) << set.first << ", point " << i;
+      for (int j = 0; j < 4; ++j) {
+        ASSERT_EQ(one.lambda(i, j), expected[j]) << set.first << ", point " << i;
+        ASSERT_EQ(two.lambda(i, j), expected[j]) << set.first << ", point " << i;
+        ASSERT_EQ(single[j], expected[j]) << set.first << ", point " << i;
+      }
+    }
+    EXPECT_EQ(one.outside, outside) << set.first;
+    EXPECT_EQ(two.outside, outside) << set.first;
+    EXPECT_GT(outside, 0) << set.first;
+    EXPECT_LT(outside, P.rows() / 2) << set.first;
+  }
+}
+
 TEST(PointLocation, FlatTetsAreLeftOutAndCounted) {
   MatrixX12d C = two_tets(false);
   C.conservativeResize(3, 12);
