@@ -435,9 +435,27 @@ PointLocations TetLocator::locate(const MatrixX3d& P, const Progress& progress, 
   radix_sort_by_high32(order);
   parallel_for_blocks(np, kBlock, threads, [&](long long, long long begin, long long end) {
     if (stop.load(std::memory_order_relaxed)) return;
-    for (long long j = begin; j < end; ++j) {
-      const long long i = sorted ? static_cast<long long>(order[j] & 0xffffffffULL) : j;
-      r.tet[i] = locate(&P(i, 0), &r.lambda(i, 0));
+    // In chunks: gather the points (independent loads) and their cells, locate, then scatter.
+    constexpr int kChunk = 256;
+    double p[kChunk][3], l[kChunk][4];
+    long long cell[kChunk], index[kChunk];
+    int tet[kChunk];
+    for (long long c0 = begin; c0 < end; c0 += kChunk) {
+      const int nc = static_cast<int>(std::min<long long>(kChunk, end - c0));
+      for (int k = 0; k < nc; ++k) {
+        const long long i = sorted ? static_cast<long long>(order[c0 + k] & 0xffffffffULL) : c0 + k;
+        index[k] = i;
+        for (int a = 0; a < 3; ++a) p[k][a] = P(i, a);
+      }
+      for (int k = 0; k < nc; ++k) {
+        cell[k] = cell_of(p[k]);
+        if (cell[k] >= 0) __builtin_prefetch(&cell_start_[cell[k]]);
+      }
+      for (int k = 0; k < nc; ++k) tet[k] = locate_in_cell(cell[k], p[k], l[k]);
+      for (int k = 0; k < nc; ++k) {
+        r.tet[index[k]] = tet[k];
+        for (int a = 0; a < 4; ++a) r.lambda(index[k], a) = l[k][a];
+      }
     }
     const long long d = done.fetch_add(end - begin, std::memory_order_relaxed) + (end - begin);
     if (std::this_thread::get_id() == caller) {  // progress and abort from one thread only
