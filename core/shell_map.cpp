@@ -2,6 +2,7 @@
 #include "core/shell_map.h"
 
 #include <string>
+#include <utility>
 
 #include "core/parallel_for.h"
 
@@ -25,16 +26,15 @@ Status ShellMap::build(const Shell& shell, bool forward, bool inverse, double ep
     if (!shell.X.row(i).allFinite())
       return Status::Error(StatusCode::InvalidArgument, "shell point " + std::to_string(i) + " is not finite")
           .at_vertex(i);
-  X_ = shell.X;
-  T_ = shell.T;
   texture_corners_ = shell.texture_corners;
+  if (forward) shell_corners_ = tet_corners(shell.X, shell.T);
   Status st;
   if (forward && !(st = texture_index_.build(texture_corners_, eps)).ok()) {
     *this = ShellMap();
     st.message = "texture corners: " + st.message;
     return st;
   }
-  if (inverse && !(st = shell_index_.build(X_, T_, eps)).ok()) {
+  if (inverse && !(st = shell_index_.build(shell.X, shell.T, eps)).ok()) {
     *this = ShellMap();
     return st;
   }
@@ -65,21 +65,21 @@ MappedPoints ShellMap::apply(const TetLocator& index, bool built, const MatrixX3
     r.status = Status::Error(StatusCode::Aborted, "shell map aborted");
     return r;
   }
-  r.points = P;
-  r.tet = loc.tet;
+  r.tet = std::move(loc.tet);
   r.outside = loc.outside;
+  r.points.resize(P.rows(), 3);
   // f(p) = sum_j lambda_j q_j (spec §8): shell corners forward, texture corners inverse.
+  const MatrixX12d& image = forward ? shell_corners_ : texture_corners_;
   parallel_for_blocks(P.rows(), 8192, threads, [&](long long, long long begin, long long end) {
     for (long long i = begin; i < end; ++i) {
-      const int t = loc.tet[i];
-      if (t < 0) continue;
-      Eigen::RowVector3d q = Eigen::RowVector3d::Zero();
-      for (int j = 0; j < 4; ++j) {
-        const Eigen::RowVector3d c = forward ? Eigen::RowVector3d(X_.row(T_(t, j)))
-                                             : Eigen::RowVector3d(texture_corners_.block<1, 3>(t, 3 * j));
-        q += loc.lambda(i, j) * c;
+      const int t = r.tet[i];
+      if (t < 0) {
+        r.points.row(i) = P.row(i);
+        continue;
       }
-      r.points.row(i) = q;
+      const double* l = &loc.lambda(i, 0);
+      const double* c = &image(t, 0);
+      for (int k = 0; k < 3; ++k) r.points(i, k) = l[0] * c[k] + l[1] * c[3 + k] + l[2] * c[6 + k] + l[3] * c[9 + k];
     }
   });
   progress(1.0, forward ? "shell map" : "inverse shell map");

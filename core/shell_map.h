@@ -39,9 +39,8 @@ class ShellMap {
  private:
   MappedPoints apply(const TetLocator& index, bool built, const MatrixX3d& P, bool forward,
                      const Progress& progress, int threads) const;
-  MatrixX3d X_;
-  MatrixX4i T_;
-  MatrixX12d texture_corners_;
+  MatrixX12d shell_corners_;    // per tet: its 4 shell corners (forward map only)
+  MatrixX12d texture_corners_;  // per tet: its 4 texture corners
   TetLocator texture_index_, shell_index_;
   bool forward_ = false, inverse_ = false;
 };
