@@ -2,7 +2,9 @@
 // eps-widened region meets the (slightly widened) cell; the cells of a tet are enumerated
 // through the boxes of slabs of it, padded so that a point accepted with a coordinate >= -eps
 // is never missed, and kept when the maximum of each barycentric coordinate over the cell is
-// >= -eps (with a rounding margin). Every tet listed in the point's cell is tested.
+// >= -eps (with a rounding margin); each entry also records which octants (half cells) of the
+// cell the tet meets. Every tet listed in the point's cell for the point's octant is tested.
+// The cells of the tets are computed in parallel blocks merged in order (thread-independent).
 #include "core/point_location.h"
 
 #include <algorithm>
@@ -81,6 +83,15 @@ double vol6(const double* a, const double* b, const double* c, const double* d) 
   const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
   const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
   return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+}
+
+// A hint to load the cache line of p (where the compiler has one).
+inline void prefetch(const void* p) {
+#if defined(__GNUC__)
+  __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
 }
 
 // Interleaves the low 21 bits of x, y, z into a 63-bit Morton code.
@@ -304,85 +315,124 @@ Status TetLocator::build(const MatrixX12d& corners, double eps) {
   id_.resize(nl);
 
   // (cell, listed tet) pairs, then bucketed by cell.
-  std::vector<long long> pair_cell;
-  std::vector<int> pair_tet, cells;
+  // Per block of listed tets (in parallel; the result does not depend on the thread count):
+  // (cell << 8 | octant mask, listed tet) entries in the order of the tets.
+  struct Entries {
+    std::vector<std::uint64_t> cell_mask, scratch;
+    std::vector<int> tet;
+  };
+  constexpr long long kTetBlock = 1024;
+  std::vector<Entries> blocks((nl + kTetBlock - 1) / kTetBlock);
   const long long nx = n_[0], nxy = static_cast<long long>(n_[0]) * n_[1];
-  for (int j = 0; j < nl; ++j) {
-    const int k = order[j].second;
-    TetData& d = data_[j];
-    std::copy(inverse[k].inv, inverse[k].inv + 9, d.inv);
-    std::copy(inverse[k].origin, inverse[k].origin + 3, d.origin);
-    id_[j] = listed[k];
-    // Gradients of the coordinates: rows of inv for 1..3, minus their sum for 0.
-    double g[4][3];
-    for (int a = 0; a < 3; ++a) {
-      g[1][a] = d.inv[a];
-      g[2][a] = d.inv[3 + a];
-      g[3][a] = d.inv[6 + a];
-      g[0][a] = -(g[1][a] + g[2][a] + g[3][a]);
-    }
-    double s[4], omax = 0;
-    for (int a = 0; a < 3; ++a) omax = std::max(omax, std::abs(d.origin[a]));
-    for (int i = 0; i < 4; ++i) s[i] = std::abs(g[i][0]) + std::abs(g[i][1]) + std::abs(g[i][2]);
-    const double r = 0.52 * h;  // half a cell, widened for the rounding of the query's cell
-    cells.clear();
-    for (int b = box_first[k]; b < box_first[k + 1]; ++b) {
-      int i0[3], i1[3];
+  parallel_for_blocks(nl, kTetBlock, 0, [&](long long block, long long begin, long long end) {
+    Entries& out = blocks[block];
+    for (int j = static_cast<int>(begin); j < end; ++j) {
+      const int k = order[j].second;
+      TetData& d = data_[j];
+      std::copy(inverse[k].inv, inverse[k].inv + 9, d.inv);
+      std::copy(inverse[k].origin, inverse[k].origin + 3, d.origin);
+      id_[j] = listed[k];
+      // Gradients of the coordinates: rows of inv for 1..3, minus their sum for 0.
+      double g[4][3];
       for (int a = 0; a < 3; ++a) {
-        i0[a] = std::max(0, static_cast<int>(std::floor((boxes[b].lo[a] - lo_[a]) * inv_h_ - 0.05)));
-        i1[a] = std::min(n_[a] - 1, static_cast<int>(std::floor((boxes[b].hi[a] - lo_[a]) * inv_h_ + 0.05)));
+        g[1][a] = d.inv[a];
+        g[2][a] = d.inv[3 + a];
+        g[3][a] = d.inv[6 + a];
+        g[0][a] = -(g[1][a] + g[2][a] + g[3][a]);
       }
-      for (int z = i0[2]; z <= i1[2]; ++z)
-        for (int y = i0[1]; y <= i1[1]; ++y)
-          for (int x = i0[0]; x <= i1[0]; ++x) {
-            const double ctr[3] = {lo_[0] + (x + 0.5) * h, lo_[1] + (y + 0.5) * h, lo_[2] + (z + 0.5) * h};
-            double l[4];
-            eval(d.inv, d.origin, ctr, l);
-            const double xmax = std::max(std::max(std::abs(ctr[0] - d.origin[0]), std::abs(ctr[1] - d.origin[1])),
-                                         std::abs(ctr[2] - d.origin[2]));
-            bool meets = true;
-            for (int i = 0; i < 4 && meets; ++i) {
-              // The largest coordinate i over the cell, against -eps less a rounding margin.
-              const double margin = 1e-6 + 1e-10 * s[i] * (xmax + r + omax);
-              meets = l[i] + r * s[i] >= -eps - margin;
-            }
-            if (meets) cells.push_back(static_cast<int>(x + nx * y + nxy * z));
+      double s[4], omax = 0;
+      for (int a = 0; a < 3; ++a) omax = std::max(omax, std::abs(d.origin[a]));
+      for (int i = 0; i < 4; ++i) s[i] = std::abs(g[i][0]) + std::abs(g[i][1]) + std::abs(g[i][2]);
+      // The cells of the slab boxes that meet the tet widened to coordinates >= -eps: the largest
+      // of each coordinate over the cell (widened by 4%) against -eps, less a rounding margin; the
+      // same for the octants of the cell (widened by 8%), from the centre's coordinates by linearity.
+      const double r = 0.52 * h, ro = 0.27 * h, q = 0.25 * h;
+      std::vector<std::uint64_t>& cells = out.scratch;
+      cells.clear();
+      for (int b = box_first[k]; b < box_first[k + 1]; ++b) {
+        int i0[3], i1[3];
+        for (int a = 0; a < 3; ++a) {
+          i0[a] = std::max(0, static_cast<int>(std::floor((boxes[b].lo[a] - lo_[a]) * inv_h_ - 0.05)));
+          i1[a] = std::min(n_[a] - 1, static_cast<int>(std::floor((boxes[b].hi[a] - lo_[a]) * inv_h_ + 0.05)));
+        }
+        for (int z = i0[2]; z <= i1[2]; ++z)
+          for (int y = i0[1]; y <= i1[1]; ++y)
+            for (int x = i0[0]; x <= i1[0]; ++x) cells.push_back(static_cast<std::uint64_t>(x + nx * y + nxy * z));
+      }
+      std::sort(cells.begin(), cells.end());
+      cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+      for (std::uint64_t cell : cells) {
+        const long long x = static_cast<long long>(cell) % nx, y = static_cast<long long>(cell) / nx % n_[1],
+                        z = static_cast<long long>(cell) / nxy;
+        const double ctr[3] = {lo_[0] + (x + 0.5) * h, lo_[1] + (y + 0.5) * h, lo_[2] + (z + 0.5) * h};
+        double l[4], bound[4];
+        eval(d.inv, d.origin, ctr, l);
+        const double xmax = std::max(std::max(std::abs(ctr[0] - d.origin[0]), std::abs(ctr[1] - d.origin[1])),
+                                     std::abs(ctr[2] - d.origin[2]));
+        bool meets = true;
+        for (int i = 0; i < 4; ++i) {
+          bound[i] = -eps - (1e-6 + 1e-10 * s[i] * (xmax + r + omax));
+          meets = meets && l[i] + r * s[i] >= bound[i];
+        }
+        if (!meets) continue;
+        unsigned mask = 0;
+        for (int o = 0; o < 8; ++o) {
+          bool in = true;
+          for (int i = 0; i < 4 && in; ++i) {
+            const double lo = l[i] + q * ((o & 1 ? g[i][0] : -g[i][0]) + (o & 2 ? g[i][1] : -g[i][1]) +
+                                          (o & 4 ? g[i][2] : -g[i][2]));
+            in = lo + ro * s[i] >= bound[i];
           }
+          mask |= static_cast<unsigned>(in) << o;
+        }
+        if (mask == 0) continue;
+        out.cell_mask.push_back(cell << 8 | mask);
+        out.tet.push_back(j);
+      }
     }
-    std::sort(cells.begin(), cells.end());
-    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-    for (int cell : cells) {
-      pair_cell.push_back(cell);
-      pair_tet.push_back(j);
-    }
-  }
+    std::vector<std::uint64_t>().swap(out.scratch);
+  });
   const long long nc = nxy * n_[2];
   cell_start_.assign(nc + 1, 0);
-  for (long long c : pair_cell) ++cell_start_[c + 1];
+  size_t total = 0;
+  for (const Entries& b : blocks) {
+    total += b.tet.size();
+    for (std::uint64_t cm : b.cell_mask) ++cell_start_[(cm >> 8) + 1];
+  }
   for (long long c = 0; c < nc; ++c) cell_start_[c + 1] += cell_start_[c];
-  cell_tets_.resize(pair_tet.size());
+  cell_tets_.resize(total);
+  cell_mask_.resize(total);
   std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (size_t e = 0; e < pair_tet.size(); ++e) cell_tets_[fill[pair_cell[e]]++] = pair_tet[e];
+  for (const Entries& b : blocks)
+    for (size_t e = 0; e < b.tet.size(); ++e) {
+      const int at = fill[b.cell_mask[e] >> 8]++;
+      cell_tets_[at] = b.tet[e];
+      cell_mask_[at] = static_cast<std::uint8_t>(b.cell_mask[e] & 0xff);
+    }
   return Status::Success();
 }
 
 long long TetLocator::cell_of(const double p[3]) const {
   if (cell_start_.empty()) return -1;
-  int i[3];
+  int i[3], octant = 0;
   for (int a = 0; a < 3; ++a) {
     const double f = (p[a] - lo_[a]) * inv_h_;
     if (!(f >= 0.0 && f < static_cast<double>(n_[a]))) return -1;  // also NaN
     i[a] = std::min(static_cast<int>(f), n_[a] - 1);
+    octant |= (f - i[a] >= 0.5) << a;
   }
-  return i[0] + static_cast<long long>(n_[0]) * (i[1] + static_cast<long long>(n_[1]) * i[2]);
+  return (i[0] + static_cast<long long>(n_[0]) * (i[1] + static_cast<long long>(n_[1]) * i[2])) << 3 | octant;
 }
 
-int TetLocator::locate_in_cell(long long cell, const double p[3], double lambda[4]) const {
+int TetLocator::locate_in_cell(long long code, const double p[3], double lambda[4]) const {
   int best = -1, best_id = -1;
   double best_m = -std::numeric_limits<double>::infinity();
-  if (cell >= 0) {
+  if (code >= 0) {
+    const long long cell = code >> 3;
+    const unsigned bit = 1u << (code & 7);
     double l[4];
     for (int e = cell_start_[cell], end = cell_start_[cell + 1]; e < end; ++e) {
+      if (!(cell_mask_[e] & bit)) continue;
       const int j = cell_tets_[e];
       const TetData& d = data_[j];
       const double m = eval(d.inv, d.origin, p, l);
@@ -449,7 +499,7 @@ PointLocations TetLocator::locate(const MatrixX3d& P, const Progress& progress, 
       }
       for (int k = 0; k < nc; ++k) {
         cell[k] = cell_of(p[k]);
-        if (cell[k] >= 0) __builtin_prefetch(&cell_start_[cell[k]]);
+        if (cell[k] >= 0) prefetch(&cell_start_[cell[k] >> 3]);
       }
       for (int k = 0; k < nc; ++k) tet[k] = locate_in_cell(cell[k], p[k], l[k]);
       for (int k = 0; k < nc; ++k) {

@@ -10,6 +10,7 @@
 // minimum coordinate wins, ties to the lowest tet id: the answer does not depend on the
 // hierarchy or the thread count. Points in no tet are reported as outside (-1), not guessed.
 // Mirrored (negative-volume) tets are handled: the coordinates do not depend on orientation.
+#include <cstdint>
 #include <vector>
 
 #include "core/eigen_types.h"
@@ -57,14 +58,16 @@ class TetLocator {
     double inv[9];
     double origin[3];
   };
-  // The grid cell of p (-1 when p is outside the grid, which then is outside every tet).
+  // 8 * (the grid cell of p) + (its octant in the cell: bit a set in the upper half along axis a);
+  // -1 when p is outside the grid, which then is outside every tet.
   long long cell_of(const double p[3]) const;
-  int locate_in_cell(long long cell, const double p[3], double lambda[4]) const;
+  int locate_in_cell(long long code, const double p[3], double lambda[4]) const;
 
   std::vector<TetData> data_;     // per listed tet, in spatial (Morton) order
   std::vector<int> id_;           // listed tet -> tet id
   std::vector<int> cell_start_;   // per cell (x fastest): first entry in cell_tets_; one more at the end
   std::vector<int> cell_tets_;    // listed tets of each cell
+  std::vector<std::uint8_t> cell_mask_;  // per listed tet of a cell: the octants of the cell it meets
   double lo_[3] = {0, 0, 0};      // grid corner
   double inv_h_ = 0;              // 1 / cell size
   int n_[3] = {0, 0, 0};          // cells per axis
