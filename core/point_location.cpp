@@ -482,7 +482,7 @@ PointLocations TetLocator::locate(const MatrixX3d& P, const Progress& progress, 
       }
     });
   }
-  radix_sort_by_high32(order);
+  radix_sort_by_high32(order, threads);
   parallel_for_blocks(np, kBlock, threads, [&](long long, long long begin, long long end) {
     if (stop.load(std::memory_order_relaxed)) return;
     // In chunks: gather the points (independent loads) and their cells, locate, then scatter.
