@@ -453,10 +453,15 @@ int TetLocator::locate(const double p[3], double lambda[4]) const {
 }
 
 PointLocations TetLocator::locate(const MatrixX3d& P, const Progress& progress, int threads) const {
+  return locate(P, nullptr, progress, threads);
+}
+
+PointLocations TetLocator::locate(const MatrixX3d& P, const LocatedChunk& sink, const Progress& progress,
+                                  int threads) const {
   PointLocations r;
   const long long np = P.rows();
   r.tet.resize(np);
-  r.lambda.resize(np, 4);
+  if (!sink) r.lambda.resize(np, 4);
   std::atomic<bool> stop{false};
   std::atomic<long long> done{0};
   const std::thread::id caller = std::this_thread::get_id();
@@ -501,10 +506,21 @@ PointLocations TetLocator::locate(const MatrixX3d& P, const Progress& progress, 
         cell[k] = cell_of(p[k]);
         if (cell[k] >= 0) prefetch(&cell_start_[cell[k] >> 3]);
       }
-      for (int k = 0; k < nc; ++k) tet[k] = locate_in_cell(cell[k], p[k], l[k]);
+      for (int k = 0; k < nc; ++k)
+        if (cell[k] >= 0) {
+          const int e = cell_start_[cell[k] >> 3];
+          prefetch(&cell_tets_[e]);
+          prefetch(&cell_mask_[e]);
+        }
       for (int k = 0; k < nc; ++k) {
-        r.tet[index[k]] = tet[k];
-        for (int a = 0; a < 4; ++a) r.lambda(index[k], a) = l[k][a];
+        tet[k] = locate_in_cell(cell[k], p[k], l[k]);
+      }
+      for (int k = 0; k < nc; ++k) r.tet[index[k]] = tet[k];
+      if (sink) {
+        sink(nc, index, tet, l);
+      } else {
+        for (int k = 0; k < nc; ++k)
+          for (int a = 0; a < 4; ++a) r.lambda(index[k], a) = l[k][a];
       }
     }
     const long long d = done.fetch_add(end - begin, std::memory_order_relaxed) + (end - begin);

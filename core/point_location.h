@@ -11,6 +11,7 @@
 // hierarchy or the thread count. Points in no tet are reported as outside (-1), not guessed.
 // Mirrored (negative-volume) tets are handled: the coordinates do not depend on orientation.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/eigen_types.h"
@@ -24,6 +25,7 @@ using MatrixX4d = RowMatrix<double, 4>;  // per point: barycentric coordinates o
 struct PointLocations {
   Eigen::VectorXi tet;  // per point: containing tet, or -1 when outside every tet
   MatrixX4d lambda;     // per point: barycentric coordinates in `tet` (sum 1); zeros when outside
+                        // (empty when handed to a sink instead)
   long long outside = 0;  // points with tet == -1
   bool aborted = false;   // progress.aborted() returned true; the arrays are incomplete
 };
@@ -46,6 +48,12 @@ class TetLocator {
   // The same for every row of P, in parallel (threads 0 = default_thread_count()); the result
   // does not depend on the thread count. Progress and abort are checked from one thread.
   PointLocations locate(const MatrixX3d& P, const Progress& progress = {}, int threads = 0) const;
+  // The same, but each chunk of located points is handed to sink(n, rows, tets, lambdas) (from
+  // the worker threads, each row once, in no fixed order) instead of stored: lambda stays empty.
+  using LocatedChunk =
+      std::function<void(int n, const long long* rows, const int* tets, const double (*lambdas)[4])>;
+  PointLocations locate(const MatrixX3d& P, const LocatedChunk& sink, const Progress& progress = {},
+                        int threads = 0) const;
 
   int num_tets() const { return num_tets_; }      // tets given to build()
   int flat_tets() const { return flat_tets_; }    // of which left out as flat

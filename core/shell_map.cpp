@@ -4,7 +4,6 @@
 #include <string>
 #include <utility>
 
-#include "core/parallel_for.h"
 
 namespace shellmaps {
 
@@ -59,29 +58,31 @@ MappedPoints ShellMap::apply(const TetLocator& index, bool built, const MatrixX3
                              forward ? "the forward map was not built" : "the inverse map was not built");
     return r;
   }
-  PointLocations loc = index.locate(P, progress.sub(0.0, 0.95), threads);
+  // f(p) = sum_j lambda_j q_j (spec §8): shell corners forward, texture corners inverse; computed
+  // as the points are located (in their spatial order), points outside keep their position.
+  const MatrixX12d& image = forward ? shell_corners_ : texture_corners_;
+  r.points.resize(P.rows(), 3);
+  auto interpolate = [&](int n, const long long* rows, const int* tets, const double (*lambdas)[4]) {
+    for (int k = 0; k < n; ++k) {
+      const long long i = rows[k];
+      if (tets[k] < 0) {
+        r.points.row(i) = P.row(i);
+        continue;
+      }
+      const double* l = lambdas[k];
+      const double* c = &image(tets[k], 0);
+      for (int a = 0; a < 3; ++a) r.points(i, a) = l[0] * c[a] + l[1] * c[3 + a] + l[2] * c[6 + a] + l[3] * c[9 + a];
+    }
+  };
+  PointLocations loc = index.locate(P, interpolate, progress.sub(0.0, 0.95), threads);
   if (loc.aborted) {
+    r = MappedPoints();
     r.aborted = true;
     r.status = Status::Error(StatusCode::Aborted, "shell map aborted");
     return r;
   }
   r.tet = std::move(loc.tet);
   r.outside = loc.outside;
-  r.points.resize(P.rows(), 3);
-  // f(p) = sum_j lambda_j q_j (spec §8): shell corners forward, texture corners inverse.
-  const MatrixX12d& image = forward ? shell_corners_ : texture_corners_;
-  parallel_for_blocks(P.rows(), 8192, threads, [&](long long, long long begin, long long end) {
-    for (long long i = begin; i < end; ++i) {
-      const int t = r.tet[i];
-      if (t < 0) {
-        r.points.row(i) = P.row(i);
-        continue;
-      }
-      const double* l = &loc.lambda(i, 0);
-      const double* c = &image(t, 0);
-      for (int k = 0; k < 3; ++k) r.points(i, k) = l[0] * c[k] + l[1] * c[3 + k] + l[2] * c[6 + k] + l[3] * c[9 + k];
-    }
-  });
   progress(1.0, forward ? "shell map" : "inverse shell map");
   return r;
 }

@@ -5,8 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -313,6 +316,25 @@ TEST(PointLocation, EveryQueryMatchesTheBruteForceOnSeveralTetSets) {
     }
     EXPECT_EQ(one.outside, outside) << set.first;
     EXPECT_EQ(two.outside, outside) << set.first;
+    // Handed to a sink instead of stored: every row once, with the same tet and coordinates.
+    std::vector<int> seen(P.rows(), 0), sunk_tet(P.rows(), -2);
+    MatrixX4d sunk(P.rows(), 4);
+    const PointLocations via_sink = loc.locate(
+        P,
+        [&](int n, const long long* rows, const int* tets, const double (*lambdas)[4]) {
+          for (int k = 0; k < n; ++k) {
+            ++seen[rows[k]];
+            sunk_tet[rows[k]] = tets[k];
+            for (int j = 0; j < 4; ++j) sunk(rows[k], j) = lambdas[k][j];
+          }
+        },
+        {}, 2);
+    EXPECT_EQ(via_sink.tet, one.tet) << set.first;
+    EXPECT_EQ(via_sink.outside, outside) << set.first;
+    EXPECT_EQ(via_sink.lambda.rows(), 0) << set.first;
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), P.rows()) << set.first;
+    for (int i = 0; i < P.rows(); ++i) EXPECT_EQ(sunk_tet[i], one.tet[i]) << set.first << ", point " << i;
+    EXPECT_EQ(sunk, one.lambda) << set.first;
     EXPECT_GT(outside, 0) << set.first;
     EXPECT_LT(outside, P.rows() / 2) << set.first;
   }
