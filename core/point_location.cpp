@@ -13,6 +13,7 @@
 #include <utility>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -318,14 +319,30 @@ Status TetLocator::build(const MatrixX12d& corners, double eps) {
   // Per block of listed tets (in parallel; the result does not depend on the thread count):
   // (cell << 8 | octant mask, listed tet) entries in the order of the tets.
   struct Entries {
-    std::vector<std::uint64_t> cell_mask, scratch;
+    std::vector<std::uint64_t> cell_mask;
     std::vector<int> tet;
   };
   constexpr long long kTetBlock = 1024;
   std::vector<Entries> blocks((nl + kTetBlock - 1) / kTetBlock);
   const long long nx = n_[0], nxy = static_cast<long long>(n_[0]) * n_[1];
+  const long long nc = nxy * n_[2];
+  // Per running block: the last tet that met each cell (tets are numbered once, so no reset).
+  std::mutex pool_mutex;
+  std::vector<std::vector<int>> pool;
+  auto take = [&]() {
+    std::lock_guard<std::mutex> lock(pool_mutex);
+    if (pool.empty()) return std::vector<int>(nc, -1);
+    std::vector<int> s = std::move(pool.back());
+    pool.pop_back();
+    return s;
+  };
+  auto give = [&](std::vector<int>&& s) {
+    std::lock_guard<std::mutex> lock(pool_mutex);
+    pool.push_back(std::move(s));
+  };
   parallel_for_blocks(nl, kTetBlock, 0, [&](long long block, long long begin, long long end) {
     Entries& out = blocks[block];
+    std::vector<int> seen = take();
     for (int j = static_cast<int>(begin); j < end; ++j) {
       const int k = order[j].second;
       TetData& d = data_[j];
@@ -347,52 +364,48 @@ Status TetLocator::build(const MatrixX12d& corners, double eps) {
       // of each coordinate over the cell (widened by 4%) against -eps, less a rounding margin; the
       // same for the octants of the cell (widened by 8%), from the centre's coordinates by linearity.
       const double r = 0.52 * h, ro = 0.27 * h, q = 0.25 * h;
-      std::vector<std::uint64_t>& cells = out.scratch;
-      cells.clear();
       for (int b = box_first[k]; b < box_first[k + 1]; ++b) {
         int i0[3], i1[3];
         for (int a = 0; a < 3; ++a) {
           i0[a] = std::max(0, static_cast<int>(std::floor((boxes[b].lo[a] - lo_[a]) * inv_h_ - 0.05)));
           i1[a] = std::min(n_[a] - 1, static_cast<int>(std::floor((boxes[b].hi[a] - lo_[a]) * inv_h_ + 0.05)));
         }
-        for (int z = i0[2]; z <= i1[2]; ++z)
-          for (int y = i0[1]; y <= i1[1]; ++y)
-            for (int x = i0[0]; x <= i1[0]; ++x) cells.push_back(static_cast<std::uint64_t>(x + nx * y + nxy * z));
-      }
-      std::sort(cells.begin(), cells.end());
-      cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-      for (std::uint64_t cell : cells) {
-        const long long x = static_cast<long long>(cell) % nx, y = static_cast<long long>(cell) / nx % n_[1],
-                        z = static_cast<long long>(cell) / nxy;
-        const double ctr[3] = {lo_[0] + (x + 0.5) * h, lo_[1] + (y + 0.5) * h, lo_[2] + (z + 0.5) * h};
-        double l[4], bound[4];
-        eval(d.inv, d.origin, ctr, l);
-        const double xmax = std::max(std::max(std::abs(ctr[0] - d.origin[0]), std::abs(ctr[1] - d.origin[1])),
-                                     std::abs(ctr[2] - d.origin[2]));
-        bool meets = true;
-        for (int i = 0; i < 4; ++i) {
-          bound[i] = -eps - (1e-6 + 1e-10 * s[i] * (xmax + r + omax));
-          meets = meets && l[i] + r * s[i] >= bound[i];
-        }
-        if (!meets) continue;
-        unsigned mask = 0;
-        for (int o = 0; o < 8; ++o) {
-          bool in = true;
-          for (int i = 0; i < 4 && in; ++i) {
-            const double lo = l[i] + q * ((o & 1 ? g[i][0] : -g[i][0]) + (o & 2 ? g[i][1] : -g[i][1]) +
-                                          (o & 4 ? g[i][2] : -g[i][2]));
-            in = lo + ro * s[i] >= bound[i];
-          }
-          mask |= static_cast<unsigned>(in) << o;
-        }
-        if (mask == 0) continue;
-        out.cell_mask.push_back(cell << 8 | mask);
-        out.tet.push_back(j);
+        for (long long z = i0[2]; z <= i1[2]; ++z)
+          for (long long y = i0[1]; y <= i1[1]; ++y)
+            for (long long x = i0[0]; x <= i1[0]; ++x) {
+              const long long cell = x + nx * y + nxy * z;
+              if (seen[cell] == j) continue;  // already met through another slab box
+              seen[cell] = j;
+              const double ctr[3] = {lo_[0] + (x + 0.5) * h, lo_[1] + (y + 0.5) * h, lo_[2] + (z + 0.5) * h};
+              double l[4], bound[4];
+              eval(d.inv, d.origin, ctr, l);
+              const double xmax = std::max(
+                  std::max(std::abs(ctr[0] - d.origin[0]), std::abs(ctr[1] - d.origin[1])), std::abs(ctr[2] - d.origin[2]));
+              bool meets = true;
+              for (int i = 0; i < 4; ++i) {
+                bound[i] = -eps - (1e-6 + 1e-10 * s[i] * (xmax + r + omax));
+                meets = meets && l[i] + r * s[i] >= bound[i];
+              }
+              if (!meets) continue;
+              unsigned mask = 0;
+              for (int o = 0; o < 8; ++o) {
+                bool in = true;
+                for (int i = 0; i < 4 && in; ++i) {
+                  const double lo = l[i] + q * ((o & 1 ? g[i][0] : -g[i][0]) + (o & 2 ? g[i][1] : -g[i][1]) +
+                                                (o & 4 ? g[i][2] : -g[i][2]));
+                  in = lo + ro * s[i] >= bound[i];
+                }
+                mask |= static_cast<unsigned>(in) << o;
+              }
+              if (mask == 0) continue;
+              out.cell_mask.push_back(static_cast<std::uint64_t>(cell) << 8 | mask);
+              out.tet.push_back(j);
+            }
       }
     }
-    std::vector<std::uint64_t>().swap(out.scratch);
+    give(std::move(seen));
   });
-  const long long nc = nxy * n_[2];
+  pool.clear();
   cell_start_.assign(nc + 1, 0);
   size_t total = 0;
   for (const Entries& b : blocks) {
