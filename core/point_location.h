@@ -8,7 +8,7 @@
 // A tet contains p when every barycentric coordinate is >= -eps (eps dimensionless). When
 // several tets do (shared faces, overlapping texture charts) the one with the largest
 // minimum coordinate wins, ties to the lowest tet id: the answer does not depend on the
-// hierarchy or the thread count. Points in no tet are reported as outside (-1), not guessed.
+// index or the thread count. Points in no tet are reported as outside (-1), not guessed.
 // Mirrored (negative-volume) tets are handled: the coordinates do not depend on orientation.
 #include <cstdint>
 #include <functional>
@@ -37,7 +37,8 @@ bool tet_barycentric(const double c[12], const double p[3], double lambda[4]);
 class TetLocator {
  public:
   // Builds the index over tets with corners `corners` (t x 12: x y z of corners 0..3 per tet).
-  // Flat tets (|volume| <= 1e-14 * longest edge^3) are left out and counted. Fails
+  // Flat tets (|volume| <= 1e-14 * longest edge^3) are left out and counted. Runs on
+  // default_thread_count() threads; the index does not depend on their number. Fails
   // (InvalidArgument, the tet in Status::face) on a non-finite corner; then the index is empty.
   Status build(const MatrixX12d& corners, double eps = 1e-9);
   // The same for tets T (t x 4) over points X; fails naming a tet whose index is out of range.
