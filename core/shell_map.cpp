@@ -2,8 +2,8 @@
 #include "core/shell_map.h"
 
 #include <string>
+#include <utility>
 
-#include "core/parallel_for.h"
 
 namespace shellmaps {
 
@@ -25,16 +25,15 @@ Status ShellMap::build(const Shell& shell, bool forward, bool inverse, double ep
     if (!shell.X.row(i).allFinite())
       return Status::Error(StatusCode::InvalidArgument, "shell point " + std::to_string(i) + " is not finite")
           .at_vertex(i);
-  X_ = shell.X;
-  T_ = shell.T;
   texture_corners_ = shell.texture_corners;
+  if (forward) shell_corners_ = tet_corners(shell.X, shell.T);
   Status st;
   if (forward && !(st = texture_index_.build(texture_corners_, eps)).ok()) {
     *this = ShellMap();
     st.message = "texture corners: " + st.message;
     return st;
   }
-  if (inverse && !(st = shell_index_.build(X_, T_, eps)).ok()) {
+  if (inverse && !(st = shell_index_.build(shell.X, shell.T, eps)).ok()) {
     *this = ShellMap();
     return st;
   }
@@ -59,29 +58,31 @@ MappedPoints ShellMap::apply(const TetLocator& index, bool built, const MatrixX3
                              forward ? "the forward map was not built" : "the inverse map was not built");
     return r;
   }
-  PointLocations loc = index.locate(P, progress.sub(0.0, 0.95), threads);
+  // f(p) = sum_j lambda_j q_j (spec §8): shell corners forward, texture corners inverse; computed
+  // as the points are located (in their spatial order), points outside keep their position.
+  const MatrixX12d& image = forward ? shell_corners_ : texture_corners_;
+  r.points.resize(P.rows(), 3);
+  auto interpolate = [&](int n, const long long* rows, const int* tets, const double (*lambdas)[4]) {
+    for (int k = 0; k < n; ++k) {
+      const long long i = rows[k];
+      if (tets[k] < 0) {
+        r.points.row(i) = P.row(i);
+        continue;
+      }
+      const double* l = lambdas[k];
+      const double* c = &image(tets[k], 0);
+      for (int a = 0; a < 3; ++a) r.points(i, a) = l[0] * c[a] + l[1] * c[3 + a] + l[2] * c[6 + a] + l[3] * c[9 + a];
+    }
+  };
+  PointLocations loc = index.locate(P, interpolate, progress.sub(0.0, 0.95), threads);
   if (loc.aborted) {
+    r = MappedPoints();
     r.aborted = true;
     r.status = Status::Error(StatusCode::Aborted, "shell map aborted");
     return r;
   }
-  r.points = P;
-  r.tet = loc.tet;
+  r.tet = std::move(loc.tet);
   r.outside = loc.outside;
-  // f(p) = sum_j lambda_j q_j (spec §8): shell corners forward, texture corners inverse.
-  parallel_for_blocks(P.rows(), 8192, threads, [&](long long, long long begin, long long end) {
-    for (long long i = begin; i < end; ++i) {
-      const int t = loc.tet[i];
-      if (t < 0) continue;
-      Eigen::RowVector3d q = Eigen::RowVector3d::Zero();
-      for (int j = 0; j < 4; ++j) {
-        const Eigen::RowVector3d c = forward ? Eigen::RowVector3d(X_.row(T_(t, j)))
-                                             : Eigen::RowVector3d(texture_corners_.block<1, 3>(t, 3 * j));
-        q += loc.lambda(i, j) * c;
-      }
-      r.points.row(i) = q;
-    }
-  });
   progress(1.0, forward ? "shell map" : "inverse shell map");
   return r;
 }
