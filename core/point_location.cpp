@@ -336,6 +336,13 @@ Status TetLocator::build(const MatrixX12d& corners, double eps) {
     total += b.tet.size();
     for (std::uint64_t cm : b.cell_mask) ++cell_start_[(cm >> 8) + 1];
   }
+  if (total > static_cast<size_t>(std::numeric_limits<int>::max())) {  // cell offsets are int
+    const std::string n = std::to_string(total);
+    *this = TetLocator();
+    return Status::Error(StatusCode::Unsupported,
+                         "point location: the tets meet " + n +
+                             " grid cells in all, beyond this index's 2^31 (tets of very different sizes?)");
+  }
   for (long long c = 0; c < nc; ++c) cell_start_[c + 1] += cell_start_[c];
   cell_tets_.resize(total);
   cell_mask_.resize(total);

@@ -39,7 +39,8 @@ class TetLocator {
   // Builds the index over tets with corners `corners` (t x 12: x y z of corners 0..3 per tet).
   // Flat tets (|volume| <= 1e-14 * longest edge^3) are left out and counted. Runs on
   // default_thread_count() threads; the index does not depend on their number. Fails
-  // (InvalidArgument, the tet in Status::face) on a non-finite corner; then the index is empty.
+  // (InvalidArgument, the tet in Status::face) on a non-finite corner, and (Unsupported) when the
+  // tets would meet more than 2^31 - 1 grid cells in all; then the index is empty.
   Status build(const MatrixX12d& corners, double eps = 1e-9);
   // The same for tets T (t x 4) over points X; fails naming a tet whose index is out of range.
   Status build(const MatrixX3d& X, const MatrixX4i& T, double eps = 1e-9);
