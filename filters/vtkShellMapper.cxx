@@ -7,6 +7,7 @@
 #include "field_data.h"
 #include "core/geometric_texture.h"
 #include "core/shell_map.h"
+#include "core/texture_charts.h"
 #include "shell_grid.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -241,6 +242,21 @@ int vtkShellMapper::RequestData(vtkInformation*, vtkInformationVector** inputVec
       vtkCellData* out_cd = out_poly->GetCellData();
       out_cd->CopyAllocate(source->GetCellData(), g.F.rows());
       for (Eigen::Index f = 0; f < g.F.rows(); ++f) out_cd->CopyData(source->GetCellData(), g.face_origin[f], f);
+      // A triangle with a corner outside, or with corners in two texture charts (it crosses
+      // the gap between charts, so its image is torn across the surface), is flagged.
+      const Eigen::VectorXi chart = shellmaps::texture_charts(shell);
+      vtkNew<vtkUnsignedCharArray> spans;
+      spans->SetName("SpansCharts");
+      spans->SetNumberOfTuples(g.F.rows());
+      for (Eigen::Index f = 0; f < g.F.rows(); ++f) {
+        int c[3];
+        for (int k = 0; k < 3; ++k) {
+          const int t = m.tet[g.F(f, k)];
+          c[k] = t < 0 || chart.size() == 0 ? -1 : chart[(t / 3) % shell.base_faces];  // tet -> base face
+        }
+        spans->SetValue(f, c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] != c[1] || c[1] != c[2] ? 1 : 0);
+      }
+      out_cd->AddArray(spans);
     } else {
       for (vtkIdType i = 0; i < nv; ++i) cells->InsertNextCell(1, &i);  // a point cloud: one vertex per point
       out_poly->SetVerts(cells);

@@ -16,7 +16,8 @@
 //   and data are kept.
 // Output point arrays: Outside (unsigned char, 1 where the point lies in no tet; it keeps its
 // texture-space or shell-space position), TetId (the tet used, -1 outside), TileCopy (forward);
-// field data MappedPoints, OutsidePoints, TileCopies. Fails (vtkErrorMacro, RequestData
+// forward, triangles: cell array SpansCharts (1 where a corner is outside or the corners lie
+// in different texture charts, core/texture_charts.h: the image is torn there); field data MappedPoints, OutsidePoints, TileCopies. Fails (vtkErrorMacro, RequestData
 // returns 0) on a missing input, a grid that is not a shell, or a bad tile.
 #include <string>
 

@@ -178,11 +178,10 @@ def main():
         gen = shell_of(mesh, "poisson", args.height_fraction, texture=3)
         mapper = ShellMapper(Shell=gen, Geometry=unit_tile(open_mesh(os.path.abspath(args.tile), globals(), "figures")))
         mapper.TileSize = args.tile_size
-        inside = Threshold(Input=mapper)
-        inside.Scalars = ["POINTS", "Outside"]
+        inside = Threshold(Input=mapper)  # only triangles mapped whole into one chart
+        inside.Scalars = ["CELLS", "SpansCharts"]
         inside.LowerThreshold = 0
         inside.UpperThreshold = 0
-        inside.AllScalars = 1
         written.append(render([mesh, inside], os.path.join(args.out, "%s.tiled.png" % base), size))
     elif args.tile:
         print("figures: no tile mesh at %s, Figure 10 skipped" % args.tile)

@@ -48,9 +48,10 @@ PlaneShell plane_shell() {
   return {shell_to_grid(r.shell, {"normal", "uv"}), r.height};
 }
 
-// A flat 4 x 4 tile at height z (tile units) with point array Linear = 2x + 3y and cell array FaceId.
-vtkSmartPointer<vtkPolyData> flat_tile(double z) {
-  TriMesh m = make_planar_patch(4, 4);
+// A flat cells x cells tile at height z (tile units) with point array Linear = 2x + 3y and cell
+// array FaceId.
+vtkSmartPointer<vtkPolyData> flat_tile(double z, int cells = 4) {
+  TriMesh m = make_planar_patch(cells, cells);
   m.V.col(2).setConstant(z);
   m.UV.resize(0, 6);
   vtkSmartPointer<vtkPolyData> pd = trimesh_to_polydata(m);
@@ -157,6 +158,62 @@ TEST(ShellMapper, TilingFlagsAndCountsOutsidePoints) {
   EXPECT_GT(expected, 0);
   EXPECT_EQ(field(out, "OutsidePoints"), flagged);
   EXPECT_EQ(field(out, "MappedPoints"), out->GetNumberOfPoints() - flagged);
+}
+
+TEST(ShellMapper, TrianglesSpanningTwoChartsAreFlagged) {
+  // The unit patch cut in UV at x = 0.5, its right half moved by +0.2 in u: two charts with a
+  // gap u in (0.5, 0.7) between them. One copy of a flat 3 x 3 tile over u in [0, 1.2],
+  // v in [0, 1.2] (corners at multiples of 0.4, none in the gap): a triangle is flagged exactly
+  // when a corner is beyond the charts (v = 1.2) or its corners are in different charts.
+  TriMesh m = make_planar_patch(6, 6);
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const double cx = (m.V(m.F(f, 0), 0) + m.V(m.F(f, 1), 0) + m.V(m.F(f, 2), 0)) / 3.0;
+    if (cx > 0.5)
+      for (int k = 0; k < 3; ++k) m.UV(f, 2 * k) += 0.2;
+  }
+  ShellOptions o;
+  o.method = OffsetMethod::Normal;
+  o.height = 0.1;
+  o.texture = TextureSpaceKind::UV;
+  const ShellResult r = generate_shell(m, o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  vtkNew<vtkShellMapper> f;
+  f->SetInputData(0, shell_to_grid(r.shell, {"normal", "uv"}));
+  vtkSmartPointer<vtkPolyData> tile = flat_tile(0.5, 3);
+  f->SetInputData(1, tile);
+  f->SetTileSize(1.2);
+  f->SubdivideEdgesOff();
+  f->Update();
+  auto* out = vtkPolyData::SafeDownCast(f->GetOutputDataObject(0));
+  ASSERT_NE(out, nullptr);
+  ASSERT_EQ(field(out, "TileCopies"), 1);
+  ASSERT_EQ(out->GetNumberOfPoints(), tile->GetNumberOfPoints());
+  vtkDataArray* spans = out->GetCellData()->GetArray("SpansCharts");
+  ASSERT_NE(spans, nullptr);
+  ASSERT_EQ(spans->GetNumberOfTuples(), out->GetNumberOfCells());
+  auto chart_of = [&](vtkIdType i) {  // from the tile point's texture position
+    double p[3];
+    tile->GetPoint(i, p);
+    const double u = 1.2 * p[0], v = 1.2 * p[1];
+    if (v > 1 + 1e-9) return -1;
+    if (u <= 0.5 + 1e-9) return 0;
+    if (u >= 0.7 - 1e-9 && u <= 1.2 + 1e-9) return 1;
+    return -1;
+  };
+  int flagged = 0, kept = 0, across = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c) {
+    vtkIdType n;
+    const vtkIdType* ids;
+    out->GetCellPoints(c, n, ids);
+    const int a = chart_of(ids[0]), b = chart_of(ids[1]), d = chart_of(ids[2]);
+    const bool expected = a < 0 || b < 0 || d < 0 || a != b || b != d;
+    EXPECT_EQ(spans->GetTuple1(c) != 0, expected) << "triangle " << c;
+    (expected ? flagged : kept)++;
+    across += a >= 0 && b >= 0 && d >= 0 && (a != b || b != d);
+  }
+  EXPECT_GT(across, 0);  // flagged with every corner mapped
+  EXPECT_GT(flagged, 0);
+  EXPECT_GT(kept, 0);
 }
 
 TEST(ShellMapper, InverseUndoesTheForwardMap) {

@@ -1,0 +1,17 @@
+#pragma once
+// The texture charts of a shell, recovered from its tets alone: two base faces are in one
+// chart when they share a base edge whose two corners have the same (u, v) in both faces'
+// layer-0 texture corners (as core/uv_charts.h does for a mesh's per-corner UVs). Meant for
+// UV texture spaces (uv, lscm, atlas); the detached prisms of the intrinsic space share a
+// reference placement, so there faces may join where their corners coincide by chance.
+// Used to tell a mapped triangle that stays in one chart from one that spans two.
+#include "core/eigen_types.h"
+#include "core/shell.h"
+
+namespace shellmaps {
+
+// Per base face: its chart, numbered 0.. in order of the lowest face of each chart. Empty
+// when the shell has no texture corners.
+Eigen::VectorXi texture_charts(const Shell& shell);
+
+}  // namespace shellmaps
