@@ -14,6 +14,7 @@
 #include "command.h"
 #include "filters/vtkShellValidity.h"
 #include "progress_bar.h"
+#include "shell_file.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
@@ -47,16 +48,8 @@ int run_check(const Args& args) {
   if (p.help) return 0;
   if (!p.vm.count("shell")) throw UsageError("no shell file given");
   const std::string path = p.vm["shell"].as<std::string>();
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");
   if (p.vm["threads"].as<int>() < 0) throw UsageError("--threads must be >= 0");
-
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
-  reader->SetFileName(path.c_str());
-  if (!reader->CanReadFile(path.c_str())) throw InputError(path + ": not a VTK XML unstructured grid (.vtu)");
-  reader->Update();
-  if (reader->GetErrorCode() != 0 || !reader->GetOutput())
-    throw InputError(path + ": could not be read as a .vtu file");
-  if (reader->GetOutput()->GetNumberOfCells() == 0) throw InputError(path + ": the grid has no cells");
+  const auto reader = read_shell_file(path);
 
   vtkNew<vtkShellValidity> filter;
   filter->SetInputConnection(reader->GetOutputPort());

@@ -21,6 +21,7 @@
 #include "command.h"
 #include "filters/vtkShellMapper.h"
 #include "progress_bar.h"
+#include "shell_file.h"
 #include "readers/read_mesh.h"
 #include "readers/trimesh_polydata.h"
 #include "vtkDataArray.h"
@@ -112,14 +113,7 @@ int run_map(const Args& args) {
   if (p.vm["threads"].as<int>() < 0) throw UsageError("--threads must be >= 0");
 
   const auto t0 = std::chrono::steady_clock::now();
-  if (!std::filesystem::is_regular_file(shell_path)) throw InputError(shell_path + ": no such file");
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
-  if (!reader->CanReadFile(shell_path.c_str()))
-    throw InputError(shell_path + ": not a VTK XML unstructured grid (.vtu)");
-  reader->SetFileName(shell_path.c_str());
-  reader->Update();
-  if (reader->GetErrorCode() != 0 || !reader->GetOutput() || reader->GetOutput()->GetNumberOfCells() == 0)
-    throw InputError(shell_path + ": could not be read as a shell grid (.vtu with tets)");
+  const auto reader = read_shell_file(shell_path);
   vtkSmartPointer<vtkPointSet> geometry = read_geometry(texture_path);
   const bool grid_out = vtkUnstructuredGrid::SafeDownCast(geometry) != nullptr;
   const std::string out_ext = lower_extension(out_path);

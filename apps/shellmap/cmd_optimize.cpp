@@ -13,6 +13,7 @@
 #include "command.h"
 #include "filters/vtkShellTextureOptimizer.h"
 #include "progress_bar.h"
+#include "shell_file.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
@@ -59,15 +60,7 @@ int run_optimize(const Args& args) {
   const int directions = p.vm["directions"].as<int>();
   if (directions < 1 || directions > 64) throw UsageError("--directions must be in [1, 64]");
   const std::string path = p.vm["shell"].as<std::string>();
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");
-
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
-  reader->SetFileName(path.c_str());
-  if (!reader->CanReadFile(path.c_str())) throw InputError(path + ": not a VTK XML unstructured grid (.vtu)");
-  reader->Update();
-  if (reader->GetErrorCode() != 0 || !reader->GetOutput())
-    throw InputError(path + ": could not be read as a .vtu file");
-  if (reader->GetOutput()->GetNumberOfCells() == 0) throw InputError(path + ": the grid has no cells");
+  const auto reader = read_shell_file(path);
 
   vtkNew<vtkShellTextureOptimizer> filter;
   filter->SetInputConnection(reader->GetOutputPort());

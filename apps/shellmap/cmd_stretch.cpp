@@ -15,6 +15,7 @@
 #include "core/tet_stretch.h"
 #include "filters/vtkTetStretch.h"
 #include "progress_bar.h"
+#include "shell_file.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
@@ -60,15 +61,8 @@ int run_stretch(const Args& args) {
   if (p.help) return 0;
   if (!p.vm.count("shell")) throw UsageError("no shell file given");
   const std::string path = p.vm["shell"].as<std::string>();
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");
   if (p.vm["threads"].as<int>() < 0) throw UsageError("--threads must be >= 0");
-
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
-  reader->SetFileName(path.c_str());
-  if (!reader->CanReadFile(path.c_str())) throw InputError(path + ": not a VTK XML unstructured grid (.vtu)");
-  reader->Update();
-  if (reader->GetErrorCode() != 0 || !reader->GetOutput())
-    throw InputError(path + ": could not be read as a .vtu file");
+  const auto reader = read_shell_file(path);
 
   vtkNew<vtkTetStretch> filter;
   filter->SetInputConnection(reader->GetOutputPort());
@@ -88,7 +82,6 @@ int run_stretch(const Args& args) {
     filter->Update();
   }
   vtkUnstructuredGrid* out = filter->GetOutput();
-  if (reader->GetOutput()->GetNumberOfCells() == 0) throw InputError(path + ": the grid has no cells");
   if (!error.empty() || !out || !out->GetCellData()->GetArray("L2Stretch")) {
     // VTK's message is "ERROR: In file, line N\nvtkTetStretch (0x..): <what>"; keep <what>.
     std::string what = error;
