@@ -219,29 +219,39 @@ TextureAtlas compute_texture_atlas(const TriMesh& mesh, const TextureAtlasOption
     for (auto& part : split_chart(mesh, adj, faces))
       if (!part.empty()) make_disk_charts(mesh, adj, part, to);
   };
-  while (!pending.empty()) {
-    if (progress.should_abort()) {
-      out.status = Status::Error(StatusCode::Aborted, "texture atlas aborted");
-      return out;
+  // Flattens every face set of `work`, splitting those that do not flatten validly, and hands
+  // each valid chart to `accept`; false (out.status set) on abort or a face that cannot flatten.
+  auto flatten_all = [&](std::vector<std::vector<int>>& work, const auto& accept) {
+    while (!work.empty()) {
+      if (progress.should_abort()) {
+        out.status = Status::Error(StatusCode::Aborted, "texture atlas aborted");
+        return false;
+      }
+      std::vector<int> faces = std::move(work.back());
+      work.pop_back();
+      FlatChart c = flatten(mesh, std::move(faces));
+      if (!c.valid && c.faces.size() > 1) {
+        ++out.validity_splits;
+        split_into(c.faces, work);
+        continue;
+      }
+      if (!c.valid) {
+        out.status = Status::Error(StatusCode::NumericalFailure,
+                                   "texture atlas: face " + std::to_string(c.faces[0]) + " could not be flattened");
+        out.status.at_face(c.faces[0]);
+        return false;
+      }
+      accept(std::move(c));
     }
-    std::vector<int> faces = std::move(pending.back());
-    pending.pop_back();
-    FlatChart c = flatten(mesh, std::move(faces));
-    if (!c.valid && c.faces.size() > 1) {
-      ++out.validity_splits;
-      split_into(c.faces, pending);
-      continue;
-    }
-    if (!c.valid) {
-      out.status = Status::Error(StatusCode::NumericalFailure,
-                                 "texture atlas: face " + std::to_string(c.faces[0]) + " could not be flattened");
-      out.status.at_face(c.faces[0]);
-      return out;
-    }
-    flattened_faces += c.faces.size();
-    progress(0.1 + 0.4 * static_cast<double>(flattened_faces) / static_cast<double>(total_faces), "flattening charts");
-    charts.push_back(std::move(c));
-  }
+    return true;
+  };
+  if (!flatten_all(pending, [&](FlatChart&& c) {
+        flattened_faces += c.faces.size();
+        progress(0.1 + 0.4 * static_cast<double>(flattened_faces) / static_cast<double>(total_faces),
+                 "flattening charts");
+        charts.push_back(std::move(c));
+      }))
+    return out;
 
   // Split for stretch, worst chart first (Iso-charts), while the chart budget allows.
   auto worse = [&](int a, int b) { return charts[a].l2 < charts[b].l2; };
@@ -263,26 +273,13 @@ TextureAtlas compute_texture_atlas(const TriMesh& mesh, const TextureAtlasOption
     ++out.stretch_splits;
     std::vector<std::vector<int>> work;
     split_into(charts[i].faces, work);
-    while (!work.empty()) {
-      std::vector<int> faces = std::move(work.back());
-      work.pop_back();
-      FlatChart c = flatten(mesh, std::move(faces));
-      if (!c.valid && c.faces.size() > 1) {
-        ++out.validity_splits;
-        split_into(c.faces, work);
-        continue;
-      }
-      if (!c.valid) {
-        out.status = Status::Error(StatusCode::NumericalFailure,
-                                   "texture atlas: face " + std::to_string(c.faces[0]) + " could not be flattened");
-        out.status.at_face(c.faces[0]);
-        return out;
-      }
-      charts.push_back(std::move(c));
-      alive.push_back(1);
-      ++live;
-      heap.push(static_cast<int>(charts.size()) - 1);
-    }
+    if (!flatten_all(work, [&](FlatChart&& c) {
+          charts.push_back(std::move(c));
+          alive.push_back(1);
+          ++live;
+          heap.push(static_cast<int>(charts.size()) - 1);
+        }))
+      return out;
   }
   std::vector<FlatChart> kept;
   for (size_t i = 0; i < charts.size(); ++i)

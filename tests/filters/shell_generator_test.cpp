@@ -11,7 +11,6 @@
 #include "core/procedural_meshes.h"
 #include "filters/shell_array_names.h"
 #include "readers/trimesh_polydata.h"
-#include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
@@ -23,34 +22,12 @@
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
+#include "support/algorithm_recorder.h"
 
 namespace shellmaps {
 namespace {
 
-// Records the ErrorEvent messages and ProgressEvent values of an algorithm.
-struct Recorder {
-  std::vector<std::string> errors;
-  std::vector<double> progress;
-  vtkNew<vtkCallbackCommand> on_error, on_progress;
-
-  explicit Recorder(vtkAlgorithm* alg) {
-    on_error->SetClientData(this);
-    on_error->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
-      static_cast<Recorder*>(self)->errors.emplace_back(data ? static_cast<const char*>(data) : "");
-    });
-    on_progress->SetClientData(this);
-    on_progress->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
-      static_cast<Recorder*>(self)->progress.push_back(*static_cast<double*>(data));
-    });
-    alg->AddObserver(vtkCommand::ErrorEvent, on_error);
-    alg->AddObserver(vtkCommand::ProgressEvent, on_progress);
-  }
-  std::string all() const {
-    std::string s;
-    for (const auto& e : errors) s += e + "\n";
-    return s;
-  }
-};
+using test::Recorder;
 
 vtkSmartPointer<vtkPolyData> poly(const TriMesh& m) { return trimesh_to_polydata(m); }
 

@@ -15,34 +15,18 @@
 #include "readers/read_mesh.h"
 #include "readers/trimesh_polydata.h"
 #include "support/test_paths.h"
-#include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "support/algorithm_recorder.h"
 
 namespace shellmaps {
 namespace {
 
-struct Recorder {
-  std::vector<std::string> errors;
-  std::vector<double> progress;
-  vtkNew<vtkCallbackCommand> on_error, on_progress;
-  explicit Recorder(vtkAlgorithm* alg) {
-    on_error->SetClientData(this);
-    on_error->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
-      static_cast<Recorder*>(self)->errors.emplace_back(data ? static_cast<const char*>(data) : "");
-    });
-    on_progress->SetClientData(this);
-    on_progress->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
-      static_cast<Recorder*>(self)->progress.push_back(*static_cast<double*>(data));
-    });
-    alg->AddObserver(vtkCommand::ErrorEvent, on_error);
-    alg->AddObserver(vtkCommand::ProgressEvent, on_progress);
-  }
-};
+using test::Recorder;
 
 double field(vtkPolyData* p, const char* name) {
   vtkDataArray* a = p->GetFieldData()->GetArray(name);
