@@ -1,13 +1,7 @@
 #include "vtkOFFMeshReader.h"
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-#include <string>
-#include <vector>
-
 #include "readers/parse/off_parse.h"
-#include "readers/trimesh_polydata.h"
+#include "readers/mesh_file_request.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
@@ -19,40 +13,10 @@ vtkOFFMeshReader::vtkOFFMeshReader() { this->SetNumberOfInputPorts(0); }
 
 vtkOFFMeshReader::~vtkOFFMeshReader() { this->SetFileName(nullptr); }
 
-int vtkOFFMeshReader::CanReadFile(const char* name) {
-  if (!name) return 0;
-  std::string ext = std::filesystem::path(name).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  std::error_code ec;
-  return ext == ".off" && std::filesystem::is_regular_file(name, ec) ? 1 : 0;
-}
+int vtkOFFMeshReader::CanReadFile(const char* name) { return shellmaps::is_mesh_file(name, ".off"); }
 
 int vtkOFFMeshReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector) {
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (!this->FileName || !*this->FileName) {
-    vtkErrorMacro("no FileName given");
-    return 0;
-  }
-  std::ifstream in(this->FileName, std::ios::binary);
-  if (!in) {
-    vtkErrorMacro("'" << this->FileName << "': cannot open the file");
-    return 0;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  this->UpdateProgress(0.3);
-  shellmaps::TriMesh mesh;
-  std::vector<std::string> warnings;
-  const shellmaps::Status s = shellmaps::parse_off(text.str(), mesh, &warnings);
-  if (!s.ok()) {
-    vtkErrorMacro("'" << this->FileName << "': " << s.message);
-    return 0;
-  }
-  for (const auto& w : warnings) vtkWarningMacro("'" << this->FileName << "': " << w);
-  this->UpdateProgress(0.8);
-  output->ShallowCopy(shellmaps::trimesh_to_polydata(mesh));
-  this->UpdateProgress(1.0);
-  return 1;
+  return shellmaps::read_mesh_file(this, this->FileName, &shellmaps::parse_off, vtkPolyData::GetData(outputVector, 0));
 }
 
 void vtkOFFMeshReader::PrintSelf(ostream& os, vtkIndent indent) {
