@@ -21,6 +21,19 @@ inline double det3(const double m[9]) {
          m[2] * (m[3] * m[7] - m[4] * m[6]);
 }
 
+// J = Q P^-1 with P^-1 = adj(P) / det P (3x3, row-major), for det P != 0.
+inline void jacobian(const double P[9], const double Q[9], double detP, double J[9]) {
+  const double id = 1.0 / detP;
+  const double Pi[9] = {(P[4] * P[8] - P[5] * P[7]) * id, (P[2] * P[7] - P[1] * P[8]) * id,
+                        (P[1] * P[5] - P[2] * P[4]) * id, (P[5] * P[6] - P[3] * P[8]) * id,
+                        (P[0] * P[8] - P[2] * P[6]) * id, (P[2] * P[3] - P[0] * P[5]) * id,
+                        (P[3] * P[7] - P[4] * P[6]) * id, (P[1] * P[6] - P[0] * P[7]) * id,
+                        (P[0] * P[4] - P[1] * P[3]) * id};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      J[3 * i + j] = Q[3 * i] * Pi[j] + Q[3 * i + 1] * Pi[3 + j] + Q[3 * i + 2] * Pi[6 + j];
+}
+
 // Eigenvalues of the symmetric 3x3 matrix a (a00 a01 a02 a11 a12 a22) by cyclic Jacobi
 // rotations; robust for any spectrum. Unsorted.
 void jacobi_eigenvalues(double a00, double a01, double a02, double a11, double a12, double a22,
@@ -139,17 +152,8 @@ inline TetValues tet_values(const double* x0, const double* x1, const double* x2
     out.det_j = 0.0;
     return out;
   }
-  // P^-1 = adj(P) / det P.
-  const double id = 1.0 / detP;
-  const double Pi[9] = {(P[4] * P[8] - P[5] * P[7]) * id, (P[2] * P[7] - P[1] * P[8]) * id,
-                        (P[1] * P[5] - P[2] * P[4]) * id, (P[5] * P[6] - P[3] * P[8]) * id,
-                        (P[0] * P[8] - P[2] * P[6]) * id, (P[2] * P[3] - P[0] * P[5]) * id,
-                        (P[3] * P[7] - P[4] * P[6]) * id, (P[1] * P[6] - P[0] * P[7]) * id,
-                        (P[0] * P[4] - P[1] * P[3]) * id};
   double J[9];
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      J[3 * i + j] = Q[3 * i] * Pi[j] + Q[3 * i + 1] * Pi[3 + j] + Q[3 * i + 2] * Pi[6 + j];
+  jacobian(P, Q, detP, J);
   double fro2 = 0;
   for (double e : J) fro2 += e * e;
   const double detJ = detQ / detP;
@@ -180,36 +184,18 @@ struct Lanes {
   double ok[kLanes];  // 1: the values above hold; 0: the lane needs tet_values
 };
 
-inline double lane_det3(const double (*m)[kLanes], int k) {
-  return m[0][k] * (m[4][k] * m[8][k] - m[5][k] * m[7][k]) - m[1][k] * (m[3][k] * m[8][k] - m[5][k] * m[6][k]) +
-         m[2][k] * (m[3][k] * m[7][k] - m[4][k] * m[6][k]);
-}
-
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
 __attribute__((target_clones("avx2", "default")))  // 4 lanes per instruction where the CPU has AVX2
 #endif
 void stretch_lanes(Lanes& L, int n) {
   for (int k = 0; k < n; ++k) {
-    const double detP = lane_det3(L.p, k), detQ = lane_det3(L.q, k);
     const double P[9] = {L.p[0][k], L.p[1][k], L.p[2][k], L.p[3][k], L.p[4][k],
                          L.p[5][k], L.p[6][k], L.p[7][k], L.p[8][k]};
     const double Q[9] = {L.q[0][k], L.q[1][k], L.q[2][k], L.q[3][k], L.q[4][k],
                          L.q[5][k], L.q[6][k], L.q[7][k], L.q[8][k]};
-    const double id = 1.0 / detP;
-    const double Pi[9] = {(P[4] * P[8] - P[5] * P[7]) * id, (P[2] * P[7] - P[1] * P[8]) * id,
-                          (P[1] * P[5] - P[2] * P[4]) * id, (P[5] * P[6] - P[3] * P[8]) * id,
-                          (P[0] * P[8] - P[2] * P[6]) * id, (P[2] * P[3] - P[0] * P[5]) * id,
-                          (P[3] * P[7] - P[4] * P[6]) * id, (P[1] * P[6] - P[0] * P[7]) * id,
-                          (P[0] * P[4] - P[1] * P[3]) * id};
-    const double J[9] = {Q[0] * Pi[0] + Q[1] * Pi[3] + Q[2] * Pi[6],
-                         Q[0] * Pi[1] + Q[1] * Pi[4] + Q[2] * Pi[7],
-                         Q[0] * Pi[2] + Q[1] * Pi[5] + Q[2] * Pi[8],
-                         Q[3] * Pi[0] + Q[4] * Pi[3] + Q[5] * Pi[6],
-                         Q[3] * Pi[1] + Q[4] * Pi[4] + Q[5] * Pi[7],
-                         Q[3] * Pi[2] + Q[4] * Pi[5] + Q[5] * Pi[8],
-                         Q[6] * Pi[0] + Q[7] * Pi[3] + Q[8] * Pi[6],
-                         Q[6] * Pi[1] + Q[7] * Pi[4] + Q[8] * Pi[7],
-                         Q[6] * Pi[2] + Q[7] * Pi[5] + Q[8] * Pi[8]};
+    const double detP = det3(P), detQ = det3(Q);
+    double J[9];
+    jacobian(P, Q, detP, J);
     const double a00 = J[0] * J[0] + J[3] * J[3] + J[6] * J[6];
     const double a01 = J[0] * J[1] + J[3] * J[4] + J[6] * J[7];
     const double a02 = J[0] * J[2] + J[3] * J[5] + J[6] * J[8];
@@ -217,7 +203,7 @@ void stretch_lanes(Lanes& L, int n) {
     const double a12 = J[1] * J[2] + J[4] * J[5] + J[7] * J[8];
     const double a22 = J[2] * J[2] + J[5] * J[5] + J[8] * J[8];
     const double fro2 = a00 + a11 + a22;
-    const double detJ = detQ * id;
+    const double detJ = detQ * (1.0 / detP);  // as before: det Q times the 1 / det P of jacobian()
     // Eigenvalues q + p beta of A (symmetric_eigenvalues, without the special cases).
     const double qv = fro2 / 3.0;
     const double b00 = a00 - qv, b11 = a11 - qv, b22 = a22 - qv;
