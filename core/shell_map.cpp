@@ -4,7 +4,6 @@
 #include <string>
 #include <utility>
 
-
 namespace shellmaps {
 
 Status ShellMap::build(const Shell& shell, bool forward, bool inverse, double eps) {
