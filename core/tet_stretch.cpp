@@ -34,6 +34,16 @@ inline void jacobian(const double P[9], const double Q[9], double detP, double J
       J[3 * i + j] = Q[3 * i] * Pi[j] + Q[3 * i + 1] * Pi[3 + j] + Q[3 * i + 2] * Pi[6 + j];
 }
 
+// The upper triangle of A = M^T M (a00 a01 a02 a11 a12 a22) of a row-major 3x3 M.
+inline void gram(const double m[9], double a[6]) {
+  a[0] = m[0] * m[0] + m[3] * m[3] + m[6] * m[6];
+  a[1] = m[0] * m[1] + m[3] * m[4] + m[6] * m[7];
+  a[2] = m[0] * m[2] + m[3] * m[5] + m[6] * m[8];
+  a[3] = m[1] * m[1] + m[4] * m[4] + m[7] * m[7];
+  a[4] = m[1] * m[2] + m[4] * m[5] + m[7] * m[8];
+  a[5] = m[2] * m[2] + m[5] * m[5] + m[8] * m[8];
+}
+
 // Eigenvalues of the symmetric 3x3 matrix a (a00 a01 a02 a11 a12 a22) by cyclic Jacobi
 // rotations; robust for any spectrum. Unsorted.
 void jacobi_eigenvalues(double a00, double a01, double a02, double a11, double a12, double a22,
@@ -114,15 +124,10 @@ inline void singular_values_scaled(const double m[9], double det, double g[3]) {
   const double is = 1.0 / s;
   double n[9];
   for (int i = 0; i < 9; ++i) n[i] = m[i] * is;
-  // A = N^T N
-  const double a00 = n[0] * n[0] + n[3] * n[3] + n[6] * n[6];
-  const double a01 = n[0] * n[1] + n[3] * n[4] + n[6] * n[7];
-  const double a02 = n[0] * n[2] + n[3] * n[5] + n[6] * n[8];
-  const double a11 = n[1] * n[1] + n[4] * n[4] + n[7] * n[7];
-  const double a12 = n[1] * n[2] + n[4] * n[5] + n[7] * n[8];
-  const double a22 = n[2] * n[2] + n[5] * n[5] + n[8] * n[8];
+  double a[6];  // A = N^T N
+  gram(n, a);
   double ev[3];
-  symmetric_eigenvalues(a00, a01, a02, a11, a12, a22, ev);
+  symmetric_eigenvalues(a[0], a[1], a[2], a[3], a[4], a[5], ev);
   const double g1 = std::sqrt(std::max(ev[0], 0.0));
   const double g2 = std::sqrt(std::max(ev[1], 0.0));
   double g3 = std::sqrt(std::max(ev[2], 0.0));
@@ -196,12 +201,9 @@ void stretch_lanes(Lanes& L, int n) {
     const double detP = det3(P), detQ = det3(Q);
     double J[9];
     jacobian(P, Q, detP, J);
-    const double a00 = J[0] * J[0] + J[3] * J[3] + J[6] * J[6];
-    const double a01 = J[0] * J[1] + J[3] * J[4] + J[6] * J[7];
-    const double a02 = J[0] * J[2] + J[3] * J[5] + J[6] * J[8];
-    const double a11 = J[1] * J[1] + J[4] * J[4] + J[7] * J[7];
-    const double a12 = J[1] * J[2] + J[4] * J[5] + J[7] * J[8];
-    const double a22 = J[2] * J[2] + J[5] * J[5] + J[8] * J[8];
+    double a[6];  // A = J^T J
+    gram(J, a);
+    const double a00 = a[0], a01 = a[1], a02 = a[2], a11 = a[3], a12 = a[4], a22 = a[5];
     const double fro2 = a00 + a11 + a22;
     const double detJ = detQ * (1.0 / detP);  // as before: det Q times the 1 / det P of jacobian()
     // Eigenvalues q + p beta of A (symmetric_eigenvalues, without the special cases).
