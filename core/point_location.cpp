@@ -369,7 +369,7 @@ long long TetLocator::cell_of(const double p[3]) const {
 }
 
 int TetLocator::locate_in_cell(long long code, const double p[3], double lambda[4]) const {
-  int best = -1, best_id = -1;
+  int best_id = -1;  // the tet id (id_ of the listed tet)
   double best_m = -std::numeric_limits<double>::infinity();
   if (code >= 0) {
     const long long cell = code >> 3;
@@ -381,14 +381,13 @@ int TetLocator::locate_in_cell(long long code, const double p[3], double lambda[
       const TetData& d = data_[j];
       const double m = eval(d.inv, d.origin, p, l);
       if (m >= -eps_ && better(m, id_[j], best_m, best_id)) {
-        best = j;
         best_id = id_[j];
         best_m = m;
         std::copy(l, l + 4, lambda);
       }
     }
   }
-  if (best < 0) std::fill(lambda, lambda + 4, 0.0);
+  if (best_id < 0) std::fill(lambda, lambda + 4, 0.0);
   return best_id;
 }
 
