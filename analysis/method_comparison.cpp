@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/intersection_prevention.h"
 #include "core/shell_intersections.h"
 
 namespace shellmaps {
@@ -39,15 +40,9 @@ MethodRow measure_shell(const TriMesh& mesh, const ShellResult& result, int thre
   row.mean_offset_over_h = counted ? sum / counted : 0.0;
   row.iterations = result.prevention_iterations;
   const Eigen::VectorXd& asked = result.requested_vertex_height;
-  if (asked.size() == n && result.vertex_height.size() == n && mesh.num_faces() > 0) {
-    int full = 0;
-    for (int f = 0; f < mesh.num_faces(); ++f) {
-      bool all = true;
-      for (int c = 0; c < 3; ++c) all = all && result.vertex_height[mesh.F(f, c)] >= asked[mesh.F(f, c)];
-      full += all;
-    }
-    row.full_height_face_share = double(full) / mesh.num_faces();
-  }
+  if (asked.size() == n && result.vertex_height.size() == n && (asked.array() > 0).all())
+    row.full_height_face_share =
+        summarize_achieved_height(mesh, asked, result.vertex_height.cwiseQuotient(asked)).full_height_face_share;
   return row;
 }
 
