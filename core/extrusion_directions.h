@@ -13,7 +13,8 @@
 namespace shellmaps {
 
 struct ExtrusionDirections {
-  Status status;                      // InvalidMesh naming the first vertex without a direction
+  Status status;                      // InvalidMesh naming the first vertex without a direction, its
+                                      // two most opposite faces and their angle (a fold)
   MatrixX3d d;                        // n x 3 unit directions (the angle-weighted normal where none exists)
   Eigen::VectorXd min_dot;            // per vertex: min_t d . n_t (> 0 where a direction exists)
   std::vector<int> infeasible;        // vertices with no d such that d . n_t > 0 for all incident t

@@ -6,8 +6,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -115,38 +113,6 @@ std::vector<char> offending_vertices(const TriMesh& mesh, const ShellIntersectio
   return mark;
 }
 
-// Why no shell can be valid at the vertices without an extrusion direction (every direction
-// has d . n_t <= 0 for some incident face t, so some corner tet is flat or inverted at any
-// height): names the first vertex, its two incident faces whose normals are most opposite
-// and the angle between them, and the others.
-Status infeasible_vertices_error(const TriMesh& mesh, const MatrixX3d& unit_normals, const std::vector<int>& vertices) {
-  const int v = vertices.front();
-  std::vector<int> faces;
-  for (int f = 0; f < mesh.num_faces(); ++f)
-    if (mesh.F(f, 0) == v || mesh.F(f, 1) == v || mesh.F(f, 2) == v) faces.push_back(f);
-  int fa = faces.empty() ? -1 : faces.front(), fb = fa;
-  double worst = 2;
-  for (size_t a = 0; a < faces.size(); ++a)
-    for (size_t b = a + 1; b < faces.size(); ++b) {
-      const double c = unit_normals.row(faces[a]).dot(unit_normals.row(faces[b]));
-      if (c < worst) worst = c, fa = faces[a], fb = faces[b];
-    }
-  const double degrees = std::acos(std::max(-1.0, std::min(1.0, worst))) * 180.0 / 3.14159265358979323846;
-  std::string others;
-  for (size_t i = 1; i < vertices.size() && i < 10; ++i) others += (i > 1 ? ", " : "") + std::to_string(vertices[i]);
-  if (vertices.size() > 10) others += ", ...";
-  char angle[32];
-  std::snprintf(angle, sizeof angle, "%.1f", degrees);
-  return Status::Error(StatusCode::InvalidMesh,
-                       "no valid shell exists at base vertex " + std::to_string(v) +
-                           ": no direction leaves all its faces on the same side (the normals of faces " +
-                           std::to_string(fa) + " and " + std::to_string(fb) + " are " + angle +
-                           " degrees apart: the surface folds back onto itself there)" +
-                           (others.empty() ? std::string() : "; also at vertices " + others))
-      .at_vertex(v)
-      .at_face(fa);
-}
-
 int first_offending_face(const ShellIntersections& det) {
   for (size_t l = 1; l < det.offending_faces.size(); ++l)
     if (!det.offending_faces[l].empty()) return det.offending_faces[l].front();
@@ -206,7 +172,7 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
   const MatrixX3d unit_normals = face_normals(mesh);
   const ExtrusionDirections directions = extrusion_directions(mesh);
   if (!directions.infeasible.empty()) {  // reported, not looped on (spec §5)
-    out.result.status = infeasible_vertices_error(mesh, unit_normals, directions.infeasible);
+    out.result.status = directions.status;
     out.result.shell = Shell{};
     out.seconds = seconds_since(t0);
     out.stop_reason = "no valid direction";
