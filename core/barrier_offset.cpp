@@ -568,154 +568,168 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
   }
   res.seconds_factor = seconds_since(t0);
 
-  // 3. Descent rounds.
+  // 3. Descent: the stages (o.energy, then the Stretch refinement), each in rounds.
   t0 = Clock::now();
   const MatrixX3d fn = face_normals(mesh);
-  const Density density{o.energy, o.inverse_weight};
-  BarrierProblem problem(shell, density, threads);
   Eigen::VectorXd target = Eigen::VectorXd::Ones(n);
-  res.status = problem.set_reference(mesh, fn, h);
-  if (!res.status.ok()) return res;
   const Eigen::Index nu = static_cast<Eigen::Index>(k) * n;
   MatrixX3d X = shell.X;  // current (valid) shell points
-  double E = problem.energy(X);
-  if (!std::isfinite(E)) {
-    res.status = Status::Error(StatusCode::NumericalFailure, "the start shell has a degenerate tet in floating point");
-    return res;
+  std::vector<BarrierEnergy> stages{o.energy};
+  if (o.stretch_refinement && o.energy != BarrierEnergy::Stretch) stages.push_back(BarrierEnergy::Stretch);
+  {  // energy_start and energy_end are in units of the last stage's energy
+    BarrierProblem last(shell, Density{stages.back(), o.inverse_weight}, threads);
+    res.status = last.set_reference(mesh, fn, h);
+    if (!res.status.ok()) return res;
+    res.energy_start = last.energy(X) / last.volume();
   }
-  res.energy_start = E / problem.volume();
   int iterations = 0;
   bool certified = false;
   std::string stop = "iteration limit";
-  for (int round = 0;; ++round) {
-    res.round_start.push_back(static_cast<int>(res.energy_history.size()));
-    res.energy_history.push_back(E / problem.volume());
-    std::vector<MatrixX3d> snaps{X};
-    bool converged = false;
-    while (iterations < o.max_iterations) {
-      if (aborted()) return res;
-      Eigen::MatrixXd G, D;
-      if (o.solver == BarrierSolver::Newton) {
-        problem.newton_system(X, G);
-        // A tiny shift keeps the projected (semidefinite) Hessian definite; raised on failure.
-        double mu = 1e-8 * std::max(problem.mean_diagonal(), 1e-300);
-        problem.add_diagonal(mu);
-        if (!hchol.analyzed()) {
-          res.status = hchol.analyze(problem.hessian(), SparseCholesky::Triangle::Upper);
-          if (!res.status.ok()) return res;
-        }
-        Eigen::MatrixXd rhs(G.rows() * 3, 1);
-        for (Eigen::Index u = 0; u < G.rows(); ++u)
-          for (int c = 0; c < 3; ++c) rhs(3 * u + c, 0) = -G(u, c);
-        for (int attempt = 0;; ++attempt) {
-          res.status = hchol.factorize(problem.hessian(), SparseCholesky::Triangle::Upper);
-          if (res.status.ok()) break;
-          if (attempt >= 8) return res;
-          problem.add_diagonal(99 * mu);
-          mu *= 100;
-        }
-        Eigen::MatrixXd sol;
-        res.status = hchol.solve(rhs, sol);
-        if (!res.status.ok()) return res;
-        D.resize(G.rows(), 3);
-        for (Eigen::Index u = 0; u < G.rows(); ++u)
-          for (int c = 0; c < 3; ++c) D(u, c) = sol(3 * u + c, 0);
-      } else {
-        problem.gradient(X, G);
-        res.status = chol.solve(-0.5 * G, D);  // D = -(2 L_UU)^-1 G: Newton's step for |J - I|^2
-        if (!res.status.ok()) return res;
-      }
-      const double slope = (G.array() * D.array()).sum();
-      if (!(slope < 0)) {
-        converged = true;
-        stop = "converged (no descent direction)";
-        break;
-      }
-      MatrixX3d dX = MatrixX3d::Zero(X.rows(), 3);
-      dX.bottomRows(nu) = D;
-      const double amax = problem.max_step(X, dX);  // flip-free bound
-      double a = std::min(1.0, 0.9 * amax);
-      double En = kInf;
-      MatrixX3d Xn;
-      for (int bt = 0; bt < 40; ++bt) {  // Armijo backtracking
-        Xn = X + a * dX;
-        En = problem.energy(Xn);
-        if (En <= E + 1e-4 * a * slope) break;
-        a *= 0.5;
-        En = kInf;
-      }
-      if (!std::isfinite(En) || !(En <= E)) {
-        converged = true;
-        stop = "converged (line search)";
-        break;
-      }
-      const double drop = E - En;
-      res.step_history.push_back(a);
-      res.step_bound_history.push_back(amax);
-      X = std::move(Xn);
-      E = En;
-      ++iterations;
-      res.energy_history.push_back(E / problem.volume());
-      if (o.certify) snaps.push_back(X);
-      progress(0.15 + 0.8 * std::min(1.0, static_cast<double>(iterations) / o.max_iterations),
-               "barrier: iteration " + std::to_string(iterations));
-      if (drop <= o.tolerance * (E + drop - density.floor() * problem.volume())) {
-        converged = true;
-        stop = "converged";
-        break;
-      }
-    }
-    if (!converged) stop = "iteration limit";
-    if (!o.certify) break;
-    // Certification (spec §5): the final iterate, else the last valid one found by bisection
-    // over the iterates (iterate 0 is valid), and lower the target of the offending faces.
-    const auto td = Clock::now();
-    auto detect_at = [&](const MatrixX3d& P) {
-      shell.X = P;
-      return detect_shell_intersections(shell, detect_threads);
-    };
-    ShellIntersections last = detect_at(snaps.back());
-    if (!last.status.ok()) {
-      res.status = last.status;
-      return res;
-    }
-    if (last.valid()) {
-      res.seconds_detect += seconds_since(td);
-      certified = true;
-      break;
-    }
-    int lo = 0, hi = static_cast<int>(snaps.size()) - 1;
-    ShellIntersections bad = std::move(last);
-    while (hi - lo > 1) {
-      const int mid = (lo + hi) / 2;
-      ShellIntersections f = detect_at(snaps[mid]);
-      if (f.valid()) lo = mid;
-      else {
-        hi = mid;
-        bad = std::move(f);
-      }
-    }
-    res.seconds_detect += seconds_since(td);
-    X = snaps[lo];
-    shell.X = X;
-    if (round + 1 >= o.max_rounds || iterations >= o.max_iterations) {
-      certified = true;  // snaps[0] passed detection (the start or an earlier certified iterate)
-      stop = "round limit (last valid iterate)";
-      res.rounds = round + 1;
-      break;
-    }
-    const std::vector<char> mark = offending_vertices(mesh, bad, o.ring);
-    for (int i = 0; i < n; ++i)
-      if (mark[i]) target[i] *= o.lower_factor;
+  // One stage: descent rounds of one energy from X, each certified (spec §5), the offending
+  // faces' targets lowered between rounds. False when res.status holds an error.
+  auto run_stage = [&](BarrierEnergy energy, double tolerance) -> bool {
+    const Density density{energy, o.inverse_weight};
+    BarrierProblem problem(shell, density, threads);
     res.status = problem.set_reference(mesh, fn, h.cwiseProduct(target));
-    if (!res.status.ok()) return res;
-    E = problem.energy(X);
-    res.rounds = round + 1;
+    if (!res.status.ok()) return false;
+    double E = problem.energy(X);
+    if (!std::isfinite(E)) {
+      res.status = Status::Error(StatusCode::NumericalFailure, "the start shell has a degenerate tet in floating point");
+      return false;
+    }
+    for (int round = 0;; ++round) {
+      ++res.rounds;
+      res.round_start.push_back(static_cast<int>(res.energy_history.size()));
+      res.energy_history.push_back(E / problem.volume());
+      std::vector<MatrixX3d> snaps{X};
+      bool converged = false;
+      while (iterations < o.max_iterations) {
+        if (aborted()) return false;
+        Eigen::MatrixXd G, D;
+        if (o.solver == BarrierSolver::Newton) {
+          problem.newton_system(X, G);
+          // A tiny shift keeps the projected (semidefinite) Hessian definite; raised on failure.
+          double mu = 1e-8 * std::max(problem.mean_diagonal(), 1e-300);
+          problem.add_diagonal(mu);
+          if (!hchol.analyzed()) {
+            res.status = hchol.analyze(problem.hessian(), SparseCholesky::Triangle::Upper);
+            if (!res.status.ok()) return false;
+          }
+          Eigen::MatrixXd rhs(G.rows() * 3, 1);
+          for (Eigen::Index u = 0; u < G.rows(); ++u)
+            for (int c = 0; c < 3; ++c) rhs(3 * u + c, 0) = -G(u, c);
+          for (int attempt = 0;; ++attempt) {
+            res.status = hchol.factorize(problem.hessian(), SparseCholesky::Triangle::Upper);
+            if (res.status.ok()) break;
+            if (attempt >= 8) return false;
+            problem.add_diagonal(99 * mu);
+            mu *= 100;
+          }
+          Eigen::MatrixXd sol;
+          res.status = hchol.solve(rhs, sol);
+          if (!res.status.ok()) return false;
+          D.resize(G.rows(), 3);
+          for (Eigen::Index u = 0; u < G.rows(); ++u)
+            for (int c = 0; c < 3; ++c) D(u, c) = sol(3 * u + c, 0);
+        } else {
+          problem.gradient(X, G);
+          res.status = chol.solve(-0.5 * G, D);  // D = -(2 L_UU)^-1 G: Newton's step for |J - I|^2
+          if (!res.status.ok()) return false;
+        }
+        const double slope = (G.array() * D.array()).sum();
+        if (!(slope < 0)) {
+          converged = true;
+          stop = "converged (no descent direction)";
+          break;
+        }
+        MatrixX3d dX = MatrixX3d::Zero(X.rows(), 3);
+        dX.bottomRows(nu) = D;
+        const double amax = problem.max_step(X, dX);  // flip-free bound
+        double a = std::min(1.0, 0.9 * amax);
+        double En = kInf;
+        MatrixX3d Xn;
+        for (int bt = 0; bt < 40; ++bt) {  // Armijo backtracking
+          Xn = X + a * dX;
+          En = problem.energy(Xn);
+          if (En <= E + 1e-4 * a * slope) break;
+          a *= 0.5;
+          En = kInf;
+        }
+        if (!std::isfinite(En) || !(En <= E)) {
+          converged = true;
+          stop = "converged (line search)";
+          break;
+        }
+        const double drop = E - En;
+        res.step_history.push_back(a);
+        res.step_bound_history.push_back(amax);
+        X = std::move(Xn);
+        E = En;
+        ++iterations;
+        res.energy_history.push_back(E / problem.volume());
+        if (o.certify) snaps.push_back(X);
+        progress(0.15 + 0.8 * std::min(1.0, static_cast<double>(iterations) / o.max_iterations),
+                 "barrier: iteration " + std::to_string(iterations));
+        if (drop <= tolerance * (E + drop - density.floor() * problem.volume())) {
+          converged = true;
+          stop = "converged";
+          break;
+        }
+      }
+      if (!converged) stop = "iteration limit";
+      if (!o.certify) break;
+      // Certification (spec §5): the final iterate, else the last valid one found by bisection
+      // over the iterates (iterate 0 is valid), and lower the target of the offending faces.
+      const auto td = Clock::now();
+      auto detect_at = [&](const MatrixX3d& P) {
+        shell.X = P;
+        return detect_shell_intersections(shell, detect_threads);
+      };
+      ShellIntersections last = detect_at(snaps.back());
+      if (!last.status.ok()) {
+        res.status = last.status;
+        return false;
+      }
+      if (last.valid()) {
+        res.seconds_detect += seconds_since(td);
+        certified = true;
+        break;
+      }
+      int lo = 0, hi = static_cast<int>(snaps.size()) - 1;
+      ShellIntersections bad = std::move(last);
+      while (hi - lo > 1) {
+        const int mid = (lo + hi) / 2;
+        ShellIntersections f = detect_at(snaps[mid]);
+        if (f.valid()) lo = mid;
+        else {
+          hi = mid;
+          bad = std::move(f);
+        }
+      }
+      res.seconds_detect += seconds_since(td);
+      X = snaps[lo];
+      shell.X = X;
+      if (round + 1 >= o.max_rounds || iterations >= o.max_iterations) {
+        certified = true;  // snaps[0] passed detection (the start or an earlier certified iterate)
+        stop = "round limit (last valid iterate)";
+        break;
+      }
+      const std::vector<char> mark = offending_vertices(mesh, bad, o.ring);
+      for (int i = 0; i < n; ++i)
+        if (mark[i]) target[i] *= o.lower_factor;
+      res.status = problem.set_reference(mesh, fn, h.cwiseProduct(target));
+      if (!res.status.ok()) return false;
+      E = problem.energy(X);
+    }
+    res.energy_end = E / problem.volume();
+    return true;
+  };
+  for (size_t stage = 0; stage < stages.size() && (stage == 0 || iterations < o.max_iterations); ++stage) {
+    const bool last = stage + 1 == stages.size();
+    if (!run_stage(stages[stage], last ? o.tolerance : std::max(o.tolerance, o.warm_tolerance))) return res;
   }
-  if (res.rounds == 0) res.rounds = 1;
   res.seconds_descent = seconds_since(t0) - res.seconds_detect;
   res.iterations = iterations;
-  res.energy_end = E / problem.volume();
   res.target_fraction = target;
   res.certified = certified || !o.certify;
   res.stop_reason = stop;

@@ -12,6 +12,8 @@
 // cubic det(J + a dJ) = 0, then Armijo backtracking), and the result is certified by the exact
 // detection of spec §5: where it finds offending faces, the last valid iterate is kept and the
 // target height of those faces' vertices is lowered before the descent continues.
+// By default the descent has two stages: as-rigid-as-possible (plus the inverse barrier) as a
+// warm start, then the Stretch energy, the metric L2n itself plus the barrier.
 #include <string>
 #include <vector>
 
@@ -53,8 +55,15 @@ struct BarrierOptions {
   BarrierEnergy energy = BarrierEnergy::ArapInverse;
   double inverse_weight = 0.02;  // w of ArapInverse, Conformal and Stretch
   BarrierSolver solver = BarrierSolver::Newton;
+  // After the descent of `energy` (a warm start, stopped at warm_tolerance) is certified,
+  // continue with the Stretch energy (the metric itself) from there, in the same iteration
+  // budget. ARAP alone keeps too little thickness (on bunny 10k at 10%: 0.73h, L2n 1.139),
+  // Stretch alone from the thin start is slow and self-intersects early (L2n 1.148); the two
+  // stages give 0.93h and L2n 1.130 (issue 9 note).
+  bool stretch_refinement = true;
+  double warm_tolerance = 1e-2;
   int max_iterations = 60;       // descent iterations in all, over every round
-  double tolerance = 1e-5;       // stop when the energy drops by less than tolerance * energy in one step
+  double tolerance = 1e-3;       // stop when the energy drops by less than tolerance * (energy - its floor) in one step
   double start_margin = 0.9;     // the start uses this fraction of each vertex's largest valid thickness
   double start_ratio = 2.0;      // start thicknesses of neighbouring vertices differ by at most this factor
   double start_lower_factor = 0.8;  // start thickness factor per lowering round (inverted tets, findings)
@@ -70,10 +79,10 @@ struct BarrierResult {
   MatrixX3d layer_points;        // k n x 3: row (l - 1) n + i is shell vertex (l, i)
   int iterations = 0;            // accepted descent steps
   int rounds = 0;                // detection rounds made
-  double energy_start = 0;       // energy per unit reference volume at the start (first target)
+  double energy_start = 0;       // last stage's energy per unit reference volume at the start shell (requested heights)
   double energy_end = 0;         // at the end (final target heights)
-  std::vector<double> energy_history;  // per accepted step (per unit volume); a reset at each new round
-  std::vector<int> round_start;        // index into energy_history where each round begins
+  std::vector<double> energy_history;  // per accepted step (per unit volume); a reset at each new round or stage
+  std::vector<int> round_start;        // index into energy_history where each round (of any stage) begins
   std::vector<double> step_history;    // per accepted step: the step length a taken along the direction
   std::vector<double> step_bound_history;  // per accepted step: the flip-free bound (first tet root) on a
   double start_fraction = 0;     // mean over vertices of the start thickness fraction

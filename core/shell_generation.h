@@ -43,7 +43,7 @@ struct ShellOptions {
   bool prevent_intersections = false;
   // Method Barrier (core/barrier_offset.h): descent iterations and relative energy tolerance.
   int barrier_iterations = 60;
-  double barrier_tolerance = 1e-5;
+  double barrier_tolerance = 1e-3;
 };
 
 struct ShellTimings {  // seconds

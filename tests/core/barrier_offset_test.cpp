@@ -4,6 +4,7 @@
 // exact offset v + h n; rigid motions commute with the method.
 #include "core/barrier_offset.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -100,8 +101,13 @@ TEST(BarrierOffset, EnergyNeverIncreasesAndNoIterateInverts) {
     const BarrierResult full = barrier_offset(mesh, h, 1, o);
     ASSERT_TRUE(full.status.ok()) << full.status.message;
     ASSERT_GE(full.energy_history.size(), 3u);
-    for (size_t i = 1; i < full.energy_history.size(); ++i)
-      EXPECT_LE(full.energy_history[i], full.energy_history[i - 1]) << to_string(e) << " step " << i;
+    // Non-increasing within each stage (the warm start, then the Stretch refinement): the
+    // history restarts at round_start.
+    for (size_t i = 1; i < full.energy_history.size(); ++i) {
+      const bool restart = std::find(full.round_start.begin(), full.round_start.end(), static_cast<int>(i)) !=
+                           full.round_start.end();
+      if (!restart) EXPECT_LE(full.energy_history[i], full.energy_history[i - 1]) << to_string(e) << " step " << i;
+    }
     EXPECT_LT(full.energy_end, full.energy_start);
     for (int it = 1; it <= full.iterations; ++it) {
       o.max_iterations = it;
@@ -122,6 +128,7 @@ TEST(BarrierOffset, NewtonConvergesWhereTheSobolevGradientStalls) {
   const UniformThickness ut = max_uniform_thickness(mesh, ed.d, h, 1);
   ASSERT_LT(ut.fraction, 1.0);  // the dents bind
   BarrierOptions o;
+  o.stretch_refinement = false;  // one energy, two solvers
   o.certify = false;
   o.max_iterations = 40;
   o.tolerance = 1e-7;
@@ -154,6 +161,7 @@ TEST(BarrierOffset, ConformalEnergyIsValidAndKeepsMoreThicknessThanArap) {
     return sum / n;
   };
   BarrierOptions o;
+  o.stretch_refinement = false;  // the energies themselves
   o.max_iterations = 30;
   const BarrierResult arap = barrier_offset(mesh, h, 1, o);
   o.energy = BarrierEnergy::Conformal;
@@ -163,6 +171,34 @@ TEST(BarrierOffset, ConformalEnergyIsValidAndKeepsMoreThicknessThanArap) {
   EXPECT_TRUE(detect_shell_intersections(as_shell(mesh, conf.layer_points, 1)).valid());
   EXPECT_GT(mean_offset(conf), mean_offset(arap));
   EXPECT_LE(mean_offset(conf), 1.5);
+}
+
+TEST(BarrierOffset, StretchRefinementLowersL2nAndKeepsMoreThicknessThanArapAlone) {
+  // The default two stages (ARAP warm start, then the Stretch energy) against ARAP alone, both
+  // certified: the measured L2n (spec §6, recomputed here) is lower and the shell thicker.
+  const TriMesh mesh = make_bumpy_sphere(2, 0.4, 3.0);
+  const int n = mesh.num_vertices();
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(n, 0.1 * diag(mesh));
+  auto measure = [&](const BarrierResult& b, double& l2n, double& offset) {
+    const Shell s = as_shell(mesh, b.layer_points, 1);
+    const MatrixX12d TC = detached_tet_corners(mesh, face_normals(mesh), h, 1, s.T, s.prism_id);
+    l2n = finalize_stretch(stretch_sums(compute_tet_stretch(s.X, s.T, TC, Eigen::VectorXi()))).l2;
+    offset = 0;
+    for (int i = 0; i < n; ++i) offset += (b.layer_points.row(i) - mesh.V.row(i)).norm() / h[i] / n;
+  };
+  BarrierOptions o;
+  const BarrierResult both = barrier_offset(mesh, h, 1, o);
+  o.stretch_refinement = false;
+  const BarrierResult arap = barrier_offset(mesh, h, 1, o);
+  ASSERT_TRUE(both.status.ok() && arap.status.ok());
+  ASSERT_TRUE(both.certified && arap.certified);
+  EXPECT_TRUE(detect_shell_intersections(as_shell(mesh, both.layer_points, 1)).valid());
+  double l2_both, off_both, l2_arap, off_arap;
+  measure(both, l2_both, off_both);
+  measure(arap, l2_arap, off_arap);
+  EXPECT_LT(l2_both, l2_arap);
+  EXPECT_GT(off_both, off_arap);
+  EXPECT_LE(both.energy_end, both.energy_start);
 }
 
 TEST(BarrierOffset, StretchEnergyIsTheMetricAndLowersIt) {

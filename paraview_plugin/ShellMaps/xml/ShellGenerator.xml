@@ -59,7 +59,7 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="4"/>
         </Hints>
       </IntVectorProperty>
-      <DoubleVectorProperty name="BarrierTolerance" command="SetBarrierTolerance" number_of_elements="1" default_values="1e-05">
+      <DoubleVectorProperty name="BarrierTolerance" command="SetBarrierTolerance" number_of_elements="1" default_values="0.001">
         <DoubleRangeDomain name="range" min="0" max="0.01"/>
         <Documentation>Barrier method only: the descent stops when one step lowers the energy by less than this fraction of it.</Documentation>
         <Hints>
