@@ -35,7 +35,7 @@ struct MethodRow {
 struct ComparisonOptions {
   ShellOptions shell;  // height, layers, texture space, prevention; `method` is overwritten per row
   std::vector<OffsetMethod> methods = {OffsetMethod::Normal, OffsetMethod::DistanceGradient,
-                                       OffsetMethod::Poisson, OffsetMethod::PoissonLsq};
+                                       OffsetMethod::Poisson, OffsetMethod::PoissonLsq, OffsetMethod::Barrier};
   int threads = 0;     // for stretch and distances (0: all cores)
 };
 

@@ -32,7 +32,7 @@ bool parse_offset_method(const std::string& s, OffsetMethod& m);
 bool parse_texture_space(const std::string& s, TextureSpaceKind& t);
 
 struct ShellOptions {
-  OffsetMethod method = OffsetMethod::Poisson;
+  OffsetMethod method = OffsetMethod::Barrier;
   double height = 0.1;              // global h: absolute, or a fraction of the bbox diagonal
   bool height_is_fraction = true;
   Eigen::VectorXd vertex_height;    // optional per-vertex h_i (n values), read like `height`

@@ -34,8 +34,8 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   enum TextureSpaceType { TEXTURE_AUTO = -1, TEXTURE_INTRINSIC = 0, TEXTURE_UV = 1, TEXTURE_LSCM = 2,
                           TEXTURE_ATLAS = 3 };
 
-  // The offset method (spec §3-§4): 0 poisson (default), 1 poisson-lsq, 2 normal,
-  // 3 distance-gradient, 4 barrier (issue 9: inversion-free descent, certified valid).
+  // The offset method (spec §3-§4): 0 poisson, 1 poisson-lsq, 2 normal, 3 distance-gradient,
+  // 4 barrier (default; issue 9: inversion-free descent, certified valid).
   // The range leaves room for more methods later; unknown ones fail in RequestData.
   vtkSetClampMacro(Method, int, 0, 15);
   vtkGetMacro(Method, int);
@@ -95,7 +95,7 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int Method = POISSON;
+  int Method = BARRIER;
   double Height = 0.1;
   bool HeightIsFraction = true;
   std::string HeightArrayName;

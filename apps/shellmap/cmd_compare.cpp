@@ -21,7 +21,7 @@ int run_compare(const Args& args) {
       "layers", po::value<int>()->default_value(1), "layers k >= 1")(
       "subdivide", po::value<int>()->default_value(0), "rounds of Loop subdivision of MESH first (0-6)")(
       "no-prevent-intersections", "keep every method at full height, even where its shell self-intersects")(
-      "methods", po::value<std::string>(), "comma-separated subset, e.g. normal,poisson (default: all four)")(
+      "methods", po::value<std::string>(), "comma-separated subset, e.g. normal,poisson (default: all five)")(
       "json", "print one JSON object instead of text");
   po::options_description hidden;
   hidden.add_options()("mesh", po::value<std::string>(), "mesh file");
@@ -29,7 +29,7 @@ int run_compare(const Args& args) {
   pos.add("mesh", 1);
   ParsedOptions p = parse_options(args, "compare",
                                   "MESH [--height-fraction F] [--layers K] [--subdivide N] [--methods a,b] [--json]\n\nRuns every offset method "
-                                  "(normal, distance-gradient, poisson, poisson-lsq) on MESH and prints one row each.",
+                                  "(normal, distance-gradient, poisson, poisson-lsq, barrier) on MESH and prints one row each.",
                                   opts, pos, hidden);
   if (p.help) return 0;
   if (!p.vm.count("mesh")) throw UsageError("no mesh file given");

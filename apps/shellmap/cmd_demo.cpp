@@ -29,7 +29,8 @@ struct DemoMethod {
 };
 
 const std::vector<DemoMethod>& demo_methods() {
-  static const std::vector<DemoMethod> all = {{"poisson", vtkShellGenerator::POISSON},
+  static const std::vector<DemoMethod> all = {{"barrier", vtkShellGenerator::BARRIER},
+                                              {"poisson", vtkShellGenerator::POISSON},
                                               {"poisson-lsq", vtkShellGenerator::POISSON_LSQ},
                                               {"normal", vtkShellGenerator::NORMAL},
                                               {"distance-gradient", vtkShellGenerator::DISTANCE_GRADIENT}};

@@ -75,7 +75,7 @@ void add_validity(nlohmann::json& summary, vtkUnstructuredGrid* shell) {
 int run_generate(const Args& args) {
   po::options_description opts("generate options");
   opts.add_options()("output,o", po::value<std::string>(), "output shell (.vtu)")(
-      "method", po::value<std::string>()->default_value("poisson"), "poisson | poisson-lsq | normal | distance-gradient | barrier")(
+      "method", po::value<std::string>()->default_value("barrier"), "barrier (default) | poisson | poisson-lsq | normal | distance-gradient")(
       "height", po::value<double>(), "absolute height h (units of the mesh)")(
       "height-fraction", po::value<double>(), "height as a fraction of the bounding-box diagonal (default 0.1)")(
       "layers", po::value<int>()->default_value(1), "number of layers k >= 1")(

@@ -14,7 +14,7 @@ class vtkShellGenerator;
 namespace shellmap {
 
 struct GenerateRequest {
-  int method = 0;               // vtkShellGenerator::MethodType
+  int method = 4;               // vtkShellGenerator::MethodType (barrier, the default)
   double height = 0.1;          // fraction of the bbox diagonal or absolute
   bool height_is_fraction = true;
   int layers = 1;

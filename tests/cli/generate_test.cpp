@@ -221,6 +221,23 @@ TEST(generate, HelpExitsZero) {
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }
 
+TEST(generate, TheDefaultMethodIsBarrierAndItsShellPassesCheck) {
+  // Issue 9: the barrier method is the default; `shellmap check` recomputes its validity.
+  const fs::path dir = shellmaps::test::scratch_dir("generate_default_method");
+  const std::string mesh = (dir / "blob.off").string(), out = (dir / "blob.vtu").string();
+  ASSERT_EQ(run_command(kExe + " make-mesh blob -o " + quoted(mesh), dir).exit_code, 0);
+  const auto r = run_command(kExe + " generate " + quoted(mesh) + " -o " + quoted(out) + " --json -q", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["method"], "barrier");
+  ASSERT_TRUE(j.contains("energy_start") && j.contains("energy_end"));
+  const auto c = run_command(kExe + " check " + quoted(out) + " --json", dir);
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const auto k = nlohmann::json::parse(c.out);
+  EXPECT_EQ(k["valid"], true);
+  EXPECT_EQ(k["inverted_tets"], 0);
+}
+
 TEST(demo, WritesTheBaseMeshAndEveryMethodsShell) {
   const fs::path dir = shellmaps::test::scratch_dir("demo");
   const auto r = run_command(kExe + " demo --quiet --out " + quoted((dir / "out").string()), dir);
@@ -234,8 +251,8 @@ TEST(demo, WritesTheBaseMeshAndEveryMethodsShell) {
     obj += ext == ".obj";
     EXPECT_NE(r.out.find(e.path().filename().string()), std::string::npos) << "not reported: " << e.path();
   }
-  EXPECT_EQ(vtu, 4);
-  EXPECT_EQ(vtp, 4);
+  EXPECT_EQ(vtu, 5);  // barrier, poisson, poisson-lsq, normal, distance-gradient
+  EXPECT_EQ(vtp, 5);
   EXPECT_EQ(obj, 1);
   const auto h = run_command(kExe + " demo --help", dir);
   EXPECT_EQ(h.exit_code, 0);
@@ -253,7 +270,8 @@ TEST(generate, FoldedVerticesAreRedirectedAndTheShellIsValid) {
   if (mesh.empty()) GTEST_SKIP() << "shared meshes not present";
   const fs::path dir = shellmaps::test::scratch_dir("generate_folds");
   const std::string out = (dir / "bunny.vtu").string();
-  const auto r = run_command(kExe + " generate " + quoted(mesh) + " -o " + quoted(out) + " --json -q", dir);
+  const auto r =
+      run_command(kExe + " generate " + quoted(mesh) + " -o " + quoted(out) + " --method poisson --json -q", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_GT(j["redirected_vertices"].get<int>(), 0);

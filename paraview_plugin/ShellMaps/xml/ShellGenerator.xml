@@ -4,9 +4,11 @@
       <Documentation short_help="Build the shell (offset surface and tets) of a triangle mesh."
                      long_help="Builds the offset surface of a triangle mesh at a height and the shell of consistently split tetrahedra between them, with texture coordinates.">
         Builds the offset surface S' of a triangle mesh at height h with the same
-        connectivity, by the Poisson method of Ye et al. 2007 (default), its literal
+        connectivity, in one or more layers: by default with the barrier method (a descent
+        from a thin valid extrusion that never lets a tet invert, certified free of
+        self-intersections), or by the Poisson method of Ye et al. 2007, its literal
         least-squares reading, the normal offset (Cohen et al. 1996) or the
-        distance-gradient offset (Peng et al. 2004), in one or more layers. Output 0
+        distance-gradient offset (Peng et al. 2004). Output 0
         (Shell) is the tetrahedral shell: every prism between the layers split into three
         tets consistently, with the cell array TextureCorners (the (u, v, w) of each tet
         corner) that Tet Stretch measures against. Output 1 is the offset surface.
@@ -22,7 +24,7 @@
         <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" optional="1"/>
         <Documentation>A closed or open, manifold, consistently oriented triangle mesh (polygons are triangulated).</Documentation>
       </InputProperty>
-      <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="4">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Poisson (Ye et al. 2007)"/>
           <Entry value="1" text="Poisson, literal least squares"/>
