@@ -3,8 +3,10 @@
 // gargoyle 10k, tweety Loop-subdivided to ~12k vertices and camelhead 11k, at 10% and 2% of
 // the bounding-box diagonal: L2n and Linf (intrinsic texture space, spec §6), mean offset / h,
 // inverted tets, self-intersections (exact detection, spec §5), iterations, time, and the
-// barrier's L2n and time as ratios to Poisson's. Needs ../shared/data/meshes.
-// Usage: bench_barrier [--quick] [--energy arap|symmetric-dirichlet]   (--quick: bunny 10k only)
+// barrier's L2n and time as ratios to Poisson's. The barrier runs its default two stages (ARAP
+// warm start, then the Stretch energy); the row arap-only is the warm-start energy alone.
+// Needs ../shared/data/meshes.
+// Usage: bench_barrier [--quick]   (--quick: bunny 10k only)
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -12,7 +14,6 @@
 #include <string>
 #include <vector>
 
-#include "core/barrier_offset.h"
 #include "core/loop_subdivision.h"
 #include "core/prism_split.h"
 #include "core/shell_generation.h"
@@ -68,14 +69,11 @@ void print(const char* mesh, double frac, const char* method, const Row& r) {
 
 int main(int argc, char** argv) {
   bool quick = false;
-  BarrierEnergy energy = BarrierEnergy::ArapInverse;
   for (int a = 1; a < argc; ++a) {
     if (std::strcmp(argv[a], "--quick") == 0) quick = true;
-    else if (std::strcmp(argv[a], "--energy") == 0 && a + 1 < argc) {
-      if (!parse_barrier_energy(argv[++a], energy)) {
-        std::fprintf(stderr, "bench_barrier: unknown energy %s\n", argv[a]);
-        return 2;
-      }
+    else {
+      std::fprintf(stderr, "usage: bench_barrier [--quick]\n");
+      return 2;
     }
   }
   struct Input {
@@ -89,7 +87,7 @@ int main(int argc, char** argv) {
                                {"tweety-loop", "tweety_192.off", 3},
                                {"camelhead", "camelhead_11k.off", 0}};
   if (quick) inputs.resize(1);
-  std::printf("bench_barrier: energy %s; poisson = energy reading without prevention\n", to_string(energy));
+  std::printf("bench_barrier: poisson = energy reading without prevention; barrier = ARAP then Stretch\n");
   int failures = 0;
   for (const Input& in : inputs) {
     TriMesh mesh;
@@ -103,11 +101,13 @@ int main(int argc, char** argv) {
     for (double frac : {0.10, 0.02}) {
       ShellOptions o;
       o.height = frac;
-      Row rows[3];
-      const char* names[3] = {"normal", "poisson", "barrier"};
-      const OffsetMethod methods[3] = {OffsetMethod::Normal, OffsetMethod::Poisson, OffsetMethod::Barrier};
-      for (int m = 0; m < 3; ++m) {
+      Row rows[4];
+      const char* names[4] = {"normal", "poisson", "barrier", "arap-only"};
+      const OffsetMethod methods[4] = {OffsetMethod::Normal, OffsetMethod::Poisson, OffsetMethod::Barrier,
+                                       OffsetMethod::Barrier};
+      for (int m = 0; m < 4; ++m) {
         o.method = methods[m];
+        o.barrier_stretch_refinement = m != 3;  // the last row: the warm-start energy alone
         const double t0 = now();
         const ShellResult r = generate_shell(mesh, o);
         const double secs = now() - t0;

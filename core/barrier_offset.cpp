@@ -551,7 +551,7 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
     }
   }
   res.start_fraction = s.mean();
-  res.seconds_start = seconds_since(t0);
+  res.seconds_start = seconds_since(t0) - res.seconds_detect;  // detection is counted in seconds_detect
   if (aborted()) return res;
 
   // 2. The preconditioner: the Poisson matrix L_UU of the detached prisms (spec §3.3-§3.4) at
@@ -570,6 +570,7 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
 
   // 3. Descent: the stages (o.energy, then the Stretch refinement), each in rounds.
   t0 = Clock::now();
+  const double detect_before = res.seconds_detect;
   const MatrixX3d fn = face_normals(mesh);
   Eigen::VectorXd target = Eigen::VectorXd::Ones(n);
   const Eigen::Index nu = static_cast<Eigen::Index>(k) * n;
@@ -606,8 +607,11 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
       while (iterations < o.max_iterations) {
         if (aborted()) return false;
         Eigen::MatrixXd G, D;
+        auto tp = Clock::now();
         if (o.solver == BarrierSolver::Newton) {
           problem.newton_system(X, G);
+          res.seconds_system += seconds_since(tp);
+          tp = Clock::now();
           // A tiny shift keeps the projected (semidefinite) Hessian definite; raised on failure.
           double mu = 1e-8 * std::max(problem.mean_diagonal(), 1e-300);
           problem.add_diagonal(mu);
@@ -633,9 +637,13 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
             for (int c = 0; c < 3; ++c) D(u, c) = sol(3 * u + c, 0);
         } else {
           problem.gradient(X, G);
+          res.seconds_system += seconds_since(tp);
+          tp = Clock::now();
           res.status = chol.solve(-0.5 * G, D);  // D = -(2 L_UU)^-1 G: Newton's step for |J - I|^2
           if (!res.status.ok()) return false;
         }
+        res.seconds_solve += seconds_since(tp);
+        tp = Clock::now();
         const double slope = (G.array() * D.array()).sum();
         if (!(slope < 0)) {
           converged = true;
@@ -655,6 +663,7 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
           a *= 0.5;
           En = kInf;
         }
+        res.seconds_line_search += seconds_since(tp);
         if (!std::isfinite(En) || !(En <= E)) {
           converged = true;
           stop = "converged (line search)";
@@ -728,7 +737,7 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
     const bool last = stage + 1 == stages.size();
     if (!run_stage(stages[stage], last ? o.tolerance : std::max(o.tolerance, o.warm_tolerance))) return res;
   }
-  res.seconds_descent = seconds_since(t0) - res.seconds_detect;
+  res.seconds_descent = seconds_since(t0) - (res.seconds_detect - detect_before);
   res.iterations = iterations;
   res.target_fraction = target;
   res.certified = certified || !o.certify;

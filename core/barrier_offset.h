@@ -89,7 +89,12 @@ struct BarrierResult {
   Eigen::VectorXd target_fraction;  // per base vertex: final target height / requested (<= 1)
   bool certified = false;        // the result passed the exact detection with zero findings
   std::string stop_reason;
+  // Wall time: the start (without its detection), the Sobolev factorization, the descent
+  // (without detection) and every exact detection (the start's and the certification's).
   double seconds_start = 0, seconds_factor = 0, seconds_descent = 0, seconds_detect = 0;
+  // Parts of seconds_descent: the gradient and Hessian, their factorization and solve, the
+  // flip-free bound and the line search.
+  double seconds_system = 0, seconds_solve = 0, seconds_line_search = 0;
 };
 
 // Layer points of the barrier offset of `mesh` (must pass validate_for_shell) with absolute

@@ -103,7 +103,9 @@ Status resolve_heights(const TriMesh& mesh, const ShellOptions& o, Eigen::Vector
 }  // namespace
 
 ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, const Progress& progress) {
-  if (options.prevent_intersections) {  // spec §5: core/intersection_prevention.cpp
+  // Spec §5: core/intersection_prevention.cpp; the barrier certifies its own shell (and fills
+  // the achieved heights from its targets below), so it is never wrapped.
+  if (options.prevent_intersections && options.method != OffsetMethod::Barrier) {
     ShellOptions plain = options;
     plain.prevent_intersections = false;
     PreventionResult p = generate_valid_shell(mesh, plain, {}, progress);
@@ -137,6 +139,7 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
 
   // The offset layers 1..k (k n x 3, row (l - 1) n + i).
   MatrixX3d layer_points;
+  Eigen::VectorXd barrier_target;  // method Barrier: final target height / requested per vertex
   const Progress solve_progress = progress.sub(0.0, 0.85);
   switch (options.method) {
     case OffsetMethod::Poisson:
@@ -167,6 +170,7 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
       BarrierOptions bo;
       bo.max_iterations = options.barrier_iterations;
       bo.tolerance = options.barrier_tolerance;
+      bo.stretch_refinement = options.barrier_stretch_refinement;
       BarrierResult b = barrier_offset(mesh, h, k, bo, solve_progress);
       res.status = b.status;
       res.time.assemble = b.seconds_start;
@@ -175,6 +179,9 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
       res.iterations = b.iterations;
       res.energy_start = b.energy_start;
       res.energy_end = b.energy_end;
+      res.prevention_iterations = b.rounds;
+      res.prevention_stop = b.stop_reason;
+      barrier_target = std::move(b.target_fraction);
       layer_points = std::move(b.layer_points);
       break;
     }
@@ -207,6 +214,12 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
   res.height = height;
   res.vertex_height = h;
   res.requested_vertex_height = h;
+  if (barrier_target.size() == n) {  // the heights its energy was certified at (spec §5 fields)
+    const AchievedHeight a = summarize_achieved_height(mesh, h, barrier_target);
+    res.achieved_vertex_height = a.vertex;
+    res.achieved_face_height = a.face;
+    res.min_achieved_height_fraction = a.min_fraction;
+  }
   res.time.total = seconds_since(t_start);
   progress(1.0, "done");
   return res;

@@ -40,10 +40,12 @@ struct ShellOptions {
   TextureSpaceKind texture = TextureSpaceKind::Intrinsic;
   // Spec §5: detect self-intersections and lower the height where needed, by adaptive steps
   // (core/intersection_prevention.h). Off here; vtkShellGenerator and `shellmap generate` turn it on.
+  // Method Barrier ignores it: its result is always certified by its own detection.
   bool prevent_intersections = false;
   // Method Barrier (core/barrier_offset.h): descent iterations and relative energy tolerance.
   int barrier_iterations = 60;
   double barrier_tolerance = 1e-3;
+  bool barrier_stretch_refinement = true;  // BarrierOptions::stretch_refinement (off: ARAP alone)
 };
 
 struct ShellTimings {  // seconds
@@ -57,7 +59,8 @@ struct ShellResult {
   double height = 0;            // the absolute global height used
   Eigen::VectorXd vertex_height;  // absolute h_i used per base vertex
   Eigen::VectorXd requested_vertex_height;  // absolute h_i asked for (> vertex_height where prevention lowered it)
-  // Filled when options.prevent_intersections (spec §5); empty / defaults otherwise.
+  // Filled when options.prevent_intersections (spec §5), and always by method Barrier (its
+  // certified target heights, its detection rounds and stop reason); empty / defaults otherwise.
   Eigen::VectorXd achieved_vertex_height;  // absolute achieved h_i per base vertex (= vertex_height)
   Eigen::VectorXd achieved_face_height;    // per base face: mean of its vertices' achieved h_i
   double min_achieved_height_fraction = 1;  // min over vertices of achieved / requested

@@ -86,7 +86,7 @@ int run_generate(const Args& args) {
       "iterations", po::value<int>()->default_value(60), "method barrier: descent iterations in all (>= 1)")(
       "tolerance", po::value<double>()->default_value(1e-3),
       "method barrier: stop when one step lowers the energy by less than this fraction")(
-      "no-prevent-intersections", "keep the full height everywhere, even where the shell self-intersects")(
+      "no-prevent-intersections", "keep the full height everywhere, even where the shell self-intersects (not barrier: always certified)")(
       "json", "print a JSON summary on stdout")("quiet,q", "no progress bar or messages");
   po::options_description hidden;
   hidden.add_options()("mesh", po::value<std::string>(), "input mesh");

@@ -106,7 +106,9 @@ TEST(BarrierOffset, EnergyNeverIncreasesAndNoIterateInverts) {
     for (size_t i = 1; i < full.energy_history.size(); ++i) {
       const bool restart = std::find(full.round_start.begin(), full.round_start.end(), static_cast<int>(i)) !=
                            full.round_start.end();
-      if (!restart) EXPECT_LE(full.energy_history[i], full.energy_history[i - 1]) << to_string(e) << " step " << i;
+      if (!restart) {
+        EXPECT_LE(full.energy_history[i], full.energy_history[i - 1]) << to_string(e) << " step " << i;
+      }
     }
     EXPECT_LT(full.energy_end, full.energy_start);
     for (int it = 1; it <= full.iterations; ++it) {
