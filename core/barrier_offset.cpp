@@ -583,8 +583,8 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
     if (!res.status.ok()) return res;
     res.energy_start = last.energy(X) / last.volume();
   }
-  int iterations = 0;
-  bool certified = false;
+  int iterations = 0, lowerings = 0;
+  bool certified = false, check_each_step = false;
   std::string stop = "iteration limit";
   // One stage: descent rounds of one energy from X, each certified (spec §5), the offending
   // faces' targets lowered between rounds. False when res.status holds an error.
@@ -652,22 +652,100 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
         }
         MatrixX3d dX = MatrixX3d::Zero(X.rows(), 3);
         dX.bottomRows(nu) = D;
-        const double amax = problem.max_step(X, dX);  // flip-free bound
-        double a = std::min(1.0, 0.9 * amax);
-        double En = kInf;
+        double amax = 0, a = 0, En = kInf;
         MatrixX3d Xn;
-        for (int bt = 0; bt < 40; ++bt) {  // Armijo backtracking
-          Xn = X + a * dX;
-          En = problem.energy(Xn);
-          if (En <= E + 1e-4 * a * slope) break;
-          a *= 0.5;
+        // The flip-free bound along dX, then Armijo backtracking from 0.9 of it.
+        auto line_search = [&](double slope_dx) {
+          amax = problem.max_step(X, dX);
+          a = std::min(1.0, 0.9 * amax);
           En = kInf;
-        }
+          for (int bt = 0; bt < 40; ++bt) {
+            Xn = X + a * dX;
+            En = problem.energy(Xn);
+            if (En <= E + 1e-4 * a * slope_dx) break;
+            a *= 0.5;
+            En = kInf;
+          }
+        };
+        line_search(slope);
         res.seconds_line_search += seconds_since(tp);
         if (!std::isfinite(En) || !(En <= E)) {
           converged = true;
           stop = "converged (line search)";
           break;
+        }
+        if (o.certify && check_each_step && std::isfinite(En) && En <= E) {
+          // After a round whose end failed certification, every step is checked (spec §5): the
+          // vertices of faces where the stepped offset meets itself or the base are held still
+          // (their rows of the step zeroed, the line search redone), up to three times, and
+          // their targets lowered. When that does not clear the step, the targets of the
+          // offending faces are lowered and the step is recomputed from the same iterate.
+          const auto td = Clock::now();
+          shell.X = Xn;
+          ShellIntersections f = detect_shell_intersections(shell, detect_threads);
+          std::vector<char> held(n, 0);
+          for (int attempt = 0; f.status.ok() && !f.valid() && attempt < 3; ++attempt) {
+            const std::vector<char> mark = offending_vertices(mesh, f, o.ring);
+            for (int i = 0; i < n; ++i)
+              if (mark[i]) {
+                held[i] = 1;
+                for (int l = 1; l <= k; ++l) dX.row(static_cast<Eigen::Index>(l) * n + i).setZero();
+              }
+            const double slope_held = (G.array() * dX.bottomRows(nu).array()).sum();
+            if (!(slope_held < 0)) break;
+            line_search(slope_held);
+            if (!std::isfinite(En) || !(En <= E)) break;
+            shell.X = Xn;
+            f = detect_shell_intersections(shell, detect_threads);
+          }
+          res.seconds_detect += seconds_since(td);
+          if (!f.status.ok()) {
+            res.status = f.status;
+            return false;
+          }
+          const bool cleared = f.valid() && std::isfinite(En) && En <= E;
+          if (!cleared) {
+            const std::vector<char> mark = offending_vertices(mesh, f, o.ring);
+            for (int i = 0; i < n; ++i) held[i] = held[i] || mark[i];
+          }
+          bool any_held = false;
+          for (int i = 0; i < n; ++i)
+            if (held[i]) {
+              target[i] *= o.lower_factor;
+              any_held = true;
+            }
+          if (!cleared) {
+            if (++lowerings > 4 * o.max_rounds) {
+              converged = true;
+              stop = "lowering limit (last valid iterate)";
+              break;
+            }
+            res.status = problem.set_reference(mesh, fn, h.cwiseProduct(target));
+            if (!res.status.ok()) return false;
+            E = problem.energy(X);
+            ++res.rounds;
+            res.round_start.push_back(static_cast<int>(res.energy_history.size()));
+            res.energy_history.push_back(E / problem.volume());
+            snaps.assign(1, X);
+            continue;
+          }
+          if (any_held) {  // accept the step, then continue with the lowered targets
+            res.step_history.push_back(a);
+            res.step_bound_history.push_back(amax);
+            X = std::move(Xn);
+            ++iterations;
+            res.energy_history.push_back(En / problem.volume());
+            res.status = problem.set_reference(mesh, fn, h.cwiseProduct(target));
+            if (!res.status.ok()) return false;
+            E = problem.energy(X);
+            ++res.rounds;
+            res.round_start.push_back(static_cast<int>(res.energy_history.size()));
+            res.energy_history.push_back(E / problem.volume());
+            snaps.assign(1, X);
+            progress(0.15 + 0.8 * std::min(1.0, static_cast<double>(iterations) / o.max_iterations),
+                     "barrier: iteration " + std::to_string(iterations));
+            continue;
+          }
         }
         const double drop = E - En;
         res.step_history.push_back(a);
@@ -704,6 +782,7 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
         certified = true;
         break;
       }
+      check_each_step = true;  // from now on every step is checked (see above)
       int lo = 0, hi = static_cast<int>(snaps.size()) - 1;
       ShellIntersections bad = std::move(last);
       while (hi - lo > 1) {

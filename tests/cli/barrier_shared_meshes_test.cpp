@@ -1,0 +1,74 @@
+// Issue 9 on the shared meshes: `shellmap generate` with its default method (barrier) at 2%,
+// 5% and 10% of the diagonal, then `shellmap check` on the written shell, which recomputes
+// validity on its own: zero inverted tets, zero self-intersections of the offset, zero
+// offset-base intersections. A mesh that folds back onto itself (camelhead: two faces at one
+// vertex whose normals are 176 degrees apart) has no valid extrusion direction there: it is
+// refused with exit 2, the vertex named, and nothing written. Skipped without the meshes.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cctype>
+#include <filesystem>
+#include <string>
+
+#include "support/run_command.h"
+#include "support/test_paths.h"
+
+namespace {
+
+using shellmaps::test::quoted;
+using shellmaps::test::run_command;
+namespace fs = std::filesystem;
+
+const std::string kExe = SHELLMAP_EXE;
+
+class BarrierSharedMesh : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BarrierSharedMesh, EveryHeightPassesCheck) {
+  const std::string mesh = shellmaps::test::shared_mesh(GetParam());
+  if (mesh.empty()) GTEST_SKIP() << "shared meshes not present";
+  const fs::path dir = shellmaps::test::scratch_dir(std::string("barrier_shared_") + GetParam());
+  for (const char* f : {"0.02", "0.05", "0.1"}) {
+    SCOPED_TRACE(std::string(GetParam()) + " at " + f);
+    const std::string out = (dir / (std::string("shell_") + f + ".vtu")).string();
+    const auto r = run_command(kExe + " generate " + quoted(mesh) + " -o " + quoted(out) + " --height-fraction " +
+                                   f + " --texture intrinsic --json -q",
+                               dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["method"], "barrier");
+    EXPECT_LE(j["energy_end"].get<double>(), j["energy_start"].get<double>());
+    const auto c = run_command(kExe + " check " + quoted(out) + " --json", dir);
+    ASSERT_EQ(c.exit_code, 0) << c.err;
+    const auto k = nlohmann::json::parse(c.out);
+    EXPECT_EQ(k["valid"], true);
+    EXPECT_EQ(k["inverted_tets"], 0);
+    EXPECT_EQ(k["offset_self_intersections"], 0);
+    EXPECT_EQ(k["offset_base_intersections"], 0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shared, BarrierSharedMesh,
+                         ::testing::Values("bunny_closed_10k_decimated.obj", "bunny_closed_30k.obj", "gargoyle_10k.off",
+                                           "tweety_192.off", "lion_8k.off", "spot_triangulated.obj", "torus_2k.obj",
+                                           "bunny_npm_1839.obj"),
+                         [](const ::testing::TestParamInfo<const char*>& info) {
+                           std::string name = info.param;
+                           for (char& ch : name)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return name;
+                         });
+
+TEST(BarrierSharedMesh, AFoldIsRefusedByVertexAndNothingIsWritten) {
+  const std::string mesh = shellmaps::test::shared_mesh("camelhead_11k.off");
+  if (mesh.empty()) GTEST_SKIP() << "shared meshes not present";
+  const fs::path dir = shellmaps::test::scratch_dir("barrier_shared_fold");
+  const std::string out = (dir / "camelhead.vtu").string();
+  const auto r = run_command(kExe + " generate " + quoted(mesh) + " -o " + quoted(out) + " -q", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("vertex 901"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("faces 1689 and 1690"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
