@@ -604,6 +604,29 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
       res.energy_history.push_back(E / problem.volume());
       std::vector<MatrixX3d> snaps{X};
       bool converged = false;
+      // New targets change the reference, so the energy restarts: a new round from X.
+      auto retarget = [&]() -> bool {
+        res.status = problem.set_reference(mesh, fn, h.cwiseProduct(target));
+        if (!res.status.ok()) return false;
+        E = problem.energy(X);
+        ++res.rounds;
+        res.round_start.push_back(static_cast<int>(res.energy_history.size()));
+        res.energy_history.push_back(E / problem.volume());
+        snaps.assign(1, X);
+        return true;
+      };
+      // Accepts the step to Xn (energy En, length a of the bound amax).
+      auto accept = [&](MatrixX3d& Xn, double En, double a, double amax) {
+        res.step_history.push_back(a);
+        res.step_bound_history.push_back(amax);
+        X = std::move(Xn);
+        E = En;
+        ++iterations;
+        res.energy_history.push_back(E / problem.volume());
+        if (o.certify) snaps.push_back(X);
+        progress(0.15 + 0.8 * std::min(1.0, static_cast<double>(iterations) / o.max_iterations),
+                 "barrier: iteration " + std::to_string(iterations));
+      };
       while (iterations < o.max_iterations) {
         if (aborted()) return false;
         Eigen::MatrixXd G, D;
@@ -720,43 +743,17 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
               stop = "lowering limit (last valid iterate)";
               break;
             }
-            res.status = problem.set_reference(mesh, fn, h.cwiseProduct(target));
-            if (!res.status.ok()) return false;
-            E = problem.energy(X);
-            ++res.rounds;
-            res.round_start.push_back(static_cast<int>(res.energy_history.size()));
-            res.energy_history.push_back(E / problem.volume());
-            snaps.assign(1, X);
+            if (!retarget()) return false;
             continue;
           }
           if (any_held) {  // accept the step, then continue with the lowered targets
-            res.step_history.push_back(a);
-            res.step_bound_history.push_back(amax);
-            X = std::move(Xn);
-            ++iterations;
-            res.energy_history.push_back(En / problem.volume());
-            res.status = problem.set_reference(mesh, fn, h.cwiseProduct(target));
-            if (!res.status.ok()) return false;
-            E = problem.energy(X);
-            ++res.rounds;
-            res.round_start.push_back(static_cast<int>(res.energy_history.size()));
-            res.energy_history.push_back(E / problem.volume());
-            snaps.assign(1, X);
-            progress(0.15 + 0.8 * std::min(1.0, static_cast<double>(iterations) / o.max_iterations),
-                     "barrier: iteration " + std::to_string(iterations));
+            accept(Xn, En, a, amax);
+            if (!retarget()) return false;
             continue;
           }
         }
         const double drop = E - En;
-        res.step_history.push_back(a);
-        res.step_bound_history.push_back(amax);
-        X = std::move(Xn);
-        E = En;
-        ++iterations;
-        res.energy_history.push_back(E / problem.volume());
-        if (o.certify) snaps.push_back(X);
-        progress(0.15 + 0.8 * std::min(1.0, static_cast<double>(iterations) / o.max_iterations),
-                 "barrier: iteration " + std::to_string(iterations));
+        accept(Xn, En, a, amax);
         if (drop <= tolerance * (E + drop - density.floor() * problem.volume())) {
           converged = true;
           stop = "converged";
