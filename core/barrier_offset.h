@@ -59,11 +59,11 @@ struct BarrierOptions {
   // continue with the Stretch energy (the metric itself) from there, in the same iteration
   // budget. ARAP alone keeps too little thickness (on bunny 10k at 10%: 0.73h, L2n 1.139),
   // Stretch alone from the thin start is slow and self-intersects early (L2n 1.148); the two
-  // stages give 0.93h and L2n 1.130 (issue 9 note).
+  // stages give 0.90h and L2n 1.128 (issue 9 note).
   bool stretch_refinement = true;
   double warm_tolerance = 1e-2;
   int max_iterations = 60;       // descent iterations in all, over every round
-  double tolerance = 1e-3;       // stop when the energy drops by less than tolerance * (energy - its floor) in one step
+  double tolerance = 3e-3;       // stop when the energy drops by less than tolerance * (energy - its floor) in one step
   double start_margin = 0.9;     // the start uses this fraction of each vertex's largest valid thickness
   double start_ratio = 2.0;      // start thicknesses of neighbouring vertices differ by at most this factor
   double start_lower_factor = 0.8;  // start thickness factor per lowering round (inverted tets, findings)

@@ -44,7 +44,7 @@ struct ShellOptions {
   bool prevent_intersections = false;
   // Method Barrier (core/barrier_offset.h): descent iterations and relative energy tolerance.
   int barrier_iterations = 60;
-  double barrier_tolerance = 1e-3;
+  double barrier_tolerance = 3e-3;
   bool barrier_stretch_refinement = true;  // BarrierOptions::stretch_refinement (off: ARAP alone)
 };
 

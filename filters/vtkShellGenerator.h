@@ -103,7 +103,7 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   int TextureSpace = TEXTURE_AUTO;
   bool PreventIntersections = true;
   int BarrierIterations = 60;
-  double BarrierTolerance = 1e-3;
+  double BarrierTolerance = 3e-3;
   std::string LastErrorMessage;
 
  private:

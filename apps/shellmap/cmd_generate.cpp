@@ -84,7 +84,7 @@ int run_generate(const Args& args) {
       "texture", po::value<std::string>(), "texture space: intrinsic | uv | lscm | atlas (default: uv when the mesh has UVs)")(
       "offset-surface", po::value<std::string>(), "also write the offset surface S' (.vtp .obj .off .ply)")(
       "iterations", po::value<int>()->default_value(60), "method barrier: descent iterations in all (>= 1)")(
-      "tolerance", po::value<double>()->default_value(1e-3),
+      "tolerance", po::value<double>()->default_value(3e-3),
       "method barrier: stop when one step lowers the energy by less than this fraction")(
       "no-prevent-intersections", "keep the full height everywhere, even where the shell self-intersects (not barrier: always certified)")(
       "json", "print a JSON summary on stdout")("quiet,q", "no progress bar or messages");

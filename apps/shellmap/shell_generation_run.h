@@ -22,7 +22,7 @@ struct GenerateRequest {
   int texture = -1;             // vtkShellGenerator::TextureSpaceType
   bool prevent_intersections = true;  // spec §5 (vtkShellGenerator::PreventIntersections)
   int iterations = 60;                // method barrier: descent iterations in all
-  double tolerance = 1e-3;            // method barrier: relative energy drop that stops it
+  double tolerance = 3e-3;            // method barrier: relative energy drop that stops it
 };
 
 // Parses "poisson|poisson-lsq|normal|distance-gradient|barrier" into vtkShellGenerator's Method;

@@ -61,7 +61,7 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="4"/>
         </Hints>
       </IntVectorProperty>
-      <DoubleVectorProperty name="BarrierTolerance" command="SetBarrierTolerance" number_of_elements="1" default_values="0.001">
+      <DoubleVectorProperty name="BarrierTolerance" command="SetBarrierTolerance" number_of_elements="1" default_values="0.003">
         <DoubleRangeDomain name="range" min="0" max="0.01"/>
         <Documentation>Barrier method only: the descent stops when one step lowers the energy by less than this fraction of it.</Documentation>
         <Hints>
