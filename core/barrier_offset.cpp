@@ -704,6 +704,7 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
           // their targets lowered. When that does not clear the step, the targets of the
           // offending faces are lowered and the step is recomputed from the same iterate.
           const auto td = Clock::now();
+          ++res.checked_steps;
           shell.X = Xn;
           ShellIntersections f = detect_shell_intersections(shell, detect_threads);
           std::vector<char> held(n, 0);
@@ -747,6 +748,7 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
             continue;
           }
           if (any_held) {  // accept the step, then continue with the lowered targets
+            ++res.held_steps;
             accept(Xn, En, a, amax);
             if (!retarget()) return false;
             continue;

@@ -88,6 +88,8 @@ struct BarrierResult {
   double start_fraction = 0;     // mean over vertices of the start thickness fraction
   Eigen::VectorXd target_fraction;  // per base vertex: final target height / requested (<= 1)
   bool certified = false;        // the result passed the exact detection with zero findings
+  int checked_steps = 0;         // steps checked one by one by the detection (after a round failed it)
+  int held_steps = 0;            // of those, steps accepted with some vertices held still
   std::string stop_reason;
   // Wall time: the start (without its detection), the Sobolev factorization, the descent
   // (without detection) and every exact detection (the start's and the certification's).

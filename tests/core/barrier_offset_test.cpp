@@ -71,6 +71,30 @@ TEST(BarrierOffset, EveryGeneratedMeshIsValidAtTwoFiveAndTenPercent) {
   }
 }
 
+TEST(BarrierOffset, ANarrowGapIsClearedStepByStep) {
+  // The two inner walls of a U-channel 0.1 apart, at h = 0.12 (more than the gap): the first
+  // round's end meets the other wall, so later steps are checked one by one and the offending
+  // vertices held still. The result passes the exact detection, no accepted iterate inverts,
+  // and each round's energy history is non-increasing.
+  const TriMesh mesh = make_u_channel(0.1, 0.5, 0.5, 6, 6, 6);
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.12);
+  BarrierOptions o;
+  o.max_iterations = 30;
+  const BarrierResult r = barrier_offset(mesh, h, 1, o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_GT(r.checked_steps, 0);
+  EXPECT_GT(r.held_steps, 0);
+  EXPECT_TRUE(r.certified);
+  const Shell s = as_shell(mesh, r.layer_points, 1);
+  EXPECT_TRUE(detect_shell_intersections(s).valid());
+  EXPECT_TRUE(all_tets_positive(s));
+  for (size_t i = 1; i < r.energy_history.size(); ++i)
+    if (std::find(r.round_start.begin(), r.round_start.end(), static_cast<int>(i)) == r.round_start.end()) {
+      EXPECT_LE(r.energy_history[i], r.energy_history[i - 1]) << "step " << i;
+    }
+  EXPECT_LT(r.target_fraction.minCoeff(), 1.0);  // the walls' targets were lowered
+}
+
 TEST(BarrierOffset, TwoLayersAreValid) {
   const TriMesh mesh = make_bumpy_sphere(2, 0.4, 3.0);
   const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.1 * diag(mesh));
