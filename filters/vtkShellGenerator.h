@@ -71,6 +71,9 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   // AchievedHeight (its prism's base face: mean of the vertices'), and field data
   // MinAchievedHeightFraction, PreventionIterations and RedirectedVertices (vertices whose
   // method direction no height could fix, moved along a valid extrusion direction).
+  // Method barrier certifies its shell by the same detection whatever this flag; its
+  // AchievedHeight arrays hold the heights its energy was certified at, PreventionIterations
+  // its detection rounds.
   // Method barrier (4, core/barrier_offset.h): descent iterations in all (>= 1) and the
   // relative energy drop per step below which the descent stops.
   vtkSetClampMacro(BarrierIterations, int, 1, 100000);

@@ -52,7 +52,7 @@
       </StringVectorProperty>
       <IntVectorProperty name="PreventIntersections" command="SetPreventIntersections" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Detect self-intersections and inverted tets exactly and lower the height only where they occur, stepping back toward the requested height as far as validity allows. The height reached is in the AchievedHeight arrays.</Documentation>
+        <Documentation>Detect self-intersections and inverted tets exactly and lower the height only where they occur, stepping back toward the requested height as far as validity allows. The height reached is in the AchievedHeight arrays. The barrier method certifies its shell with the same exact detection whatever this setting.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="BarrierIterations" command="SetBarrierIterations" number_of_elements="1" default_values="60">
         <IntRangeDomain name="range" min="1" max="1000"/>
