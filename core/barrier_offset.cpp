@@ -577,12 +577,17 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
   MatrixX3d X = shell.X;  // current (valid) shell points
   std::vector<BarrierEnergy> stages{o.energy};
   if (o.stretch_refinement && o.energy != BarrierEnergy::Stretch) stages.push_back(BarrierEnergy::Stretch);
-  {  // energy_start and energy_end are in units of the last stage's energy
+  // energy_start and energy_end are the last stage's energy per unit reference volume (at the
+  // requested heights for the start, at the final targets for the end), also when the
+  // iteration budget ends before that stage runs.
+  auto last_stage_energy = [&](const Eigen::VectorXd& heights, double& out) -> bool {
     BarrierProblem last(shell, Density{stages.back(), o.inverse_weight}, threads);
-    res.status = last.set_reference(mesh, fn, h);
-    if (!res.status.ok()) return res;
-    res.energy_start = last.energy(X) / last.volume();
-  }
+    res.status = last.set_reference(mesh, fn, heights);
+    if (!res.status.ok()) return false;
+    out = last.energy(X) / last.volume();
+    return true;
+  };
+  if (!last_stage_energy(h, res.energy_start)) return res;
   int iterations = 0, lowerings = 0;
   bool certified = false, check_each_step = false;
   std::string stop = "iteration limit";
@@ -808,13 +813,13 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
       if (!res.status.ok()) return false;
       E = problem.energy(X);
     }
-    res.energy_end = E / problem.volume();
     return true;
   };
   for (size_t stage = 0; stage < stages.size() && (stage == 0 || iterations < o.max_iterations); ++stage) {
     const bool last = stage + 1 == stages.size();
     if (!run_stage(stages[stage], last ? o.tolerance : std::max(o.tolerance, o.warm_tolerance))) return res;
   }
+  if (!last_stage_energy(h.cwiseProduct(target), res.energy_end)) return res;
   res.seconds_descent = seconds_since(t0) - (res.seconds_detect - detect_before);
   res.iterations = iterations;
   res.target_fraction = target;

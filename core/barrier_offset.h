@@ -11,7 +11,9 @@
 // (spec §3.4, factored once); they never invert a tet (flip-free line search from the per-tet
 // cubic det(J + a dJ) = 0, then Armijo backtracking), and the result is certified by the exact
 // detection of spec §5: where it finds offending faces, the last valid iterate is kept and the
-// target height of those faces' vertices is lowered before the descent continues.
+// target height of those faces' vertices is lowered before the descent continues; after such a
+// round every step is checked, and the vertices of the faces it would make offending are held
+// still for that step (their targets lowered).
 // By default the descent has two stages: as-rigid-as-possible (plus the inverse barrier) as a
 // warm start, then the Stretch energy, the metric L2n itself plus the barrier.
 #include <string>

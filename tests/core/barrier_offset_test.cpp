@@ -227,6 +227,23 @@ TEST(BarrierOffset, StretchRefinementLowersL2nAndKeepsMoreThicknessThanArapAlone
   EXPECT_LE(both.energy_end, both.energy_start);
 }
 
+TEST(BarrierOffset, EnergiesAreReportedInTheLastStagesUnits) {
+  // With no iterations the Stretch stage never runs, yet energy_start and energy_end are both
+  // the Stretch energy of the start shell (not the warm start's ARAP energy).
+  const TriMesh mesh = make_bumpy_sphere(2, 0.4, 3.0);
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.1 * diag(mesh));
+  BarrierOptions o;
+  o.max_iterations = 0;
+  const BarrierResult r = barrier_offset(mesh, h, 1, o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_DOUBLE_EQ(r.energy_end, r.energy_start);
+  o.energy = BarrierEnergy::Stretch;  // the same shell measured by a Stretch-only run
+  const BarrierResult s = barrier_offset(mesh, h, 1, o);
+  ASSERT_TRUE(s.status.ok());
+  EXPECT_DOUBLE_EQ(r.energy_start, s.energy_start);
+}
+
 TEST(BarrierOffset, StretchEnergyIsTheMetricAndLowersIt) {
   // Energy Stretch is V' L2n^2 (spec §6, the intrinsic texture space) plus the barrier: its
   // per-volume value bounds the measured L2n^2 from above, and descending it lowers L2n below
