@@ -12,6 +12,7 @@
 #include <string>
 
 #include "support/run_command.h"
+#include "support/shell_check.h"
 #include "support/test_paths.h"
 
 namespace {
@@ -38,13 +39,7 @@ TEST_P(BarrierSharedMesh, EveryHeightPassesCheck) {
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["method"], "barrier");
     EXPECT_LE(j["energy_end"].get<double>(), j["energy_start"].get<double>());
-    const auto c = run_command(kExe + " check " + quoted(out) + " --json", dir);
-    ASSERT_EQ(c.exit_code, 0) << c.err;
-    const auto k = nlohmann::json::parse(c.out);
-    EXPECT_EQ(k["valid"], true);
-    EXPECT_EQ(k["inverted_tets"], 0);
-    EXPECT_EQ(k["offset_self_intersections"], 0);
-    EXPECT_EQ(k["offset_base_intersections"], 0);
+    shellmaps::test::expect_check_finds_nothing(kExe, out, dir);
   }
 }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "support/run_command.h"
+#include "support/shell_check.h"
 #include "support/test_paths.h"
 
 namespace {
@@ -231,11 +232,7 @@ TEST(generate, TheDefaultMethodIsBarrierAndItsShellPassesCheck) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["method"], "barrier");
   ASSERT_TRUE(j.contains("energy_start") && j.contains("energy_end"));
-  const auto c = run_command(kExe + " check " + quoted(out) + " --json", dir);
-  ASSERT_EQ(c.exit_code, 0) << c.err;
-  const auto k = nlohmann::json::parse(c.out);
-  EXPECT_EQ(k["valid"], true);
-  EXPECT_EQ(k["inverted_tets"], 0);
+  shellmaps::test::expect_check_finds_nothing(kExe, out, dir);
 }
 
 TEST(demo, WritesTheBaseMeshAndEveryMethodsShell) {
@@ -276,13 +273,7 @@ TEST(generate, FoldedVerticesAreRedirectedAndTheShellIsValid) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_GT(j["redirected_vertices"].get<int>(), 0);
   EXPECT_EQ(j["valid"], true);
-  const auto c = run_command(kExe + " check " + quoted(out) + " --json", dir);
-  ASSERT_EQ(c.exit_code, 0) << c.err;
-  const auto k = nlohmann::json::parse(c.out);
-  EXPECT_EQ(k["valid"], true);
-  EXPECT_EQ(k["inverted_tets"], 0);
-  EXPECT_EQ(k["offset_self_intersections"], 0);
-  EXPECT_EQ(k["offset_base_intersections"], 0);
+  shellmaps::test::expect_check_finds_nothing(kExe, out, dir);
 }
 
 }  // namespace

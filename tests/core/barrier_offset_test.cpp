@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <utility>
 
 #include <Eigen/Geometry>
@@ -52,6 +53,18 @@ std::vector<Case> small_meshes() {
           {"u-channel", make_u_channel(0.1, 0.5, 0.5, 6, 6, 6)}};
 }
 
+// The energy history restarts at each round_start (new targets or a new stage); between
+// restarts it never increases.
+void expect_non_increasing_within_rounds(const BarrierResult& r, const std::string& what) {
+  for (size_t i = 1; i < r.energy_history.size(); ++i) {
+    const bool restart =
+        std::find(r.round_start.begin(), r.round_start.end(), static_cast<int>(i)) != r.round_start.end();
+    if (!restart) {
+      EXPECT_LE(r.energy_history[i], r.energy_history[i - 1]) << what << " step " << i;
+    }
+  }
+}
+
 }  // namespace
 
 TEST(BarrierOffset, EveryGeneratedMeshIsValidAtTwoFiveAndTenPercent) {
@@ -88,10 +101,7 @@ TEST(BarrierOffset, ANarrowGapIsClearedStepByStep) {
   const Shell s = as_shell(mesh, r.layer_points, 1);
   EXPECT_TRUE(detect_shell_intersections(s).valid());
   EXPECT_TRUE(all_tets_positive(s));
-  for (size_t i = 1; i < r.energy_history.size(); ++i)
-    if (std::find(r.round_start.begin(), r.round_start.end(), static_cast<int>(i)) == r.round_start.end()) {
-      EXPECT_LE(r.energy_history[i], r.energy_history[i - 1]) << "step " << i;
-    }
+  expect_non_increasing_within_rounds(r, "u-channel");
   EXPECT_LT(r.target_fraction.minCoeff(), 1.0);  // the walls' targets were lowered
 }
 
@@ -125,15 +135,8 @@ TEST(BarrierOffset, EnergyNeverIncreasesAndNoIterateInverts) {
     const BarrierResult full = barrier_offset(mesh, h, 1, o);
     ASSERT_TRUE(full.status.ok()) << full.status.message;
     ASSERT_GE(full.energy_history.size(), 3u);
-    // Non-increasing within each stage (the warm start, then the Stretch refinement): the
-    // history restarts at round_start.
-    for (size_t i = 1; i < full.energy_history.size(); ++i) {
-      const bool restart = std::find(full.round_start.begin(), full.round_start.end(), static_cast<int>(i)) !=
-                           full.round_start.end();
-      if (!restart) {
-        EXPECT_LE(full.energy_history[i], full.energy_history[i - 1]) << to_string(e) << " step " << i;
-      }
-    }
+    // Non-increasing within each stage (the warm start, then the Stretch refinement).
+    expect_non_increasing_within_rounds(full, to_string(e));
     EXPECT_LT(full.energy_end, full.energy_start);
     for (int it = 1; it <= full.iterations; ++it) {
       o.max_iterations = it;
