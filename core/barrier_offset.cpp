@@ -588,6 +588,11 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
     return true;
   };
   if (!last_stage_energy(h, res.energy_start)) return res;
+  // The exact detection (spec §5) of the shell with points P.
+  auto detect_at = [&](const MatrixX3d& P) {
+    shell.X = P;
+    return detect_shell_intersections(shell, detect_threads);
+  };
   int iterations = 0, lowerings = 0;
   bool certified = false, check_each_step = false;
   std::string stop = "iteration limit";
@@ -702,7 +707,7 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
           stop = "converged (line search)";
           break;
         }
-        if (o.certify && check_each_step && std::isfinite(En) && En <= E) {
+        if (o.certify && check_each_step) {
           // After a round whose end failed certification, every step is checked (spec §5): the
           // vertices of faces where the stepped offset meets itself or the base are held still
           // (their rows of the step zeroed, the line search redone), up to three times, and
@@ -710,8 +715,7 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
           // offending faces are lowered and the step is recomputed from the same iterate.
           const auto td = Clock::now();
           ++res.checked_steps;
-          shell.X = Xn;
-          ShellIntersections f = detect_shell_intersections(shell, detect_threads);
+          ShellIntersections f = detect_at(Xn);
           std::vector<char> held(n, 0);
           for (int attempt = 0; f.status.ok() && !f.valid() && attempt < 3; ++attempt) {
             const std::vector<char> mark = offending_vertices(mesh, f, o.ring);
@@ -724,8 +728,7 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
             if (!(slope_held < 0)) break;
             line_search(slope_held);
             if (!std::isfinite(En) || !(En <= E)) break;
-            shell.X = Xn;
-            f = detect_shell_intersections(shell, detect_threads);
+            f = detect_at(Xn);
           }
           res.seconds_detect += seconds_since(td);
           if (!f.status.ok()) {
@@ -772,10 +775,6 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
       // Certification (spec §5): the final iterate, else the last valid one found by bisection
       // over the iterates (iterate 0 is valid), and lower the target of the offending faces.
       const auto td = Clock::now();
-      auto detect_at = [&](const MatrixX3d& P) {
-        shell.X = P;
-        return detect_shell_intersections(shell, detect_threads);
-      };
       ShellIntersections last = detect_at(snaps.back());
       if (!last.status.ok()) {
         res.status = last.status;

@@ -3,6 +3,7 @@
 // methods, k stacked layers, and the tet shell with texture corners.
 #include <string>
 
+#include "core/barrier_offset.h"
 #include "core/progress.h"
 #include "core/shell.h"
 #include "core/status.h"
@@ -42,10 +43,11 @@ struct ShellOptions {
   // (core/intersection_prevention.h). Off here; vtkShellGenerator and `shellmap generate` turn it on.
   // Method Barrier ignores it: its result is always certified by its own detection.
   bool prevent_intersections = false;
-  // Method Barrier (core/barrier_offset.h): descent iterations and relative energy tolerance.
-  int barrier_iterations = 60;
-  double barrier_tolerance = 3e-3;
-  bool barrier_stretch_refinement = true;  // BarrierOptions::stretch_refinement (off: ARAP alone)
+  // Method Barrier (core/barrier_offset.h): descent iterations, relative energy tolerance and
+  // the Stretch refinement (off: the warm-start energy alone), with BarrierOptions' defaults.
+  int barrier_iterations = BarrierOptions{}.max_iterations;
+  double barrier_tolerance = BarrierOptions{}.tolerance;
+  bool barrier_stretch_refinement = BarrierOptions{}.stretch_refinement;
 };
 
 struct ShellTimings {  // seconds

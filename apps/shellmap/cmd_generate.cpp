@@ -6,6 +6,7 @@
 #include <cctype>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,13 @@ void add_validity(nlohmann::json& summary, vtkUnstructuredGrid* shell) {
     summary["iterations"] = static_cast<long long>(value("PreventionIterations", 1));
 }
 
+// A default value as the help prints it: 0.003, not 0.0030000000000000001.
+std::string shortest(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
 int run_generate(const Args& args) {
   po::options_description opts("generate options");
   opts.add_options()("output,o", po::value<std::string>(), "output shell (.vtu)")(
@@ -83,8 +91,8 @@ int run_generate(const Args& args) {
       "per-vertex height: a point array of a .vtp/.vtk input (read like --height / --height-fraction)")(
       "texture", po::value<std::string>(), "texture space: intrinsic | uv | lscm | atlas (default: uv when the mesh has UVs)")(
       "offset-surface", po::value<std::string>(), "also write the offset surface S' (.vtp .obj .off .ply)")(
-      "iterations", po::value<int>()->default_value(60), "method barrier: descent iterations in all (>= 1)")(
-      "tolerance", po::value<double>()->default_value(3e-3),
+      "iterations", po::value<int>()->default_value(GenerateRequest{}.iterations), "method barrier: descent iterations in all (>= 1)")(
+      "tolerance", po::value<double>()->default_value(GenerateRequest{}.tolerance, shortest(GenerateRequest{}.tolerance)),
       "method barrier: stop when one step lowers the energy by less than this fraction")(
       "no-prevent-intersections", "keep the full height everywhere, even where the shell self-intersects (not barrier: always certified)")(
       "json", "print a JSON summary on stdout")("quiet,q", "no progress bar or messages");

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "core/shell_generation.h"
 #include "core/tri_mesh.h"
 #include "vtkSmartPointer.h"
 
@@ -21,8 +22,8 @@ struct GenerateRequest {
   std::string height_array;     // point array of the mesh's polydata ("" = global height)
   int texture = -1;             // vtkShellGenerator::TextureSpaceType
   bool prevent_intersections = true;  // spec §5 (vtkShellGenerator::PreventIntersections)
-  int iterations = 60;                // method barrier: descent iterations in all
-  double tolerance = 3e-3;            // method barrier: relative energy drop that stops it
+  int iterations = shellmaps::ShellOptions{}.barrier_iterations;  // method barrier: descent iterations in all
+  double tolerance = shellmaps::ShellOptions{}.barrier_tolerance;  // method barrier: relative energy drop that stops it
 };
 
 // Parses "poisson|poisson-lsq|normal|distance-gradient|barrier" into vtkShellGenerator's Method;

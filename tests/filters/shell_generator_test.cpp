@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/procedural_meshes.h"
+#include "core/shell_generation.h"
 #include "filters/shell_array_names.h"
 #include "readers/trimesh_polydata.h"
 #include "vtkCellData.h"
@@ -271,6 +272,18 @@ TEST(ShellGenerator, AbortDuringTheRunLeavesAnEmptyOutputWithoutError) {
   gen->Update();
   EXPECT_TRUE(rec.errors.empty()) << rec.all();
   EXPECT_EQ(gen->GetOutput()->GetNumberOfCells(), 0);
+}
+
+TEST(ShellGenerator, DefaultsAreTheCoreDefaults) {
+  // The filter (and its XML) keep the defaults as literals; they must not drift from core's.
+  vtkNew<vtkShellGenerator> g;
+  const shellmaps::ShellOptions o;
+  EXPECT_EQ(g->GetMethod(), vtkShellGenerator::BARRIER);
+  EXPECT_EQ(o.method, shellmaps::OffsetMethod::Barrier);
+  EXPECT_EQ(g->GetBarrierIterations(), o.barrier_iterations);
+  EXPECT_DOUBLE_EQ(g->GetBarrierTolerance(), o.barrier_tolerance);
+  EXPECT_DOUBLE_EQ(g->GetHeight(), o.height);
+  EXPECT_EQ(g->GetLayers(), o.layers);
 }
 
 TEST(ShellGenerator, PropertiesClampAndPrint) {
