@@ -11,6 +11,8 @@
 #include <Eigen/Dense>
 
 #include "core/exact_predicates.h"
+#include "core/extrusion_obstruction.h"
+#include "core/min_norm_point.h"
 #include "core/parallel_for.h"
 #include "core/prism_split.h"
 #include "core/vertex_normals.h"
@@ -100,40 +102,6 @@ double smallest_positive_cubic_root(const double c[4]) {
   return bisect_root(c, lo, hi);
 }
 
-namespace {
-
-// Why no shell can be valid at the vertices without an extrusion direction (every direction
-// has d . n_t <= 0 for some incident face t, so some corner tet is flat or inverted at any
-// height): names the first vertex, its two incident faces (`faces`) whose normals are most
-// opposite and the angle between them, and the others.
-Status infeasible_vertices_error(const MatrixX3d& unit_normals, const std::vector<int>& faces,
-                                 const std::vector<int>& vertices) {
-  const int v = vertices.front();
-  int fa = faces.empty() ? -1 : faces.front(), fb = fa;
-  double worst = 2;
-  for (size_t a = 0; a < faces.size(); ++a)
-    for (size_t b = a + 1; b < faces.size(); ++b) {
-      const double c = unit_normals.row(faces[a]).dot(unit_normals.row(faces[b]));
-      if (c < worst) worst = c, fa = faces[a], fb = faces[b];
-    }
-  const double degrees = std::acos(std::max(-1.0, std::min(1.0, worst))) * 180.0 / 3.14159265358979323846;
-  std::string others;
-  for (size_t i = 1; i < vertices.size() && i < 10; ++i) others += (i > 1 ? ", " : "") + std::to_string(vertices[i]);
-  if (vertices.size() > 10) others += ", ...";
-  char angle[32];
-  std::snprintf(angle, sizeof angle, "%.1f", degrees);
-  return Status::Error(StatusCode::InvalidMesh,
-                       "no valid shell exists at base vertex " + std::to_string(v) +
-                           ": no direction leaves all its faces on the same side (the normals of faces " +
-                           std::to_string(fa) + " and " + std::to_string(fb) + " are " + angle +
-                           " degrees apart: the surface folds back onto itself there)" +
-                           (others.empty() ? std::string() : "; also at vertices " + others))
-      .at_vertex(v)
-      .at_face(fa);
-}
-
-}  // namespace
-
 ExtrusionDirections extrusion_directions(const TriMesh& mesh) {
   ExtrusionDirections out;
   const int n = mesh.num_vertices(), nf = mesh.num_faces();
@@ -190,7 +158,17 @@ ExtrusionDirections extrusion_directions(const TriMesh& mesh) {
         }
       }
       Eigen::Vector3d d = awn.row(i).transpose();
-      if (std::isfinite(best) && bx.norm() > 0) d = bx.normalized();
+      if (std::isfinite(best) && bx.norm() > 0) {
+        d = bx.normalized();
+      } else {
+        // Nearly parallel normals make every active set of 1-3 ill-posed (the optimum's
+        // planes meet at a grazing angle): the hull's min-norm point is well conditioned there.
+        const MinNormPoint p = min_norm_point(nr);
+        if (p.x.norm() > 0) {
+          d = p.x.normalized();
+          best = 1.0 / p.x.squaredNorm();
+        }
+      }
       double md = std::numeric_limits<double>::infinity();
       for (const auto& nt : nr) md = std::min(md, nt.dot(d));
       out.d.row(i) = d.transpose();
@@ -202,8 +180,8 @@ ExtrusionDirections extrusion_directions(const TriMesh& mesh) {
     if (bad[i]) out.infeasible.push_back(i);
   if (!out.infeasible.empty()) {
     const int v = out.infeasible.front();
-    out.status = infeasible_vertices_error(
-        fn, std::vector<int>(faces.begin() + start[v], faces.begin() + start[v + 1]), out.infeasible);
+    out.status = extrusion_obstruction(
+        mesh, fn, std::vector<int>(faces.begin() + start[v], faces.begin() + start[v + 1]), out.infeasible);
   }
   return out;
 }

@@ -22,8 +22,10 @@ struct ExtrusionDirections {
 
 // Per vertex the unit d maximizing min_t d . n_t over its incident faces (unit normals n_t).
 // Solved exactly as the QP min |x|^2 s.t. n_t . x >= 1 (d = x / |x|, min dot = 1 / |x|) by
-// enumerating active sets of 1-3 faces. Assumes validate_for_shell passed. Vertices where no
-// such d exists are listed (status InvalidMesh names the first); isolated vertices get d = 0.
+// enumerating active sets of 1-3 faces, and where none of those is feasible in floating point
+// (nearly parallel normals) as the min-norm point of their hull (core/min_norm_point.h).
+// Assumes validate_for_shell passed. Vertices where no such d exists are listed (status
+// InvalidMesh names the first); isolated vertices get d = 0.
 ExtrusionDirections extrusion_directions(const TriMesh& mesh);
 
 // Signed 6x volume coefficients of det(A + a B) = c[0] + c[1] a + c[2] a^2 + c[3] a^3 for 3x3

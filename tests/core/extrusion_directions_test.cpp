@@ -181,3 +181,33 @@ TEST(ExtrusionDirections, ThickestExtrusionIsPositiveAndThickerThanUniform) {
   const UniformThickness us = max_uniform_thickness(sphere, es.d, hs, 1);
   EXPECT_EQ(thickest_extrusion(sphere, es.d, hs, 1, us.vertex_root).minCoeff(), 1.0);
 }
+
+TEST(ExtrusionDirections, NearlyFlatFansHaveADirection) {
+  // Fans whose normals lie within ~0.01 degrees of each other (a vertex of a finely subdivided
+  // smooth surface): a valid direction exists (the mean normal is one) and must be found, at
+  // least as good as the mean normal.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int m = 5 + trial % 5;
+    TriMesh mesh = make_fan(m, 0.0);
+    for (int j = 1; j <= m; ++j) {
+      mesh.V.row(j) *= 1 + 0.3 * u(rng);
+      mesh.V(j, 2) = 2e-4 * u(rng) + 1e-4 * mesh.V(j, 0);
+    }
+    const ExtrusionDirections ed = extrusion_directions(mesh);
+    ASSERT_TRUE(ed.status.ok()) << "trial " << trial << ": " << ed.status.message;
+    const MatrixX3d fn = face_normals(mesh);
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (int t : faces_of(mesh, 0)) mean += fn.row(t).transpose();
+    mean.normalize();
+    double mm = 2, md = 2;
+    for (int t : faces_of(mesh, 0)) {
+      mm = std::min(mm, fn.row(t).dot(mean));
+      md = std::min(md, fn.row(t).dot(ed.d.row(0)));
+    }
+    EXPECT_GT(ed.min_dot[0], 0);
+    EXPECT_NEAR(ed.min_dot[0], md, 1e-15);
+    EXPECT_GE(md, mm - 1e-15);
+  }
+}

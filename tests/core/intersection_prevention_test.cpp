@@ -149,7 +149,7 @@ TEST(IntersectionPrevention, FoldedFaceIsReportedByVertexBeforeAnySolve) {
     EXPECT_GE(p.result.status.vertex, 0);
     EXPECT_LE(p.result.status.vertex, 2);
     EXPECT_EQ(p.result.status.face, 0);  // the folded face is one of the two named
-    EXPECT_NE(p.result.status.message.find("folds back"), std::string::npos) << p.result.status.message;
+    EXPECT_NE(p.result.status.message.find("nearly opposite"), std::string::npos) << p.result.status.message;
     EXPECT_EQ(p.result.shell.num_tets(), 0);
   }
 }
