@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/mesh_checks.h"
+#include "core/mesh_orientation.h"
 #include "core/shell_generation.h"
 #include "field_data.h"
 #include "gather_pieces.h"
@@ -108,7 +109,14 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   for (const auto& w : warnings) vtkWarningMacro(<< w);
   if (!st.ok()) return fail(st.message);
   if (mesh.num_faces() == 0) return fail("the input has no triangles");
-  // 2. The preconditions of shell generation, naming the offending face, edge or vertex.
+  // 2. Faces against their neighbours flipped, closed components turned outward (refused only
+  // when not orientable); then the preconditions of shell generation, naming what is wrong.
+  const shellmaps::OrientationRepair orientation = shellmaps::orient_faces(mesh);
+  if (!orientation.status.ok()) return fail(orientation.status.message);
+  if (orientation.flipped_faces > 0)
+    vtkWarningMacro(<< "reoriented " << orientation.flipped_faces << " of " << mesh.num_faces() << " faces ("
+                    << orientation.minority_faces << " against the majority of their component, "
+                    << orientation.inverted_components << " closed component(s) turned outward)");
   st = shellmaps::validate_for_shell(mesh);
   if (!st.ok()) return fail(st.message);
 
@@ -165,6 +173,7 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   shellmaps::set_field_value(fd, "TimeSolve", result.time.solve);
   shellmaps::set_field_value(fd, "TimeTotal", result.time.total);
   shellmaps::set_field_value(fd, "HeightAbsolute", result.height);
+  shellmaps::set_field_value(fd, "ReorientedFaces", orientation.flipped_faces);
   if (options.method == shellmaps::OffsetMethod::Barrier) {
     shellmaps::set_field_value(fd, "BarrierIterations", result.iterations);
     shellmaps::set_field_value(fd, "EnergyStart", result.energy_start);

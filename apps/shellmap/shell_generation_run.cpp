@@ -1,7 +1,7 @@
 #include "shell_generation_run.h"
 
+#include <iostream>
 #include <iterator>
-
 #include <string>
 
 #include "command.h"
@@ -56,6 +56,18 @@ vtkSmartPointer<vtkShellGenerator> run_shell_generator(vtkPolyData* input, const
   swallow->SetCallback([](vtkObject*, unsigned long, void*, void*) {});
   gen->AddObserver(vtkCommand::ErrorEvent, swallow);
   gen->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, swallow);  // "returned failure for request"
+  // Its warnings (e.g. faces reoriented) as one line each: the text after "vtkShellGenerator (0x...): ".
+  vtkNew<vtkCallbackCommand> warn;
+  warn->SetClientData(&quiet);
+  warn->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
+    if (*static_cast<const bool*>(client) || !call) return;
+    std::string text = static_cast<const char*>(call);
+    const size_t at = text.find("): ");
+    if (at != std::string::npos) text = text.substr(at + 3);
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    std::cerr << "warning: " << text << "\n";
+  });
+  gen->AddObserver(vtkCommand::WarningEvent, warn);
   {
     ProgressBar bar(gen, std::string(kMethods[request.method]) + " shell", quiet);
     gen->Update();
@@ -91,6 +103,7 @@ nlohmann::json shell_summary(vtkShellGenerator* generator) {
   j["height"] = shell.height;
   j["mean_offset"] = mean_offset;
   j["inverted_tets"] = inverted;
+  if (fd && fd->GetArray("ReorientedFaces")) j["reoriented_faces"] = static_cast<long long>(field(fd, "ReorientedFaces"));
   if (fd && fd->GetArray("BarrierIterations")) {  // issue 9
     j["iterations"] = static_cast<long long>(field(fd, "BarrierIterations"));
     j["energy_start"] = field(fd, "EnergyStart");

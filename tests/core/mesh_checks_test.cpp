@@ -19,6 +19,7 @@
 
 #include "core/mesh_cleanup.h"
 #include "core/procedural_meshes.h"
+#include "moebius_strip.h"
 #include "test_paths.h"
 
 namespace shellmaps {
@@ -54,30 +55,7 @@ TriMesh quad_strip(int n) {
   return make(v, f);
 }
 
-// A Moebius strip of n quads around a circle, the last one glued with a half twist.
-TriMesh moebius(int n) {
-  std::vector<std::array<double, 3>> v;
-  std::vector<std::array<int, 3>> f;
-  const double pi = std::acos(-1.0);
-  for (int i = 0; i < n; ++i) {
-    const double a = 2 * pi * i / n, t = a / 2;  // the segment turns by half a turn overall
-    const double cx = 2 * std::cos(a), cy = 2 * std::sin(a);
-    const double dx = std::cos(t) * std::cos(a), dy = std::cos(t) * std::sin(a), dz = std::sin(t);
-    v.push_back({cx - 0.5 * dx, cy - 0.5 * dy, -0.5 * dz});  // 2i: "bottom"
-    v.push_back({cx + 0.5 * dx, cy + 0.5 * dy, 0.5 * dz});   // 2i+1: "top"
-  }
-  for (int i = 0; i < n; ++i) {
-    const int b0 = 2 * i, t0 = 2 * i + 1;
-    int b1 = 2 * (i + 1), t1 = 2 * (i + 1) + 1;
-    if (i == n - 1) {  // the twist: bottom meets top
-      b1 = 1;
-      t1 = 0;
-    }
-    f.push_back({b0, b1, t1});
-    f.push_back({b0, t1, t0});
-  }
-  return make(v, f);
-}
+TriMesh moebius(int n) { return test::moebius_strip(n); }
 
 TriMesh concat(const TriMesh& a, const TriMesh& b) {
   TriMesh m;
