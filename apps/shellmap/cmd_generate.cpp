@@ -1,7 +1,7 @@
 // shellmap generate MESH -o SHELL.vtu [--method M] [--height H | --height-fraction F]
 // [--layers K] [--height-array NAME] [--texture intrinsic|uv|lscm] [--offset-surface OUT.vtp]
 // [--iterations N] [--tolerance T] (method barrier) [--no-prevent-intersections]
-// [--json] [--quiet]: the shell of a mesh file (vtkShellGenerator), written atomically.
+// [--repair] [--json] [--quiet]: the shell of a mesh file (vtkShellGenerator), written atomically.
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
@@ -13,6 +13,10 @@
 #include "atomic_write.h"
 #include "cli_options.h"
 #include "command.h"
+#include "core/mesh_checks.h"
+#include "core/mesh_orientation.h"
+#include "core/mesh_repair.h"
+#include "mesh_repair_json.h"
 #include "filters/vtkShellGenerator.h"
 #include "filters/vtkShellValidity.h"
 #include "readers/read_mesh.h"
@@ -73,6 +77,17 @@ void add_validity(nlohmann::json& summary, vtkUnstructuredGrid* shell) {
     summary["iterations"] = static_cast<long long>(value("PreventionIterations", 1));
 }
 
+// A mesh the shell preconditions refuse (after the orientation the generator fixes itself) but
+// that `--repair` would fix: refused here with the precondition's message and that hint.
+void refuse_repairable(const shellmaps::TriMesh& mesh, const std::string& path) {
+  shellmaps::TriMesh probe = mesh;
+  if (!shellmaps::orient_faces(probe).status.ok()) return;  // the generator names the Moebius edge
+  const shellmaps::Status st = shellmaps::validate_for_shell(probe);
+  if (st.ok()) return;
+  if (shellmaps::repair_mesh(probe).status.ok())
+    throw InputError(path + ": " + st.message + "; --repair (or shellmap repair) fixes this");
+}
+
 // A default value as the help prints it: 0.003, not 0.0030000000000000001.
 std::string shortest(double v) {
   std::ostringstream os;
@@ -95,6 +110,7 @@ int run_generate(const Args& args) {
       "tolerance", po::value<double>()->default_value(GenerateRequest{}.tolerance, shortest(GenerateRequest{}.tolerance)),
       "method barrier: stop when one step lowers the energy by less than this fraction")(
       "no-prevent-intersections", "keep the full height everywhere, even where the shell self-intersects (not barrier: always certified)")(
+      "repair", "repair the mesh first, as `shellmap repair` does (duplicates, non-manifold, zero-area faces, ...)")(
       "json", "print a JSON summary on stdout")("quiet,q", "no progress bar or messages");
   po::options_description hidden;
   hidden.add_options()("mesh", po::value<std::string>(), "input mesh");
@@ -138,6 +154,7 @@ int run_generate(const Args& args) {
   const std::string mesh_path = vm["mesh"].as<std::string>(), out = vm["output"].as<std::string>();
 
   vtkSmartPointer<vtkPolyData> input;
+  nlohmann::json repair;
   if (!vm.count("height-array")) {
     shellmaps::TriMesh mesh;
     std::vector<std::string> warnings;
@@ -145,6 +162,14 @@ int run_generate(const Args& args) {
     if (!st.ok()) throw InputError(st.message);
     if (!quiet)
       for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+    if (vm.count("repair")) {
+      const shellmaps::MeshRepairReport report = shellmaps::repair_mesh(mesh);
+      if (!report.status.ok()) throw InputError(mesh_path + ": " + report.status.message);
+      repair = repair_json(report);
+      if (!quiet && report.changes() > 0) std::cerr << "warning: repaired: " << shellmaps::describe(report) << "\n";
+    } else {
+      refuse_repairable(mesh, mesh_path);
+    }
     input = shellmaps::trimesh_to_polydata(mesh);
   } else {
     // A per-vertex height lives in a point array: read the polydata as it is, so the array
@@ -159,6 +184,7 @@ int run_generate(const Args& args) {
   write_dataset_atomically(gen->GetOutput(), out);
   if (vm.count("offset-surface")) write_dataset_atomically(gen->GetOffsetSurface(), vm["offset-surface"].as<std::string>());
   if (json) {
+    if (!repair.is_null()) summary["repair"] = repair;
     summary["input"] = mesh_path;
     summary["output"] = out;
     std::cout << summary.dump(2) << "\n";
