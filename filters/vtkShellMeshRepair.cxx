@@ -1,0 +1,58 @@
+// vtkShellMeshRepair: validate, convert, repair (core/mesh_repair.h), convert back with counts.
+#include "vtkShellMeshRepair.h"
+
+#include <string>
+#include <vector>
+
+#include "core/mesh_repair.h"
+#include "field_data.h"
+#include "readers/trimesh_polydata.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+
+vtkStandardNewMacro(vtkShellMeshRepair);
+
+void vtkShellMeshRepair::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
+}
+
+int vtkShellMeshRepair::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                    vtkInformationVector* outputVector) {
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  auto fail = [&](const std::string& message) {
+    vtkErrorMacro(<< message);
+    output->Initialize();
+    return 0;
+  };
+  if (!input) return fail("vtkShellMeshRepair needs a vtkPolyData input");
+  shellmaps::TriMesh mesh;
+  std::vector<std::string> warnings;
+  const shellmaps::Status st = shellmaps::polydata_to_trimesh(input, mesh, &warnings);
+  for (const auto& w : warnings) vtkWarningMacro(<< w);
+  if (!st.ok()) return fail(st.message);
+  if (mesh.num_faces() == 0) return fail("the input has no triangles");
+  this->UpdateProgress(0.1);
+  shellmaps::MeshRepairOptions options;
+  options.merge_tolerance = this->MergeTolerance;
+  const shellmaps::MeshRepairReport r = shellmaps::repair_mesh(mesh, options);
+  if (!r.status.ok()) return fail(r.status.message);
+  this->UpdateProgress(0.9);
+  output->ShallowCopy(shellmaps::trimesh_to_polydata(mesh));
+  vtkFieldData* fd = output->GetFieldData();
+  shellmaps::set_field_value(fd, "MergedVertices", r.merged_vertices);
+  shellmaps::set_field_value(fd, "CollapsedFaces", r.collapsed_faces);
+  shellmaps::set_field_value(fd, "DuplicateFaces", r.duplicate_faces);
+  shellmaps::set_field_value(fd, "NonManifoldEdges", r.non_manifold_edges);
+  shellmaps::set_field_value(fd, "NonManifoldVertices", r.non_manifold_vertices);
+  shellmaps::set_field_value(fd, "SplitVertices", r.split_vertices);
+  shellmaps::set_field_value(fd, "ReorientedFaces", r.reoriented_faces);
+  shellmaps::set_field_value(fd, "ZeroAreaFaces", r.zero_area_faces);
+  shellmaps::set_field_value(fd, "UnreferencedVertices", r.unreferenced_vertices);
+  this->UpdateProgress(1.0);
+  return 1;
+}
