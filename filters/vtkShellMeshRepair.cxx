@@ -2,12 +2,12 @@
 #include "vtkShellMeshRepair.h"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/mesh_repair.h"
 #include "field_data.h"
 #include "readers/trimesh_polydata.h"
-#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
@@ -43,16 +43,13 @@ int vtkShellMeshRepair::RequestData(vtkInformation*, vtkInformationVector** inpu
   if (!r.status.ok()) return fail(r.status.message);
   this->UpdateProgress(0.9);
   output->ShallowCopy(shellmaps::trimesh_to_polydata(mesh));
-  vtkFieldData* fd = output->GetFieldData();
-  shellmaps::set_field_value(fd, "MergedVertices", r.merged_vertices);
-  shellmaps::set_field_value(fd, "CollapsedFaces", r.collapsed_faces);
-  shellmaps::set_field_value(fd, "DuplicateFaces", r.duplicate_faces);
-  shellmaps::set_field_value(fd, "NonManifoldEdges", r.non_manifold_edges);
-  shellmaps::set_field_value(fd, "NonManifoldVertices", r.non_manifold_vertices);
-  shellmaps::set_field_value(fd, "SplitVertices", r.split_vertices);
-  shellmaps::set_field_value(fd, "ReorientedFaces", r.reoriented_faces);
-  shellmaps::set_field_value(fd, "ZeroAreaFaces", r.zero_area_faces);
-  shellmaps::set_field_value(fd, "UnreferencedVertices", r.unreferenced_vertices);
+  const std::pair<const char*, int> counts[] = {
+      {"MergedVertices", r.merged_vertices},      {"CollapsedFaces", r.collapsed_faces},
+      {"DuplicateFaces", r.duplicate_faces},      {"NonManifoldEdges", r.non_manifold_edges},
+      {"NonManifoldVertices", r.non_manifold_vertices}, {"SplitVertices", r.split_vertices},
+      {"ReorientedFaces", r.reoriented_faces},    {"ZeroAreaFaces", r.zero_area_faces},
+      {"UnreferencedVertices", r.unreferenced_vertices}};
+  for (const auto& [name, value] : counts) shellmaps::set_field_value(output->GetFieldData(), name, value);
   this->UpdateProgress(1.0);
   return 1;
 }
