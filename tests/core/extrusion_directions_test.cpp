@@ -183,17 +183,18 @@ TEST(ExtrusionDirections, ThickestExtrusionIsPositiveAndThickerThanUniform) {
 }
 
 TEST(ExtrusionDirections, NearlyFlatFansHaveADirection) {
-  // Fans whose normals lie within ~0.01 degrees of each other (a vertex of a finely subdivided
+  // Fans whose normals lie within ~0.002 degrees of each other (a vertex of a finely subdivided
   // smooth surface): a valid direction exists (the mean normal is one) and must be found, at
-  // least as good as the mean normal.
+  // least as good as the mean normal. (Active sets of 1-3 faces alone miss about 1 in 20 of
+  // these, 20 of these 400: the optimum's planes meet at a grazing angle.)
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
-  for (int trial = 0; trial < 40; ++trial) {
+  for (int trial = 0; trial < 400; ++trial) {
     const int m = 5 + trial % 5;
     TriMesh mesh = make_fan(m, 0.0);
     for (int j = 1; j <= m; ++j) {
       mesh.V.row(j) *= 1 + 0.3 * u(rng);
-      mesh.V(j, 2) = 2e-4 * u(rng) + 1e-4 * mesh.V(j, 0);
+      mesh.V(j, 2) = 1e-5 * u(rng) + 0.5e-5 * mesh.V(j, 0);
     }
     const ExtrusionDirections ed = extrusion_directions(mesh);
     ASSERT_TRUE(ed.status.ok()) << "trial " << trial << ": " << ed.status.message;
@@ -208,6 +209,7 @@ TEST(ExtrusionDirections, NearlyFlatFansHaveADirection) {
     }
     EXPECT_GT(ed.min_dot[0], 0);
     EXPECT_NEAR(ed.min_dot[0], md, 1e-15);
-    EXPECT_GE(md, mm - 1e-15);
+    // Within the enumeration's feasibility slack (constraints met to 1e-10) of the mean's.
+    EXPECT_GE(md, mm - 1e-9) << "trial " << trial << ": 1 - md " << 1 - md << ", 1 - mm " << 1 - mm;
   }
 }
