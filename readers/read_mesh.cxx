@@ -171,8 +171,10 @@ Status check_stl(const std::string& path, const std::string& data) {
                             std::to_string(size) + "-byte file holds (truncated or not an STL file)");
   }
   if (!text) return file_error(path, StatusCode::InvalidMesh, "not an STL file (binary data, too short for a header)");
-  if (data.find("solid") == std::string::npos || data.find("vertex") == std::string::npos)
-    return file_error(path, StatusCode::InvalidMesh, "not an STL file (no 'solid' / 'vertex' keywords)");
+  if (data.find("solid") == std::string::npos)
+    return file_error(path, StatusCode::InvalidMesh, "not an STL file (no 'solid' keyword)");
+  if (data.find("vertex") == std::string::npos)
+    return file_error(path, StatusCode::InvalidMesh, "an ASCII STL file without any facet ('vertex' lines)");
   return Status::Success();
 }
 
@@ -193,6 +195,8 @@ Status check_ply(const std::string& path, const std::string& data) {
     return file_error(path, StatusCode::InvalidMesh, "not a PLY file (bad or missing header)");
   struct Prop {
     int size = 0, count_size = 0;  // count_size > 0: a list
+    bool is_signed = true;         // of the (list's) items
+    bool face_indices = false;     // face.vertex_indices: checked against the vertex count
   };
   struct Element {
     std::string name;
@@ -229,6 +233,10 @@ Status check_ply(const std::string& path, const std::string& data) {
         words >> ct >> it;
         pr.count_size = ply_type_size(ct);
         pr.size = ply_type_size(it);
+        pr.is_signed = it[0] != 'u';
+        std::string name;
+        words >> name;
+        pr.face_indices = elements.back().name == "face" && (name == "vertex_indices" || name == "vertex_index");
         if (!pr.count_size || !pr.size)
           return file_error(path, StatusCode::InvalidMesh, "PLY list property of unknown type '" + ct + " " + it + "'");
       } else {
@@ -241,6 +249,18 @@ Status check_ply(const std::string& path, const std::string& data) {
   size_t pos = data.find('\n', end);
   pos = pos == std::string::npos ? data.size() : pos + 1;
   const std::string short_body = "the PLY body is shorter than its header says (truncated file?)";
+  unsigned long long vertices = 0, faces = 0;
+  for (const Element& e : elements) {
+    if (e.name == "vertex") vertices = e.count;
+    if (e.name == "face") faces = e.count;
+  }
+  const std::string counts =
+      " (the header says " + std::to_string(vertices) + " vertices and " + std::to_string(faces) + " faces)";
+  auto bad_index = [&](unsigned long long face, long long index) {
+    return file_error(path, Status::Error(StatusCode::InvalidMesh, "face " + std::to_string(face) + ": index " +
+                                                                       std::to_string(index) + " out of range" + counts)
+                                .at_face(static_cast<int>(std::min<unsigned long long>(face, 1u << 30))));
+  };
   if (format == "ascii") {
     // Tokens, in order; every element on its own line is not required.
     auto next_token = [&](std::string_view& tok) {
@@ -262,10 +282,18 @@ Status check_ply(const std::string& path, const std::string& data) {
             const long long n = std::strtoll(t.c_str(), &stop, 10);
             if (stop == t.c_str() || n < 0 || static_cast<unsigned long long>(n) > data.size())
               return file_error(path, StatusCode::InvalidMesh, "PLY list with bad length '" + t + "' in " + e.name);
-            for (long long k = 0; k < n; ++k)
+            for (long long k = 0; k < n; ++k) {
               if (!next_token(tok)) return file_error(path, StatusCode::InvalidMesh, short_body);
+              if (pr.face_indices) {
+                const std::string v(tok);
+                const long long index = std::strtoll(v.c_str(), nullptr, 10);
+                if (index < 0 || static_cast<unsigned long long>(index) >= vertices) return bad_index(i, index);
+              }
+            }
           }
         }
+    if (next_token(tok))
+      return file_error(path, StatusCode::InvalidMesh, "data after the last element" + counts + ": a wrong count?");
     return Status::Success();
   }
   const bool little = format == "binary_little_endian";
@@ -292,8 +320,22 @@ Status check_ply(const std::string& path, const std::string& data) {
         pos += static_cast<size_t>(pr.count_size);
         if (n > data.size() || (data.size() - pos) / static_cast<size_t>(pr.size) < n)
           return file_error(path, StatusCode::InvalidMesh, short_body);
+        for (unsigned long long k = 0; k < n && pr.face_indices; ++k) {
+          unsigned long long raw = 0;
+          for (int b = 0; b < pr.size; ++b) {
+            const size_t at = pos + static_cast<size_t>(k) * static_cast<size_t>(pr.size) +
+                              static_cast<size_t>(little ? pr.size - 1 - b : b);
+            raw = (raw << 8) | static_cast<unsigned char>(data[at]);
+          }
+          long long index = static_cast<long long>(raw);
+          if (pr.is_signed && pr.size < 8 && (raw >> (8 * pr.size - 1)) & 1) index -= 1ll << (8 * pr.size);
+          if (index < 0 || static_cast<unsigned long long>(index) >= vertices) return bad_index(i, index);
+        }
         pos += static_cast<size_t>(n) * static_cast<size_t>(pr.size);
       }
+  if (pos < data.size())
+    return file_error(path, StatusCode::InvalidMesh,
+                      std::to_string(data.size() - pos) + " bytes after the last element" + counts + ": a wrong count?");
   return Status::Success();
 }
 
@@ -489,6 +531,17 @@ Status read_mesh(const std::string& path, TriMesh& mesh, std::vector<std::string
     mesh = TriMesh();
     return file_error(path, StatusCode::InvalidMesh, "the file has no faces");
   }
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(mesh.V(v, c)) > kMaxCoordinate) {
+        std::ostringstream value;
+        value << mesh.V(v, c);
+        mesh = TriMesh();
+        return file_error(path, Status::Error(StatusCode::InvalidMesh,
+                                              "vertex " + std::to_string(v) + ": coordinate " + value.str() +
+                                                  " overflows (shell computations need |x| <= 1e100)")
+                                    .at_vertex(v));
+      }
   if (options.drop_unreferenced_vertices) {
     const int before = mesh.num_vertices();
     remove_unreferenced_vertices(mesh);

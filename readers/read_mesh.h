@@ -11,6 +11,10 @@
 
 namespace shellmaps {
 
+// The largest coordinate magnitude read_mesh accepts: products of three coordinates
+// (volumes, exact predicates) must stay finite.
+constexpr double kMaxCoordinate = 1e100;
+
 struct ReadMeshOptions {
   // Drop vertices no face uses (renumbering faces), with a warning. `shellmap info`
   // turns this off to report the file as it is.

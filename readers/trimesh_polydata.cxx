@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/polygon_triangulation.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -67,6 +68,7 @@ Status polydata_to_trimesh(vtkPolyData* poly, TriMesh& mesh, std::vector<std::st
 
   vtkIdType npts;
   const vtkIdType* pts;
+  std::vector<int> poly_ids, corners;
   vtkCellArray* polys = poly->GetPolys();
   vtkIdType cell = poly_offset;
   for (polys->InitTraversal(); polys->GetNextCell(npts, pts); ++cell) {
@@ -74,18 +76,36 @@ Status polydata_to_trimesh(vtkPolyData* poly, TriMesh& mesh, std::vector<std::st
       return Status::Error(StatusCode::InvalidMesh,
                            "polygon " + std::to_string(cell - poly_offset) + " has fewer than 3 points")
           .at_face(static_cast<int>(cell - poly_offset));
-    for (vtkIdType j = 1; j + 1 < npts; ++j) {
+    poly_ids.resize(static_cast<size_t>(npts));
+    for (vtkIdType j = 0; j < npts; ++j) {
+      if (pts[j] < 0 || pts[j] >= np)
+        return Status::Error(StatusCode::InvalidMesh, "polygon " + std::to_string(cell - poly_offset) +
+                                                          ": point index " + std::to_string(pts[j]) +
+                                                          " out of range (" + std::to_string(np) + " points)")
+            .at_face(static_cast<int>(cell - poly_offset));
+      poly_ids[static_cast<size_t>(j)] = static_cast<int>(pts[j]);
+    }
+    corners.clear();
+    const Status st = triangulate_polygon(mesh.V.data(), poly_ids.data(), static_cast<int>(npts), corners);
+    if (!st.ok())
+      return Status::Error(StatusCode::InvalidMesh, "polygon " + std::to_string(cell - poly_offset) + ": " + st.message)
+          .at_face(static_cast<int>(cell - poly_offset));
+    for (size_t k = 0; k < corners.size(); k += 3) {
       Triangle t;
-      const vtkIdType ids[3] = {0, j, j + 1};
       for (int c = 0; c < 3; ++c) {
-        t.v[c] = static_cast<int>(pts[ids[c]]);
-        corner(cell, npts == 3 ? c : 3, pts[ids[c]], t.uv + 2 * c);
+        const int local = corners[k + static_cast<size_t>(c)];
+        t.v[c] = poly_ids[static_cast<size_t>(local)];
+        corner(cell, npts == 3 ? c : 3, pts[local], t.uv + 2 * c);
       }
       tris.push_back(t);
     }
   }
   vtkCellArray* strips = poly->GetStrips();
   for (strips->InitTraversal(); strips->GetNextCell(npts, pts); ++cell) {
+    for (vtkIdType j = 0; j < npts; ++j)
+      if (pts[j] < 0 || pts[j] >= np)
+        return Status::Error(StatusCode::InvalidMesh, "triangle strip " + std::to_string(cell - poly_offset) +
+                                                          ": point index " + std::to_string(pts[j]) + " out of range");
     for (vtkIdType j = 0; j + 2 < npts; ++j) {
       Triangle t;
       const bool odd = j % 2;

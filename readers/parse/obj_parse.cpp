@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "core/polygon_triangulation.h"
 #include "readers/parse/text_cursor.h"
 
 namespace shellmaps {
@@ -28,13 +29,14 @@ int64_t resolve(int64_t idx, int64_t count) {
 
 Status parse_obj(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings) {
   mesh = TriMesh();
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte-order mark
   std::vector<double> pos;     // 3 per v
   std::vector<double> tex;     // 2 per vt
   std::vector<int> tris;       // 3 per triangle
   std::vector<int> tri_tex;    // 3 per triangle: vt index or -1
   int faces_without_vt = 0, faces_with_vt = 0, first_without_vt_line = 0;
   int64_t polygons = 0;
-  std::vector<int> ids, tids;
+  std::vector<int> ids, tids, corners;
 
   LineReader in(text);
   std::string_view line, tok;
@@ -124,12 +126,12 @@ Status parse_obj(std::string_view text, TriMesh& mesh, std::vector<std::string>*
       }
       if (tris.size() / 3 + static_cast<size_t>(n - 2) > static_cast<size_t>(std::numeric_limits<int>::max()))
         return fail(ln, "too many triangles");
-      for (int j = 1; j + 1 < n; ++j) {  // fan from the first corner keeps the orientation
-        const int c3[3] = {0, j, j + 1};
-        for (int c : c3) {
-          tris.push_back(ids[c]);
-          tri_tex.push_back(tids[c]);
-        }
+      corners.clear();
+      const Status tri = triangulate_polygon(pos.data(), ids.data(), n, corners);
+      if (!tri.ok()) return fail(ln, "face " + std::to_string(polygons) + ": " + tri.message);
+      for (int c : corners) {
+        tris.push_back(ids[static_cast<size_t>(c)]);
+        tri_tex.push_back(tids[static_cast<size_t>(c)]);
       }
       ++polygons;
     }

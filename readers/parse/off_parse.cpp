@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "core/polygon_triangulation.h"
 #include "readers/parse/text_cursor.h"
 
 namespace shellmaps {
@@ -29,6 +30,7 @@ bool next_content(LineReader& in, std::string_view& line) {
 
 Status parse_off(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings) {
   mesh = TriMesh();
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte-order mark
   const size_t nul = text.find('\0');
   if (nul != std::string_view::npos) {
     int line = 1;
@@ -113,7 +115,7 @@ Status parse_off(std::string_view text, TriMesh& mesh, std::vector<std::string>*
 
   std::vector<int> tris;
   tris.reserve(static_cast<size_t>(3 * nf));
-  std::vector<int> ids;
+  std::vector<int> ids, corners;
   for (int64_t f = 0; f < nf; ++f) {
     if (!next_content(in, line)) {
       mesh = TriMesh();
@@ -163,11 +165,21 @@ Status parse_off(std::string_view text, TriMesh& mesh, std::vector<std::string>*
       mesh = TriMesh();
       return fail(ln, "too many triangles");
     }
-    for (int64_t j = 1; j + 1 < n; ++j) {  // fan from the first corner keeps the orientation
-      tris.push_back(ids[0]);
-      tris.push_back(ids[static_cast<size_t>(j)]);
-      tris.push_back(ids[static_cast<size_t>(j + 1)]);
+    corners.clear();
+    const Status tri = triangulate_polygon(mesh.V.data(), ids.data(), static_cast<int>(n), corners);
+    if (!tri.ok()) {
+      mesh = TriMesh();
+      return fail(ln, "face " + std::to_string(f) + ": " + tri.message).at_face(static_cast<int>(f));
     }
+    for (int c : corners) tris.push_back(ids[static_cast<size_t>(c)]);
+  }
+  // Lines past the declared faces are a wrong header count (the shell would get a hole),
+  // unless the header announces edges.
+  int64_t ne = 0;
+  if (ncount < 3 || !to_int64(count_toks[2], ne)) ne = 0;
+  if (ne == 0 && next_content(in, line)) {
+    mesh = TriMesh();
+    return fail(in.number(), "data after the " + std::to_string(nf) + " faces the header declares (a wrong face count?)");
   }
   mesh.F.resize(static_cast<Eigen::Index>(tris.size() / 3), 3);
   for (size_t k = 0; k < tris.size(); ++k) mesh.F(static_cast<Eigen::Index>(k / 3), static_cast<Eigen::Index>(k % 3)) = tris[k];
