@@ -27,6 +27,15 @@ struct SparseCholesky::Impl {
 
 namespace {
 
+// One line for a CHOLMOD failure: out of memory and too large said in words.
+std::string cholmod_failure(const char* step, int status) {
+  if (status == CHOLMOD_OUT_OF_MEMORY)
+    return std::string("out of memory in the sparse Cholesky ") + step + " (the system is too large for this machine's memory)";
+  if (status == CHOLMOD_TOO_LARGE)
+    return std::string("the system is too large for the sparse Cholesky ") + step + " (integer overflow)";
+  return std::string("CHOLMOD ") + step + " failed (status " + std::to_string(status) + ")";
+}
+
 // A CHOLMOD view of an Eigen compressed column-major matrix (no copy).
 cholmod_sparse view(const SparseMatrixL& A, SparseCholesky::Triangle tri) {
   cholmod_sparse s{};
@@ -107,7 +116,7 @@ Status SparseCholesky::analyze(const SparseMatrixL& A, Triangle tri) {
   impl_->L = cholmod_l_analyze(&a, &impl_->c);
   if (!impl_->L || impl_->c.status < CHOLMOD_OK)
     return Status::Error(StatusCode::NumericalFailure,
-                         "CHOLMOD analyze failed (status " + std::to_string(impl_->c.status) + ")");
+                         cholmod_failure("analyze", impl_->c.status));
   return Status::Success();
 }
 
@@ -137,7 +146,7 @@ Status SparseCholesky::analyze(const SparseMatrixL& A, Triangle tri, const std::
   impl_->L = cholmod_l_analyze_p(&a, const_cast<SuiteSparse_long*>(reinterpret_cast<const SuiteSparse_long*>(perm.data())),
                                  nullptr, 0, &c);
   if (!impl_->L || c.status < CHOLMOD_OK)
-    return Status::Error(StatusCode::NumericalFailure, "CHOLMOD analyze failed (status " + std::to_string(c.status) + ")");
+    return Status::Error(StatusCode::NumericalFailure, cholmod_failure("analyze", c.status));
   return Status::Success();
 }
 
@@ -163,13 +172,15 @@ Status SparseCholesky::factorize(const SparseMatrixL& A, Triangle tri) {
   factorized_ = false;
   cholmod_sparse a = view(A, tri);
   const int ok = cholmod_l_factorize(&a, impl_->L, &impl_->c);
+  if (impl_->c.status == CHOLMOD_OUT_OF_MEMORY || impl_->c.status == CHOLMOD_TOO_LARGE)
+    return Status::Error(StatusCode::NumericalFailure, cholmod_failure("factorize", impl_->c.status));
   if (!ok || impl_->c.status == CHOLMOD_NOT_POSDEF || impl_->L->minor < impl_->L->n) {
     const long col = impl_->L ? static_cast<long>(impl_->L->minor) : -1;
     Status e = Status::Error(StatusCode::NumericalFailure,
                              impl_->c.status == CHOLMOD_NOT_POSDEF || (impl_->L && impl_->L->minor < impl_->L->n)
                                  ? "matrix is not positive definite (CHOLMOD stopped at column " +
                                        std::to_string(col) + ")"
-                                 : "CHOLMOD factorize failed (status " + std::to_string(impl_->c.status) + ")");
+                                 : cholmod_failure("factorize", impl_->c.status));
     if (col >= 0 && col < rows_) e.at_vertex(static_cast<int>(col));
     return e;
   }
@@ -218,8 +229,7 @@ Status SparseCholesky::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const
   b.xtype = CHOLMOD_REAL;
   b.dtype = CHOLMOD_DOUBLE;
   cholmod_dense* x = cholmod_l_solve(CHOLMOD_A, impl_->L, &b, &impl_->c);
-  if (!x) return Status::Error(StatusCode::NumericalFailure, "CHOLMOD solve failed (status " +
-                                                                 std::to_string(impl_->c.status) + ")");
+  if (!x) return Status::Error(StatusCode::NumericalFailure, cholmod_failure("solve", impl_->c.status));
   X = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(x->x), B.rows(), B.cols());
   cholmod_l_free_dense(&x, &impl_->c);
   return Status::Success();

@@ -1,5 +1,7 @@
 #include "shell_grid.h"
 
+#include "core/finite_values.h"
+
 #include "shell_array_names.h"
 #include "field_data.h"
 #include "vtkCellArray.h"
@@ -123,6 +125,7 @@ Status grid_to_shell(vtkUnstructuredGrid* grid, Shell& shell, ShellGridLabels* l
                          "the grid has no cell array 'TextureCorners' of 12 components per tet");
   shell.texture_corners.resize(nt, 12);
   for (vtkIdType t = 0; t < nt; ++t) tc->GetTuple(t, &shell.texture_corners(t, 0));
+  if (Status finite = check_shell_finite(shell.X, shell.texture_corners); !finite.ok()) return finite;
 
   auto read_ints = [&](vtkDataArray* a, Eigen::VectorXi& out) {
     if (!a || a->GetNumberOfTuples() != nt) return;

@@ -1,6 +1,8 @@
 // vtkTetStretch: a thin adapter from the shell grid to core/tet_stretch.h (spec §6).
 #include "vtkTetStretch.h"
 
+#include "core/finite_values.h"
+
 #include <algorithm>
 #include <string>
 
@@ -76,6 +78,10 @@ int vtkTetStretch::RequestData(vtkInformation*, vtkInformationVector** inputVect
   }
   shellmaps::MatrixX12d TC(nt, 12);
   for (vtkIdType t = 0; t < nt; ++t) tc->GetTuple(t, &TC(t, 0));
+  if (const shellmaps::Status finite = shellmaps::check_shell_finite(X, TC); !finite.ok()) {
+    vtkErrorMacro(<< finite.message);
+    return 0;
+  }
   Eigen::VectorXi orientation;
   if (vtkDataArray* o = input->GetCellData()->GetArray(shellmaps::arrays::TextureOrientation)) {
     if (o->GetNumberOfTuples() == nt) {

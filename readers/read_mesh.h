@@ -37,4 +37,10 @@ SHELLMAPSREADERS_EXPORT Status read_mesh(const std::string& path, TriMesh& mesh,
 // I/O error, face index out of range).
 SHELLMAPSREADERS_EXPORT Status write_mesh(const std::string& path, const TriMesh& mesh);
 
+// Writes `mesh` straight to `path` in the format of `format` (".obj", ".off", ".vtp",
+// ".ply"; "" = path's extension), for callers that manage their own temporaries; a
+// failed write removes what it wrote. Messages name `path` and the cause.
+SHELLMAPSREADERS_EXPORT Status write_mesh_file(const std::string& path, const TriMesh& mesh,
+                                               const std::string& format = "");
+
 }  // namespace shellmaps

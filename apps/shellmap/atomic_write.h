@@ -1,14 +1,14 @@
 #pragma once
-// Writes a dataset so that nothing half-written is ever left at the destination:
-// the writer writes "<path>.tmp-<pid>" and only a complete file is renamed to <path>.
-// The writer is chosen by extension (.vtu .vtp .vtk .obj .off .ply .stl). Throws
-// InputError naming the path on failure (unsupported extension, I/O error).
+// One dataset or text written on its own through OutputFiles (output_files.h): checked,
+// written to a temporary, renamed into place. Commands that write several files, or
+// that can check their outputs before computing, use OutputFiles directly.
 #include <string>
 
 class vtkDataObject;
 
 namespace shellmap {
 
+// Any .vtu .vtp .vtk the dataset's type can be written as. Throws InputError naming the path.
 void write_dataset_atomically(vtkDataObject* data, const std::string& path);
 
 // Writes text (JSON, CSV) the same way.

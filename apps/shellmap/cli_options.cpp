@@ -23,4 +23,8 @@ ParsedOptions parse_options(const Args& args, const std::string& command, const 
   return out;
 }
 
+void print_json(const nlohmann::json& j) {
+  std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+}
+
 }  // namespace shellmap

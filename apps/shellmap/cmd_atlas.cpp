@@ -13,6 +13,7 @@
 #include "cli_options.h"
 #include "command.h"
 #include "core/texture_atlas.h"
+#include "output_files.h"
 #include "readers/read_mesh.h"
 
 namespace shellmap {
@@ -57,9 +58,8 @@ int run_atlas(const Args& args) {
   if (!(o.max_normal_deviation_deg > 0 && o.max_normal_deviation_deg <= 180))
     throw UsageError("--max-normal-deviation must be in (0, 180] degrees");
   if (!(o.gutter >= 0 && o.gutter < 0.1)) throw UsageError("--gutter must be in [0, 0.1)");
-  const std::string ext = std::filesystem::path(out).extension().string();
-  if (ext != ".obj" && ext != ".OBJ" && ext != ".vtp" && ext != ".VTP")
-    throw UsageError("the output must be .obj or .vtp (formats that keep per-corner UVs), got '" + out + "'");
+  OutputFiles files({path});
+  files.add(out, OutputKind::UVMesh);  // formats that keep per-corner UVs
 
   shellmaps::TriMesh mesh;
   std::vector<std::string> warnings;
@@ -68,8 +68,8 @@ int run_atlas(const Args& args) {
   const shellmaps::TextureAtlas a = shellmaps::compute_texture_atlas(mesh, o);
   if (!a.status.ok()) throw InputError(path + ": " + a.status.message);
   mesh.UV = a.uv;
-  st = shellmaps::write_mesh(out, mesh);
-  if (!st.ok()) throw InputError(st.message);
+  files.write_mesh(out, mesh);
+  files.commit();
 
   if (p.vm.count("json")) {
     nlohmann::json j;
@@ -84,7 +84,7 @@ int run_atlas(const Args& args) {
     j["stretch_splits"] = a.stretch_splits;
     j["validity_splits"] = a.validity_splits;
     j["time_s"] = a.time_s;
-    std::cout << j.dump(2) << "\n";
+    print_json(j);
   } else {
     char line[160];
     std::cout << path << " -> " << out << "\n";

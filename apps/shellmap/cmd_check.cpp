@@ -9,7 +9,7 @@
 #include <iostream>
 #include <string>
 
-#include "atomic_write.h"
+#include "output_files.h"
 #include "cli_options.h"
 #include "command.h"
 #include "filters/vtkShellValidity.h"
@@ -49,6 +49,8 @@ int run_check(const Args& args) {
   if (!p.vm.count("shell")) throw UsageError("no shell file given");
   const std::string path = p.vm["shell"].as<std::string>();
   if (p.vm["threads"].as<int>() < 0) throw UsageError("--threads must be >= 0");
+  OutputFiles files({path});
+  if (p.vm.count("output")) files.add(p.vm["output"].as<std::string>(), OutputKind::Grid);
   const auto reader = read_shell_file(path);
 
   vtkNew<vtkShellValidity> filter;
@@ -69,7 +71,8 @@ int run_check(const Args& args) {
   const bool valid = field_count(out, "Valid") == 1;
   vtkDataArray* secs = out->GetFieldData()->GetArray("DetectionSeconds");
   const double seconds = secs ? secs->GetTuple1(0) : 0.0;
-  if (p.vm.count("output")) write_dataset_atomically(out, p.vm["output"].as<std::string>());
+  if (p.vm.count("output")) files.write_dataset(p.vm["output"].as<std::string>(), out);
+  files.commit();
 
   if (p.vm.count("json")) {
     nlohmann::json j;
@@ -81,7 +84,7 @@ int run_check(const Args& args) {
     j["degenerate_faces"] = degenerate;
     j["valid"] = valid;
     j["seconds"] = seconds;
-    std::cout << j.dump(2) << "\n";
+    print_json(j);
   } else {
     char line[200];
     std::cout << path << "\n";

@@ -76,7 +76,7 @@ int run_compare(const Args& args) {
     j["layers"] = k;
     j["vertices"] = mesh.num_vertices();
     j["faces"] = mesh.num_faces();
-    std::cout << j.dump(2) << "\n";
+    print_json(j);
   } else {
     print_comparison_table(std::cout,
                            path + ": " + std::to_string(mesh.num_vertices()) + " vertices, h = " + std::to_string(f) +

@@ -4,21 +4,25 @@
 // [--json] [--quiet]: the shell of a mesh file (vtkShellGenerator), written atomically.
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "atomic_write.h"
+#include "output_files.h"
 #include "cli_options.h"
 #include "command.h"
 #include "filters/vtkShellGenerator.h"
 #include "filters/vtkShellValidity.h"
 #include "readers/read_mesh.h"
+#include "readers/read_vtk_xml.h"
 #include "readers/trimesh_polydata.h"
 #include "shell_generation_run.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkPointData.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -38,10 +42,14 @@ vtkSmartPointer<vtkPolyData> read_polydata_with_arrays(const std::string& path) 
   vtkSmartPointer<vtkPolyData> out;
   if (ext == ".vtp") {
     vtkNew<vtkXMLPolyDataReader> r;
-    r->SetFileName(path.c_str());
-    r->Update();
+    const shellmaps::Status st = shellmaps::read_vtk_xml(path, r, "VTK XML polydata file (.vtp)");
+    if (!st.ok()) throw InputError(st.message);
     out = r->GetOutput();
   } else {
+    // Legacy .vtk through read_mesh's checks first (counts, indices), then read with its arrays.
+    shellmaps::TriMesh checked;
+    const shellmaps::Status st = shellmaps::read_mesh(path, checked);
+    if (!st.ok()) throw InputError(st.message);
     vtkNew<vtkPolyDataReader> r;
     r->SetFileName(path.c_str());
     r->Update();
@@ -49,6 +57,25 @@ vtkSmartPointer<vtkPolyData> read_polydata_with_arrays(const std::string& path) 
   }
   if (!out || out->GetNumberOfPolys() + out->GetNumberOfStrips() == 0) throw InputError(path + ": no triangles read");
   return out;
+}
+
+// --height-array NAME: h_i = NAME_i * s, with s = --height (mesh units per array unit), or
+// s = --height-fraction (then times the bounding-box diagonal), or s = 1 when neither is
+// given (the array holds absolute heights). The scaled copy replaces the array.
+void scale_height_array(vtkPolyData* input, GenerateRequest& req, bool scaled) {
+  vtkDataArray* a = input->GetPointData()->GetArray(req.height_array.c_str());
+  if (!a) return;  // the generator names the missing array
+  const double s = scaled ? req.height : 1.0;
+  if (!scaled) req.height_is_fraction = false;
+  vtkSmartPointer<vtkDoubleArray> copy = vtkSmartPointer<vtkDoubleArray>::New();
+  copy->SetName(a->GetName());
+  copy->SetNumberOfComponents(a->GetNumberOfComponents());
+  copy->SetNumberOfTuples(a->GetNumberOfTuples());
+  for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
+    for (int c = 0; c < a->GetNumberOfComponents(); ++c) copy->SetComponent(t, c, a->GetComponent(t, c) * s);
+  input->GetPointData()->RemoveArray(req.height_array.c_str());
+  input->GetPointData()->AddArray(copy);
+  req.height = 1.0;
 }
 
 // The validity keys of `shellmap check` (spec §5, vtkShellValidity) and the prevention
@@ -88,9 +115,10 @@ int run_generate(const Args& args) {
       "height-fraction", po::value<double>(), "height as a fraction of the bounding-box diagonal (default 0.1)")(
       "layers", po::value<int>()->default_value(1), "number of layers k >= 1")(
       "height-array", po::value<std::string>(),
-      "per-vertex height: a point array of a .vtp/.vtk input (read like --height / --height-fraction)")(
+      "per-vertex height: a point array of a .vtp/.vtk input, in mesh units; times --height S, or times "
+      "--height-fraction F and the bounding-box diagonal, when given")(
       "texture", po::value<std::string>(), "texture space: intrinsic | uv | lscm | atlas (default: uv when the mesh has UVs)")(
-      "offset-surface", po::value<std::string>(), "also write the offset surface S' (.vtp .obj .off .ply)")(
+      "offset-surface", po::value<std::string>(), ("also write the offset surface S' (" + extension_list(OutputKind::Surface) + ")").c_str())(
       "iterations", po::value<int>()->default_value(GenerateRequest{}.iterations), "method barrier: descent iterations in all (>= 1)")(
       "tolerance", po::value<double>()->default_value(GenerateRequest{}.tolerance, shortest(GenerateRequest{}.tolerance)),
       "method barrier: stop when one step lowers the energy by less than this fraction")(
@@ -119,6 +147,7 @@ int run_generate(const Args& args) {
     req.height = vm["height-fraction"].as<double>();
   }
   if (!(req.height > 0)) throw UsageError("the height must be > 0, got " + std::to_string(req.height));
+  if (!std::isfinite(req.height)) throw UsageError("the height must be a finite number, got " + shortest(req.height));
   req.layers = vm["layers"].as<int>();
   if (req.layers < 1 || req.layers > 1024) throw UsageError("--layers must be in 1..1024, got " + std::to_string(req.layers));
   if (vm.count("texture")) {
@@ -137,6 +166,12 @@ int run_generate(const Args& args) {
   const bool quiet = vm.count("quiet") > 0, json = vm.count("json") > 0;
   const std::string mesh_path = vm["mesh"].as<std::string>(), out = vm["output"].as<std::string>();
 
+  // Every output is checked before the (possibly long) computation.
+  OutputFiles files({mesh_path});
+  files.add(out, OutputKind::Shell);
+  const std::string surface_out = vm.count("offset-surface") ? vm["offset-surface"].as<std::string>() : "";
+  if (!surface_out.empty()) files.add(surface_out, OutputKind::Surface);
+
   vtkSmartPointer<vtkPolyData> input;
   if (!vm.count("height-array")) {
     shellmaps::TriMesh mesh;
@@ -151,17 +186,25 @@ int run_generate(const Args& args) {
     // keeps its vertex order (read_mesh would drop unreferenced vertices and renumber).
     req.height_array = vm["height-array"].as<std::string>();
     input = read_polydata_with_arrays(mesh_path);
+    scale_height_array(input, req, vm.count("height") + vm.count("height-fraction") > 0);
   }
+  // Heights past the coordinate limit overflow the volumes and predicates: say so.
+  const double diagonal = input->GetLength();
+  const double h = req.height_array.empty() ? (req.height_is_fraction ? req.height * diagonal : req.height) : 0.0;
+  if (!(h <= shellmaps::kMaxCoordinate))
+    throw UsageError("the height " + shortest(h) + " overflows (heights and coordinates must stay below 1e100)");
 
+  check_shell_memory(input->GetNumberOfPolys() + input->GetNumberOfStrips(), req.layers, req.method, mesh_path);
   auto gen = run_shell_generator(input, req, mesh_path, quiet || json);
   nlohmann::json summary = shell_summary(gen);
   add_validity(summary, gen->GetOutput());
-  write_dataset_atomically(gen->GetOutput(), out);
-  if (vm.count("offset-surface")) write_dataset_atomically(gen->GetOffsetSurface(), vm["offset-surface"].as<std::string>());
+  files.write_dataset(out, gen->GetOutput());
+  if (!surface_out.empty()) files.write_dataset(surface_out, gen->GetOffsetSurface());
+  files.commit();
   if (json) {
     summary["input"] = mesh_path;
     summary["output"] = out;
-    std::cout << summary.dump(2) << "\n";
+    print_json(summary);
   } else if (!quiet) {
     std::cerr << "wrote " << out << ": " << summary["vertices"] << " points, " << summary["tets"] << " tets ("
               << summary["method"].get<std::string>() << ", h = " << summary["height"] << ", "

@@ -94,7 +94,7 @@ void print_text(std::ostream& os, const std::string& path, const shellmaps::Mesh
   else os << r.boundary_loops << " loop(s), " << r.boundary_edges << " edges\n";
   os << "  euler               " << id_list(r.euler_characteristic) << "\n";
   os << "  genus               ";
-  if (r.genus < 0) os << "undefined (not manifold)\n";
+  if (r.genus < 0) os << (r.manifold() ? "undefined (not orientable)\n" : "undefined (not manifold)\n");
   else os << r.genus << "\n";
   os << "  manifold            " << (r.manifold() ? "yes" : "no") << "\n";
   if (!r.non_manifold_edges.empty())
@@ -141,7 +141,7 @@ int run_info(const Args& args) {
   const shellmaps::Status s = shellmaps::read_mesh(path, mesh, &warnings, read_opts);
   if (!s.ok()) throw InputError(s.message);
   const shellmaps::MeshReport report = shellmaps::check_mesh(mesh);
-  if (p.vm.count("json")) std::cout << to_json(path, report, warnings).dump(2) << "\n";
+  if (p.vm.count("json")) print_json(to_json(path, report, warnings));
   else print_text(std::cout, path, report, warnings);
   return 0;
 }

@@ -7,6 +7,7 @@
 #include "command.h"
 #include "core/loop_subdivision.h"
 #include "core/procedural_meshes.h"
+#include "output_files.h"
 #include "readers/read_mesh.h"
 
 namespace shellmap {
@@ -33,6 +34,8 @@ int run_make_mesh(const Args& args) {
   const int levels = p.vm["subdivide"].as<int>();
   if (levels < 0 || levels > 6) throw UsageError("--subdivide must be between 0 and 6, got " + std::to_string(levels));
 
+  OutputFiles files({});
+  files.add(out, OutputKind::Mesh);
   shellmaps::Status s;
   shellmaps::TriMesh mesh = shellmaps::make_named_mesh(name, &s);
   if (!s.ok()) throw UsageError(s.message);
@@ -40,8 +43,8 @@ int run_make_mesh(const Args& args) {
     mesh = shellmaps::loop_subdivide(mesh, levels, &s);
     if (!s.ok()) throw InputError("cannot subdivide '" + name + "': " + s.message);
   }
-  s = shellmaps::write_mesh(out, mesh);
-  if (!s.ok()) throw InputError(s.message);
+  files.write_mesh(out, mesh);
+  files.commit();
   std::cerr << "wrote " << out << ": " << mesh.num_vertices() << " vertices, " << mesh.num_faces() << " faces\n";
   return 0;
 }

@@ -16,13 +16,14 @@
 #include <iostream>
 #include <string>
 
-#include "atomic_write.h"
+#include "output_files.h"
 #include "cli_options.h"
 #include "command.h"
 #include "filters/vtkShellMapper.h"
 #include "progress_bar.h"
 #include "shell_file.h"
 #include "readers/read_mesh.h"
+#include "readers/read_vtk_xml.h"
 #include "readers/trimesh_polydata.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -49,22 +50,14 @@ vtkSmartPointer<vtkPointSet> read_geometry(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");
   const std::string ext = lower_extension(path);
   if (ext == ".vtp" || ext == ".vtu") {
-    vtkSmartPointer<vtkPointSet> out;
-    if (ext == ".vtp") {
-      vtkNew<vtkXMLPolyDataReader> r;
-      if (!r->CanReadFile(path.c_str())) throw InputError(path + ": not a VTK XML polydata file (.vtp)");
-      r->SetFileName(path.c_str());
-      r->Update();
-      if (r->GetErrorCode() != 0 || !r->GetOutput()) throw InputError(path + ": could not be read as a .vtp file");
-      out = r->GetOutput();
-    } else {
-      vtkNew<vtkXMLUnstructuredGridReader> r;
-      if (!r->CanReadFile(path.c_str())) throw InputError(path + ": not a VTK XML unstructured grid (.vtu)");
-      r->SetFileName(path.c_str());
-      r->Update();
-      if (r->GetErrorCode() != 0 || !r->GetOutput()) throw InputError(path + ": could not be read as a .vtu file");
-      out = r->GetOutput();
-    }
+    vtkSmartPointer<vtkXMLReader> r;
+    if (ext == ".vtp") r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    else r = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+    const shellmaps::Status st = shellmaps::read_vtk_xml(
+        path, r, ext == ".vtp" ? "VTK XML polydata file (.vtp)" : "VTK XML unstructured grid (.vtu)");
+    if (!st.ok()) throw InputError(st.message);
+    vtkSmartPointer<vtkPointSet> out = vtkPointSet::SafeDownCast(r->GetOutputDataObject(0));
+    if (!out) throw InputError(path + ": no points");
     if (out->GetNumberOfPoints() == 0) throw InputError(path + ": no points");
     return out;
   }
@@ -113,6 +106,8 @@ int run_map(const Args& args) {
   if (p.vm["threads"].as<int>() < 0) throw UsageError("--threads must be >= 0");
 
   const auto t0 = std::chrono::steady_clock::now();
+  OutputFiles files({shell_path, texture_path});
+  files.add(out_path, OutputKind::MappedTexture);
   const auto reader = read_shell_file(shell_path);
   vtkSmartPointer<vtkPointSet> geometry = read_geometry(texture_path);
   const bool grid_out = vtkUnstructuredGrid::SafeDownCast(geometry) != nullptr;
@@ -146,7 +141,8 @@ int run_map(const Args& args) {
   vtkDataObject* out = mapper->GetOutputDataObject(0);
   auto* ps = vtkPointSet::SafeDownCast(out);
   if (!ps || field_count(out, "MappedPoints") < 0) throw InputError(shell_path + ": the map failed");
-  write_dataset_atomically(out, out_path);
+  files.write_dataset(out_path, out);
+  files.commit();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const long long points = ps->GetNumberOfPoints(), mapped = field_count(out, "MappedPoints"),
@@ -163,7 +159,7 @@ int run_map(const Args& args) {
     j["outside"] = outside;
     j["tile_copies"] = copies;
     j["time_s"] = seconds;
-    std::cout << j.dump(2) << "\n";
+    print_json(j);
   } else {
     char line[200];
     std::snprintf(line, sizeof line,

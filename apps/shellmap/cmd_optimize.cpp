@@ -8,7 +8,7 @@
 #include <iostream>
 #include <string>
 
-#include "atomic_write.h"
+#include "output_files.h"
 #include "cli_options.h"
 #include "command.h"
 #include "filters/vtkShellTextureOptimizer.h"
@@ -60,6 +60,8 @@ int run_optimize(const Args& args) {
   const int directions = p.vm["directions"].as<int>();
   if (directions < 1 || directions > 64) throw UsageError("--directions must be in [1, 64]");
   const std::string path = p.vm["shell"].as<std::string>();
+  OutputFiles files({path});
+  files.add(p.vm["output"].as<std::string>(), OutputKind::Shell);
   const auto reader = read_shell_file(path);
 
   vtkNew<vtkShellTextureOptimizer> filter;
@@ -89,7 +91,8 @@ int run_optimize(const Args& args) {
     while (!what.empty() && (what.back() == '\n' || what.back() == ' ')) what.pop_back();
     throw InputError(path + ": " + (what.empty() ? std::string("not a tet shell") : what));
   }
-  write_dataset_atomically(out, p.vm["output"].as<std::string>());
+  files.write_dataset(p.vm["output"].as<std::string>(), out);
+  files.commit();
 
   const double l2b = field_value(out, "L2Before"), l2a = field_value(out, "L2After");
   const double lib = field_value(out, "LinfBefore"), lia = field_value(out, "LinfAfter");
@@ -115,7 +118,7 @@ int run_optimize(const Args& args) {
     j["accepted_moves"] = static_cast<long long>(field_value(out, "AcceptedMoves"));
     j["seed"] = seed;
     j["time_s"] = time_s;
-    std::cout << j.dump(2) << "\n";
+    print_json(j);
   } else {
     char line[200];
     std::snprintf(line, sizeof line, "%s -> %s\n  L2 (normalized)    %.6f -> %.6f\n  Linf (normalized)  %.6f -> %.6f\n",

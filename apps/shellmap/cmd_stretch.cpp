@@ -9,7 +9,7 @@
 #include <string>
 
 #include "analysis/stretch_histogram.h"
-#include "atomic_write.h"
+#include "output_files.h"
 #include "cli_options.h"
 #include "command.h"
 #include "core/tet_stretch.h"
@@ -62,6 +62,11 @@ int run_stretch(const Args& args) {
   if (!p.vm.count("shell")) throw UsageError("no shell file given");
   const std::string path = p.vm["shell"].as<std::string>();
   if (p.vm["threads"].as<int>() < 0) throw UsageError("--threads must be >= 0");
+  OutputFiles files({path});
+  const std::string histogram_out = p.vm.count("histogram") ? p.vm["histogram"].as<std::string>() : "";
+  const std::string grid_out = p.vm.count("output") ? p.vm["output"].as<std::string>() : "";
+  if (!histogram_out.empty()) files.add(histogram_out, OutputKind::Text);
+  if (!grid_out.empty()) files.add(grid_out, OutputKind::Grid);
   const auto reader = read_shell_file(path);
 
   vtkNew<vtkTetStretch> filter;
@@ -105,8 +110,9 @@ int run_stretch(const Args& args) {
   ts.texture_volume = cell_values(out, "TextureVolume");
   const shellmaps::StretchHistogram h = shellmaps::stretch_histogram(ts);
 
-  if (p.vm.count("histogram")) write_text_atomically(shellmaps::histogram_to_csv(h), p.vm["histogram"].as<std::string>());
-  if (p.vm.count("output")) write_dataset_atomically(out, p.vm["output"].as<std::string>());
+  if (!histogram_out.empty()) files.write_text(histogram_out, shellmaps::histogram_to_csv(h));
+  if (!grid_out.empty()) files.write_dataset(grid_out, out);
+  files.commit();
 
   if (p.vm.count("json")) {
     nlohmann::json j;
@@ -118,7 +124,7 @@ int run_stretch(const Args& args) {
     j["inverted"] = g.inverted;
     j["tets"] = g.tets;
     j["histogram"] = nlohmann::json::parse(shellmaps::histogram_to_json(h));
-    std::cout << j.dump(2) << "\n";
+    print_json(j);
   } else {
     char line[160];
     std::cout << path << "\n";

@@ -3,6 +3,7 @@
 // 1 an internal failure.
 #include <algorithm>
 #include <exception>
+#include <new>
 #include <iostream>
 
 #include "command.h"
@@ -52,6 +53,10 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const shellmap::InputError& e) {
     std::cerr << "shellmap " << name << ": " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "shellmap " << name << ": out of memory (the input or the options need more memory than this "
+              << "machine has; try fewer layers or a smaller mesh)\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "shellmap " << name << ": internal error: " << e.what() << "\n";

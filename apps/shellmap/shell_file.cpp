@@ -1,21 +1,44 @@
 #include "shell_file.h"
 
-#include <filesystem>
+#include <cmath>
 
 #include "command.h"
+#include "filters/shell_array_names.h"
+#include "readers/read_vtk_xml.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkPoints.h"
 #include "vtkUnstructuredGrid.h"
 
 namespace shellmap {
 
+namespace {
+
+// The first tuple of `a` with a NaN or infinite component, -1 when none.
+vtkIdType first_non_finite(vtkDataArray* a) {
+  if (!a) return -1;
+  const int nc = a->GetNumberOfComponents();
+  for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
+    for (int c = 0; c < nc; ++c)
+      if (!std::isfinite(a->GetComponent(t, c))) return t;
+  return -1;
+}
+
+}  // namespace
+
 vtkSmartPointer<vtkXMLUnstructuredGridReader> read_shell_file(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");
   auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
-  reader->SetFileName(path.c_str());
-  if (!reader->CanReadFile(path.c_str())) throw InputError(path + ": not a VTK XML unstructured grid (.vtu)");
-  reader->Update();
-  if (reader->GetErrorCode() != 0 || !reader->GetOutput())
-    throw InputError(path + ": could not be read as a .vtu file");
-  if (reader->GetOutput()->GetNumberOfCells() == 0) throw InputError(path + ": the grid has no cells");
+  const shellmaps::Status st = shellmaps::read_vtk_xml(path, reader, "VTK XML unstructured grid (.vtu)");
+  if (!st.ok()) throw InputError(st.message);
+  vtkUnstructuredGrid* grid = reader->GetOutput();
+  if (!grid || grid->GetNumberOfCells() == 0) throw InputError("'" + path + "': the grid has no cells");
+  // A NaN point makes every stretch figure NaN and compares as "no distortion": refuse it.
+  if (grid->GetPoints()) {
+    const vtkIdType p = first_non_finite(grid->GetPoints()->GetData());
+    if (p >= 0) throw InputError("'" + path + "': point " + std::to_string(p) + " is not finite");
+  }
+  const vtkIdType t = first_non_finite(grid->GetCellData()->GetArray(shellmaps::arrays::TextureCorners));
+  if (t >= 0) throw InputError("'" + path + "': tet " + std::to_string(t) + " has a non-finite texture corner");
   return reader;
 }
 

@@ -1,5 +1,9 @@
 #include "shell_generation_run.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <iterator>
 
 #include <string>
@@ -31,6 +35,31 @@ double field(vtkFieldData* fd, const char* name) {
   return a && a->GetNumberOfTuples() > 0 ? a->GetTuple1(0) : 0.0;
 }
 }  // namespace
+
+double estimated_shell_memory(long long faces, int layers, int method) {
+  const double per_face_layer = method == 4 ? 9e3 : 1.5e3;  // 4: barrier (vtkShellGenerator::BARRIER)
+  const double fill = std::pow(std::max(1.0, layers / 8.0), 0.8);
+  return 64e6 + per_face_layer * static_cast<double>(faces) * layers * fill;
+}
+
+void check_shell_memory(long long faces, int layers, int method, const std::string& what) {
+  double available = 0;
+  std::ifstream meminfo("/proc/meminfo");
+  for (std::string key; meminfo >> key;) {
+    double kb = 0;
+    meminfo >> kb;
+    if (key == "MemAvailable:") available = kb * 1024;
+    meminfo.ignore(64, '\n');
+  }
+  const double need = estimated_shell_memory(faces, layers, method);
+  if (available <= 0 || need <= available) return;
+  int fit = layers;
+  while (fit > 1 && estimated_shell_memory(faces, fit, method) > available) fit = fit * 9 / 10;
+  char line[200];
+  std::snprintf(line, sizeof line, "%d layers of %lld faces need about %.1f GB, %.1f GB are available (at most %d layers fit)",
+                layers, faces, need / 1e9, available / 1e9, fit);
+  throw InputError(what + ": " + line);
+}
 
 int parse_method_option(const std::string& name) {
   for (int m = 0; m < static_cast<int>(std::size(kMethods)); ++m)

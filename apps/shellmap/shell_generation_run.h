@@ -30,6 +30,16 @@ struct GenerateRequest {
 // throws UsageError listing the choices on anything else.
 int parse_method_option(const std::string& name);
 
+// Peak memory (bytes) a shell of `faces` base faces and `layers` layers is expected to
+// take, from peak RSS measured on icosphere shells (k = 4, 16, 64; poisson 67/104/658 MB,
+// barrier 107/382 MB): per face and layer 1.5 KB (barrier 9 KB), growing like
+// (k / 8)^0.8 past 8 layers as the sparse factor fills in through the thickness.
+double estimated_shell_memory(long long faces, int layers, int method);
+
+// Throws InputError when estimated_shell_memory exceeds the memory available now
+// (MemAvailable), naming the estimate and the number of layers that would fit.
+void check_shell_memory(long long faces, int layers, int method, const std::string& what);
+
 // Runs the generator on `input` (a triangle polydata; request.height_array, when set, names
 // one of its point arrays). Throws InputError("<what>: <message>") when it fails; the
 // message names the face, edge or vertex.

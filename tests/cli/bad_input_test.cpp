@@ -2,6 +2,8 @@
 // stderr naming the file and the problem, no crash, nothing written.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <fstream>
 
 #include "support/run_command.h"
@@ -83,16 +85,27 @@ TEST(bad_input, InfoRejectsEveryBadFileWithOneLine) {
 }
 
 TEST(bad_input, NothingIsWrittenWhenTheOutputCannotBe) {
+  // A folder that is a regular file cannot be written even by root (as CI runs).
   const fs::path dir = shellmaps::test::scratch_dir("bad_input_write");
+  std::ofstream(dir / "plain") << "not a folder";
+  const auto r = run_command(std::string(SHELLMAP_EXE) + " make-mesh icosphere -o " +
+                                 quoted((dir / "plain" / "x.obj").string()),
+                             dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("x.obj"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("is not a folder"), std::string::npos) << r.err;
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+  EXPECT_EQ(shellmaps::test::slurp(dir / "plain"), "not a folder");
+  // A read-only folder: refused, naming it, unless the user may write anyway (root).
   fs::create_directories(dir / "ro");
   fs::permissions(dir / "ro", fs::perms::owner_read | fs::perms::owner_exec);
-  const auto r = run_command(std::string(SHELLMAP_EXE) + " make-mesh icosphere -o " +
-                                 quoted((dir / "ro" / "x.obj").string()),
-                             dir);
-  // root may write anywhere; otherwise the error names the file and nothing is left.
-  if (r.exit_code != 0) {
-    EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_NE(r.err.find("x.obj"), std::string::npos) << r.err;
+  const bool root = ::geteuid() == 0;
+  const auto ro = run_command(std::string(SHELLMAP_EXE) + " make-mesh icosphere -o " +
+                                  quoted((dir / "ro" / "x.obj").string()),
+                              dir);
+  EXPECT_EQ(ro.exit_code, root ? 0 : 2) << ro.err;
+  if (!root) {
+    EXPECT_NE(ro.err.find("not writable"), std::string::npos) << ro.err;
     EXPECT_TRUE(fs::is_empty(dir / "ro"));
   }
   fs::permissions(dir / "ro", fs::perms::owner_all);

@@ -135,6 +135,14 @@ TEST(generate, HeightArrayGivesEachVertexItsHeight) {
     EXPECT_NEAR(j["mean_offset"].get<double>(), mean_h, 1e-12) << method;
     EXPECT_EQ(j["inverted_tets"], 0) << method;
   }
+  // One rule: the array in mesh units, times --height when given (no flag: as it is).
+  for (const auto& [flag, factor] : std::vector<std::pair<std::string, double>>{{"", 1.0}, {" --height 0.5", 0.5}}) {
+    const auto r = run_command(kExe + " generate " + quoted(mesh) + " -o " + quoted((dir / "s.vtu").string()) +
+                                   " --method normal --height-array thickness --json" + flag,
+                               dir);
+    ASSERT_EQ(r.exit_code, 0) << flag << ": " << r.err;
+    EXPECT_NEAR(nlohmann::json::parse(r.out)["mean_offset"].get<double>(), factor * mean_h, 1e-12) << flag;
+  }
   const auto bad = run_command(kExe + " generate " + quoted(mesh) + " -o " + quoted((dir / "t.vtu").string()) +
                                    " --height-array no_such_array",
                                dir);
@@ -200,7 +208,7 @@ TEST(generate, DegenerateFaceExitsTwoNamingTheFace) {
                          "3 0 4 1\n3 0 2 4\n3 1 4 2\n3 0 1 3\n3 1 2 3\n3 2 0 3\n";
   const auto r = run_command(kExe + " generate " + quoted(mesh) + " -o " + quoted((dir / "s.vtu").string()), dir);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("face"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("face 2"), std::string::npos) << r.err;  // (1, 4, 2): 4 lies on edge 1-2
   EXPECT_FALSE(fs::exists(dir / "s.vtu"));
 }
 

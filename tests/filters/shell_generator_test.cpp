@@ -225,7 +225,7 @@ TEST(ShellGenerator, DegenerateFaceFailsNamingTheFace) {
   const int f = 7;
   m.V.row(m.F(f, 2)) = 0.5 * (m.V.row(m.F(f, 0)) + m.V.row(m.F(f, 1)));
   const std::string err = expect_failure(poly(m));
-  EXPECT_NE(err.find("face"), std::string::npos) << err;
+  EXPECT_NE(err.find("face " + std::to_string(f)), std::string::npos) << err;
 }
 
 TEST(ShellGenerator, ZeroHeightFails) {

@@ -164,7 +164,7 @@ TEST(vtkShellTextureOptimizer, SpotMirroredChartsAreNotInvertedAndTheOptimizerHe
   f->Update();
   vtkUnstructuredGrid* out = f->GetOutput();
   EXPECT_NEAR(field(out, "L2Before"), g.l2, 1e-12 * g.l2);
-  EXPECT_LE(field(out, "L2After"), field(out, "L2Before"));
+  EXPECT_LT(field(out, "L2After"), field(out, "L2Before"));  // a strict drop: the optimizer did something
   EXPECT_LE(field(out, "InvertedAfter"), static_cast<double>(g.inverted));  // no new inversion
 }
 

@@ -1,0 +1,27 @@
+#pragma once
+// Checks of a mesh file's counts against its bytes, run before VTK's readers see the
+// file: counts a file cannot hold make them try giant allocations (and abort), face
+// indices past the vertex count make them read out of bounds (SIGSEGV), and data past
+// the counts would be dropped without a word. Every check allows at least one byte per
+// counted item, so no valid file is refused. Messages name no file: callers add it.
+#include <string>
+
+#include "core/status.h"
+
+namespace shellmaps {
+
+// ASCII or binary STL: a binary header's triangle count against the file size.
+Status check_stl_counts(const std::string& data);
+
+// PLY (ascii, binary little / big endian): walks the whole body; fails on a short body,
+// bytes or tokens after the last element, a face index outside the vertex count.
+Status check_ply_counts(const std::string& data);
+
+// Legacy VTK: POINTS, POLYGONS, CELLS, ... counts against the file size.
+Status check_legacy_vtk_counts(const std::string& data);
+
+// VTK XML (.vtp, .vtu): the Number* attributes of pieces and arrays against the file
+// size (zlib-compressed data may hold ~1000 times its size, hence a generous cap).
+Status check_vtk_xml_counts(const std::string& data);
+
+}  // namespace shellmaps
