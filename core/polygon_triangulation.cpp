@@ -72,27 +72,32 @@ Status triangulate_polygon(const double* positions, const int* ids, int n, std::
   std::vector<int> left(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) left[static_cast<size_t>(i)] = i;
   std::vector<int> out;
+  // Walk round the polygon cutting ears; after a cut, look again at the corner before it
+  // (the usual O(n^2) walk). A full round without a cut: no ear exists.
+  size_t k = 0, misses = 0;
   while (left.size() > 3) {
     const size_t m = left.size();
-    bool cut = false;
-    for (size_t k = 0; k < m && !cut; ++k) {
-      const int a = left[(k + m - 1) % m], b = left[k], c = left[(k + 1) % m];
-      const P2 &pa = q[static_cast<size_t>(a)], &pb = q[static_cast<size_t>(b)], &pc = q[static_cast<size_t>(c)];
-      if (!(cross(pa, pb, pc) > 0)) continue;  // reflex or flat corner: not an ear
-      bool empty = true;
-      for (size_t o = 0; o < m && empty; ++o) {
-        const int w = left[o];
-        if (w == a || w == b || w == c) continue;
-        const P2& pw = q[static_cast<size_t>(w)];
-        if ((pw == pa) || (pw == pb) || (pw == pc)) continue;
-        empty = !in_triangle(pw, pa, pb, pc);
-      }
-      if (!empty) continue;
+    k %= m;
+    const int a = left[(k + m - 1) % m], b = left[k], c = left[(k + 1) % m];
+    const P2 &pa = q[static_cast<size_t>(a)], &pb = q[static_cast<size_t>(b)], &pc = q[static_cast<size_t>(c)];
+    bool ear = cross(pa, pb, pc) > 0;  // reflex or flat corners are not ears
+    for (size_t o = 0; o < m && ear; ++o) {
+      const int w = left[o];
+      if (w == a || w == b || w == c) continue;
+      const P2& pw = q[static_cast<size_t>(w)];
+      if (pw == pa || pw == pb || pw == pc) continue;
+      ear = !in_triangle(pw, pa, pb, pc);
+    }
+    if (ear) {
       out.insert(out.end(), {a, b, c});
       left.erase(left.begin() + static_cast<long>(k));
-      cut = true;
+      k = k == 0 ? 0 : k - 1;
+      misses = 0;
+    } else if (++misses >= m) {
+      return Status::Error(StatusCode::InvalidMesh, "the polygon cannot be cut into triangles (degenerate)");
+    } else {
+      ++k;
     }
-    if (!cut) return Status::Error(StatusCode::InvalidMesh, "the polygon cannot be cut into triangles (degenerate)");
   }
   out.insert(out.end(), {left[0], left[1], left[2]});
   corners.insert(corners.end(), out.begin(), out.end());

@@ -15,7 +15,8 @@ function(shellmaps_add_test_executable name folder)
   target_compile_definitions(${name} PRIVATE ${shellmaps_test_defs})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main shellmaps_build_flags)
   gtest_discover_tests(${name} TEST_PREFIX "${folder}." DISCOVERY_TIMEOUT 120
-    PROPERTIES ENVIRONMENT "SHELLMAPS_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp")
+    PROPERTIES ENVIRONMENT "SHELLMAPS_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp"
+    SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")  # GTEST_SKIP shows as skipped in CTest's summary
 endfunction()
 
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/tmp")
