@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <cstdlib>
+#include <tuple>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -51,8 +53,24 @@ const std::vector<Case>& cases() {
   return c;
 }
 
-const std::vector<OffsetMethod> kMethods = {OffsetMethod::Poisson, OffsetMethod::PoissonLsq, OffsetMethod::Normal,
-                                           OffsetMethod::DistanceGradient};
+// One way of building the shell: the paper's four methods as they are (prevention off,
+// intrinsic), and what the CLI and the plugin run by default (barrier; prevention on) and
+// a UV case (the texture atlas). File: <mesh>.<method><suffix>.json.
+struct Variant {
+  OffsetMethod method;
+  bool prevent = false;
+  TextureSpaceKind texture = TextureSpaceKind::Intrinsic;
+  std::string suffix;
+};
+const std::vector<Variant> kVariants = {
+    {OffsetMethod::Poisson},
+    {OffsetMethod::PoissonLsq},
+    {OffsetMethod::Normal},
+    {OffsetMethod::DistanceGradient},
+    {OffsetMethod::Barrier},
+    {OffsetMethod::Poisson, true, TextureSpaceKind::Intrinsic, ".prevention"},
+    {OffsetMethod::Poisson, false, TextureSpaceKind::Atlas, ".atlas"},
+};
 
 bool regenerate() {
   const char* e = std::getenv("SHELLMAPS_REGENERATE_BASELINES");
@@ -69,7 +87,8 @@ std::string print_histograms(const StretchHistogram& now, const StretchHistogram
   return os.str();
 }
 
-void run_case(const Case& c, OffsetMethod method) {
+void run_case(const Case& c, const Variant& v) {
+  const OffsetMethod method = v.method;
   TriMesh mesh;
   if (!c.shared.empty()) {
     const std::string path = test::shared_mesh(c.shared);
@@ -83,8 +102,10 @@ void run_case(const Case& c, OffsetMethod method) {
   o.method = method;
   o.height = 0.05;
   o.layers = 2;
+  o.prevent_intersections = v.prevent;
+  o.texture = v.texture;
   const ShellResult r = generate_shell(mesh, o);
-  const fs::path file = fs::path(SHELLMAPS_BASELINES_DIR) / (c.name + "." + to_string(method) + ".json");
+  const fs::path file = fs::path(SHELLMAPS_BASELINES_DIR) / (c.name + "." + to_string(method) + v.suffix + ".json");
   if (r.status.code == StatusCode::Unsupported) GTEST_SKIP() << r.status.message;
   ASSERT_TRUE(r.status.ok()) << c.name << " " << to_string(method) << ": " << r.status.message;
   const TetStretch st = compute_tet_stretch(r.shell);
@@ -95,6 +116,8 @@ void run_case(const Case& c, OffsetMethod method) {
     nlohmann::json j;
     j["mesh"] = c.name;
     j["method"] = to_string(method);
+    j["prevent_intersections"] = v.prevent;
+    j["texture_space"] = to_string(v.texture);
     j["height_fraction"] = o.height;
     j["layers"] = o.layers;
     j["L2"] = g.l2;
@@ -128,23 +151,60 @@ void run_case(const Case& c, OffsetMethod method) {
   EXPECT_LE(std::abs(g.l2 / l2_base - 1.0), kL2Tolerance)
       << c.name << " " << to_string(method) << ": L2n " << g.l2 << " vs baseline " << l2_base << "\n"
       << print_histograms(h, base);
+  for (const auto& [key, now] : {std::pair<const char*, double>{"Linf", g.linf}, {"L2_raw", g.l2_raw}})
+    EXPECT_LE(std::abs(now / j[key].get<double>() - 1.0), kL2Tolerance)
+        << c.name << " " << to_string(method) << v.suffix << ": " << key << " " << now << " vs baseline " << j[key];
   EXPECT_LE(d.emd, kEmdTolerance) << c.name << " " << to_string(method) << ": EMD " << d.emd << "\n"
                                   << print_histograms(h, base);
 }
 
-class StretchBaseline : public ::testing::TestWithParam<std::tuple<int, OffsetMethod>> {};
+// Every (mesh, variant), but the barrier on blob and bunny_npm_1839 (about 10 s each on
+// a loaded 2-core machine, for CI time).
+std::vector<std::tuple<int, int>> instances() {
+  std::vector<std::tuple<int, int>> all;
+  for (int m = 0; m < static_cast<int>(cases().size()); ++m)
+    for (int v = 0; v < static_cast<int>(kVariants.size()); ++v) {
+      const std::string& name = cases()[static_cast<size_t>(m)].name;
+      if (kVariants[static_cast<size_t>(v)].method == OffsetMethod::Barrier && (name == "blob" || name == "bunny_npm_1839"))
+        continue;
+      all.emplace_back(m, v);
+    }
+  return all;
+}
+
+class StretchBaseline : public ::testing::TestWithParam<std::tuple<int, int>> {};
 
 TEST_P(StretchBaseline, MatchesStoredHistogramAndFigures) {
-  run_case(cases()[static_cast<size_t>(std::get<0>(GetParam()))], std::get<1>(GetParam()));
+  run_case(cases()[static_cast<size_t>(std::get<0>(GetParam()))], kVariants[static_cast<size_t>(std::get<1>(GetParam()))]);
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    All, StretchBaseline, ::testing::Combine(::testing::Range(0, 6), ::testing::ValuesIn(kMethods)),
+    All, StretchBaseline, ::testing::ValuesIn(instances()),
     [](const ::testing::TestParamInfo<StretchBaseline::ParamType>& info) {
-      std::string m = to_string(std::get<1>(info.param));
+      const Variant& v = kVariants[static_cast<size_t>(std::get<1>(info.param))];
+      std::string m = to_string(v.method) + v.suffix;
       for (char& ch : m)
-        if (ch == '-') ch = '_';
+        if (ch == '-' || ch == '.') ch = '_';
       return cases()[static_cast<size_t>(std::get<0>(info.param))].name + "_" + m;
     });
+
+// Spec §3.5's independent cross-check, an anchor no regeneration moves: the unit
+// icosphere of 2562 vertices, Poisson offset, one layer, intrinsic: L2n 1.040 at h = 10% of
+// the diagonal and 1.0020 at 2%. Ours is midpoint-subdivided (the spec's Loop-subdivided),
+// hence the tolerances, set from the stated digits and that difference.
+TEST(StretchAnchor, IcosphereL2nMatchesTheSpecsIndependentFigures) {
+  const TriMesh mesh = make_icosphere(4);
+  ASSERT_EQ(mesh.num_vertices(), 2562);
+  for (const auto& [fraction, l2n, tolerance] : {std::tuple<double, double, double>{0.10, 1.040, 1e-3}, {0.02, 1.0020, 1e-4}}) {
+    ShellOptions o;
+    o.method = OffsetMethod::Poisson;
+    o.height = fraction;
+    const ShellResult r = generate_shell(mesh, o);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    const GlobalStretch g = finalize_stretch(stretch_sums(compute_tet_stretch(r.shell)));
+    std::printf("[ icosphere(4) poisson h = %.0f%% ] L2n %.5f (spec %.4f)\n", 100 * fraction, g.l2, l2n);
+    EXPECT_NEAR(g.l2, l2n, tolerance) << "h = " << fraction;
+  }
+}
 
 }  // namespace
