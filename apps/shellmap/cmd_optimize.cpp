@@ -8,6 +8,7 @@
 #include <iostream>
 #include <string>
 
+#include "filters/shell_array_names.h"
 #include "output_files.h"
 #include "cli_options.h"
 #include "command.h"
@@ -20,6 +21,7 @@
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
+#include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLUnstructuredGridReader.h"
 
@@ -63,6 +65,12 @@ int run_optimize(const Args& args) {
   OutputFiles files({path});
   files.add(p.vm["output"].as<std::string>(), OutputKind::Shell);
   const auto reader = read_shell_file(path);
+  // The optimizer moves layered (u, v) texture corners: an intrinsic shell has none.
+  if (auto* space = vtkStringArray::SafeDownCast(
+          reader->GetOutput()->GetFieldData()->GetAbstractArray(shellmaps::arrays::TextureSpace)))
+    if (space->GetNumberOfValues() > 0 && space->GetValue(0) == "intrinsic")
+      throw InputError(path + ": the shell's texture space is 'intrinsic'; optimize needs a 'uv' or 'lscm' texture "
+                              "space (shellmap generate --texture uv|lscm)");
 
   vtkNew<vtkShellTextureOptimizer> filter;
   filter->SetInputConnection(reader->GetOutputPort());
