@@ -11,6 +11,10 @@
 
 namespace shellmaps {
 
+// The largest coordinate magnitude read_mesh accepts: products of three coordinates
+// (volumes, exact predicates) must stay finite.
+constexpr double kMaxCoordinate = 1e100;
+
 struct ReadMeshOptions {
   // Drop vertices no face uses (renumbering faces), with a warning. `shellmap info`
   // turns this off to report the file as it is.
@@ -32,5 +36,11 @@ SHELLMAPSREADERS_EXPORT Status read_mesh(const std::string& path, TriMesh& mesh,
 // half-written is left at `path`. Fails naming the path (bad extension, missing folder,
 // I/O error, face index out of range).
 SHELLMAPSREADERS_EXPORT Status write_mesh(const std::string& path, const TriMesh& mesh);
+
+// Writes `mesh` straight to `path` in the format of `format` (".obj", ".off", ".vtp",
+// ".ply"; "" = path's extension), for callers that manage their own temporaries; a
+// failed write removes what it wrote. Messages name `path` and the cause.
+SHELLMAPSREADERS_EXPORT Status write_mesh_file(const std::string& path, const TriMesh& mesh,
+                                               const std::string& format = "");
 
 }  // namespace shellmaps
