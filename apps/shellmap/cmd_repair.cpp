@@ -12,6 +12,7 @@
 #include "command.h"
 #include "core/mesh_repair.h"
 #include "mesh_repair_json.h"
+#include "output_files.h"
 #include "readers/read_mesh.h"
 
 namespace shellmap {
@@ -44,6 +45,8 @@ int run_repair(const Args& args) {
     throw UsageError("--merge-tolerance must be in [0, 1)");
   const std::string path = vm["mesh"].as<std::string>(), out = vm["output"].as<std::string>();
   const bool quiet = vm.count("quiet") > 0, json = vm.count("json") > 0;
+  OutputFiles files({path});  // checked before anything is computed
+  files.add(out, OutputKind::Mesh);
 
   shellmaps::TriMesh mesh;
   std::vector<std::string> warnings;
@@ -56,8 +59,8 @@ int run_repair(const Args& args) {
   const int vertices = mesh.num_vertices(), faces = mesh.num_faces();
   const shellmaps::MeshRepairReport report = shellmaps::repair_mesh(mesh, options);
   if (!report.status.ok()) throw InputError(path + ": " + report.status.message);
-  st = shellmaps::write_mesh(out, mesh);
-  if (!st.ok()) throw InputError(st.message);
+  files.write_mesh(out, mesh);
+  files.commit();
   if (json) {
     nlohmann::json j = repair_json(report);
     j["input"] = path;
