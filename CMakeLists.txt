@@ -16,6 +16,7 @@ option(SHELLMAPS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(SHELLMAPS_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(SHELLMAPS_BUILD_TESTS "Build the tests" ON)
 option(SHELLMAPS_BUILD_BENCH "Build the benchmarks" ON)
+option(SHELLMAPS_USE_PETSC "Build the distributed Poisson solve (MPI + PETSc) when PETSc is found" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
@@ -46,6 +47,24 @@ if(SHELLMAPS_BUILD_TESTS)
 endif()
 
 add_subdirectory(core)
+
+# Optional: the distributed Poisson solve (distributed/, PETSc over MPI). Without PETSc the
+# project builds as before and the generator's Solver "distributed" reports that it is unavailable.
+set(SHELLMAPS_HAVE_PETSC OFF)
+if(SHELLMAPS_USE_PETSC)
+  find_package(PkgConfig QUIET)
+  find_package(MPI QUIET COMPONENTS CXX)
+  if(PKG_CONFIG_FOUND AND MPI_CXX_FOUND)
+    pkg_check_modules(PETSC QUIET IMPORTED_TARGET PETSc)
+  endif()
+  if(PETSC_FOUND)
+    set(SHELLMAPS_HAVE_PETSC ON)
+    message(STATUS "ShellMaps: PETSc ${PETSC_VERSION} found, building the distributed solve")
+    add_subdirectory(distributed)
+  else()
+    message(STATUS "ShellMaps: PETSc not found, the distributed solve is unavailable")
+  endif()
+endif()
 add_subdirectory(analysis)
 add_subdirectory(readers/parse)
 

@@ -42,3 +42,18 @@ endif()
 if(SHELLMAPS_HAVE_PARAVIEW)
   add_subdirectory(python)
 endif()
+
+# The distributed solve (PETSc over MPI): one gtest executable run on 1 and on 2 ranks.
+if(SHELLMAPS_HAVE_PETSC)
+  file(GLOB dist_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/distributed/*.cpp")
+  add_executable(distributed_tests ${dist_srcs})
+  target_include_directories(distributed_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/support")
+  target_compile_definitions(distributed_tests PRIVATE ${shellmaps_test_defs})
+  target_link_libraries(distributed_tests PRIVATE shellmaps_distributed shellmaps_core shellmaps_parse GTest::gtest shellmaps_build_flags)
+  foreach(np 1 2)
+    add_test(NAME distributed.np${np} COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np ${np}
+      $<TARGET_FILE:distributed_tests>)
+    set_tests_properties(distributed.np${np} PROPERTIES TIMEOUT 600
+      ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;SHELLMAPS_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  endforeach()
+endif()

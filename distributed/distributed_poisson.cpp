@@ -1,0 +1,302 @@
+#include "distributed/distributed_poisson.h"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include <petscksp.h>
+
+#include "core/detached_prisms.h"
+#include "core/prism_split.h"
+#include "core/tet_laplacian.h"
+#include "core/vertex_normals.h"
+#include "distributed/petsc_session.h"
+#include "distributed/vertex_numbering.h"
+
+namespace shellmaps {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The PETSc objects of one solve, destroyed on every way out.
+struct PetscObjects {
+  Mat pre = nullptr, A = nullptr;
+  Vec b[3] = {nullptr, nullptr, nullptr}, x[3] = {nullptr, nullptr, nullptr};
+  Vec guess = nullptr, count = nullptr, local = nullptr;
+  KSP ksp = nullptr;
+  IS is = nullptr;
+  VecScatter scatter = nullptr;
+  ~PetscObjects() {
+    if (pre) MatDestroy(&pre);
+    if (A) MatDestroy(&A);
+    for (int d = 0; d < 3; ++d) {
+      if (b[d]) VecDestroy(&b[d]);
+      if (x[d]) VecDestroy(&x[d]);
+    }
+    if (guess) VecDestroy(&guess);
+    if (count) VecDestroy(&count);
+    if (local) VecDestroy(&local);
+    if (ksp) KSPDestroy(&ksp);
+    if (is) ISDestroy(&is);
+    if (scatter) VecScatterDestroy(&scatter);
+  }
+};
+
+// All ranks fail when one does: the first failing rank's status on it, a pointer to it elsewhere.
+Status agree(MPI_Comm comm, const Status& st) {
+  int bad = st.ok() ? 0 : 1, any = 0;
+  MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, comm);
+  if (!any) return Status::Success();
+  return st.ok() ? Status::Error(StatusCode::InvalidArgument, "another rank's piece was refused") : st;
+}
+
+Status check_piece(const TriMesh& piece, const std::vector<long long>& gid, const Eigen::VectorXd& h, int layers,
+                   int rank) {
+  const std::string on = " on rank " + std::to_string(rank);
+  if (layers < 1) return Status::Error(StatusCode::InvalidArgument, "layers must be >= 1 (got " + std::to_string(layers) + ")");
+  if (static_cast<int>(gid.size()) != piece.num_vertices() || h.size() != piece.num_vertices())
+    return Status::Error(StatusCode::InvalidArgument, "global ids and heights must have one value per vertex" + on);
+  for (int v = 0; v < piece.num_vertices(); ++v)
+    if (!std::isfinite(h[v]) || !(h[v] > 0))
+      return Status::Error(StatusCode::InvalidArgument,
+                           "height " + std::to_string(h[v]) + " at vertex " + std::to_string(v) + on + ", must be > 0")
+          .at_vertex(v);
+  std::vector<char> used(static_cast<size_t>(piece.num_vertices()), 0);
+  for (int f = 0; f < piece.num_faces(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      if (piece.F(f, c) < 0 || piece.F(f, c) >= piece.num_vertices())
+        return Status::Error(StatusCode::InvalidMesh, "face " + std::to_string(f) + on + " uses a vertex out of range")
+            .at_face(f);
+      used[piece.F(f, c)] = 1;
+    }
+  for (int v = 0; v < piece.num_vertices(); ++v)
+    if (!used[v])
+      return Status::Error(StatusCode::InvalidMesh, "vertex " + std::to_string(v) + on + " is used by no face").at_vertex(v);
+  return Status::Success();
+}
+
+// Every detached tet of this rank's faces (spec §3.1-§3.2, split by global ids, spec §2):
+// its 4 solve rows (-1 for base corners, which MatSetValues ignores), its element matrix
+// |T| grad phi_a . grad phi_c and its right-hand side |T| grad phi_a - sum_base L_ac f_c (spec §3.4).
+template <class Sink>
+int for_each_detached_tet(const TriMesh& piece, const std::vector<long long>& gid, const VertexNumbering& num,
+                          const MatrixX3d& normals, const Eigen::VectorXd& h, int k, Sink&& sink) {
+  for (int f = 0; f < piece.num_faces(); ++f) {
+    const int corner[3] = {piece.F(f, 0), piece.F(f, 1), piece.F(f, 2)};
+    const auto tets = split_prism(static_cast<int>(gid[corner[0]]), static_cast<int>(gid[corner[1]]),
+                                  static_cast<int>(gid[corner[2]]));
+    auto local_of = [&](int g) { return gid[corner[0]] == g ? corner[0] : gid[corner[1]] == g ? corner[1] : corner[2]; };
+    const Eigen::Vector3d nt = normals.row(f).transpose();
+    for (int pl = 0; pl < k; ++pl)
+      for (const PrismTet& tet : tets) {
+        Eigen::Vector3d p[4], g[4];
+        PetscInt rows[4];
+        int vert[4], lay[4];
+        for (int a = 0; a < 4; ++a) {
+          vert[a] = local_of(tet[a].vertex);
+          lay[a] = pl + tet[a].up;
+          p[a] = detached_point(piece, nt, h, k, lay[a], vert[a]);  // spec §3.1
+          rows[a] = lay[a] == 0 ? -1 : static_cast<PetscInt>(k) * num.index[vert[a]] + (lay[a] - 1);
+        }
+        double vol = 0;
+        if (!tet_basis_gradients(p, g, vol)) return f;
+        PetscScalar Ke[16], rhs[3][4];
+        for (int a = 0; a < 4; ++a) {
+          Eigen::Vector3d r = vol * g[a];  // spec §3.3: b_i = sum_T |T| grad phi_i^T
+          for (int c = 0; c < 4; ++c) {
+            Ke[4 * a + c] = vol * g[a].dot(g[c]);  // spec §3.3: L_ij
+            if (lay[c] == 0) r -= Ke[4 * a + c] * piece.V.row(vert[c]).transpose();  // spec §3.4: L_UB f_B
+          }
+          for (int d = 0; d < 3; ++d) rhs[d][a] = r[d];
+        }
+        sink(rows, Ke, rhs);
+      }
+  }
+  return -1;
+}
+
+}  // namespace
+
+DistributedPoissonResult distributed_poisson_offset(MPI_Comm comm, const TriMesh& piece,
+                                                    const std::vector<long long>& gid, const Eigen::VectorXd& h,
+                                                    int layers, const DistributedPoissonOptions& options) {
+  DistributedPoissonResult res;
+  res.status = ensure_petsc();
+  if (!res.status.ok()) return res;
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  res.status = agree(comm, check_piece(piece, gid, h, layers, rank));
+  if (!res.status.ok()) return res;
+  const int k = layers, n = piece.num_vertices();
+
+  auto t0 = std::chrono::steady_clock::now();
+  VertexNumbering num;
+  res.status = number_partitioned_vertices(comm, gid, num);
+  if (!res.status.ok()) return res;
+  res.seconds_number = seconds_since(t0);
+  if (static_cast<long long>(k) * num.global_count >= PETSC_MAX_INT) {
+    res.status = Status::Error(StatusCode::InvalidArgument, "k n = " + std::to_string(static_cast<long long>(k) * num.global_count) +
+                                                                " unknowns exceed this PETSc build's 32-bit indices");
+    return res;
+  }
+  const PetscInt m = static_cast<PetscInt>(k) * num.owned_count, M = static_cast<PetscInt>(k) * num.global_count;
+  res.unknowns = M;
+  res.owned_unknowns = m;
+
+  // 1. Preallocation: the pattern of the rows (PETSc's MATPREALLOCATOR, rows of other ranks sent).
+  t0 = std::chrono::steady_clock::now();
+  const MatrixX3d normals = face_normals(piece);
+  PetscObjects o;
+  PetscErrorCode e = MatCreate(comm, &o.pre);
+  if (!e) e = MatSetType(o.pre, MATPREALLOCATOR);
+  if (!e) e = MatSetSizes(o.pre, m, m, M, M);
+  if (!e) e = MatSetUp(o.pre);
+  if (e) {
+    res.status = petsc_error(e, "MatCreate");
+    return res;
+  }
+  const int bad_face = for_each_detached_tet(piece, gid, num, normals, h, k, [&](const PetscInt* rows, const PetscScalar* Ke, auto&) {
+    MatSetValues(o.pre, 4, rows, 4, rows, Ke, ADD_VALUES);
+  });
+  e = MatAssemblyBegin(o.pre, MAT_FINAL_ASSEMBLY);
+  if (!e) e = MatAssemblyEnd(o.pre, MAT_FINAL_ASSEMBLY);
+  Status local = e ? petsc_error(e, "MatAssembly (preallocation)") : Status::Success();
+  if (local.ok() && bad_face >= 0)
+    local = Status::Error(StatusCode::InvalidMesh, "face " + std::to_string(bad_face) + " on rank " + std::to_string(rank) +
+                                                       " gives a degenerate detached tet (zero area or height)")
+                .at_face(bad_face);
+  res.status = agree(comm, local);
+  if (!res.status.ok()) return res;
+
+  // 2. Assembly of L_UU, b_U - L_UB f_B (x, y, z) and CG's start (options).
+  e = MatCreate(comm, &o.A);
+  if (!e) e = MatSetType(o.A, MATAIJ);
+  if (!e) e = MatSetSizes(o.A, m, m, M, M);
+  if (!e) e = MatPreallocatorPreallocate(o.pre, PETSC_TRUE, o.A);
+  for (int d = 0; d < 3 && !e; ++d) {
+    e = MatCreateVecs(o.A, &o.x[d], &o.b[d]);
+    if (!e) e = VecSet(o.b[d], 0.0);
+  }
+  if (!e) e = VecDuplicate(o.b[0], &o.count);
+  if (!e) e = VecSet(o.count, 0.0);
+  if (e) {
+    res.status = petsc_error(e, "MatPreallocatorPreallocate");
+    return res;
+  }
+  MatDestroy(&o.pre);
+  for_each_detached_tet(piece, gid, num, normals, h, k, [&](const PetscInt* rows, const PetscScalar* Ke, auto& rhs) {
+    MatSetValues(o.A, 4, rows, 4, rows, Ke, ADD_VALUES);
+    for (int a = 0; a < 4; ++a)  // (Vecs, unlike Mats, do not skip negative rows by default)
+      if (rows[a] >= 0)
+        for (int d = 0; d < 3; ++d) VecSetValue(o.b[d], rows[a], rhs[d][a], ADD_VALUES);
+  });
+  for (int f = 0; f < piece.num_faces(); ++f)
+    for (int c = 0; c < 3; ++c)
+      for (int l = 1; l <= k; ++l) {
+        const int v = piece.F(f, c);
+        const PetscInt row = static_cast<PetscInt>(k) * num.index[v] + (l - 1);
+        const Eigen::Vector3d p = options.start_from_detached_mean
+                                      ? detached_point(piece, normals.row(f).transpose(), h, k, l, v)
+                                      : Eigen::Vector3d(piece.V.row(v).transpose());
+        for (int d = 0; d < 3; ++d) VecSetValue(o.x[d], row, p[d], ADD_VALUES);
+        VecSetValue(o.count, row, 1.0, ADD_VALUES);
+      }
+  e = MatAssemblyBegin(o.A, MAT_FINAL_ASSEMBLY);
+  if (!e) e = MatAssemblyEnd(o.A, MAT_FINAL_ASSEMBLY);
+  for (int d = 0; d < 3 && !e; ++d) {
+    for (Vec v : {o.b[d], o.x[d]}) {
+      if (!e) e = VecAssemblyBegin(v);
+      if (!e) e = VecAssemblyEnd(v);
+    }
+  }
+  if (!e) e = VecAssemblyBegin(o.count);
+  if (!e) e = VecAssemblyEnd(o.count);
+  for (int d = 0; d < 3 && !e; ++d) e = VecPointwiseDivide(o.x[d], o.x[d], o.count);
+  if (e) {
+    res.status = petsc_error(e, "MatAssembly");
+    return res;
+  }
+  PetscBool is_mpi = PETSC_FALSE;
+  PetscObjectTypeCompare(reinterpret_cast<PetscObject>(o.A), MATMPIAIJ, &is_mpi);
+  if (is_mpi) {
+    Mat Ad = nullptr, Ao = nullptr;
+    const PetscInt* colmap = nullptr;
+    PetscInt ghosts = 0;
+    if (!MatMPIAIJGetSeqAIJ(o.A, &Ad, &Ao, &colmap) && !MatGetSize(Ao, nullptr, &ghosts)) res.ghost_values = ghosts;
+  }
+  MPI_Allreduce(&res.ghost_values, &res.ghost_values_all_ranks, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  res.seconds_assemble = seconds_since(t0);
+
+  // 3. CG with algebraic multigrid; the preconditioner is set up once for the three solves.
+  t0 = std::chrono::steady_clock::now();
+  PC pc = nullptr;
+  e = KSPCreate(comm, &o.ksp);
+  if (!e) e = KSPSetOperators(o.ksp, o.A, o.A);
+  if (!e) e = KSPSetType(o.ksp, KSPCG);
+  if (!e) e = KSPSetNormType(o.ksp, KSP_NORM_UNPRECONDITIONED);
+  if (!e) e = KSPSetTolerances(o.ksp, options.relative_tolerance, 0.0, PETSC_DEFAULT, options.max_iterations);
+  if (!e) e = KSPSetInitialGuessNonzero(o.ksp, PETSC_TRUE);
+  if (!e) e = KSPGetPC(o.ksp, &pc);
+  if (!e && options.preconditioner == DistributedPreconditioner::BoomerAMG) {
+    e = PCSetType(pc, PCHYPRE);
+    if (!e) e = PCHYPRESetType(pc, "boomeramg");
+  } else if (!e) {
+    e = PCSetType(pc, PCGAMG);
+  }
+  if (!e) e = KSPSetFromOptions(o.ksp);  // PETSC_OPTIONS may override (-ksp_*, -pc_*)
+  if (!e) e = KSPSetUp(o.ksp);
+  res.seconds_setup = seconds_since(t0);
+  if (e) {
+    res.status = petsc_error(e, "KSPSetUp");
+    return res;
+  }
+  t0 = std::chrono::steady_clock::now();
+  for (int d = 0; d < 3; ++d) {
+    e = KSPSolve(o.ksp, o.b[d], o.x[d]);
+    if (e) {
+      res.status = petsc_error(e, "KSPSolve");
+      return res;
+    }
+    KSPConvergedReason reason;
+    PetscInt its = 0;
+    KSPGetConvergedReason(o.ksp, &reason);
+    KSPGetIterationNumber(o.ksp, &its);
+    res.iterations[d] = static_cast<int>(its);
+    if (reason < 0) {
+      res.status = Status::Error(StatusCode::NumericalFailure,
+                                 std::string("CG did not converge for ") + "xyz"[d] + " (" + KSPConvergedReasons[reason] +
+                                     " after " + std::to_string(its) + " iterations)");
+      return res;
+    }
+  }
+  res.seconds_solve = seconds_since(t0);
+
+  // 4. This piece's vertices, layers 1..k, gathered from their owners.
+  std::vector<PetscInt> want(static_cast<size_t>(k) * n);
+  for (int l = 1; l <= k; ++l)
+    for (int v = 0; v < n; ++v) want[static_cast<size_t>(l - 1) * n + v] = static_cast<PetscInt>(k) * num.index[v] + (l - 1);
+  e = ISCreateGeneral(PETSC_COMM_SELF, static_cast<PetscInt>(want.size()), want.data(), PETSC_COPY_VALUES, &o.is);
+  if (!e) e = VecCreateSeq(PETSC_COMM_SELF, static_cast<PetscInt>(want.size()), &o.local);
+  if (!e) e = VecScatterCreate(o.x[0], o.is, o.local, nullptr, &o.scatter);
+  res.layer_points.resize(static_cast<Eigen::Index>(want.size()), 3);
+  for (int d = 0; d < 3 && !e; ++d) {
+    e = VecScatterBegin(o.scatter, o.x[d], o.local, INSERT_VALUES, SCATTER_FORWARD);
+    if (!e) e = VecScatterEnd(o.scatter, o.x[d], o.local, INSERT_VALUES, SCATTER_FORWARD);
+    const PetscScalar* a = nullptr;
+    if (!e) e = VecGetArrayRead(o.local, &a);
+    if (!e) {
+      for (size_t r = 0; r < want.size(); ++r) res.layer_points(static_cast<Eigen::Index>(r), d) = a[r];
+      e = VecRestoreArrayRead(o.local, &a);
+    }
+  }
+  if (e) {
+    res.status = petsc_error(e, "VecScatter");
+    res.layer_points.resize(0, 3);
+  }
+  return res;
+}
+
+}  // namespace shellmaps

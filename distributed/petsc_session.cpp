@@ -1,0 +1,37 @@
+#include "distributed/petsc_session.h"
+
+#include <string>
+
+#include <mpi.h>
+#include <petscsys.h>
+
+namespace shellmaps {
+
+Status ensure_petsc() {
+  PetscBool running = PETSC_FALSE;
+  PetscInitialized(&running);
+  if (running) return Status::Success();
+  int mpi_running = 0;
+  MPI_Initialized(&mpi_running);
+  if (!mpi_running)
+    return Status::Error(StatusCode::Unsupported, "the distributed solve needs MPI to be initialized (mpiexec)");
+  // The host owns the signals (ParaView, gtest); option values come from PETSC_OPTIONS.
+  static char name[] = "shellmaps", nosig[] = "-no_signal_handler";
+  static char* argv_storage[] = {name, nosig, nullptr};
+  int argc = 2;
+  char** argv = argv_storage;
+  if (PetscInitialize(&argc, &argv, nullptr, nullptr) != 0)
+    return Status::Error(StatusCode::NumericalFailure, "PETSc failed to start");
+  PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
+  return Status::Success();
+}
+
+Status petsc_error(int code, const char* call) {
+  const char* text = nullptr;
+  PetscErrorMessage(static_cast<PetscErrorCode>(code), &text, nullptr);
+  return Status::Error(StatusCode::NumericalFailure,
+                       std::string("PETSc ") + call + " failed (" + (text ? text : "error") + ", code " +
+                           std::to_string(code) + ")");
+}
+
+}  // namespace shellmaps
