@@ -84,7 +84,8 @@ if(NOT SHELLMAPS_CORE_ONLY)
   find_package(VTK REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel CommonSystem
     IOCore IOGeometry IOPLY IOXML IOLegacy
-    FiltersCore FiltersGeneral FiltersModeling FiltersSources)
+    FiltersCore FiltersGeneral FiltersModeling FiltersSources
+    OPTIONAL_COMPONENTS ParallelMPI)
   set(SHELLMAPS_HAVE_VTK ON)
   find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
 

@@ -10,6 +10,7 @@
 #include "core/prism_split.h"
 #include "core/tet_laplacian.h"
 #include "core/vertex_normals.h"
+#include "distributed/collective_status.h"
 #include "distributed/petsc_session.h"
 #include "distributed/vertex_numbering.h"
 
@@ -44,14 +45,6 @@ struct PetscObjects {
     if (scatter) VecScatterDestroy(&scatter);
   }
 };
-
-// All ranks fail when one does: the first failing rank's status on it, a pointer to it elsewhere.
-Status agree(MPI_Comm comm, const Status& st) {
-  int bad = st.ok() ? 0 : 1, any = 0;
-  MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, comm);
-  if (!any) return Status::Success();
-  return st.ok() ? Status::Error(StatusCode::InvalidArgument, "another rank's piece was refused") : st;
-}
 
 Status check_piece(const TriMesh& piece, const std::vector<long long>& gid, const Eigen::VectorXd& h, int layers,
                    int rank) {
@@ -128,7 +121,7 @@ DistributedPoissonResult distributed_poisson_offset(MPI_Comm comm, const TriMesh
   if (!res.status.ok()) return res;
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  res.status = agree(comm, check_piece(piece, gid, h, layers, rank));
+  res.status = agree_across_ranks(comm, check_piece(piece, gid, h, layers, rank));
   if (!res.status.ok()) return res;
   const int k = layers, n = piece.num_vertices();
 
@@ -168,7 +161,7 @@ DistributedPoissonResult distributed_poisson_offset(MPI_Comm comm, const TriMesh
     local = Status::Error(StatusCode::InvalidMesh, "face " + std::to_string(bad_face) + " on rank " + std::to_string(rank) +
                                                        " gives a degenerate detached tet (zero area or height)")
                 .at_face(bad_face);
-  res.status = agree(comm, local);
+  res.status = agree_across_ranks(comm, local);
   if (!res.status.ok()) return res;
 
   // 2. Assembly of L_UU, b_U - L_UB f_B (x, y, z) and CG's start (options).

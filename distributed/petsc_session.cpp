@@ -1,5 +1,6 @@
 #include "distributed/petsc_session.h"
 
+#include <cstdlib>
 #include <string>
 
 #include <mpi.h>
@@ -13,8 +14,6 @@ Status ensure_petsc() {
   if (running) return Status::Success();
   int mpi_running = 0;
   MPI_Initialized(&mpi_running);
-  if (!mpi_running)
-    return Status::Error(StatusCode::Unsupported, "the distributed solve needs MPI to be initialized (mpiexec)");
   // The host owns the signals (ParaView, gtest); option values come from PETSC_OPTIONS.
   static char name[] = "shellmaps", nosig[] = "-no_signal_handler";
   static char* argv_storage[] = {name, nosig, nullptr};
@@ -23,6 +22,7 @@ Status ensure_petsc() {
   if (PetscInitialize(&argc, &argv, nullptr, nullptr) != 0)
     return Status::Error(StatusCode::NumericalFailure, "PETSc failed to start");
   PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
+  if (!mpi_running) std::atexit([] { PetscFinalize(); });  // PETSc started MPI: it ends it
   return Status::Success();
 }
 

@@ -1,12 +1,13 @@
 #pragma once
-// PETSc inside a program that already runs MPI (pvbatch, pvserver, the tests): started once,
-// on first use, over the MPI the host initialized; never finalized here (the host finalizes MPI).
+// PETSc inside a host program: started once, on first use, over the MPI the host initialized
+// (pvbatch, pvserver, the tests; the host finalizes it), or, in a program without MPI, over
+// an MPI that PETSc starts itself and finalizes at exit (one rank).
 #include "core/status.h"
 
 namespace shellmaps {
 
 // Starts PETSc if it is not running (without its signal handlers, errors returned rather
-// than printed with tracebacks). Fails (Unsupported) when MPI is not initialized.
+// than printed with tracebacks). Fails (NumericalFailure) when PETSc cannot start.
 Status ensure_petsc();
 
 // A PETSc error code as a Status naming the call that failed (NumericalFailure).

@@ -7,6 +7,7 @@
 
 #include <petscsf.h>
 
+#include "distributed/collective_status.h"
 #include "distributed/petsc_session.h"
 
 namespace shellmaps {
@@ -55,9 +56,8 @@ Status number_partitioned_vertices(MPI_Comm comm, const std::vector<long long>& 
   }
   long long global_max = -1;
   MPI_Allreduce(&local_max, &global_max, 1, MPI_LONG_LONG, MPI_MAX, comm);
-  int bad = st.ok() ? 0 : 1, any_bad = 0;
-  MPI_Allreduce(&bad, &any_bad, 1, MPI_INT, MPI_MAX, comm);
-  if (any_bad) return st.ok() ? Status::Error(StatusCode::InvalidMesh, "another rank's piece has bad global ids") : st;
+  st = agree_across_ranks(comm, st);
+  if (!st.ok()) return st;
   if (global_max >= INT_MAX)
     return Status::Error(StatusCode::InvalidArgument, "global ids up to " + std::to_string(global_max) +
                                                           " exceed this PETSc build's 32-bit indices");

@@ -9,6 +9,7 @@
 
 #include "core/mesh_checks.h"
 #include "core/shell_generation.h"
+#include "distributed_shell.h"
 #include "field_data.h"
 #include "gather_pieces.h"
 #include "readers/trimesh_polydata.h"
@@ -59,6 +60,8 @@ void vtkShellGenerator::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "PreventIntersections: " << (this->PreventIntersections ? "on" : "off") << "\n";
   os << indent << "BarrierIterations: " << this->BarrierIterations << "\n";
   os << indent << "BarrierTolerance: " << this->BarrierTolerance << "\n";
+  os << indent << "Solver: " << (this->Solver == SOLVER_DISTRIBUTED ? "distributed" : "direct") << "\n";
+  os << indent << "MaxGatheredFaces: " << this->MaxGatheredFaces << "\n";
   os << indent << "LastErrorMessage: " << this->LastErrorMessage << "\n";
 }
 
@@ -84,6 +87,8 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
     return 0;
   };
   if (!grid_out || !surface_out) return fail("vtkShellGenerator needs a vtkPolyData input");
+  if (this->Solver == SOLVER_DISTRIBUTED && this->Method == POISSON)
+    return this->RequestDistributed(input, grid_out, surface_out);
   // 0. MPI: the solve is global, so the pieces are gathered and the shell is built on rank 0;
   // the other ranks output empty pieces (collective: before any early return).
   vtkSmartPointer<vtkPolyData> whole;
@@ -108,6 +113,12 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   for (const auto& w : warnings) vtkWarningMacro(<< w);
   if (!st.ok()) return fail(st.message);
   if (mesh.num_faces() == 0) return fail("the input has no triangles");
+  const bool gathered_for_distributed = this->Solver == SOLVER_DISTRIBUTED;  // methods other than poisson
+  if (gathered_for_distributed && static_cast<double>(mesh.num_faces()) * this->Layers > this->MaxGatheredFaces)
+    return fail("method " + std::string(method_label(this->Method)) + " is solved gathered on rank 0, and " +
+                std::to_string(mesh.num_faces()) + " faces x " + std::to_string(this->Layers) +
+                " layers exceed MaxGatheredFaces (" + std::to_string(this->MaxGatheredFaces) +
+                "): use Method poisson with Solver distributed");
   // 2. The preconditions of shell generation, naming the offending face, edge or vertex.
   st = shellmaps::validate_for_shell(mesh);
   if (!st.ok()) return fail(st.message);
@@ -165,6 +176,7 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   shellmaps::set_field_value(fd, "TimeSolve", result.time.solve);
   shellmaps::set_field_value(fd, "TimeTotal", result.time.total);
   shellmaps::set_field_value(fd, "HeightAbsolute", result.height);
+  if (gathered_for_distributed) shellmaps::set_field_text(fd, "Solver", "direct (gathered on rank 0)");
   if (options.method == shellmaps::OffsetMethod::Barrier) {
     shellmaps::set_field_value(fd, "BarrierIterations", result.iterations);
     shellmaps::set_field_value(fd, "EnergyStart", result.energy_start);
@@ -195,6 +207,37 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   top.F = mesh.F;
   top.UV = mesh.UV;
   surface_out->ShallowCopy(shellmaps::trimesh_to_polydata(top));
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+int vtkShellGenerator::RequestDistributed(vtkPolyData* input, vtkUnstructuredGrid* grid_out, vtkPolyData* surface_out) {
+  // Parameter checks first: they agree on every rank, so no rank is left in a collective call.
+  auto fail = [this](const std::string& message) {
+    this->LastErrorMessage = message;
+    vtkErrorMacro(<< message);
+    return 0;
+  };
+  if (!shellmaps::distributed_solver_available())
+    return fail("Solver 'distributed' is unavailable: this build has no PETSc (install petsc-dev and rebuild)");
+  if (this->PreventIntersections)
+    return fail("Solver 'distributed' does not prevent intersections yet (spec §5 runs on one rank): turn "
+                "PreventIntersections off, or use Solver 'direct'");
+  if (this->TextureSpace > TEXTURE_INTRINSIC)
+    return fail("Solver 'distributed' builds the intrinsic texture space only (TextureSpace auto or intrinsic)");
+  const std::string height_array = this->HeightArrayName == "None" ? std::string() : this->HeightArrayName;
+  if (!(this->Height > 0.0) && height_array.empty())
+    return fail("height must be > 0, got " + std::to_string(this->Height));
+  shellmaps::DistributedShellSettings settings;
+  settings.height = this->Height;
+  settings.height_is_fraction = this->HeightIsFraction;
+  settings.height_array = height_array;
+  settings.layers = this->Layers;
+  this->UpdateProgress(0.05);
+  shellmaps::DistributedShellFigures figures;
+  const shellmaps::Status st = shellmaps::distributed_shell(
+      input, vtkMultiProcessController::GetGlobalController(), settings, grid_out, surface_out, figures);
+  if (!st.ok()) return fail(st.message);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -85,6 +85,22 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   vtkGetMacro(PreventIntersections, bool);
   vtkBooleanMacro(PreventIntersections, bool);
 
+  // Where the Poisson system is solved: 0 direct (default: the pieces are gathered
+  // on rank 0 and CHOLMOD solves there, as described above), 1 distributed (each rank keeps
+  // its piece: point GlobalIds needed on more than one rank, triangles only; one global CG +
+  // algebraic multigrid solve by PETSc, filters/distributed_shell.h; each rank outputs the tets
+  // of its own faces with point and cell GlobalIds numbering the serial shell; field data
+  // Solver, SolverRanks, CGIterations, GhostValuesPerMatVec, GlobalBaseVertices/Faces).
+  // Distributed serves Method poisson with the intrinsic texture space and without
+  // PreventIntersections (refused otherwise, naming the setting); the other methods stay
+  // gathered on rank 0 (field data Solver "direct (gathered on rank 0)"), refused above
+  // MaxGatheredFaces base faces times layers. Unavailable (an error) in builds without PETSc.
+  enum SolverType { SOLVER_DIRECT = 0, SOLVER_DISTRIBUTED = 1 };
+  vtkSetClampMacro(Solver, int, 0, 1);
+  vtkGetMacro(Solver, int);
+  vtkSetClampMacro(MaxGatheredFaces, vtkIdType, 1, VTK_ID_MAX);
+  vtkGetMacro(MaxGatheredFaces, vtkIdType);
+
   // The message of the last failed RequestData ("" after a success).
   const char* GetLastErrorMessage() const { return this->LastErrorMessage.c_str(); }
 
@@ -97,6 +113,8 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  // Solver distributed, Method poisson: this rank's piece of the shell (collective).
+  int RequestDistributed(vtkPolyData* input, vtkUnstructuredGrid* grid_out, vtkPolyData* surface_out);
 
   int Method = BARRIER;
   double Height = 0.1;
@@ -107,6 +125,8 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   bool PreventIntersections = true;
   int BarrierIterations = 60;
   double BarrierTolerance = 3e-3;
+  int Solver = SOLVER_DIRECT;
+  vtkIdType MaxGatheredFaces = 4000000;  // about 20 GB for the barrier method on one node
   std::string LastErrorMessage;
 
  private:

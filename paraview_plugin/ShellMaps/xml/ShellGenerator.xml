@@ -68,6 +68,16 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="4"/>
         </Hints>
       </DoubleVectorProperty>
+      <IntVectorProperty name="Solver" command="SetSolver" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Direct on rank 0 (gather the pieces)"/>
+          <Entry value="1" text="Distributed (PETSc CG + multigrid over the ranks)"/>
+        </EnumerationDomain>
+        <Documentation>Where the Poisson system is solved in MPI runs. Direct: the pieces are gathered on rank 0 and solved there by a sparse Cholesky factorization; the other ranks output nothing. Distributed: each rank keeps its piece (apply Generate Global Ids before Redistribute DataSet; triangles only), the ranks solve one system by conjugate gradients with algebraic multigrid (PETSc), and each rank outputs the tets of its own faces, numbered by point and cell GlobalIds as in a serial run. Distributed serves the Poisson method with the intrinsic texture space and Prevent Intersections off; the other methods stay gathered on rank 0 (field data Solver says so) and are refused above Max Gathered Faces.</Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="MaxGatheredFaces" command="SetMaxGatheredFaces" number_of_elements="1" default_values="4000000" panel_visibility="advanced">
+        <Documentation>With Solver Distributed, methods that stay gathered on rank 0 refuse meshes of more base faces times layers than this.</Documentation>
+      </IdTypeVectorProperty>
       <IntVectorProperty name="Layers" command="SetLayers" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="1" max="16"/>
         <Documentation>Number k of stacked layers; the shell has 3 k F tets for F triangles.</Documentation>

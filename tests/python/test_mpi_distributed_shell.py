@@ -1,0 +1,76 @@
+"""Shell Generator with Solver distributed on 2 ranks (python/generate_distributed.py under
+`mpiexec -np 2 pvbatch --symmetric`) gives the serial direct shell: every point within 1e-8 h
+of the serial point of the same global id, the same tets (cell GlobalIds -> the serial tet's
+points, in order, each serial tet exactly once), the same reduced Tet Stretch figures, and
+both ranks hold part of it."""
+import json
+import math
+import os
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from paraview.simple import *  # noqa: F401,F403
+from paraview import servermanager
+import shellmaps_test_util as u
+
+here = os.path.dirname(os.path.abspath(__file__))
+script = os.path.join(os.environ["SHELLMAPS_SOURCE_DIR"], "python", "generate_distributed.py")
+scratch = u.scratch("mpi_distributed")
+mesh = os.path.join(scratch, "blob.off")
+out = os.path.join(scratch, "blob.pvtu")
+figures_path = os.path.join(scratch, "figures.json")
+for f in (mesh, out, figures_path):
+    if os.path.exists(f):
+        os.remove(f)
+subprocess.run([os.environ["SHELLMAP_EXE"], "make-mesh", "blob", "-o", mesh], check=True)
+env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "PRTE_"))}
+env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+cmd = [os.environ["SHELLMAPS_MPIEXEC"], "--allow-run-as-root", "--oversubscribe", "-np", "2",
+       os.environ["SHELLMAPS_PVBATCH"], "--symmetric", script, mesh, "-o", out, "--height-fraction", "0.05",
+       "--layers", "2", "--json", figures_path, "--plugin", os.environ["SHELLMAPS_PLUGIN"]]
+run = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=600)
+print(run.stdout[-4000:])
+u.check(run.returncode == 0, "mpiexec -np 2 pvbatch generate_distributed.py exits 0")
+with open(figures_path) as f:
+    mpi = json.load(f)
+u.check(mpi["SolverRanks"] == 2 and len(mpi["ranks"]) == 2, "the distributed solve ran on 2 ranks")
+u.check(all(r["tets"] > 0 for r in mpi["ranks"]), "every rank's piece is non-empty: %s" % [r["tets"] for r in mpi["ranks"]])
+
+u.load_plugin(globals())
+gen = ShellGenerator(Input=ShellMapsOFFMeshReader(FileName=mesh))
+gen.Method = 0
+gen.Solver = 0
+gen.PreventIntersections = 0
+gen.TextureSpace = 0
+gen.Height = 0.05
+gen.Layers = 2
+serial_stretch = servermanager.Fetch(TetStretch(Input=gen))
+serial = servermanager.Fetch(gen)
+h = u.field_value(serial, "HeightAbsolute")
+
+for name in u.GLOBAL_FIGURES:
+    if name in mpi:
+        u.check(math.isclose(mpi[name], u.field_value(serial_stretch, name), rel_tol=1e-9, abs_tol=1e-12),
+                "%s: distributed %.12g equals serial %.12g" % (name, mpi[name], u.field_value(serial_stretch, name)))
+
+dist = servermanager.Fetch(XMLPartitionedUnstructuredGridReader(FileName=out))
+pg = dist.GetPointData().GetGlobalIds()
+cg = dist.GetCellData().GetGlobalIds()
+u.check(pg is not None and cg is not None, "the .pvtu carries point and cell GlobalIds")
+worst = 0.0
+for p in range(dist.GetNumberOfPoints()):
+    a, b = dist.GetPoint(p), serial.GetPoint(int(pg.GetValue(p)))
+    worst = max(worst, math.sqrt(sum((a[c] - b[c]) ** 2 for c in range(3))))
+u.check(worst <= 1e-8 * h, "every point within 1e-8 h of the serial point of its global id (%.3g h)" % (worst / h))
+seen = set()
+same = True
+for t in range(dist.GetNumberOfCells()):
+    c = int(cg.GetValue(t))
+    seen.add(c)
+    mine = [int(pg.GetValue(dist.GetCell(t).GetPointId(j))) for j in range(4)]
+    theirs = [serial.GetCell(c).GetPointId(j) for j in range(4)]
+    same = same and mine == theirs
+u.check(same, "every tet has the serial tet's points, in order")
+u.check(len(seen) == dist.GetNumberOfCells() == serial.GetNumberOfCells(),
+        "each of the %d serial tets appears exactly once" % serial.GetNumberOfCells())
