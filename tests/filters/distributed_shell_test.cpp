@@ -1,0 +1,121 @@
+// Tests of filters/distributed_shell.h through vtkShellGenerator's Solver property, in one
+// process (the 2-rank runs are tests/python/test_mpi_distributed_shell.py and
+// tests/distributed/): the distributed solve equals the direct one, the output numbers the
+// serial shell, and the settings it does not serve are refused by name.
+#include "filters/distributed_shell.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/procedural_meshes.h"
+#include "readers/trimesh_polydata.h"
+#include "support/algorithm_recorder.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkShellGenerator.h"
+#include "vtkStringArray.h"
+#include "vtkUnstructuredGrid.h"
+
+namespace shellmaps {
+namespace {
+
+using test::Recorder;
+
+std::string field_text(vtkFieldData* fd, const char* name) {
+  auto* a = vtkStringArray::SafeDownCast(fd->GetAbstractArray(name));
+  return a && a->GetNumberOfValues() > 0 ? a->GetValue(0) : std::string();
+}
+
+vtkSmartPointer<vtkShellGenerator> poisson(const TriMesh& m, int solver, int layers) {
+  auto gen = vtkSmartPointer<vtkShellGenerator>::New();
+  gen->SetInputData(trimesh_to_polydata(m));
+  gen->SetMethod(vtkShellGenerator::POISSON);
+  gen->SetSolver(solver);
+  gen->SetPreventIntersections(false);
+  gen->SetHeight(0.05);
+  gen->SetLayers(layers);
+  return gen;
+}
+
+TEST(DistributedShell, OneProcessEqualsTheDirectSolve) {
+  if (!distributed_solver_available()) GTEST_SKIP() << "built without PETSc";
+  const TriMesh m = make_bumpy_sphere(3);
+  auto direct = poisson(m, vtkShellGenerator::SOLVER_DIRECT, 2);
+  auto dist = poisson(m, vtkShellGenerator::SOLVER_DISTRIBUTED, 2);
+  Recorder rd(direct), rs(dist);
+  direct->Update();
+  dist->Update();
+  ASSERT_TRUE(rd.errors.empty()) << rd.all();
+  ASSERT_TRUE(rs.errors.empty()) << rs.all();
+  vtkUnstructuredGrid* a = direct->GetOutput();
+  vtkUnstructuredGrid* b = dist->GetOutput();
+  EXPECT_EQ(field_text(b->GetFieldData(), "Solver"), "distributed");
+  ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+  ASSERT_EQ(a->GetNumberOfCells(), b->GetNumberOfCells());
+  vtkDataArray* pid = b->GetPointData()->GetGlobalIds();
+  vtkDataArray* cid = b->GetCellData()->GetGlobalIds();
+  ASSERT_TRUE(pid && cid);
+  const double h = b->GetFieldData()->GetArray("HeightAbsolute")->GetTuple1(0);
+  double worst = 0;
+  for (vtkIdType p = 0; p < b->GetNumberOfPoints(); ++p) {
+    const vtkIdType g = static_cast<vtkIdType>(pid->GetTuple1(p));
+    double x[3], y[3];
+    a->GetPoint(g, x);
+    b->GetPoint(p, y);
+    worst = std::max(worst, std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
+                                      (x[2] - y[2]) * (x[2] - y[2])));
+  }
+  EXPECT_LT(worst, 1e-8 * h);
+  for (vtkIdType t = 0; t < b->GetNumberOfCells(); ++t) {
+    const vtkIdType c = static_cast<vtkIdType>(cid->GetTuple1(t));
+    for (int j = 0; j < 4; ++j)
+      ASSERT_EQ(static_cast<vtkIdType>(pid->GetTuple1(b->GetCell(t)->GetPointId(j))), a->GetCell(c)->GetPointId(j))
+          << "tet " << t;
+  }
+}
+
+TEST(DistributedShell, RefusesWhatItDoesNotServeByName) {
+  const TriMesh m = make_icosphere(2);
+  auto gen = poisson(m, vtkShellGenerator::SOLVER_DISTRIBUTED, 1);
+  gen->SetPreventIntersections(true);
+  Recorder rec(gen);
+  gen->Update();
+  ASSERT_FALSE(rec.errors.empty());
+  const std::string msg = gen->GetLastErrorMessage();
+  if (distributed_solver_available()) {
+    EXPECT_NE(msg.find("PreventIntersections"), std::string::npos) << msg;
+    gen->SetPreventIntersections(false);
+    gen->SetTextureSpace(vtkShellGenerator::TEXTURE_LSCM);
+    gen->Update();
+    EXPECT_NE(std::string(gen->GetLastErrorMessage()).find("intrinsic texture space only"), std::string::npos);
+  } else {
+    EXPECT_NE(msg.find("unavailable"), std::string::npos) << msg;
+  }
+  EXPECT_EQ(gen->GetOutput()->GetNumberOfCells(), 0);
+}
+
+// Methods other than poisson stay gathered on rank 0, say so, and refuse meshes above the limit.
+TEST(DistributedShell, OtherMethodsStayGatheredAndSaySo) {
+  const TriMesh m = make_icosphere(2);
+  auto gen = poisson(m, vtkShellGenerator::SOLVER_DISTRIBUTED, 2);
+  gen->SetMethod(vtkShellGenerator::NORMAL);
+  Recorder rec(gen);
+  gen->Update();
+  ASSERT_TRUE(rec.errors.empty()) << rec.all();
+  EXPECT_EQ(field_text(gen->GetOutput()->GetFieldData(), "Solver"), "direct (gathered on rank 0)");
+  gen->SetMaxGatheredFaces(2 * m.num_faces() - 1);
+  gen->Update();
+  const std::string msg = gen->GetLastErrorMessage();
+  EXPECT_NE(msg.find(std::to_string(m.num_faces()) + " faces x 2 layers exceed MaxGatheredFaces"), std::string::npos)
+      << msg;
+}
+
+}  // namespace
+}  // namespace shellmaps
