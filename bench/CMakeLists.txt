@@ -8,3 +8,11 @@ foreach(src IN LISTS bench_sources)
   target_link_libraries(${n} PRIVATE shellmaps_core shellmaps_analysis ShellMaps::Readers
     SuiteSparse::CHOLMOD SuiteSparse::SPQR VTK::CommonCore shellmaps_build_flags)
 endforeach()
+# bench_distributed (PETSc over MPI) only when the distributed solve is built.
+if(TARGET bench_distributed)
+  if(SHELLMAPS_HAVE_PETSC)
+    target_link_libraries(bench_distributed PRIVATE shellmaps_distributed)
+  else()
+    set_target_properties(bench_distributed PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
+endif()

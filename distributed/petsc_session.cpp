@@ -26,6 +26,13 @@ Status ensure_petsc() {
   return Status::Success();
 }
 
+void finish_petsc() {
+  PetscBool running = PETSC_FALSE, finalized = PETSC_FALSE;
+  PetscInitialized(&running);
+  PetscFinalized(&finalized);
+  if (running && !finalized) PetscFinalize();
+}
+
 Status petsc_error(int code, const char* call) {
   const char* text = nullptr;
   PetscErrorMessage(static_cast<PetscErrorCode>(code), &text, nullptr);

@@ -10,6 +10,10 @@ namespace shellmaps {
 // than printed with tracebacks). Fails (NumericalFailure) when PETSc cannot start.
 Status ensure_petsc();
 
+// Ends PETSc if it runs (for programs that own MPI and finalize it afterwards: benchmarks,
+// tests); prints PETSc's -log_view report when PETSC_OPTIONS asks for it.
+void finish_petsc();
+
 // A PETSc error code as a Status naming the call that failed (NumericalFailure).
 Status petsc_error(int code, const char* call);
 

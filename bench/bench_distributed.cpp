@@ -1,0 +1,127 @@
+// Benchmark of the distributed Poisson solve (distributed/, PETSc CG + GAMG) against the
+// serial direct solve (CHOLMOD), h = 10% of the bounding-box diagonal, one layer by default.
+// Rank 0 first runs the serial solve (the baseline, in this process; the other ranks wait),
+// then all ranks run the distributed solve on slab pieces of the mesh (each rank drops the
+// whole mesh before it starts). Per phase and rank: time, CG iterations, peak memory
+// (VmHWM, reset through /proc/self/clear_refs before each phase), ghost values per
+// matrix-vector product; the ratios distributed / serial of rank 0's time and of the largest
+// rank's peak. Not a test: prints figures only. PETSC_OPTIONS=-log_view adds PETSc's
+// message counts and lengths (communication volume) per stage.
+//
+// usage: mpiexec -np N bench_distributed [mesh] [loop_levels (default 0)] [layers (default 1)] [--no-serial]
+#include <mpi.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "core/loop_subdivision.h"
+#include "core/poisson_offset.h"
+#include "core/procedural_meshes.h"
+#include "distributed/distributed_poisson.h"
+#include "distributed/mesh_partition.h"
+#include "distributed/petsc_session.h"
+#include "readers/read_mesh.h"
+
+using namespace shellmaps;
+
+namespace {
+
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+void reset_peak() {
+  std::ofstream f("/proc/self/clear_refs");
+  f << "5";
+}
+
+double peak_mb() {  // VmHWM
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return -1;
+}
+
+double diagonal(const TriMesh& m) { return (m.V.colwise().maxCoeff() - m.V.colwise().minCoeff()).norm(); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  std::vector<std::string> pos;
+  bool serial = true;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--no-serial")) serial = false;
+    else pos.push_back(argv[i]);
+  }
+  const std::string path = pos.size() > 0 ? pos[0] : std::string(SHELLMAPS_SHARED_MESHES) + "/bunny_closed_30k.obj";
+  const int levels = pos.size() > 1 ? std::stoi(pos[1]) : 0;
+  const int k = pos.size() > 2 ? std::stoi(pos[2]) : 1;
+
+  TriMesh mesh;
+  if (!read_mesh(path, mesh).ok()) {
+    if (rank == 0) std::fprintf(stderr, "bench_distributed: cannot read %s, using a bumpy sphere\n", path.c_str());
+    mesh = make_bumpy_sphere(6);
+  }
+  mesh.UV.resize(0, 6);
+  if (levels > 0) mesh = loop_subdivide(mesh, levels);
+  const double h = 0.1 * diagonal(mesh);
+  if (rank == 0)
+    std::printf("%s, Loop x%d: %d vertices, %d faces, k = %d, %d rank(s) (shared machine: times are noisy)\n",
+                path.c_str(), levels, mesh.num_vertices(), mesh.num_faces(), k, ranks);
+
+  double serial_total = 0, serial_peak = 0;
+  if (serial && rank == 0) {
+    reset_peak();
+    const double base = peak_mb();
+    const PoissonOffsetResult r = poisson_offset(mesh, Eigen::VectorXd::Constant(mesh.num_vertices(), h), k);
+    serial_total = r.time.assemble + r.time.factor + r.time.solve;
+    serial_peak = peak_mb();
+    std::printf("serial direct (CHOLMOD): assemble %.2fs factor %.2fs solve %.2fs total %.2fs, peak %.0f MB (%.0f MB "
+                "before), factor nnz %.3g%s\n",
+                r.time.assemble, r.time.factor, r.time.solve, serial_total, serial_peak, base, r.factor_nonzeros,
+                r.status.ok() ? "" : (" FAILED: " + r.status.message).c_str());
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+
+  MeshPiece piece = extract_piece(mesh, slab_partition(mesh, ranks), rank);
+  mesh = TriMesh{};
+  reset_peak();
+  const double base = peak_mb();
+  const double t0 = now();
+  const DistributedPoissonResult r = distributed_poisson_offset(
+      MPI_COMM_WORLD, piece.mesh, piece.global_ids, Eigen::VectorXd::Constant(piece.mesh.num_vertices(), h), k);
+  const double total = now() - t0;
+  const double peak = peak_mb();
+  double row[10] = {r.seconds_number + r.seconds_assemble, r.seconds_setup, r.seconds_solve, total, peak, base,
+                    static_cast<double>(r.owned_unknowns), static_cast<double>(r.ghost_values),
+                    static_cast<double>(piece.mesh.num_faces()), r.status.ok() ? 1.0 : 0.0};
+  std::vector<double> all(static_cast<size_t>(10) * ranks);
+  MPI_Gather(row, 10, MPI_DOUBLE, all.data(), 10, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  if (rank == 0) {
+    std::printf("distributed (PETSc CG + GAMG): %lld unknowns, CG iterations x %d y %d z %d, ghost values per matvec "
+                "%lld (%.1f kB over all ranks)%s\n",
+                r.unknowns, r.iterations[0], r.iterations[1], r.iterations[2], r.ghost_values_all_ranks,
+                8.0 * r.ghost_values_all_ranks / 1024.0, r.status.ok() ? "" : (" FAILED: " + r.status.message).c_str());
+    double largest = 0;
+    for (int q = 0; q < ranks; ++q) {
+      const double* v = &all[static_cast<size_t>(10) * q];
+      largest = std::max(largest, v[4]);
+      std::printf("  rank %d: %.0f faces, %.0f rows, %.0f ghosts; assemble %.2fs setup %.2fs solve %.2fs total %.2fs, "
+                  "peak %.0f MB (%.0f MB before)\n",
+                  q, v[8], v[6], v[7], v[0], v[1], v[2], v[3], v[4], v[5]);
+    }
+    if (serial)
+      std::printf("ratios distributed / serial: rank 0 time %.2f, largest rank's peak %.2f (%.0f / %.0f MB)\n",
+                  total / serial_total, largest / serial_peak, largest, serial_peak);
+  }
+  finish_petsc();
+  MPI_Finalize();
+  return 0;
+}
