@@ -33,6 +33,7 @@ Status distributed_shell(vtkPolyData*, vtkMultiProcessController*, const Distrib
 #include "core/texture_space.h"
 #include "distributed/collective_status.h"
 #include "distributed/distributed_poisson.h"
+#include "distributed/distributed_validity.h"
 #include "distributed/petsc_session.h"
 #include "field_data.h"
 #include "readers/trimesh_polydata.h"
@@ -210,8 +211,14 @@ Status distributed_shell(vtkPolyData* input, vtkMultiProcessController* controll
   s.texture_corners = std::move(tc.corners);
   s.texture_orientation = std::move(tc.orientation);
   vtkSmartPointer<vtkUnstructuredGrid> grid = shell_to_grid(s, {"poisson", "intrinsic"});
+  std::vector<long long> face_gid(static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f) face_gid[f] = piece.face_gid[f] >= 0 ? piece.face_gid[f] : first_face + f;
 
-  // 5. The whole shell's numbering: point (l, g) is l N + g, tet j of prism (f, l) is 3 (l F + f) + j.
+  // 5. Validity across the ranks (spec §5; prisms near other pieces exchanged), reduced.
+  const DistributedValidity valid = distributed_shell_validity(comm, s, piece.mesh.F, piece.point_gid, face_gid, F);
+  if (!valid.status.ok()) return valid.status;
+
+  // 6. The whole shell's numbering: point (l, g) is l N + g, tet j of prism (f, l) is 3 (l F + f) + j.
   vtkNew<vtkIdTypeArray> pid, cid;
   pid->SetName("GlobalIds");
   pid->SetNumberOfTuples(grid->GetNumberOfPoints());
@@ -221,8 +228,7 @@ Status distributed_shell(vtkPolyData* input, vtkMultiProcessController* controll
   cid->SetNumberOfTuples(grid->GetNumberOfCells());
   for (vtkIdType t = 0; t < grid->GetNumberOfCells(); ++t) {
     const int f = s.prism_id[t], l = s.layer[t];
-    const long long fg = piece.face_gid[f] >= 0 ? piece.face_gid[f] : first_face + f;
-    cid->SetValue(t, 3 * (l * F + fg) + t % 3);
+    cid->SetValue(t, 3 * (l * F + face_gid[f]) + t % 3);
   }
   grid->GetPointData()->SetGlobalIds(pid);
   grid->GetCellData()->SetGlobalIds(cid);
@@ -239,6 +245,13 @@ Status distributed_shell(vtkPolyData* input, vtkMultiProcessController* controll
   figures.seconds_total = seconds_since(t_start);
   set_field_value(fd, "TimeTotal", figures.seconds_total);
   set_field_value(fd, "HeightAbsolute", height);
+  set_field_count(fd, "OffsetSelfIntersections", valid.offset_self_intersections);
+  set_field_count(fd, "OffsetBaseIntersections", valid.offset_base_intersections);
+  set_field_count(fd, "InvertedTets", valid.inverted);
+  set_field_count(fd, "DegenerateFaces", valid.degenerate);
+  set_field_count(fd, "CrossRankPairs", valid.cross_rank_pairs);
+  set_field_flag(fd, "Valid", valid.valid());
+  set_field_value(fd, "DetectionSeconds", valid.seconds);
   grid_out->ShallowCopy(grid);
 
   TriMesh top;

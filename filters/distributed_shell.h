@@ -37,8 +37,11 @@ bool distributed_solver_available();
 // Fills this rank's grid (the output contract of filters/shell_array_names.h over the piece's
 // own faces: BaseVertices / BaseFaces are the piece's, point GlobalIds l N + g and cell
 // GlobalIds 3 (l F + f) + j number the whole shell as a serial run does) and its offset
-// surface. Needs triangles and, on more than one rank, point global ids. On failure every
-// rank returns an error and writes nothing.
+// surface, and field data reduced over the ranks: the exact validity of the whole shell
+// (distributed/distributed_validity.h: OffsetSelfIntersections, OffsetBaseIntersections,
+// InvertedTets, DegenerateFaces, Valid, CrossRankPairs) and the solve's figures. Needs
+// triangles and, on more than one rank, point global ids. On failure every rank returns an
+// error and writes nothing.
 Status distributed_shell(vtkPolyData* piece, vtkMultiProcessController* controller,
                          const DistributedShellSettings& settings, vtkUnstructuredGrid* grid_out,
                          vtkPolyData* surface_out, DistributedShellFigures& figures);

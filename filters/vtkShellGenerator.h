@@ -90,7 +90,9 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   // its piece: point GlobalIds needed on more than one rank, triangles only; one global CG +
   // algebraic multigrid solve by PETSc, filters/distributed_shell.h; each rank outputs the tets
   // of its own faces with point and cell GlobalIds numbering the serial shell; field data
-  // Solver, SolverRanks, CGIterations, GhostValuesPerMatVec, GlobalBaseVertices/Faces).
+  // Solver, SolverRanks, CGIterations, GhostValuesPerMatVec, GlobalBaseVertices/Faces, and the
+  // exact validity of the whole shell across ranks: OffsetSelfIntersections, OffsetBaseIntersections,
+  // InvertedTets, DegenerateFaces, Valid, CrossRankPairs).
   // Distributed serves Method poisson with the intrinsic texture space and without
   // PreventIntersections (refused otherwise, naming the setting); the other methods stay
   // gathered on rank 0 (field data Solver "direct (gathered on rank 0)"), refused above

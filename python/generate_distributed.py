@@ -7,9 +7,10 @@ usage: mpiexec -np N pvbatch --symmetric python/generate_distributed.py MESH -o 
 Pipeline on every rank: read -> Triangulate -> Generate Global Ids -> Redistribute DataSet ->
 Extract Surface -> Shell Generator (poisson, distributed) -> Tet Stretch (figures reduced over
 the ranks) -> the rank's piece of OUT.pvtu. Points and tets carry GlobalIds numbering the serial
-shell. Rank 0 prints the figures (and writes them to --json): stretch, inverted tets, CG
-iterations, times, and per rank its tets and peak memory. Validity across ranks (intersections
-between triangles of different ranks) is not checked here; Prevent Intersections is off."""
+shell. Rank 0 prints the figures (and writes them to --json): stretch, inverted tets, the exact
+validity of the whole shell across ranks (offset self- and base intersections, also between
+triangles of different ranks), CG iterations, times, and per rank its tets and peak memory.
+Prevent Intersections is off: the heights are not lowered where the check finds a problem."""
 import argparse
 import json
 import os
@@ -80,7 +81,8 @@ def main():
     out = {name: field(shell, name) for name in FIGURES}
     out.update({name: field(shell, name) for name in
                 ["SolverRanks", "CGIterations", "GhostValuesPerMatVec", "GlobalBaseVertices", "GlobalBaseFaces",
-                 "HeightAbsolute"]})
+                 "HeightAbsolute", "OffsetSelfIntersections", "OffsetBaseIntersections", "InvertedTets",
+                 "DegenerateFaces", "Valid", "CrossRankPairs", "DetectionSeconds"]})
     out["ranks"] = ranks
     print(json.dumps(out, indent=1))
     if args.json:

@@ -2,7 +2,7 @@
 `mpiexec -np 2 pvbatch --symmetric`) gives the serial direct shell: every point within 1e-8 h
 of the serial point of the same global id, the same tets (cell GlobalIds -> the serial tet's
 points, in order, each serial tet exactly once), the same reduced Tet Stretch figures, and
-both ranks hold part of it."""
+both ranks hold part of it; its validity checked across the ranks equals Shell Validity's."""
 import json
 import math
 import os
@@ -53,6 +53,11 @@ for name in u.GLOBAL_FIGURES:
     if name in mpi:
         u.check(math.isclose(mpi[name], u.field_value(serial_stretch, name), rel_tol=1e-9, abs_tol=1e-12),
                 "%s: distributed %.12g equals serial %.12g" % (name, mpi[name], u.field_value(serial_stretch, name)))
+
+validity = servermanager.Fetch(ShellValidity(Input=gen))
+for name in ["OffsetSelfIntersections", "OffsetBaseIntersections", "InvertedTets", "DegenerateFaces"]:
+    u.check(mpi[name] == u.field_value(validity, name),
+            "%s across ranks: %d equals serial %d" % (name, mpi[name], u.field_value(validity, name)))
 
 dist = servermanager.Fetch(XMLPartitionedUnstructuredGridReader(FileName=out))
 pg = dist.GetPointData().GetGlobalIds()
