@@ -1,6 +1,7 @@
 # pvpython / pvbatch tests of the plugin: every test_*.py here is one CTest test.
 #   test_render_*.py run under scripts/with-xvfb (a real X display; no EGL or OSMesa build here),
-#   test_mpi_*.py start `mpiexec -np 2 pvbatch` themselves and compare with a serial run,
+#   test_mpi_*.py start `mpiexec -np 2 pvbatch` themselves and compare with a serial run
+#   (test_mpi_distributed_*.py only in builds with PETSc),
 #   the others run in pvpython with offscreen rendering.
 find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
 find_program(PVBATCH_EXECUTABLE pvbatch REQUIRED)
@@ -17,6 +18,9 @@ foreach(t IN LISTS py_tests)
     set(cmd bash "${PROJECT_SOURCE_DIR}/scripts/with-xvfb" ${PVPYTHON_EXECUTABLE} "${t}")
   elseif(n MATCHES "^test_mpi_" AND NOT MPIEXEC_PROGRAM)
     message(STATUS "mpiexec not found: ${n} not registered")
+    continue()
+  elseif(n MATCHES "^test_mpi_distributed" AND NOT SHELLMAPS_HAVE_PETSC)
+    message(STATUS "built without PETSc: ${n} not registered")
     continue()
   else()
     set(cmd ${PVPYTHON_EXECUTABLE} --force-offscreen-rendering "${t}")
