@@ -21,26 +21,16 @@
 #include "core/sparse_cholesky.h"
 #include "core/tet_laplacian.h"
 #include "readers/read_mesh.h"
+#include "peak_memory.h"
 
 using namespace shellmaps;
+using shellmaps::bench::peak_mb;
+using shellmaps::bench::reset_peak;
 
 namespace {
 
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-void reset_peak() {
-  std::ofstream f("/proc/self/clear_refs");
-  f << "5";
-}
-
-double peak_mb() {  // VmHWM
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  return -1;
 }
 
 // Process CPU seconds (all threads): on a loaded machine a better estimate of the

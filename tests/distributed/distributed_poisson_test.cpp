@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include "mpi_ranks.h"
+
 #include "core/mesh_checks.h"
 #include "core/poisson_offset.h"
 #include "core/procedural_meshes.h"
@@ -18,16 +20,8 @@
 namespace shellmaps {
 namespace {
 
-int comm_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-int comm_size() {
-  int s = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &s);
-  return s;
-}
+using test::comm_rank;
+using test::comm_size;
 
 double bbox_diagonal(const TriMesh& m) { return (m.V.colwise().maxCoeff() - m.V.colwise().minCoeff()).norm(); }
 

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include "mpi_ranks.h"
+
 #include "core/prism_split.h"
 #include "core/procedural_meshes.h"
 #include "core/shell_generation.h"
@@ -14,16 +16,8 @@
 namespace shellmaps {
 namespace {
 
-int comm_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-int comm_size() {
-  int s = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &s);
-  return s;
-}
+using test::comm_rank;
+using test::comm_size;
 
 // This rank's part of a serial shell, laid out as the distributed generator lays out its
 // output (vertices in ascending global id, the piece's own prisms).
@@ -91,7 +85,9 @@ TEST(DistributedValidity, AValidShellHasNoFindingsOnAnyRank) {
   const DistributedValidity d = validity_of_part(mesh, whole, slab_partition(mesh, comm_size()));
   ASSERT_TRUE(d.status.ok()) << d.status.message;
   EXPECT_TRUE(d.valid());
-  if (comm_size() > 1) EXPECT_GT(d.prisms_sent, 0);
+  if (comm_size() > 1) {
+    EXPECT_GT(d.prisms_sent, 0);
+  }
 }
 
 }  // namespace

@@ -6,19 +6,13 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include "mpi_ranks.h"
+
 namespace shellmaps {
 namespace {
 
-int comm_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-int comm_size() {
-  int s = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &s);
-  return s;
-}
+using test::comm_rank;
+using test::comm_size;
 
 // Rank r holds the global ids [10 r, 10 r + 15) in descending order (its last 5 shared with
 // rank r + 1), and every third id of a gap-free range otherwise: ownership goes to the lowest

@@ -1,5 +1,6 @@
 """Helpers shared by the pvpython/pvbatch tests: plugin loading and array access."""
 import os
+import subprocess
 import sys
 
 from paraview import servermanager
@@ -41,3 +42,15 @@ def scratch(name):
     d = os.path.join(root, name)
     os.makedirs(d, exist_ok=True)
     return d
+
+
+def run_mpi(args, ranks=2):
+    """Runs `mpiexec -np ranks ARGS` from pvpython and prints the end of its output. pvpython is
+    an MPI singleton itself: its OMPI_/PMIX_ variables are dropped, or the child mpiexec takes
+    itself for a nested launch and fails."""
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "PRTE_"))}
+    env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    cmd = [os.environ["SHELLMAPS_MPIEXEC"], "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + list(args)
+    run = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=600)
+    print(run.stdout[-4000:])
+    return run

@@ -14,7 +14,6 @@ from paraview.simple import *  # noqa: F401,F403
 from paraview import servermanager
 import shellmaps_test_util as u
 
-here = os.path.dirname(os.path.abspath(__file__))
 script = os.path.join(os.environ["SHELLMAPS_SOURCE_DIR"], "python", "generate_distributed.py")
 scratch = u.scratch("mpi_distributed")
 mesh = os.path.join(scratch, "blob.off")
@@ -24,13 +23,8 @@ for f in (mesh, out, figures_path):
     if os.path.exists(f):
         os.remove(f)
 subprocess.run([os.environ["SHELLMAP_EXE"], "make-mesh", "blob", "-o", mesh], check=True)
-env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "PRTE_"))}
-env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-cmd = [os.environ["SHELLMAPS_MPIEXEC"], "--allow-run-as-root", "--oversubscribe", "-np", "2",
-       os.environ["SHELLMAPS_PVBATCH"], "--symmetric", script, mesh, "-o", out, "--height-fraction", "0.05",
-       "--layers", "2", "--json", figures_path, "--plugin", os.environ["SHELLMAPS_PLUGIN"]]
-run = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=600)
-print(run.stdout[-4000:])
+run = u.run_mpi([os.environ["SHELLMAPS_PVBATCH"], "--symmetric", script, mesh, "-o", out, "--height-fraction", "0.05",
+                 "--layers", "2", "--json", figures_path, "--plugin", os.environ["SHELLMAPS_PLUGIN"]])
 u.check(run.returncode == 0, "mpiexec -np 2 pvbatch generate_distributed.py exits 0")
 with open(figures_path) as f:
     mpi = json.load(f)

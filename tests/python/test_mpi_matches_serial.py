@@ -20,14 +20,7 @@ for f in (mesh, result):
     if os.path.exists(f):
         os.remove(f)
 subprocess.run([os.environ["SHELLMAP_EXE"], "make-mesh", "blob", "-o", mesh], check=True)
-# pvpython is an MPI singleton itself: drop its OMPI_/PMIX_ variables, or the child
-# mpiexec takes itself for a nested launch and fails.
-env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "PRTE_"))}
-env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-cmd = [os.environ["SHELLMAPS_MPIEXEC"], "--allow-run-as-root", "--oversubscribe", "-np", "2",
-       os.environ["SHELLMAPS_PVBATCH"], os.path.join(here, "mpi_case.py"), mesh, result]
-run = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=600)
-print(run.stdout[-4000:])
+run = u.run_mpi([os.environ["SHELLMAPS_PVBATCH"], os.path.join(here, "mpi_case.py"), mesh, result])
 u.check(run.returncode == 0, "mpiexec -np 2 pvbatch exits 0")
 with open(result) as f:
     mpi = json.load(f)
