@@ -54,6 +54,7 @@ if(SHELLMAPS_HAVE_PETSC)
     add_test(NAME distributed.np${np} COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np ${np}
       $<TARGET_FILE:distributed_tests>)
     set_tests_properties(distributed.np${np} PROPERTIES TIMEOUT 600
-      ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;SHELLMAPS_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp")
+      # OpenMPI and PETSc keep allocations until exit: no leak check under ASan (scripts/sanitize).
+      ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;SHELLMAPS_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp;ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endforeach()
 endif()
