@@ -16,13 +16,17 @@ int find(std::vector<int>& parent, int a) {
 
 }  // namespace
 
-Eigen::VectorXi texture_charts(const Shell& s) {
+Eigen::Vector2d BaseFaceUVs::uv_of(int f, int v) const {
+  for (int q = 0; q < 3; ++q)
+    if (verts[f][q] == v) return uv[f][q];
+  return Eigen::Vector2d::Zero();
+}
+
+BaseFaceUVs base_face_uvs(const Shell& s) {
   const int F = s.base_faces, n = s.base_vertices;
-  if (s.texture_corners.rows() != s.num_tets() || F == 0 || s.num_tets() < 3 * F) return Eigen::VectorXi();
-  // Per base face: its three base vertices and their (u, v), from the layer-0 prism's tets
-  // (tet 3 f + j, spec §2), whose corners with point id < n are the base vertices.
-  std::vector<std::array<int, 3>> verts(F);
-  std::vector<std::array<std::pair<double, double>, 3>> uv(F);
+  BaseFaceUVs b;
+  b.verts.resize(F);
+  b.uv.resize(F);
   for (int f = 0; f < F; ++f) {
     int m = 0;
     for (int j = 0; j < 3 && m < 3; ++j)
@@ -30,19 +34,22 @@ Eigen::VectorXi texture_charts(const Shell& s) {
         const int t = 3 * f + j, p = s.T(t, c);
         if (p >= n) continue;
         bool known = false;
-        for (int q = 0; q < m; ++q) known = known || verts[f][q] == p;
+        for (int q = 0; q < m; ++q) known = known || b.verts[f][q] == p;
         if (known) continue;
-        verts[f][m] = p;
-        uv[f][m] = {s.texture_corners(t, 3 * c), s.texture_corners(t, 3 * c + 1)};
+        b.verts[f][m] = p;
+        b.uv[f][m] = Eigen::Vector2d(s.texture_corners(t, 3 * c), s.texture_corners(t, 3 * c + 1));
         ++m;
       }
-    for (; m < 3; ++m) verts[f][m] = -1 - m;  // a malformed prism: no edge will match
+    for (; m < 3; ++m) b.verts[f][m] = -1 - m;  // a malformed prism: no edge will match
   }
-  auto uv_of = [&](int f, int v) {
-    for (int q = 0; q < 3; ++q)
-      if (verts[f][q] == v) return uv[f][q];
-    return std::pair<double, double>(0, 0);
-  };
+  return b;
+}
+
+Eigen::VectorXi texture_charts(const Shell& s) {
+  const int F = s.base_faces;
+  if (s.texture_corners.rows() != s.num_tets() || F == 0 || s.num_tets() < 3 * F) return Eigen::VectorXi();
+  const BaseFaceUVs fuv = base_face_uvs(s);
+  const auto& verts = fuv.verts;
   // Faces around each base edge; an edge joins its two faces when both corners agree.
   std::map<std::pair<int, int>, std::vector<int>> edge_faces;
   for (int f = 0; f < F; ++f)
@@ -55,7 +62,7 @@ Eigen::VectorXi texture_charts(const Shell& s) {
   for (const auto& [edge, faces] : edge_faces) {
     if (faces.size() != 2) continue;
     const int f = faces[0], g = faces[1];
-    if (uv_of(f, edge.first) == uv_of(g, edge.first) && uv_of(f, edge.second) == uv_of(g, edge.second)) {
+    if (fuv.uv_of(f, edge.first) == fuv.uv_of(g, edge.first) && fuv.uv_of(f, edge.second) == fuv.uv_of(g, edge.second)) {
       const int rf = find(parent, f), rg = find(parent, g);
       if (rf != rg) parent[std::max(rf, rg)] = std::min(rf, rg);
     }

@@ -138,10 +138,12 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   }
   if (this->TextureSpace == TEXTURE_UV && !mesh.has_uv())
     return fail("texture space 'uv' needs per-corner UVs (cell array CornerUV or point texture coordinates)");
+  // Auto: the mesh's UVs when it has them, else the stretch-driven atlas, so the shell always
+  // has a shared texture domain to map tiles over; intrinsic only when asked for.
   const bool uv = this->TextureSpace == TEXTURE_UV || (this->TextureSpace == TEXTURE_AUTO && mesh.has_uv());
-  options.texture = uv ? shellmaps::TextureSpaceKind::UV : shellmaps::TextureSpaceKind::Intrinsic;
+  options.texture = uv ? shellmaps::TextureSpaceKind::UV : shellmaps::TextureSpaceKind::Atlas;
+  if (this->TextureSpace == TEXTURE_INTRINSIC) options.texture = shellmaps::TextureSpaceKind::Intrinsic;
   if (this->TextureSpace == TEXTURE_LSCM) options.texture = shellmaps::TextureSpaceKind::LSCM;
-  if (this->TextureSpace == TEXTURE_ATLAS) options.texture = shellmaps::TextureSpaceKind::Atlas;
   this->UpdateProgress(0.05);
   if (this->CheckAbort()) return 1;
 

@@ -58,7 +58,7 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   vtkSetClampMacro(Layers, int, 1, 1024);
   vtkGetMacro(Layers, int);
 
-  // Texture space: -1 auto (uv when the input has UVs, else intrinsic; default),
+  // Texture space: -1 auto (uv when the input has UVs, else atlas; default),
   // 0 intrinsic (detached right prisms), 1 uv (fails when the input has none), 2 lscm (a
   // least-squares conformal chart computed from the geometry, core/lscm.h; disk-shaped inputs only),
   // 3 atlas (a multi-chart texture atlas computed from the geometry, core/texture_atlas.h; any mesh).

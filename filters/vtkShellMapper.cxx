@@ -1,13 +1,18 @@
 // vtkShellMapper: a thin adapter from VTK data to core/shell_map.h and core/geometric_texture.h.
 #include "vtkShellMapper.h"
 
+#include <Eigen/LU>
+
 #include <string>
 #include <vector>
 
 #include "field_data.h"
 #include "core/geometric_texture.h"
+#include "core/seam_mapping.h"
+#include "core/seam_transitions.h"
 #include "core/shell_map.h"
 #include "core/texture_charts.h"
+#include "core/tile_fit.h"
 #include "shell_grid.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -65,6 +70,20 @@ void add_mapping_arrays(vtkPointData* pd, const shellmaps::MappedPoints& m) {
   pd->AddArray(tet);
 }
 
+// True when every tet of the shell is inverted against its texture tet (det J <= 0, spec §6).
+bool inverted_shell(const shellmaps::Shell& s) {
+  for (int t = 0; t < s.num_tets(); ++t) {
+    Eigen::Matrix3d P, Q;
+    for (int k = 0; k < 3; ++k) {
+      P.col(k) = (s.texture_corners.block<1, 3>(t, 3 * (k + 1)) - s.texture_corners.block<1, 3>(t, 0)).transpose();
+      Q.col(k) = (s.X.row(s.T(t, k + 1)) - s.X.row(s.T(t, 0))).transpose();
+    }
+    const int sign = s.texture_orientation.size() == s.num_tets() ? s.texture_orientation[t] : 1;
+    if (Q.determinant() * P.determinant() * sign > 0) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 vtkShellMapper::vtkShellMapper() { this->SetNumberOfInputPorts(2); }
@@ -74,6 +93,8 @@ void vtkShellMapper::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "TileSize: " << this->TileSize << "\n";
   os << indent << "EdgeTolerance: " << this->EdgeTolerance << "\n";
   os << indent << "SubdivideEdges: " << (this->SubdivideEdges ? "on" : "off") << "\n";
+  os << indent << "Fit: " << shellmaps::to_string(static_cast<shellmaps::TileFit>(this->Fit)) << "\n";
+  os << indent << "CrossSeams: " << (this->CrossSeams ? "on" : "off") << "\n";
   os << indent << "Inverse: " << (this->Inverse ? "on" : "off") << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "LastErrorMessage: " << this->LastErrorMessage << "\n";
@@ -125,9 +146,13 @@ int vtkShellMapper::RequestData(vtkInformation*, vtkInformationVector** inputVec
   if (!grid) return fail("input 0 must be the shell grid (vtkUnstructuredGrid)");
   if (!geometry || !output) return fail("input 1 must be a vtkPolyData or a vtkUnstructuredGrid");
   shellmaps::Shell shell;
-  shellmaps::Status st = shellmaps::grid_to_shell(grid, shell);
+  shellmaps::ShellGridLabels labels;
+  shellmaps::Status st = shellmaps::grid_to_shell(grid, shell, &labels);
   if (!st.ok()) return fail("input 0 is not a shell grid: " + st.message);
   if (shell.num_tets() == 0) return fail("input 0 is not a shell grid: it has no tets");
+  if (!this->Inverse && labels.texture_space == "intrinsic")
+    return fail("input 0: the shell's texture space is intrinsic (every prism its own detached copy, no shared "
+                "texture domain to lay a tile over): regenerate it with --texture uv or atlas (TextureSpace UV or Atlas)");
   // 2. Index the shell.
   shellmaps::ShellMap map;
   st = map.build(shell, !this->Inverse, this->Inverse);
@@ -144,6 +169,11 @@ int vtkShellMapper::RequestData(vtkInformation*, vtkInformationVector** inputVec
     const shellmaps::MappedPoints m = map.to_texture(points_of(geometry), progress, this->NumberOfThreads);
     if (m.aborted) return 1;
     if (!m.status.ok()) return fail(m.status.message);
+    if (m.tet.size() > 0 && m.outside == m.tet.size())
+      return fail("input 1: none of its " + std::to_string(m.tet.size()) +
+                  " points lies in the shell (the inverse map takes points in shell space, the shell's world "
+                  "coordinates" + std::string(inverted_shell(shell) ? "; and every tet of the shell is inverted" : "") +
+                  ")");
     output->ShallowCopy(geometry);
     output->SetPoints(to_points(m.points));
     add_mapping_arrays(output->GetPointData(), m);
@@ -196,18 +226,45 @@ int vtkShellMapper::RequestData(vtkInformation*, vtkInformationVector** inputVec
   if (this->SubdivideEdges && F.rows() > 0)
     opts.edge_tolerance = this->EdgeTolerance > 0 ? this->EdgeTolerance
                                                   : shellmaps::median_texture_edge(shell.texture_corners);
-  const shellmaps::GeometricTexture g = shellmaps::tile_geometric_texture(points_of(source), F, opts);
+  const shellmaps::MatrixX3d tile =
+      shellmaps::fit_tile(points_of(source), static_cast<shellmaps::TileFit>(this->Fit));
+  const shellmaps::GeometricTexture g = shellmaps::tile_geometric_texture(tile, F, opts);
   if (!g.status.ok()) return fail("input 1: " + g.status.message);
   this->UpdateProgress(0.4);
   if (this->CheckAbort()) return 1;
-  const shellmaps::MappedPoints m = map.to_shell(g.V, progress, this->NumberOfThreads);
-  if (m.aborted) return 1;
-  if (!m.status.ok()) return fail(m.status.message);
+  const shellmaps::MappedPoints plain = map.to_shell(g.V, progress.sub(0.0, 0.6), this->NumberOfThreads);
+  if (plain.aborted) return 1;
+  if (!plain.status.ok()) return fail(plain.status.message);
+  if (plain.tet.size() > 0 && plain.outside == plain.tet.size()) {
+    std::string why;
+    if (this->Fit == 0 && !shellmaps::in_unit_box(tile))
+      why = "the tile does not lie in the unit box [0,1]^3 and Fit is none (--fit none): fit it with box or uniform";
+    else if (inverted_shell(shell))
+      why = "every tet of the shell is inverted";
+    else
+      why = "the tile's copies fall outside every texture tet";
+    return fail("input 1: none of the " + std::to_string(plain.tet.size()) + " mapped points lies in the shell: " + why);
+  }
+  // Triangles are carried whole across chart seams (spec §10); points alone map plainly.
+  shellmaps::SeamMappedTriangles whole;
+  const bool cross = this->CrossSeams && g.F.rows() > 0;
+  if (cross) {
+    whole = shellmaps::map_across_seams(map, shellmaps::seam_transitions(shell), g.V, g.F, plain, 3,
+                                        progress.sub(0.6, 1.0), this->NumberOfThreads);
+    if (whole.aborted) return 1;
+    if (!whole.status.ok()) return fail(whole.status.message);
+  }
+  shellmaps::MappedPoints m;
+  m.points = cross ? whole.points : plain.points;
+  m.tet = cross ? whole.tet : plain.tet;
+  m.outside = (m.tet.array() < 0).count();
+  const shellmaps::MatrixX3i& out_F = cross ? whole.F : g.F;
+  auto source_of = [&](Eigen::Index i) { return cross ? whole.source[i] : static_cast<int>(i); };
 
   // 4. Convert back: points, cells, carried data, mapping arrays.
   output->Initialize();
   output->SetPoints(to_points(m.points));
-  const vtkIdType nv = g.V.rows();
+  const vtkIdType nv = m.points.rows();
   vtkPointData* in_pd = source->GetPointData();
   vtkPointData* out_pd = output->GetPointData();
   out_pd->InterpolateAllocate(in_pd, nv);
@@ -216,47 +273,58 @@ int vtkShellMapper::RequestData(vtkInformation*, vtkInformationVector** inputVec
   for (vtkIdType i = 0; i < nv; ++i) {
     ids->Reset();
     weights.clear();
+    const int o = source_of(i);
     for (int k = 0; k < 3; ++k)
-      if (g.origin.ids(i, k) >= 0) {
-        ids->InsertNextId(g.origin.ids(i, k));
-        weights.push_back(g.origin.weights(i, k));
+      if (g.origin.ids(o, k) >= 0) {
+        ids->InsertNextId(g.origin.ids(o, k));
+        weights.push_back(g.origin.weights(o, k));
       }
     out_pd->InterpolatePoint(in_pd, i, ids, weights.data());
   }
   vtkNew<vtkIntArray> copy;
   copy->SetName("TileCopy");
   copy->SetNumberOfTuples(nv);
-  for (vtkIdType i = 0; i < nv; ++i) copy->SetValue(i, g.copy[i]);
+  for (vtkIdType i = 0; i < nv; ++i) copy->SetValue(i, g.copy[source_of(i)]);
   out_pd->AddArray(copy);
   add_mapping_arrays(out_pd, m);
 
   const long long copies = g.copies();
   if (auto* out_poly = vtkPolyData::SafeDownCast(output)) {
     vtkNew<vtkCellArray> cells;
-    if (g.F.rows() > 0) {
-      for (Eigen::Index f = 0; f < g.F.rows(); ++f) {
-        const vtkIdType tri_ids[3] = {g.F(f, 0), g.F(f, 1), g.F(f, 2)};
+    if (out_F.rows() > 0) {
+      for (Eigen::Index f = 0; f < out_F.rows(); ++f) {
+        const vtkIdType tri_ids[3] = {out_F(f, 0), out_F(f, 1), out_F(f, 2)};
         cells->InsertNextCell(3, tri_ids);
       }
       out_poly->SetPolys(cells);
       vtkCellData* out_cd = out_poly->GetCellData();
-      out_cd->CopyAllocate(source->GetCellData(), g.F.rows());
-      for (Eigen::Index f = 0; f < g.F.rows(); ++f) out_cd->CopyData(source->GetCellData(), g.face_origin[f], f);
+      out_cd->CopyAllocate(source->GetCellData(), out_F.rows());
+      for (Eigen::Index f = 0; f < out_F.rows(); ++f) out_cd->CopyData(source->GetCellData(), g.face_origin[f], f);
       // A triangle with a corner outside, or with corners in two texture charts (it crosses
-      // the gap between charts, so its image is torn across the surface), is flagged.
+      // the gap between charts, so its image is torn across the surface), is flagged; with
+      // CrossSeams only those the seam transitions could not make whole.
       const Eigen::VectorXi chart = shellmaps::texture_charts(shell);
       vtkNew<vtkUnsignedCharArray> spans;
       spans->SetName("SpansCharts");
-      spans->SetNumberOfTuples(g.F.rows());
+      spans->SetNumberOfTuples(out_F.rows());
+      long long torn_before = 0, outside = 0;  // partly mapped and torn; no corner mapped
       for (Eigen::Index f = 0; f < g.F.rows(); ++f) {
         int c[3];
         for (int k = 0; k < 3; ++k) {
-          const int t = m.tet[g.F(f, k)];
+          const int t = plain.tet[g.F(f, k)];
           c[k] = t < 0 || chart.size() == 0 ? -1 : chart[(t / 3) % shell.base_faces];  // tet -> base face
         }
-        spans->SetValue(f, c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] != c[1] || c[1] != c[2] ? 1 : 0);
+        const bool torn = c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] != c[1] || c[1] != c[2];
+        const bool none = c[0] < 0 && c[1] < 0 && c[2] < 0;
+        torn_before += torn && !none;
+        outside += none;
+        spans->SetValue(f, cross ? static_cast<unsigned char>(whole.torn[f]) : torn ? 1 : 0);
       }
       out_cd->AddArray(spans);
+      shellmaps::set_field_count(fd, "TornTrianglesBefore", torn_before);
+      shellmaps::set_field_count(fd, "TornTriangles", cross ? whole.torn_after : torn_before);
+      shellmaps::set_field_count(fd, "SeamCrossings", whole.crossed);
+      shellmaps::set_field_count(fd, "OutsideTriangles", outside);
     } else {
       for (vtkIdType i = 0; i < nv; ++i) cells->InsertNextCell(1, &i);  // a point cloud: one vertex per point
       out_poly->SetVerts(cells);

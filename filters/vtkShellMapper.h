@@ -3,7 +3,7 @@
 // vtkShellMapper: the shell map at work (spec §8; core/shell_map.h, core/geometric_texture.h).
 // Input 0: the shell grid of the contract (filters/shell_array_names.h, TextureCorners needed).
 // Input 1: geometry, a vtkPolyData or vtkUnstructuredGrid; the output is of the same type.
-//   Forward (default): input 1 is a tile in its own units over [0,1]^2 x [0,1]. It is laid out
+//   Forward (default): input 1 is a tile, fitted into [0,1]^2 x [0,1] as Fit says. It is laid out
 //   over the texture domain (the box of the texture corners) — copies of side TileSize in UV,
 //   or once over the whole domain when TileSize = 0 — with w scaled to the texture height;
 //   triangles of a vtkPolyData (polygons are triangulated) get their edges longer than
@@ -16,9 +16,14 @@
 //   and data are kept.
 // Output point arrays: Outside (unsigned char, 1 where the point lies in no tet; it keeps its
 // texture-space or shell-space position), TetId (the tet used, -1 outside), TileCopy (forward);
-// forward, triangles: cell array SpansCharts (1 where a corner is outside or the corners lie
-// in different texture charts, core/texture_charts.h: the image is torn there); field data MappedPoints, OutsidePoints, TileCopies. Fails (vtkErrorMacro, RequestData
-// returns 0) on a missing input, a grid that is not a shell, or a bad tile.
+// forward, triangles: cell array SpansCharts (1 where the image is torn: a corner outside, or
+// corners in different texture charts, core/texture_charts.h; with CrossSeams only where the
+// seam transitions could not make it whole); field data MappedPoints, OutsidePoints, TileCopies,
+// and for triangles TornTrianglesBefore / TornTriangles (partly mapped and torn, without / with
+// the seams), SeamCrossings, OutsideTriangles (no corner in the shell). Fails (vtkErrorMacro,
+// RequestData returns 0) on a missing input, a grid that is not a shell, a bad tile, a forward
+// map over an intrinsic texture space (no shared domain), or a map that places no point in the
+// shell (the message says why).
 #include <string>
 
 #include "shellmapsFiltersModule.h"
@@ -47,6 +52,19 @@ class SHELLMAPSFILTERS_EXPORT vtkShellMapper : public vtkPointSetAlgorithm {
   vtkGetMacro(SubdivideEdges, bool);
   vtkBooleanMacro(SubdivideEdges, bool);
 
+  // Fitting the tile into the unit tile before it is laid out (core/tile_fit.h): 0 none (the
+  // tile is already in [0,1]^3), 1 box (each axis of its bounding box onto [0,1]; default),
+  // 2 uniform (proportions kept, largest extent 1, centred).
+  vtkSetClampMacro(Fit, int, 0, 2);
+  vtkGetMacro(Fit, int);
+
+  // Carry triangles whole across chart seams (spec §10, core/seam_mapping.h; default on): a
+  // triangle with corners in different charts, or partly outside its chart, is mapped through
+  // the neighbouring chart by the seam's transition instead of being torn.
+  vtkSetMacro(CrossSeams, bool);
+  vtkGetMacro(CrossSeams, bool);
+  vtkBooleanMacro(CrossSeams, bool);
+
   // Map shell space -> texture space instead (default off).
   vtkSetMacro(Inverse, bool);
   vtkGetMacro(Inverse, bool);
@@ -71,6 +89,8 @@ class SHELLMAPSFILTERS_EXPORT vtkShellMapper : public vtkPointSetAlgorithm {
   double EdgeTolerance = 0.0;
   bool SubdivideEdges = true;
   bool Inverse = false;
+  int Fit = 1;
+  bool CrossSeams = true;
   int NumberOfThreads = 0;
   std::string LastErrorMessage;
 

@@ -1,6 +1,7 @@
 // shellmap compare MESH [--height-fraction F] [--layers K] [--subdivide N] [--methods a,b] [--json]: every offset method
 // on one mesh, one row each (the paper's Figure 5 table): L2n, L2 raw, Linf, inverted tets,
-// average distance (spec §9), mean offset / h, time.
+// average distance (spec §9), mean offset / h, time. Stretch is measured against the intrinsic texture
+// space (the shell apart from any parameterization), and the output says so.
 #include <iostream>
 #include <string>
 
@@ -53,6 +54,7 @@ int run_compare(const Args& args) {
   o.shell.height = f;
   o.shell.height_is_fraction = true;
   o.shell.layers = k;
+  o.shell.texture = shellmaps::TextureSpaceKind::Intrinsic;  // the shell apart from any parameterization
   o.shell.prevent_intersections = p.vm.count("no-prevent-intersections") == 0;  // spec §5, on by default
   if (p.vm.count("methods")) {
     o.methods.clear();
@@ -76,11 +78,13 @@ int run_compare(const Args& args) {
     j["layers"] = k;
     j["vertices"] = mesh.num_vertices();
     j["faces"] = mesh.num_faces();
+    j["texture_space"] = shellmaps::to_string(o.shell.texture);
     std::cout << j.dump(2) << "\n";
   } else {
     print_comparison_table(std::cout,
                            path + ": " + std::to_string(mesh.num_vertices()) + " vertices, h = " + std::to_string(f) +
-                               " of the diagonal, " + std::to_string(k) + " layer(s)",
+                               " of the diagonal, " + std::to_string(k) + " layer(s), texture space " +
+                               shellmaps::to_string(o.shell.texture) + " (the shell apart from any parameterization)",
                            rows);
   }
   if (!any) throw InputError(path + ": no method produced a shell (" + (rows.empty() ? std::string("none ran") : rows[0].status.message) + ")");

@@ -1,5 +1,5 @@
 // shellmap generate MESH -o SHELL.vtu [--method M] [--height H | --height-fraction F]
-// [--layers K] [--height-array NAME] [--texture intrinsic|uv|lscm] [--offset-surface OUT.vtp]
+// [--layers K] [--height-array NAME] [--texture auto|intrinsic|uv|lscm|atlas] [--offset-surface OUT.vtp]
 // [--iterations N] [--tolerance T] (method barrier) [--no-prevent-intersections]
 // [--json] [--quiet]: the shell of a mesh file (vtkShellGenerator), written atomically.
 #include <algorithm>
@@ -89,7 +89,7 @@ int run_generate(const Args& args) {
       "layers", po::value<int>()->default_value(1), "number of layers k >= 1")(
       "height-array", po::value<std::string>(),
       "per-vertex height: a point array of a .vtp/.vtk input (read like --height / --height-fraction)")(
-      "texture", po::value<std::string>(), "texture space: intrinsic | uv | lscm | atlas (default: uv when the mesh has UVs)")(
+      "texture", po::value<std::string>(), "texture space: auto | intrinsic | uv | lscm | atlas (auto, the default: uv when the mesh has UVs, else atlas)")(
       "offset-surface", po::value<std::string>(), "also write the offset surface S' (.vtp .obj .off .ply)")(
       "iterations", po::value<int>()->default_value(GenerateRequest{}.iterations), "method barrier: descent iterations in all (>= 1)")(
       "tolerance", po::value<double>()->default_value(GenerateRequest{}.tolerance, shortest(GenerateRequest{}.tolerance)),
@@ -123,11 +123,12 @@ int run_generate(const Args& args) {
   if (req.layers < 1 || req.layers > 1024) throw UsageError("--layers must be in 1..1024, got " + std::to_string(req.layers));
   if (vm.count("texture")) {
     const std::string t = vm["texture"].as<std::string>();
-    if (t == "intrinsic") req.texture = vtkShellGenerator::TEXTURE_INTRINSIC;
+    if (t == "auto") req.texture = vtkShellGenerator::TEXTURE_AUTO;
+    else if (t == "intrinsic") req.texture = vtkShellGenerator::TEXTURE_INTRINSIC;
     else if (t == "uv") req.texture = vtkShellGenerator::TEXTURE_UV;
     else if (t == "lscm") req.texture = vtkShellGenerator::TEXTURE_LSCM;
     else if (t == "atlas") req.texture = vtkShellGenerator::TEXTURE_ATLAS;
-    else throw UsageError("unknown texture space '" + t + "' (intrinsic, uv, lscm or atlas)");
+    else throw UsageError("unknown texture space '" + t + "' (auto, intrinsic, uv, lscm or atlas)");
   }
   req.prevent_intersections = vm.count("no-prevent-intersections") == 0;
   req.iterations = vm["iterations"].as<int>();

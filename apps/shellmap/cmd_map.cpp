@@ -1,10 +1,11 @@
-// shellmap map SHELL.vtu TEXTURE -o OUT [--tile-size S] [--edge-tolerance T] [--no-subdivide]
-// [--inverse] [--json]: the shell map at work (spec §8) through vtkShellMapper. Forward: TEXTURE
-// is a tile in its own units over [0,1]^2 x [0,1] (a mesh file: .vtp .vtu .vtk .obj .off .ply
-// .stl), laid out over the UV domain (once, or in copies of side S), its long edges split, and
-// mapped into the shell. --inverse: TEXTURE lies in shell space and is mapped to texture space.
-// Exit 0 on success (points outside the shell are counted, not an error), 2 on bad input with
-// nothing written.
+// shellmap map SHELL.vtu TEXTURE -o OUT [--tile-size S] [--fit box|uniform|none] [--edge-tolerance T]
+// [--no-subdivide] [--no-cross-seams] [--inverse] [--json]: the shell map at work (spec §8, §10)
+// through vtkShellMapper. Forward: TEXTURE is a tile (a mesh file: .vtp .vtu .vtk .obj .off .ply
+// .stl) fitted into [0,1]^2 x [0,1], laid out over the UV domain (once, or in copies of side S),
+// its long edges split, and mapped into the shell, triangles carried whole across chart seams.
+// --inverse: TEXTURE lies in shell space and is mapped to texture space. Exit 0 on success
+// (points outside the shell are counted, not an error), 2 on bad input or when no point lands
+// in the shell (the message says why), nothing written then.
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -19,6 +20,7 @@
 #include "atomic_write.h"
 #include "cli_options.h"
 #include "command.h"
+#include "core/tile_fit.h"
 #include "filters/vtkShellMapper.h"
 #include "progress_bar.h"
 #include "shell_file.h"
@@ -83,6 +85,9 @@ int run_map(const Args& args) {
   po::options_description opts("map options");
   opts.add_options()("output,o", po::value<std::string>(), "output file (.vtp for surfaces, .vtu for grids)")(
       "tile-size", po::value<double>()->default_value(0.0), "UV side of one tile copy (0: place the tile once)")(
+      "fit", po::value<std::string>()->default_value("box"),
+      "fit the tile into the unit tile: box (each axis onto [0,1]) | uniform (proportions kept) | none")(
+      "no-cross-seams", "tear triangles at chart seams instead of carrying them across (spec §10)")(
       "edge-tolerance", po::value<double>()->default_value(0.0),
       "longest texture-space edge after subdivision (0: the median shortest texture-tet edge)")(
       "no-subdivide", "do not split long edges")("inverse", "map shell space -> texture space")(
@@ -95,10 +100,10 @@ int run_map(const Args& args) {
   pos.add("shell", 1).add("texture", 1);
   ParsedOptions p = parse_options(
       args, "map",
-      "SHELL.vtu TEXTURE -o OUT.vtp [--tile-size S] [--inverse] [--json]\n\nThe shell map (spec §8). Forward: "
-      "TEXTURE is a tile over [0,1]^2 x [0,1] in its own units, laid out over the UV domain (once, or in copies "
-      "of side S), w scaled to the texture height, long edges split, mapped into the shell. --inverse: TEXTURE "
-      "lies in shell space and is mapped to texture space.\nPoints in no tet are flagged (point array Outside) "
+      "SHELL.vtu TEXTURE -o OUT.vtp [--tile-size S] [--fit box|uniform|none] [--inverse] [--json]\n\nThe shell "
+      "map (spec §8). Forward: TEXTURE is a tile in its own units, fitted into [0,1]^2 x [0,1] (--fit), laid out over the UV domain (once, or in copies "
+      "of side S), w scaled to the texture height, long edges split, mapped into the shell; triangles crossing a chart seam are carried whole into the neighbouring chart "
+      "by the seam's transition (spec §10). --inverse: TEXTURE lies in shell space and is mapped to texture space.\nPoints in no tet are flagged (point array Outside) "
       "and counted.",
       opts, pos, hidden);
   if (p.help) return 0;
@@ -111,6 +116,9 @@ int run_map(const Args& args) {
   if (!(tile >= 0) || !std::isfinite(tile)) throw UsageError("--tile-size must be >= 0");
   if (!(tol >= 0) || !std::isfinite(tol)) throw UsageError("--edge-tolerance must be >= 0");
   if (p.vm["threads"].as<int>() < 0) throw UsageError("--threads must be >= 0");
+  shellmaps::TileFit fit = shellmaps::TileFit::Box;
+  if (!shellmaps::parse_tile_fit(p.vm["fit"].as<std::string>(), fit))
+    throw UsageError("unknown --fit '" + p.vm["fit"].as<std::string>() + "' (box, uniform or none)");
 
   const auto t0 = std::chrono::steady_clock::now();
   const auto reader = read_shell_file(shell_path);
@@ -129,6 +137,8 @@ int run_map(const Args& args) {
   mapper->SetEdgeTolerance(tol);
   mapper->SetSubdivideEdges(p.vm.count("no-subdivide") == 0);
   mapper->SetInverse(p.vm.count("inverse") > 0);
+  mapper->SetFit(static_cast<int>(fit));
+  mapper->SetCrossSeams(p.vm.count("no-cross-seams") == 0);
   mapper->SetNumberOfThreads(p.vm["threads"].as<int>());
   {
     ProgressBar bar(mapper, "map", p.vm.count("quiet") > 0);
@@ -162,14 +172,28 @@ int run_map(const Args& args) {
     j["mapped"] = mapped;
     j["outside"] = outside;
     j["tile_copies"] = copies;
+    if (!p.vm.count("inverse")) j["fit"] = shellmaps::to_string(fit);
+    if (field_count(out, "TornTriangles") >= 0) {
+      j["torn_triangles"] = field_count(out, "TornTriangles");
+      j["torn_triangles_without_seams"] = field_count(out, "TornTrianglesBefore");
+      j["seam_crossings"] = field_count(out, "SeamCrossings");
+      j["outside_triangles"] = field_count(out, "OutsideTriangles");
+    }
     j["time_s"] = seconds;
     std::cout << j.dump(2) << "\n";
   } else {
-    char line[200];
+    char line[400];
     std::snprintf(line, sizeof line,
-                  "%s -> %s\n  points        %lld\n  mapped        %lld\n  outside       %lld\n  tile copies   %lld\n"
-                  "  time          %.3f s\n",
-                  texture_path.c_str(), out_path.c_str(), points, mapped, outside, copies, seconds);
+                  "%s -> %s\n  points        %lld\n  mapped        %lld\n  outside       %lld\n  tile copies   %lld\n",
+                  texture_path.c_str(), out_path.c_str(), points, mapped, outside, copies);
+    std::cout << line;
+    if (field_count(out, "TornTriangles") >= 0) {
+      std::snprintf(line, sizeof line, "  torn          %lld (%lld without seam transitions; %lld carried across)\n",
+                    field_count(out, "TornTriangles"), field_count(out, "TornTrianglesBefore"),
+                    field_count(out, "SeamCrossings"));
+      std::cout << line;
+    }
+    std::snprintf(line, sizeof line, "  time          %.3f s\n", seconds);
     std::cout << line;
   }
   return 0;

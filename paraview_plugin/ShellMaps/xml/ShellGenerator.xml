@@ -74,13 +74,13 @@
       </IntVectorProperty>
       <IntVectorProperty name="TextureSpace" command="SetTextureSpace" number_of_elements="1" default_values="-1">
         <EnumerationDomain name="enum">
-          <Entry value="-1" text="Automatic (UV when the mesh has UVs)"/>
+          <Entry value="-1" text="Automatic (UV when the mesh has UVs, else Atlas)"/>
           <Entry value="0" text="Intrinsic (detached right prisms)"/>
           <Entry value="1" text="UV (the mesh's texture coordinates)"/>
           <Entry value="2" text="LSCM (a conformal chart of a disk-shaped mesh)"/>
           <Entry value="3" text="Atlas (a multi-chart texture atlas of any mesh)"/>
         </EnumerationDomain>
-        <Documentation>The texture space the shell map is measured against: the mesh's own per-corner UVs with w from 0 to H, or each prism's detached right prism (needs no UVs and measures the offset alone), or LSCM: a least-squares conformal map computed for a mesh without UVs that is a topological disk (one boundary loop, genus 0), or Atlas: a multi-chart texture atlas (as the Texture Atlas filter makes) for any manifold mesh without UVs.</Documentation>
+        <Documentation>The texture space the shell map is measured against (Automatic: the mesh's UVs when it has them, else an atlas, so that tiles can be mapped): the mesh's own per-corner UVs with w from 0 to H, or each prism's detached right prism (needs no UVs and measures the offset alone), or LSCM: a least-squares conformal map computed for a mesh without UVs that is a topological disk (one boundary loop, genus 0), or Atlas: a multi-chart texture atlas (as the Texture Atlas filter makes) for any manifold mesh without UVs.</Documentation>
       </IntVectorProperty>
       <OutputPort name="Shell" index="0"/>
       <OutputPort name="Offset Surface" index="1"/>
