@@ -31,6 +31,7 @@ SeamMappedTriangles map_across_seams(const ShellMap& map, const SeamTransitions&
   r.F = F;
   r.torn = Eigen::VectorXi::Zero(nf);
   std::vector<int> ref(static_cast<size_t>(nf), -1);
+  std::vector<char> gap(static_cast<size_t>(nf), 0);  // no corner in any chart
   // Queries: (point, reference chart) -> the query's slot; each is carried over seams below.
   std::map<std::pair<int, int>, int> slot_of;
   struct Query {
@@ -45,17 +46,23 @@ SeamMappedTriangles map_across_seams(const ShellMap& map, const SeamTransitions&
     for (int k = 0; k < 3; ++k) c[k] = chart_of(plain.tet[F(f, k)]);
     if (c[0] >= 0 && c[0] == c[1] && c[1] == c[2]) continue;
     ++r.torn_before;
-    if (c[0] < 0 && c[1] < 0 && c[2] < 0) {
-      ++r.outside_triangles;
-      r.torn[f] = 1;
-      continue;
-    }
-    // The reference chart: the one most located corners lie in (ties: the first corner's).
+    // The reference chart: the one most located corners lie in (ties: the first corner's); for
+    // a triangle between charts, the chart with the seam nearest to its centroid.
     int best = -1, votes = 0;
     for (int k = 0; k < 3; ++k) {
       if (c[k] < 0) continue;
       const int v = (c[0] == c[k]) + (c[1] == c[k]) + (c[2] == c[k]);
       if (v > votes) best = c[k], votes = v;
+    }
+    if (best < 0) {
+      gap[static_cast<size_t>(f)] = 1;
+      const Eigen::Vector2d centroid = (P.row(F(f, 0)) + P.row(F(f, 1)) + P.row(F(f, 2))).head<2>().transpose() / 3.0;
+      best = seams.nearest_seam_chart(centroid);
+      if (best < 0) {
+        ++r.outside_triangles;
+        r.torn[f] = 1;
+        continue;
+      }
     }
     ref[static_cast<size_t>(f)] = best;
     for (int k = 0; k < 3; ++k) {
@@ -141,9 +148,11 @@ SeamMappedTriangles map_across_seams(const ShellMap& map, const SeamTransitions&
       if (copy_row[static_cast<size_t>(q)] < 0) whole = false;
       else r.F(f, k) = copy_row[static_cast<size_t>(q)];
     }
-    if (whole) ++r.crossed;
-    else {
-      ++r.torn_after;
+    if (whole) {
+      ++r.crossed;
+    } else {
+      for (int k = 0; k < 3; ++k) r.F(f, k) = F(f, k);
+      ++(gap[static_cast<size_t>(f)] ? r.outside_triangles : r.torn_after);
       r.torn[f] = 1;
     }
   }

@@ -36,6 +36,9 @@ MatrixX3d fit_tile(const MatrixX3d& V, TileFit fit) {
   MatrixX3d out(V.rows(), 3);
   for (Eigen::Index i = 0; i < V.rows(); ++i)
     out.row(i) = (V.row(i) - centre).cwiseProduct(scale).array() + 0.5;
+  // A flat axis keeps its value when that lies in [0, 1] (a flat tile at a chosen height).
+  for (int k = 0; k < 3; ++k)
+    if (!(extent[k] > 0) && lo[k] >= 0 && lo[k] <= 1) out.col(k).setConstant(lo[k]);
   return out;
 }
 

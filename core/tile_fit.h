@@ -3,7 +3,8 @@
 // but tiles as users have them (a model in its own units) are not. Box scales each axis of the
 // tile's bounding box onto [0, 1]; Uniform scales all axes by one factor (the largest extent
 // becomes 1, proportions kept) and centres the tile in the unit box; None leaves it as it is.
-// A flat axis (zero extent) is placed at 0.5.
+// A flat axis (zero extent) keeps its value when that lies in [0, 1] (a flat tile at a chosen
+// height stays there), else it is placed at 0.5.
 #include <string>
 
 #include "core/eigen_types.h"

@@ -183,6 +183,7 @@ TEST(ShellMapper, TrianglesSpanningTwoChartsAreFlagged) {
   f->SetInputData(1, tile);
   f->SetTileSize(1.2);
   f->SubdivideEdgesOff();
+  f->CrossSeamsOff();  // the plain map: torn triangles flagged
   f->Update();
   auto* out = vtkPolyData::SafeDownCast(f->GetOutputDataObject(0));
   ASSERT_NE(out, nullptr);
@@ -214,6 +215,147 @@ TEST(ShellMapper, TrianglesSpanningTwoChartsAreFlagged) {
   EXPECT_GT(across, 0);  // flagged with every corner mapped
   EXPECT_GT(flagged, 0);
   EXPECT_GT(kept, 0);
+}
+
+TEST(ShellMapper, AcrossSeamsTheTriangleStaysWholeAndIsometric) {
+  // The same two charts as above (right half shifted by +0.2 in u). With CrossSeams (the
+  // default) every triangle is mapped whole, those in the gap too, and since the map is an
+  // isometry of each chart, every mapped triangle keeps its texture-space edge lengths.
+  TriMesh m = make_planar_patch(6, 6);
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const double cx = (m.V(m.F(f, 0), 0) + m.V(m.F(f, 1), 0) + m.V(m.F(f, 2), 0)) / 3.0;
+    if (cx > 0.5)
+      for (int k = 0; k < 3; ++k) m.UV(f, 2 * k) += 0.2;
+  }
+  ShellOptions o;
+  o.method = OffsetMethod::Normal;
+  o.height = 0.1;
+  o.texture = TextureSpaceKind::UV;
+  const ShellResult r = generate_shell(m, o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  vtkNew<vtkShellMapper> f;
+  f->SetInputData(0, shell_to_grid(r.shell, {"normal", "uv"}));
+  vtkSmartPointer<vtkPolyData> tile = flat_tile(0.5, 12);
+  f->SetInputData(1, tile);  // once over the domain u in [0, 1.2], v in [0, 1]: u = 1.2 x, v = y
+  f->SubdivideEdgesOff();
+  f->Update();
+  ASSERT_EQ(f->GetLastErrorMessage(), "");
+  auto* out = vtkPolyData::SafeDownCast(f->GetOutputDataObject(0));
+  ASSERT_NE(out, nullptr);
+  EXPECT_GT(field(out, "TornTrianglesBefore"), 0);
+  EXPECT_EQ(field(out, "TornTriangles"), 0);
+  EXPECT_GT(field(out, "SeamCrossings"), 0);
+  vtkDataArray* spans = out->GetCellData()->GetArray("SpansCharts");
+  vtkDataArray* linear = out->GetPointData()->GetArray("Linear");
+  ASSERT_TRUE(spans && linear);
+  int whole = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c) {
+    ASSERT_EQ(spans->GetTuple1(c), 0) << "triangle " << c;
+    ++whole;
+    vtkIdType n;
+    const vtkIdType* ids;
+    out->GetCellPoints(c, n, ids);
+    for (int k = 0; k < 3; ++k) {
+      double a[3], b[3], ta[3], tb[3];
+      out->GetPoint(ids[k], a);
+      out->GetPoint(ids[(k + 1) % 3], b);
+      // Linear = 2x + 3y of the tile point: recover its tile (x, y) through the copied Linear
+      // and the mapped y (v = y, u = x - 0.2 on the right chart, both isometric).
+      ta[2] = tb[2] = 0;
+      ta[0] = linear->GetTuple1(ids[k]);
+      tb[0] = linear->GetTuple1(ids[(k + 1) % 3]);
+      EXPECT_NEAR(a[2], 0.5 * r.height, 1e-12);  // H = h: the shift keeps areas
+      const double dx = 1.2 * ((ta[0] - 3 * a[1]) - (tb[0] - 3 * b[1])) / 2;  // texture u difference
+      const double dy = a[1] - b[1];
+      EXPECT_NEAR(std::hypot(a[0] - b[0], a[1] - b[1]), std::hypot(dx, dy), 1e-9) << "triangle " << c;
+    }
+  }
+  EXPECT_EQ(whole, out->GetNumberOfCells());
+  EXPECT_EQ(field(out, "OutsideTriangles"), 0);
+}
+
+TEST(ShellMapper, FitBoxEqualsTheHandNormalizedTile) {
+  const PlaneShell s = plane_shell();
+  vtkSmartPointer<vtkPolyData> unit = flat_tile(0.3);
+  // Give the unit tile some relief, w = 0.2 + 0.6 x y, then a scaled and shifted copy.
+  vtkNew<vtkPolyData> scaled;
+  scaled->DeepCopy(unit);
+  for (vtkIdType i = 0; i < unit->GetNumberOfPoints(); ++i) {
+    double p[3];
+    unit->GetPoint(i, p);
+    p[2] = 0.2 + 0.6 * p[0] * p[1];
+    unit->GetPoints()->SetPoint(i, p);
+  }
+  for (vtkIdType i = 0; i < unit->GetNumberOfPoints(); ++i) {
+    double p[3];
+    unit->GetPoint(i, p);
+    const double z = (p[2] - 0.2) / 0.6;  // the hand-normalized tile spans w in [0.2, 0.8]
+    scaled->GetPoints()->SetPoint(i, 40 * p[0] - 7, 3 * p[1] + 100, 5 * z);
+    p[2] = z;
+    unit->GetPoints()->SetPoint(i, p);
+  }
+  unit->Modified();
+  vtkNew<vtkShellMapper> a, b;
+  a->SetInputData(0, s.grid);
+  a->SetInputData(1, unit);
+  a->SetFit(0);
+  a->SetTileSize(0.5);
+  a->Update();
+  b->SetInputData(0, s.grid);
+  b->SetInputData(1, scaled);  // Fit box, the default
+  b->SetTileSize(0.5);
+  b->Update();
+  auto* pa = vtkPolyData::SafeDownCast(a->GetOutputDataObject(0));
+  auto* pb = vtkPolyData::SafeDownCast(b->GetOutputDataObject(0));
+  ASSERT_TRUE(pa && pb);
+  ASSERT_EQ(pa->GetNumberOfPoints(), pb->GetNumberOfPoints());
+  ASSERT_EQ(pa->GetNumberOfCells(), pb->GetNumberOfCells());
+  EXPECT_EQ(field(pb, "OutsidePoints"), 0);
+  double worst = 0;
+  for (vtkIdType i = 0; i < pa->GetNumberOfPoints(); ++i) {
+    double p[3], q[3];
+    pa->GetPoint(i, p);
+    pb->GetPoint(i, q);
+    worst = std::max({worst, std::abs(p[0] - q[0]), std::abs(p[1] - q[1]), std::abs(p[2] - q[2])});
+  }
+  EXPECT_LT(worst, 1e-12);
+  // Fit none on the scaled tile places nothing in the shell: a failure that says why.
+  vtkNew<vtkShellMapper> c;
+  c->SetInputData(0, s.grid);
+  c->SetInputData(1, scaled);
+  c->SetFit(0);
+  c->GlobalWarningDisplayOff();
+  c->Update();
+  c->GlobalWarningDisplayOn();
+  EXPECT_NE(c->GetLastErrorMessage().find("unit box"), std::string::npos) << c->GetLastErrorMessage();
+}
+
+TEST(ShellMapper, NothingToMapFailsAndSaysWhy) {
+  // An intrinsic texture space has no shared domain to lay a tile over.
+  ShellOptions o;
+  o.method = OffsetMethod::Normal;
+  o.height = 0.1;
+  o.texture = TextureSpaceKind::Intrinsic;
+  const ShellResult r = generate_shell(make_planar_patch(3, 3), o);
+  ASSERT_TRUE(r.status.ok());
+  vtkNew<vtkShellMapper> f;
+  f->SetInputData(0, shell_to_grid(r.shell, {"normal", "intrinsic"}));
+  f->SetInputData(1, flat_tile(0.5));
+  f->GlobalWarningDisplayOff();
+  f->Update();
+  f->GlobalWarningDisplayOn();
+  EXPECT_NE(f->GetLastErrorMessage().find("intrinsic"), std::string::npos) << f->GetLastErrorMessage();
+  // Inverse with geometry far from the shell (a tile in tile units moved away).
+  const PlaneShell s = plane_shell();
+  vtkSmartPointer<vtkPolyData> far = flat_tile(5.0);
+  vtkNew<vtkShellMapper> g;
+  g->SetInputData(0, s.grid);
+  g->SetInputData(1, far);
+  g->InverseOn();
+  g->GlobalWarningDisplayOff();
+  g->Update();
+  g->GlobalWarningDisplayOn();
+  EXPECT_NE(g->GetLastErrorMessage().find("none of its"), std::string::npos) << g->GetLastErrorMessage();
 }
 
 TEST(ShellMapper, InverseUndoesTheForwardMap) {
@@ -261,6 +403,7 @@ TEST(ShellMapper, GridInputIsCopiedPerTile) {
   f->SetInputData(0, s.grid);
   f->SetInputData(1, tet);
   f->SetTileSize(0.5);
+  f->SetFit(0);  // the tet as it is, in [0.1, 0.9]^3
   f->Update();
   auto* out = vtkUnstructuredGrid::SafeDownCast(f->GetOutputDataObject(0));
   ASSERT_NE(out, nullptr);
