@@ -177,4 +177,55 @@ TEST(MapCommand, BadInputExitsTwoAndWritesNothing) {
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
 }
 
+TEST(MapCommand, NothingPlacedInTheShellExitsTwoAndSaysWhy) {
+  const Fixture f = make_fixture("nothing");
+  const fs::path out = f.dir / "out.vtp";
+  const std::string exe = std::string(SHELLMAP_EXE) + " map -q ";
+  // A tile in its own coordinates, far from the unit box: --fit none places nothing.
+  const fs::path moved = f.dir / "moved.off";
+  shellmaps::TriMesh m = write_tile_off(moved, 3, 0.5);
+  {
+    std::ofstream o(moved);
+    o << "OFF\n" << m.num_vertices() << ' ' << m.num_faces() << " 0\n";
+    for (int i = 0; i < m.num_vertices(); ++i) o << 7 + 3 * m.V(i, 0) << ' ' << -2 + 3 * m.V(i, 1) << " 40\n";
+    for (int t = 0; t < m.num_faces(); ++t) o << "3 " << m.F(t, 0) << ' ' << m.F(t, 1) << ' ' << m.F(t, 2) << '\n';
+  }
+  auto r = run_command(exe + quoted(f.shell.string()) + " " + quoted(moved.string()) + " -o " + quoted(out.string()) +
+                           " --fit none",
+                       f.dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unit box"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  // The default fit (box) maps it whole, and the JSON counts torn triangles.
+  const auto j = run_json(quoted(f.shell.string()) + " " + quoted(moved.string()) + " -o " + quoted(out.string()), f.dir);
+  ASSERT_FALSE(j.is_null());
+  EXPECT_EQ(j["fit"], "box");
+  EXPECT_EQ(j["outside"].get<long long>(), 0);
+  EXPECT_EQ(j["torn_triangles"].get<long long>(), 0);
+  fs::remove(out);
+  // An unknown fit.
+  r = run_command(exe + quoted(f.shell.string()) + " " + quoted(moved.string()) + " -o " + quoted(out.string()) +
+                      " --fit stretch",
+                  f.dir);
+  EXPECT_EQ(r.exit_code, 2);
+  // --inverse with geometry that is not in shell space.
+  r = run_command(exe + quoted(f.shell.string()) + " " + quoted(moved.string()) + " -o " + quoted(out.string()) +
+                      " --inverse",
+                  f.dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("none of its"), std::string::npos) << r.err;
+  // A shell over the intrinsic texture space has no shared domain to lay a tile over.
+  const fs::path intrinsic = f.dir / "intrinsic.vtu";
+  r = run_command(std::string(SHELLMAP_EXE) + " generate -q --method normal --texture intrinsic " +
+                      quoted(f.tile.string()) + " -o " + quoted(intrinsic.string()),
+                  f.dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_command(exe + quoted(intrinsic.string()) + " " + quoted(f.tile.string()) + " -o " + quoted(out.string()),
+                  f.dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("intrinsic"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--texture uv or atlas"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
