@@ -54,19 +54,40 @@ SeamMappedTriangles map_across_seams(const ShellMap& map, const SeamTransitions&
       const int v = (c[0] == c[k]) + (c[1] == c[k]) + (c[2] == c[k]);
       if (v > votes) best = c[k], votes = v;
     }
-    if (best < 0) {
+    if (best < 0) {  // between charts: its chart comes from a neighbour below, if any
       gap[static_cast<size_t>(f)] = 1;
-      const Eigen::Vector2d centroid = (P.row(F(f, 0)) + P.row(F(f, 1)) + P.row(F(f, 2))).head<2>().transpose() / 3.0;
-      best = seams.nearest_seam_chart(centroid);
-      if (best < 0) {
-        ++r.outside_triangles;
-        r.torn[f] = 1;
-        continue;
-      }
+      continue;
     }
     ref[static_cast<size_t>(f)] = best;
+  }
+  // A triangle between charts joined (through shared points, over other such triangles) to one
+  // with a reference chart takes that chart: a copy straddling a seam continues whole across
+  // it, while copies wholly between charts stay outside (they would only repeat the surface).
+  std::vector<std::vector<int>> around(static_cast<size_t>(n));
+  for (Eigen::Index f = 0; f < nf; ++f)
+    if (gap[static_cast<size_t>(f)])
+      for (int k = 0; k < 3; ++k) around[static_cast<size_t>(F(f, k))].push_back(static_cast<int>(f));
+  std::vector<int> queue;
+  for (Eigen::Index f = 0; f < nf; ++f)
+    if (ref[static_cast<size_t>(f)] >= 0) queue.push_back(static_cast<int>(f));
+  for (size_t at = 0; at < queue.size(); ++at) {
+    const int f = queue[at];
+    for (int k = 0; k < 3; ++k)
+      for (int g : around[static_cast<size_t>(F(f, k))])
+        if (ref[static_cast<size_t>(g)] < 0) {
+          ref[static_cast<size_t>(g)] = ref[static_cast<size_t>(f)];
+          queue.push_back(g);
+        }
+  }
+  for (Eigen::Index f = 0; f < nf; ++f) {
+    const int best = ref[static_cast<size_t>(f)];
+    if (gap[static_cast<size_t>(f)] && best < 0) {
+      ++r.outside_triangles;
+      r.torn[f] = 1;
+    }
+    if (best < 0) continue;
     for (int k = 0; k < 3; ++k) {
-      if (c[k] == best) continue;
+      if (chart_of(plain.tet[F(f, k)]) == best) continue;
       const auto key = std::make_pair(F(f, k), best);
       if (slot_of.count(key)) continue;
       slot_of[key] = static_cast<int>(queries.size());

@@ -5,9 +5,10 @@
 // the surface. Here each such triangle gets a reference chart (the one most of its located
 // corners lie in); every other corner is carried from that chart by the transition of the
 // chart's seam edge nearest to it (core/seam_transitions.h), up to max_hops seams, and located
-// in the chart across; a triangle with no corner in any chart (it lies in a gap between
-// charts) is read in the chart whose seam is nearest to it, and kept only when all its corners
-// land across. Those corners become new points, so a tile vertex shared by triangles
+// in the chart across; a triangle with no corner in any chart (in a gap between charts) that is
+// joined through shared points to such a triangle takes its chart (a copy straddling a seam
+// continues whole), and is kept only when all its corners land across. Those corners become
+// new points, so a tile vertex shared by triangles
 // on both sides of a seam has one image per side and the geometry continues across the seam.
 #include "core/eigen_types.h"
 #include "core/progress.h"
@@ -27,6 +28,7 @@ struct SeamMappedTriangles {
   long long torn_before = 0;    // triangles the plain map tears (corner outside, or charts differ)
   long long torn_after = 0;     // triangles with some corner mapped and some left torn after seams
   long long outside_triangles = 0;  // triangles between charts that no seam carries onto the surface
+                                    // (copies wholly between charts)
   long long crossed = 0;        // triangles made whole through seam transitions (gap ones too)
   bool aborted = false;
 };

@@ -2,7 +2,6 @@
 #include "core/seam_transitions.h"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 #include <map>
 #include <utility>
@@ -49,32 +48,6 @@ int SeamTransitions::nearest_edge(int chart, const Eigen::Vector2d& p) const {
       best_d = std::min(d, best_d);
       best = static_cast<int>(e);
     }
-  }
-  return best;
-}
-
-int SeamTransitions::nearest_seam_chart(const Eigen::Vector2d& p) const {
-  if (grid.empty() || !(cell > 0)) return -1;
-  const int ci = std::clamp(static_cast<int>(std::floor((p.x() - origin.x()) / cell)), 0, cells_u - 1);
-  const int cj = std::clamp(static_cast<int>(std::floor((p.y() - origin.y()) / cell)), 0, cells_v - 1);
-  // Rings of cells around p's (clamped) cell; stop once a ring is farther than the best found.
-  const double outside = std::max({origin.x() - p.x(), p.x() - (origin.x() + cell * cells_u),
-                                   origin.y() - p.y(), p.y() - (origin.y() + cell * cells_v), 0.0});
-  int best = -1;
-  double best_d = std::numeric_limits<double>::infinity();
-  for (int ring = 0; ring <= std::max(cells_u, cells_v); ++ring) {
-    const double reach = outside + cell * std::max(0, ring - 1);
-    if (best >= 0 && reach * reach > best_d) break;
-    for (int j = cj - ring; j <= cj + ring; ++j)
-      for (int i = ci - ring; i <= ci + ring; ++i) {
-        if (std::max(std::abs(i - ci), std::abs(j - cj)) != ring) continue;
-        if (i < 0 || j < 0 || i >= cells_u || j >= cells_v) continue;
-        for (const auto& [c, e] : grid[static_cast<size_t>(j) * cells_u + i]) {
-          const SeamEdge& edge = edges[static_cast<size_t>(c)][static_cast<size_t>(e)];
-          const double d = segment_distance2(p, edge.a, edge.b);
-          if (d < best_d) best_d = d, best = c;
-        }
-      }
   }
   return best;
 }
@@ -133,36 +106,6 @@ SeamTransitions seam_transitions(const Shell& s) {
       }
       r.edges[static_cast<size_t>(chart[f])].push_back(e);
     }
-  }
-  // The grid over seam edges: about one edge per cell.
-  std::vector<std::pair<int, int>> seams;
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (int c = 0; c < r.charts(); ++c)
-    for (size_t e = 0; e < r.edges[static_cast<size_t>(c)].size(); ++e) {
-      const SeamEdge& edge = r.edges[static_cast<size_t>(c)][e];
-      if (edge.to_chart < 0) continue;
-      seams.emplace_back(c, static_cast<int>(e));
-      lo = lo.cwiseMin(edge.a).cwiseMin(edge.b);
-      hi = hi.cwiseMax(edge.a).cwiseMax(edge.b);
-    }
-  if (seams.empty()) return r;
-  const Eigen::Vector2d extent = (hi - lo).cwiseMax(1e-12);
-  r.cell = std::sqrt(extent.x() * extent.y() / static_cast<double>(seams.size()));
-  r.cell = std::max(r.cell, 1e-6 * extent.maxCoeff());
-  r.origin = lo;
-  r.cells_u = std::clamp(static_cast<int>(std::ceil(extent.x() / r.cell)), 1, 4096);
-  r.cells_v = std::clamp(static_cast<int>(std::ceil(extent.y() / r.cell)), 1, 4096);
-  r.cell = std::max(extent.x() / r.cells_u, extent.y() / r.cells_v);
-  r.grid.assign(static_cast<size_t>(r.cells_u) * r.cells_v, {});
-  for (const auto& [c, e] : seams) {
-    const SeamEdge& edge = r.edges[static_cast<size_t>(c)][static_cast<size_t>(e)];
-    const Eigen::Vector2d a = edge.a.cwiseMin(edge.b) - lo, b = edge.a.cwiseMax(edge.b) - lo;
-    const int i0 = std::clamp(static_cast<int>(a.x() / r.cell), 0, r.cells_u - 1);
-    const int i1 = std::clamp(static_cast<int>(b.x() / r.cell), 0, r.cells_u - 1);
-    const int j0 = std::clamp(static_cast<int>(a.y() / r.cell), 0, r.cells_v - 1);
-    const int j1 = std::clamp(static_cast<int>(b.y() / r.cell), 0, r.cells_v - 1);
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) r.grid[static_cast<size_t>(j) * r.cells_u + i].emplace_back(c, e);
   }
   return r;
 }

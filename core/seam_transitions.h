@@ -30,16 +30,6 @@ struct SeamTransitions {
   // The boundary edge of `chart` nearest to p (an index into edges[chart]; a seam edge wins a
   // tie with a boundary edge); -1 when it has none.
   int nearest_edge(int chart, const Eigen::Vector2d& p) const;
-  // The chart with the seam edge (one with a transition) nearest to p over all charts, through
-  // a uniform grid over the seam edges; -1 when there is no seam edge.
-  int nearest_seam_chart(const Eigen::Vector2d& p) const;
-
-  // The grid over seam edges (built by seam_transitions): cells of side `cell` from `origin`,
-  // per cell the (chart, edge) pairs whose bounding box meets it.
-  Eigen::Vector2d origin = Eigen::Vector2d::Zero();
-  double cell = 0;
-  int cells_u = 0, cells_v = 0;
-  std::vector<std::vector<std::pair<int, int>>> grid;
 };
 
 // The charts of the shell's texture space (core/texture_charts.h) and their seam edges with
