@@ -85,7 +85,7 @@ TEST_P(ShellGeneratorMethods, OutputContractIsPresentAndSized) {
   vtkFieldData* fd = g->GetFieldData();
   const char* names[] = {"poisson", "poisson-lsq", "normal", "distance-gradient", "barrier"};
   EXPECT_EQ(field_string(fd, arrays::Method), names[GetParam()]);
-  EXPECT_EQ(field_string(fd, arrays::TextureSpace), "intrinsic");  // no UVs on the icosphere
+  EXPECT_EQ(field_string(fd, arrays::TextureSpace), "atlas");  // auto: no UVs on the icosphere, so the atlas
   ASSERT_TRUE(fd->GetArray(arrays::Height) && fd->GetArray(arrays::Layers));
   EXPECT_EQ(fd->GetArray(arrays::Layers)->GetTuple1(0), k);
   const double diag = (m.V.colwise().maxCoeff() - m.V.colwise().minCoeff()).norm();
