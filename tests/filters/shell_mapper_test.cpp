@@ -16,6 +16,7 @@
 #include "core/shell_generation.h"
 #include "filters/shell_grid.h"
 #include "readers/trimesh_polydata.h"
+#include "support/two_chart_patch.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
@@ -66,6 +67,16 @@ vtkSmartPointer<vtkPolyData> flat_tile(double z, int cells = 4) {
   for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c) face->SetValue(c, static_cast<int>(c));
   pd->GetCellData()->AddArray(face);
   return pd;
+}
+
+// The unit patch cut in UV at x = 0.5, its right half moved by +0.2 in u: two charts with a gap
+// u in (0.5, 0.7) between them; normal offset, so each chart's map is an isometry.
+ShellResult shifted_halves_shell() {
+  ShellOptions o;
+  o.method = OffsetMethod::Normal;
+  o.height = 0.1;
+  o.texture = TextureSpaceKind::UV;
+  return generate_shell(test::two_chart_patch(6, 0.0, {0.2, 0.0}, false), o);
 }
 
 double field(vtkDataObject* d, const char* name) {
@@ -165,17 +176,7 @@ TEST(ShellMapper, TrianglesSpanningTwoChartsAreFlagged) {
   // gap u in (0.5, 0.7) between them. One copy of a flat 3 x 3 tile over u in [0, 1.2],
   // v in [0, 1.2] (corners at multiples of 0.4, none in the gap): a triangle is flagged exactly
   // when a corner is beyond the charts (v = 1.2) or its corners are in different charts.
-  TriMesh m = make_planar_patch(6, 6);
-  for (int f = 0; f < m.num_faces(); ++f) {
-    const double cx = (m.V(m.F(f, 0), 0) + m.V(m.F(f, 1), 0) + m.V(m.F(f, 2), 0)) / 3.0;
-    if (cx > 0.5)
-      for (int k = 0; k < 3; ++k) m.UV(f, 2 * k) += 0.2;
-  }
-  ShellOptions o;
-  o.method = OffsetMethod::Normal;
-  o.height = 0.1;
-  o.texture = TextureSpaceKind::UV;
-  const ShellResult r = generate_shell(m, o);
+  const ShellResult r = shifted_halves_shell();
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   vtkNew<vtkShellMapper> f;
   f->SetInputData(0, shell_to_grid(r.shell, {"normal", "uv"}));
@@ -221,17 +222,7 @@ TEST(ShellMapper, AcrossSeamsTheTriangleStaysWholeAndIsometric) {
   // The same two charts as above (right half shifted by +0.2 in u). With CrossSeams (the
   // default) every triangle is mapped whole, those in the gap too, and since the map is an
   // isometry of each chart, every mapped triangle keeps its texture-space edge lengths.
-  TriMesh m = make_planar_patch(6, 6);
-  for (int f = 0; f < m.num_faces(); ++f) {
-    const double cx = (m.V(m.F(f, 0), 0) + m.V(m.F(f, 1), 0) + m.V(m.F(f, 2), 0)) / 3.0;
-    if (cx > 0.5)
-      for (int k = 0; k < 3; ++k) m.UV(f, 2 * k) += 0.2;
-  }
-  ShellOptions o;
-  o.method = OffsetMethod::Normal;
-  o.height = 0.1;
-  o.texture = TextureSpaceKind::UV;
-  const ShellResult r = generate_shell(m, o);
+  const ShellResult r = shifted_halves_shell();
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   vtkNew<vtkShellMapper> f;
   f->SetInputData(0, shell_to_grid(r.shell, {"normal", "uv"}));
