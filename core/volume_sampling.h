@@ -1,0 +1,38 @@
+#pragma once
+// World-space sampling of a volume texture through the inverse shell map (spec §10): at each
+// point x of a regular grid, locate x in a shell tet, take the barycentric combination of the
+// tet's texture corners to get (u, v, w), map that to tile coordinates (core/volume_texture.h)
+// and read the texture there. Points in no tet are blank. The grid is processed in slabs of
+// z-slices, so memory stays bounded for large grids.
+#include <vector>
+
+#include "core/eigen_types.h"
+#include "core/progress.h"
+#include "core/shell_map.h"
+#include "core/status.h"
+#include "core/volume_texture.h"
+
+namespace shellmaps {
+
+// Points origin + (i, j, k) * spacing, i < dims[0], j < dims[1], k < dims[2]; x fastest.
+struct RegularGrid {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d spacing = Eigen::Vector3d::Ones();
+  int dims[3] = {1, 1, 1};
+  long long size() const { return static_cast<long long>(dims[0]) * dims[1] * dims[2]; }
+};
+
+struct VolumeSamples {
+  Status status;
+  std::vector<float> values;          // per grid point: the texture, 0 where blank
+  std::vector<unsigned char> inside;  // per grid point: 1 inside a shell tet
+  long long inside_count = 0;
+  bool aborted = false;
+};
+
+// Needs the inverse index of `map` (ShellMap::build with inverse = true). Fails on a grid with
+// a non-positive or non-finite spacing or dimension, or when the inverse map was not built.
+VolumeSamples sample_volume_texture(const ShellMap& map, const RegularGrid& grid, const VolumeTexture& texture,
+                                    const TileFrame& frame, const Progress& progress = {}, int threads = 0);
+
+}  // namespace shellmaps
