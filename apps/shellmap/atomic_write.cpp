@@ -11,6 +11,7 @@
 #include "vtkDataSetWriter.h"
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
+#include "vtkXMLImageDataWriter.h"
 #include "vtkXMLPolyDataWriter.h"
 #include "vtkXMLUnstructuredGridWriter.h"
 #include "vtkXMLWriter.h"
@@ -47,9 +48,10 @@ void write_dataset_atomically(vtkDataObject* data, const std::string& path) {
   const std::string ext = fs::path(path).extension().string();
   const std::string tmp = temp_path_for(path);
   int ok = 0;
-  if (ext == ".vtu" || ext == ".vtp") {
+  if (ext == ".vtu" || ext == ".vtp" || ext == ".vti") {
     vtkSmartPointer<vtkXMLWriter> w;
     if (ext == ".vtu") w = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
+    else if (ext == ".vti") w = vtkSmartPointer<vtkXMLImageDataWriter>::New();
     else w = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
     w->SetInputDataObject(data);
     w->SetFileName(tmp.c_str());
@@ -64,7 +66,7 @@ void write_dataset_atomically(vtkDataObject* data, const std::string& path) {
     w->SetFileTypeToBinary();
     ok = w->Write();
   } else {
-    throw InputError("cannot write '" + path + "': unsupported extension '" + ext + "' (use .vtu, .vtp or .vtk)");
+    throw InputError("cannot write '" + path + "': unsupported extension '" + ext + "' (use .vtu, .vtp, .vti or .vtk)");
   }
   if (!ok) {
     std::error_code ec;

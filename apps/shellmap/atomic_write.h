@@ -1,7 +1,7 @@
 #pragma once
 // Writes a dataset so that nothing half-written is ever left at the destination:
 // the writer writes "<path>.tmp-<pid>" and only a complete file is renamed to <path>.
-// The writer is chosen by extension (.vtu .vtp .vtk .obj .off .ply .stl). Throws
+// The writer is chosen by extension (.vtu .vtp .vti .vtk). Throws
 // InputError naming the path on failure (unsupported extension, I/O error).
 #include <string>
 
