@@ -20,6 +20,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -52,6 +53,18 @@ int vtkShellVolumeTexture::FillInputPortInformation(int port, vtkInformation* in
 
 int vtkShellVolumeTexture::FillOutputPortInformation(int port, vtkInformation* info) {
   info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkImageData" : "vtkUnstructuredGrid");
+  return 1;
+}
+
+// The texture image is needed whole (it is read at tile coordinates, not at its own points).
+int vtkShellVolumeTexture::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector,
+                                               vtkInformationVector*) {
+  if (inputVector[1]->GetNumberOfInformationObjects() > 0) {
+    vtkInformation* info = inputVector[1]->GetInformationObject(0);
+    if (info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+      info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+                info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
   return 1;
 }
 

@@ -55,6 +55,7 @@ class SHELLMAPSFILTERS_EXPORT vtkShellVolumeTexture : public vtkDataObjectAlgori
   ~vtkShellVolumeTexture() override = default;
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int ProceduralTexture = CHECKER;
