@@ -1,8 +1,9 @@
 // Benchmark of volume-texture sampling (spec §10): on the shell of a generated shape (the
 // built-in torus, or a mesh given; Poisson offset, h = 10% of the diagonal, atlas texture
 // space) it samples the procedural noise texture on an N^3 world grid over the shell's bounds
-// (core/volume_sampling.h) on 1 and 2 threads, and prints voxels/s and the ratio against point
-// location alone (the same grid through ShellMap::to_texture) in the same process. Target:
+// (core/volume_sampling.h, one thread: each tet scans its box of grid points), and prints
+// voxels/s and the ratio against point location alone (the same grid through
+// ShellMap::to_texture on 1 and 2 threads) in the same process. Target:
 // >= 5 M voxels/s on 2 cores. Not a test: prints figures only.
 //
 // usage: bench_volume_texture [mesh] [N (default 160)]
@@ -82,12 +83,12 @@ int main(int argc, char** argv) {
     }
     const double locate = now() - t0;
     t0 = now();
-    const VolumeSamples s = sample_volume_texture(map, g, tex, frame, {}, threads);
+    const VolumeSamples s = sample_volume_texture(r.shell, g, tex, frame);  // one thread
     const double sample = now() - t0;
     std::printf("%d thread(s): sampling %.2f M voxels/s (%.3f s, %lld inside; location alone %.2f M/s, %lld inside), "
-                "ratio sampling / location time %.2f\n",
+                "location time / sampling time %.2f\n",
                 threads, g.size() / sample / 1e6, sample, s.inside_count, g.size() / locate / 1e6, inside,
-                sample / locate);
+                locate / sample);
   }
   return 0;
 }

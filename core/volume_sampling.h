@@ -2,13 +2,15 @@
 // World-space sampling of a volume texture through the inverse shell map (spec §10): at each
 // point x of a regular grid, locate x in a shell tet, take the barycentric combination of the
 // tet's texture corners to get (u, v, w), map that to tile coordinates (core/volume_texture.h)
-// and read the texture there. Points in no tet are blank. The grid is processed in slabs of
-// z-slices, so memory stays bounded for large grids.
+// and read the texture there. Points in no tet are blank. The grid points are located by
+// scanning each tet's box of grid points (rather than searching a tet per point), with the rule
+// of core/point_location.h: the tet whose smallest barycentric coordinate is largest, >= -eps,
+// lower id on ties, flat tets left out.
 #include <vector>
 
 #include "core/eigen_types.h"
 #include "core/progress.h"
-#include "core/shell_map.h"
+#include "core/shell.h"
 #include "core/status.h"
 #include "core/volume_texture.h"
 
@@ -30,9 +32,9 @@ struct VolumeSamples {
   bool aborted = false;
 };
 
-// Needs the inverse index of `map` (ShellMap::build with inverse = true). Fails on a grid with
-// a non-positive or non-finite spacing or dimension, or when the inverse map was not built.
-VolumeSamples sample_volume_texture(const ShellMap& map, const RegularGrid& grid, const VolumeTexture& texture,
-                                    const TileFrame& frame, const Progress& progress = {}, int threads = 0);
+// Fails on a grid with a non-positive or non-finite spacing or dimension, or a shell whose
+// texture corners do not match its tets. Runs on one thread.
+VolumeSamples sample_volume_texture(const Shell& shell, const RegularGrid& grid, const VolumeTexture& texture,
+                                    const TileFrame& frame, const Progress& progress = {}, double eps = 1e-9);
 
 }  // namespace shellmaps

@@ -6,7 +6,6 @@
 #include <string>
 
 #include "core/geometric_texture.h"
-#include "core/shell_map.h"
 #include "core/volume_sampling.h"
 #include "field_data.h"
 #include "shell_grid.h"
@@ -37,7 +36,6 @@ void vtkShellVolumeTexture::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "TileSize: " << this->TileSize << "\n";
   os << indent << "Spacing: " << this->Spacing << "\n";
   os << indent << "Dimensions: " << this->Dimensions << "\n";
-  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "LastErrorMessage: " << this->LastErrorMessage << "\n";
 }
 
@@ -128,16 +126,13 @@ int vtkShellVolumeTexture::RequestData(vtkInformation*, vtkInformationVector** i
   if (voxels > static_cast<double>(1LL << 28))
     return fail("spacing " + std::to_string(spacing) + " would need " + std::to_string(static_cast<long long>(voxels)) +
                 " grid points (more than 2^28): choose a larger Spacing or fewer Dimensions");
-  shellmaps::ShellMap map;
-  st = map.build(shell, false, true);
-  if (!st.ok()) return fail("input 0 is not a usable shell: " + st.message);
   this->UpdateProgress(0.1);
   if (this->CheckAbort()) return 1;
   // 3. Run.
   shellmaps::Progress progress;
   progress.report = [this](double f, const std::string&) { this->UpdateProgress(0.1 + 0.85 * f); };
   progress.aborted = [this]() { return this->CheckAbort(); };
-  const shellmaps::VolumeSamples s = shellmaps::sample_volume_texture(map, g, texture, frame, progress, this->NumberOfThreads);
+  const shellmaps::VolumeSamples s = shellmaps::sample_volume_texture(shell, g, texture, frame, progress);
   if (s.aborted) return 1;
   if (!s.status.ok()) return fail(s.status.message);
   // 4. Convert back: the image with its texture and ghost arrays, the shell with its texture.

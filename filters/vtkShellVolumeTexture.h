@@ -44,10 +44,6 @@ class SHELLMAPSFILTERS_EXPORT vtkShellVolumeTexture : public vtkDataObjectAlgori
   vtkSetClampMacro(Dimensions, int, 2, 4096);
   vtkGetMacro(Dimensions, int);
 
-  // Threads for point location (0 = SHELLMAPS_NUM_THREADS or all cores); results do not depend on it.
-  vtkSetClampMacro(NumberOfThreads, int, 0, 256);
-  vtkGetMacro(NumberOfThreads, int);
-
   const std::string& GetLastErrorMessage() const { return this->LastErrorMessage; }
 
  protected:
@@ -62,7 +58,6 @@ class SHELLMAPSFILTERS_EXPORT vtkShellVolumeTexture : public vtkDataObjectAlgori
   double TileSize = 0.0;
   double Spacing = 0.0;
   int Dimensions = 64;
-  int NumberOfThreads = 0;
   std::string LastErrorMessage;
 
  private:

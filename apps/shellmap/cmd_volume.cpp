@@ -41,8 +41,7 @@ int run_volume(const Args& args) {
       "dims", po::value<int>()->default_value(64), "grid points along the longest side of the shell's bounds")(
       "tile-size", po::value<double>()->default_value(0.0), "UV side of one texture copy (0: once over the UV domain)")(
       "shell-output", po::value<std::string>(), "also write the shell with the texture at its points (.vtu)")(
-      "json", "print one JSON object instead of text")("threads", po::value<int>()->default_value(0),
-                                                        "threads (0: all cores)")("quiet,q", "no progress bar");
+      "json", "print one JSON object instead of text")("quiet,q", "no progress bar");
   po::options_description hidden;
   hidden.add_options()("shell", po::value<std::string>(), "shell grid")("texture", po::value<std::string>(), "texture");
   po::positional_options_description pos;
@@ -72,7 +71,6 @@ int run_volume(const Args& args) {
     spacing = p.vm["spacing"].as<double>();
     if (!(spacing > 0) || !std::isfinite(spacing)) throw UsageError("--spacing must be > 0");
   }
-  if (p.vm["threads"].as<int>() < 0) throw UsageError("--threads must be >= 0");
 
   const auto t0 = std::chrono::steady_clock::now();
   const auto reader = read_shell_file(shell_path);
@@ -92,7 +90,6 @@ int run_volume(const Args& args) {
   filter->SetTileSize(tile);
   filter->SetSpacing(spacing);
   filter->SetDimensions(dims);
-  filter->SetNumberOfThreads(p.vm["threads"].as<int>());
   {
     ProgressBar bar(filter, "volume", p.vm.count("quiet") > 0);
     filter->GlobalWarningDisplayOff();

@@ -21,8 +21,6 @@ TEST(VolumeSampling, LinearTextureIsReproducedInsideAndBlankOutside) {
   const ShellResult r = generate_shell(make_planar_patch(4, 4), o);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   const double h = r.height;
-  ShellMap map;
-  ASSERT_TRUE(map.build(r.shell, false, true).ok());
   VolumeTexture tex;
   tex.kind = VolumeTextureKind::Image;
   tex.nx = 2, tex.ny = 3, tex.nz = 2;
@@ -35,7 +33,7 @@ TEST(VolumeSampling, LinearTextureIsReproducedInsideAndBlankOutside) {
   g.origin = Eigen::Vector3d(-0.05, -0.05, -0.1 * h);
   g.spacing = Eigen::Vector3d(0.1, 0.1, 0.2 * h);
   g.dims[0] = 12, g.dims[1] = 12, g.dims[2] = 8;
-  const VolumeSamples s = sample_volume_texture(map, g, tex, frame);
+  const VolumeSamples s = sample_volume_texture(r.shell, g, tex, frame);
   ASSERT_TRUE(s.status.ok()) << s.status.message;
   ASSERT_EQ(s.values.size(), 12u * 12 * 8);
   long long expected_inside = 0;
@@ -56,7 +54,7 @@ TEST(VolumeSampling, LinearTextureIsReproducedInsideAndBlankOutside) {
   EXPECT_LT(worst, 1e-5);
   // A flat grid spacing fails.
   g.spacing[1] = 0;
-  EXPECT_FALSE(sample_volume_texture(map, g, tex, frame).status.ok());
+  EXPECT_FALSE(sample_volume_texture(r.shell, g, tex, frame).status.ok());
 }
 
 }  // namespace

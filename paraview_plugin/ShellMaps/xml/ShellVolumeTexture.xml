@@ -53,10 +53,6 @@
         <IntRangeDomain name="range" min="2" max="1024"/>
         <Documentation>Grid points along the longest side of the shell's bounds (when Spacing is 0).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="256"/>
-        <Documentation>Threads for point location; 0 uses SHELLMAPS_NUM_THREADS or every core. The results do not depend on it.</Documentation>
-      </IntVectorProperty>
       <OutputPort name="Volume" index="0"/>
       <OutputPort name="Shell" index="1"/>
       <Hints>
