@@ -183,7 +183,9 @@ TextureOptimizerResult optimize_texture_space(const Shell& shell, const TextureO
     }
   }
   res.charts = charts;
-  // Chart-boundary vertices: endpoints of edges used by exactly one face of a chart.
+  // Chart-boundary vertices: endpoints of edges no other face of the chart shares with the same
+  // UVs — the chart's border, and seams along which a chart meets itself (a cut cylinder: the
+  // vertex has two UVs in one chart; such seam vertices are held, both copies stay as they are).
   std::unordered_set<long long> boundary;  // chart * n + base vertex
   for (size_t i = 0; i < uses.size();) {
     size_t j = i;
@@ -191,7 +193,7 @@ TextureOptimizerResult optimize_texture_space(const Shell& shell, const TextureO
     for (size_t x = i; x < j; ++x) {
       int same = 0;
       for (size_t y = i; y < j; ++y)
-        if (chart[uses[y].f] == chart[uses[x].f]) ++same;
+        if (chart[uses[y].f] == chart[uses[x].f] && uses[y].uv == uses[x].uv) ++same;
       if (same == 1) {
         boundary.insert(static_cast<long long>(chart[uses[x].f]) * n + uses[x].a);
         boundary.insert(static_cast<long long>(chart[uses[x].f]) * n + uses[x].b);

@@ -46,7 +46,8 @@ struct TextureOptimizerResult {
 // incrementally updated sums sum L2^2 V, sum V, sum V' give a strictly lower L2n and no incident
 // texture tet becomes inverted (orientation * det P <= 0). Fails (InvalidArgument) when the
 // shell has no texture corners, or its texture space is not layered (w not constant per layer,
-// e.g. intrinsic), or the corners of one texture vertex disagree; the failing tet is named.
+// e.g. intrinsic), or the corners of one texture vertex disagree; the failing tet is named. A
+// chart meeting itself along a seam (a vertex with two UVs in one chart) holds its seam vertices.
 TextureOptimizerResult optimize_texture_space(const Shell& shell, const TextureOptimizerOptions& options = {},
                                               const Progress& progress = {});
 

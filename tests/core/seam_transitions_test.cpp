@@ -11,6 +11,7 @@
 
 #include "core/procedural_meshes.h"
 #include "core/shell_generation.h"
+#include "support/cut_cylinder.h"
 #include "support/two_chart_patch.h"
 
 namespace shellmaps {
@@ -58,29 +59,8 @@ TEST(SeamTransitions, TwoChartsAreRelatedByTheMotionOfTheirUVs) {
 }
 
 TEST(SeamTransitions, CylinderCutOnceIsOneChartMeetingItselfByTranslations) {
-  // A cylinder of nu x nv squares, u = i / nu around it: the last column's faces use u = 1
-  // where the first column's use u = 0.
   const int nu = 12, nv = 3;
-  TriMesh m;
-  m.V.resize(nu * (nv + 1), 3);
-  for (int j = 0; j <= nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      const double a = 2 * M_PI * i / nu;
-      m.V.row(j * nu + i) << std::cos(a), std::sin(a), 0.5 * j;
-    }
-  m.F.resize(2 * nu * nv, 3);
-  m.UV.resize(2 * nu * nv, 6);
-  int f = 0;
-  for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      const int i1 = (i + 1) % nu;
-      const int a = j * nu + i, b = j * nu + i1, c = (j + 1) * nu + i1, d = (j + 1) * nu + i;
-      const double u0 = double(i) / nu, u1 = double(i + 1) / nu, v0 = double(j) / nv, v1 = double(j + 1) / nv;
-      m.F.row(f) << a, b, c;
-      m.UV.row(f++) << u0, v0, u1, v0, u1, v1;
-      m.F.row(f) << a, c, d;
-      m.UV.row(f++) << u0, v0, u1, v1, u0, v1;
-    }
+  const TriMesh m = test::cut_cylinder(nu, nv);
   const SeamTransitions st = seam_transitions(uv_shell(m));
   ASSERT_EQ(st.charts(), 1);
   int seams = 0;

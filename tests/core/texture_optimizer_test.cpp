@@ -13,6 +13,7 @@
 #include "core/procedural_meshes.h"
 #include "core/shell_generation.h"
 #include "core/tet_stretch.h"
+#include "support/cut_cylinder.h"
 
 namespace shellmaps {
 namespace {
@@ -142,6 +143,56 @@ TEST(TextureOptimizer, NoAcceptedMoveIncreasesL2nAndSeamsStayConsistent) {
       EXPECT_EQ(it.first->second.first, r.texture_corners(t, 3 * q));
       EXPECT_EQ(it.first->second.second, r.texture_corners(t, 3 * q + 1));
     }
+}
+
+TEST(TextureOptimizer, ChartMeetingItselfIsOptimizedAndItsSeamStaysATranslation) {
+  // A cylinder cut once: one chart whose seam vertices have two UVs (u = 0 and u = 1). The
+  // optimizer accepts it, lowers L2n of a perturbed upper layer, and the two copies of every
+  // seam vertex still differ by the seam's transition, the translation by 1 in u.
+  const int nu = 16, nv = 4;
+  ShellOptions so;
+  so.method = OffsetMethod::Normal;
+  so.height = 0.1;
+  so.height_is_fraction = false;
+  so.texture = TextureSpaceKind::UV;
+  ShellResult g = generate_shell(test::cut_cylinder(nu, nv), so);
+  ASSERT_TRUE(g.status.ok()) << g.status.message;
+  Shell& s = g.shell;
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> U(-0.3 / nu, 0.3 / nu);
+  const int n = s.base_vertices;
+  std::vector<std::array<double, 2>> d(s.num_points());
+  for (auto& x : d) x = {U(rng), U(rng) * nu / nv};
+  for (int t = 0; t < s.num_tets(); ++t)
+    for (int q = 0; q < 4; ++q) {
+      const int p = s.T(t, q), i = p % n, col = i % nu, row = i / nu;
+      if (p < n || col == 0 || row == 0 || row == nv) continue;  // the seam and the rims stay
+      s.texture_corners(t, 3 * q) += d[p][0];
+      s.texture_corners(t, 3 * q + 1) += d[p][1];
+    }
+  TextureOptimizerOptions o;
+  o.iterations = 4;
+  const TextureOptimizerResult r = optimize_texture_space(s, o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_EQ(r.charts, 1);
+  EXPECT_LT(r.after.l2, r.before.l2);
+  EXPECT_GT(r.accepted_moves, 0);
+  // Per shell point on the seam: its (u, v) copies are {u0, u0 + 1} with one v.
+  std::map<int, std::vector<std::pair<double, double>>> copies;
+  for (int t = 0; t < s.num_tets(); ++t)
+    for (int q = 0; q < 4; ++q)
+      if (s.T(t, q) % n % nu == 0)
+        copies[s.T(t, q)].push_back({r.texture_corners(t, 3 * q), r.texture_corners(t, 3 * q + 1)});
+  ASSERT_FALSE(copies.empty());
+  for (const auto& [p, uv] : copies) {
+    double lo = uv[0].first, hi = uv[0].first;
+    for (const auto& c : uv) {
+      lo = std::min(lo, c.first), hi = std::max(hi, c.first);
+      EXPECT_EQ(c.second, uv[0].second) << "point " << p;
+      EXPECT_TRUE(c.first == lo || c.first == hi);
+    }
+    EXPECT_NEAR(hi - lo, 1.0, 1e-12) << "point " << p;
+  }
 }
 
 TEST(TextureOptimizer, SameSeedSameResult) {
