@@ -34,8 +34,8 @@ void vtkShellVolumeTexture::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ProceduralTexture: " << this->ProceduralTexture << "\n";
   os << indent << "TileSize: " << this->TileSize << "\n";
-  os << indent << "Spacing: " << this->Spacing << "\n";
-  os << indent << "Dimensions: " << this->Dimensions << "\n";
+  os << indent << "SamplingDimensions: " << this->SamplingDimensions[0] << " " << this->SamplingDimensions[1] << " "
+     << this->SamplingDimensions[2] << "\n";
   os << indent << "LastErrorMessage: " << this->LastErrorMessage << "\n";
 }
 
@@ -51,6 +51,14 @@ int vtkShellVolumeTexture::FillInputPortInformation(int port, vtkInformation* in
 
 int vtkShellVolumeTexture::FillOutputPortInformation(int port, vtkInformation* info) {
   info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkImageData" : "vtkUnstructuredGrid");
+  return 1;
+}
+
+int vtkShellVolumeTexture::RequestInformation(vtkInformation*, vtkInformationVector**,
+                                              vtkInformationVector* outputVector) {
+  const int* d = this->SamplingDimensions;
+  const int whole[6] = {0, std::max(d[0], 1) - 1, 0, std::max(d[1], 1) - 1, 0, std::max(d[2], 1) - 1};
+  outputVector->GetInformationObject(0)->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole, 6);
   return 1;
 }
 
@@ -111,21 +119,20 @@ int vtkShellVolumeTexture::RequestData(vtkInformation*, vtkInformationVector** i
   frame.domain = shellmaps::texture_domain(shell.texture_corners);
   frame.tile_size = this->TileSize;
   const Eigen::RowVector3d lo = shell.X.colwise().minCoeff(), hi = shell.X.colwise().maxCoeff();
-  const Eigen::RowVector3d extent = hi - lo;
-  const double spacing = this->Spacing > 0 ? this->Spacing : extent.maxCoeff() / (this->Dimensions - 1);
-  if (!(spacing > 0) || !std::isfinite(spacing)) return fail("input 0: the shell's bounds are flat or not finite");
+  if (!lo.allFinite() || !hi.allFinite()) return fail("input 0: the shell's bounds are not finite");
   shellmaps::RegularGrid g;
   double voxels = 1;
   for (int a = 0; a < 3; ++a) {
-    const double n = std::ceil(extent[a] / spacing - 1e-9) + 1;  // points covering the side
-    voxels *= n;
-    g.dims[a] = static_cast<int>(std::min(n, 1e9));
-    g.origin[a] = lo[a] - 0.5 * ((g.dims[a] - 1) * spacing - extent[a]);
-    g.spacing[a] = spacing;
+    if (this->SamplingDimensions[a] < 2)
+      return fail("SamplingDimensions must be >= 2 along every axis, got " + std::to_string(this->SamplingDimensions[a]));
+    voxels *= this->SamplingDimensions[a];
+    g.dims[a] = this->SamplingDimensions[a];
+    g.origin[a] = lo[a];
+    g.spacing[a] = hi[a] > lo[a] ? (hi[a] - lo[a]) / (g.dims[a] - 1) : 1.0;
   }
   if (voxels > static_cast<double>(1LL << 28))
-    return fail("spacing " + std::to_string(spacing) + " would need " + std::to_string(static_cast<long long>(voxels)) +
-                " grid points (more than 2^28): choose a larger Spacing or fewer Dimensions");
+    return fail("SamplingDimensions ask for " + std::to_string(static_cast<long long>(voxels)) +
+                " grid points (more than 2^28)");
   this->UpdateProgress(0.1);
   if (this->CheckAbort()) return 1;
   // 3. Run.

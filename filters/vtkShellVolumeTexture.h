@@ -8,12 +8,11 @@
 //   procedural texture ProceduralTexture (0 checker, 1 noise, 2 rings).
 // The texture is repeated over texture space like a geometric tile: copies of side TileSize in
 // UV (0: once over the UV domain), w from 0 to the texture height.
-// Output 0: vtkImageData over the shell's bounds (Spacing, or Dimensions points along the
-//   longest side), point array VolumeTexture (float, 0 outside) and vtkGhostType (HIDDENPOINT
+// Output 0: vtkImageData of SamplingDimensions points spanning the shell's bounds, point array VolumeTexture (float, 0 outside) and vtkGhostType (HIDDENPOINT
 //   where the point lies in no shell tet, so volume rendering skips it); field data Voxels,
 //   InsideVoxels. Output 1: the shell grid with the point array VolumeTexture at its points.
 // Fails (vtkErrorMacro, RequestData returns 0) on a grid that is not a shell, an image without
-// point scalars, or a grid of more than 2^28 points.
+// point scalars, a dimension below 2, or a grid of more than 2^28 points.
 #include <string>
 
 #include "shellmapsFiltersModule.h"
@@ -36,13 +35,10 @@ class SHELLMAPSFILTERS_EXPORT vtkShellVolumeTexture : public vtkDataObjectAlgori
   vtkSetClampMacro(TileSize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(TileSize, double);
 
-  // Grid spacing (world units); 0 = from Dimensions.
-  vtkSetClampMacro(Spacing, double, 0.0, VTK_DOUBLE_MAX);
-  vtkGetMacro(Spacing, double);
-
-  // Points along the longest side of the shell's bounds when Spacing is 0 (default 64).
-  vtkSetClampMacro(Dimensions, int, 2, 4096);
-  vtkGetMacro(Dimensions, int);
+  // Grid points along x, y, z over the shell's bounds (each >= 2; default 64 x 64 x 64). Known
+  // before the shell is, so the image's whole extent is published in RequestInformation.
+  vtkSetVector3Macro(SamplingDimensions, int);
+  vtkGetVector3Macro(SamplingDimensions, int);
 
   const std::string& GetLastErrorMessage() const { return this->LastErrorMessage; }
 
@@ -51,13 +47,13 @@ class SHELLMAPSFILTERS_EXPORT vtkShellVolumeTexture : public vtkDataObjectAlgori
   ~vtkShellVolumeTexture() override = default;
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int ProceduralTexture = CHECKER;
   double TileSize = 0.0;
-  double Spacing = 0.0;
-  int Dimensions = 64;
+  int SamplingDimensions[3] = {64, 64, 64};
   std::string LastErrorMessage;
 
  private:

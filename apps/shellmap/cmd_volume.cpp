@@ -5,6 +5,7 @@
 // are blanked (vtkGhostType). --shell-output also writes the shell with the texture at its points.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +24,7 @@
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkUnstructuredGrid.h"
 #include "vtkXMLImageDataReader.h"
 
 namespace shellmap {
@@ -88,8 +90,24 @@ int run_volume(const Args& args) {
     filter->SetInputConnection(1, image->GetOutputPort());
   }
   filter->SetTileSize(tile);
-  filter->SetSpacing(spacing);
-  filter->SetDimensions(dims);
+  // The grid spans the shell's bounds with (nearly) cubic voxels: --spacing, or --dims points
+  // along the longest side.
+  reader->Update();
+  double b[6];
+  reader->GetOutput()->GetBounds(b);
+  const double longest = std::max({b[1] - b[0], b[3] - b[2], b[5] - b[4]});
+  if (!(longest > 0) || !std::isfinite(longest)) throw InputError(shell_path + ": the shell's bounds are flat or not finite");
+  const double step = spacing > 0 ? spacing : longest / (dims - 1);
+  int n[3];
+  double grid_points = 1;
+  for (int a = 0; a < 3; ++a) {
+    const double count = std::max(2.0, std::ceil((b[2 * a + 1] - b[2 * a]) / step - 1e-9) + 1);
+    grid_points *= count;
+    n[a] = static_cast<int>(std::min(count, 1e9));
+  }
+  if (grid_points > static_cast<double>(1LL << 28))
+    throw UsageError("--spacing " + std::to_string(step) + " would need more than 2^28 grid points");
+  filter->SetSamplingDimensions(n);
   {
     ProgressBar bar(filter, "volume", p.vm.count("quiet") > 0);
     filter->GlobalWarningDisplayOff();

@@ -18,8 +18,8 @@ namespace fs = std::filesystem;
 TEST(VolumeCommand, ProceduralAndImageTexturesAndBadInput) {
   const fs::path dir = shellmaps::test::scratch_dir("volume");
   const std::string exe = std::string(SHELLMAP_EXE);
-  const fs::path mesh = dir / "plane.obj", shell = dir / "shell.vtu", out = dir / "vol.vti";
-  ASSERT_EQ(run_command(exe + " make-mesh plane -o " + quoted(mesh.string()), dir).exit_code, 0);
+  const fs::path mesh = dir / "icosphere.obj", shell = dir / "shell.vtu", out = dir / "vol.vti";
+  ASSERT_EQ(run_command(exe + " make-mesh icosphere -o " + quoted(mesh.string()), dir).exit_code, 0);
   auto r = run_command(exe + " generate -q --method normal " + quoted(mesh.string()) + " -o " + quoted(shell.string()), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = run_command(exe + " volume -q --json " + quoted(shell.string()) + " rings --dims 24 --tile-size 0.25 -o " +

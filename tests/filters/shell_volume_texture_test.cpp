@@ -45,7 +45,7 @@ TEST(ShellVolumeTexture, LinearImageIsReproducedInsideOutsideIsHidden) {
   vtkNew<vtkShellVolumeTexture> v;
   v->SetInputData(0, shell_to_grid(r.shell, {"normal", "uv"}));
   v->SetInputData(1, image);
-  v->SetDimensions(21);
+  v->SetSamplingDimensions(21, 17, 6);
   v->Update();
   ASSERT_EQ(v->GetLastErrorMessage(), "");
   auto* out = vtkImageData::SafeDownCast(v->GetOutputDataObject(0));
@@ -75,7 +75,7 @@ TEST(ShellVolumeTexture, LinearImageIsReproducedInsideOutsideIsHidden) {
   EXPECT_EQ(out->GetFieldData()->GetArray("Voxels")->GetTuple1(0), out->GetNumberOfPoints());
   int d[3];
   out->GetDimensions(d);
-  EXPECT_EQ(std::max({d[0], d[1], d[2]}), 21);
+  EXPECT_TRUE(d[0] == 21 && d[1] == 17 && d[2] == 6);
   // The shell output: the texture at each shell point (its texture corner: (x, y, l H)).
   auto* shell = vtkUnstructuredGrid::SafeDownCast(v->GetOutputDataObject(1));
   ASSERT_NE(shell, nullptr);

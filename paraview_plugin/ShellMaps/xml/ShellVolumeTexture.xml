@@ -45,13 +45,9 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>UV side of one texture copy; 0 places it once over the whole UV domain.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="Spacing" command="SetSpacing" number_of_elements="1" default_values="0">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Grid spacing in world units; 0 derives it from Dimensions.</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="Dimensions" command="SetDimensions" number_of_elements="1" default_values="64">
-        <IntRangeDomain name="range" min="2" max="1024"/>
-        <Documentation>Grid points along the longest side of the shell's bounds (when Spacing is 0).</Documentation>
+      <IntVectorProperty name="SamplingDimensions" command="SetSamplingDimensions" number_of_elements="3" default_values="64 64 64">
+        <IntRangeDomain name="range" min="2 2 2" max="1024 1024 1024"/>
+        <Documentation>Grid points along x, y and z; the grid spans the shell's bounds.</Documentation>
       </IntVectorProperty>
       <OutputPort name="Volume" index="0"/>
       <OutputPort name="Shell" index="1"/>
