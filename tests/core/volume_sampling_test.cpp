@@ -7,18 +7,13 @@
 #include <gtest/gtest.h>
 
 #include "core/geometric_texture.h"
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
+#include "support/planar_uv_shell.h"
 
 namespace shellmaps {
 namespace {
 
 TEST(VolumeSampling, LinearTextureIsReproducedInsideAndBlankOutside) {
-  ShellOptions o;
-  o.method = OffsetMethod::Normal;
-  o.height = 0.1;
-  o.texture = TextureSpaceKind::UV;
-  const ShellResult r = generate_shell(make_planar_patch(4, 4), o);
+  const ShellResult r = test::planar_uv_shell(4);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   const double h = r.height;
   VolumeTexture tex;

@@ -7,9 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
 #include "filters/shell_grid.h"
+#include "support/planar_uv_shell.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
@@ -25,11 +24,7 @@ using namespace shellmaps;
 namespace {
 
 TEST(ShellVolumeTexture, LinearImageIsReproducedInsideOutsideIsHidden) {
-  ShellOptions o;
-  o.method = OffsetMethod::Normal;
-  o.height = 0.1;
-  o.texture = TextureSpaceKind::UV;
-  const ShellResult r = generate_shell(make_planar_patch(4, 4), o);
+  const ShellResult r = test::planar_uv_shell(4);
   ASSERT_TRUE(r.status.ok());
   const double h = r.height;
   vtkNew<vtkImageData> image;  // 3 x 3 x 2 samples with spacing 7 (ignored: stretched onto the tile)
@@ -89,10 +84,7 @@ TEST(ShellVolumeTexture, LinearImageIsReproducedInsideOutsideIsHidden) {
 }
 
 TEST(ShellVolumeTexture, NotAShellFailsWithAMessage) {
-  ShellOptions o;
-  o.method = OffsetMethod::Normal;
-  o.texture = TextureSpaceKind::UV;
-  const ShellResult r = generate_shell(make_planar_patch(2, 2), o);
+  const ShellResult r = test::planar_uv_shell(2);
   ASSERT_TRUE(r.status.ok());
   vtkSmartPointer<vtkUnstructuredGrid> g = shell_to_grid(r.shell, {"normal", "uv"});
   g->GetCellData()->RemoveArray("TextureCorners");

@@ -41,3 +41,38 @@ def scratch(name):
     d = os.path.join(root, name)
     os.makedirs(d, exist_ok=True)
     return d
+
+
+def white_view(width=400, height=300):
+    """A render view with a white background and no orientation axes (for coverage checks)."""
+    from paraview.simple import CreateView
+    view = CreateView("RenderView")
+    view.ViewSize = [width, height]
+    if hasattr(view, "UseColorPaletteForBackground"):
+        view.UseColorPaletteForBackground = 0
+    view.Background = [1.0, 1.0, 1.0]
+    view.OrientationAxesVisibility = 0
+    return view
+
+
+def screenshot_coverage(path):
+    """(share of the PNG's pixels that are not white background, number of distinct colours),
+    over every 7th pixel, colours in steps of 16."""
+    from paraview.vtk.vtkIOImage import vtkPNGReader
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    img = reader.GetOutput()
+    scalars = img.GetPointData().GetScalars()
+    nx, ny, _ = img.GetDimensions()
+    comps = scalars.GetNumberOfComponents()
+    background = 0
+    colours = set()
+    samples = range(0, nx * ny, 7)
+    for i in samples:
+        px = tuple(int(scalars.GetComponent(i, c)) for c in range(min(3, comps)))
+        if all(c >= 250 for c in px):
+            background += 1
+        else:
+            colours.add(tuple(c // 16 for c in px))
+    return 1.0 - background / len(samples), len(colours)

@@ -8,7 +8,6 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from paraview.simple import *  # noqa: F401,F403
 from paraview import servermanager
-from paraview.vtk.vtkIOImage import vtkPNGReader
 import shellmaps_test_util as u
 
 u.load_plugin(globals())
@@ -30,12 +29,7 @@ u.check(u.field_value(image, "InsideVoxels") == image.GetNumberOfPoints() - hidd
 shell = servermanager.Fetch(vol, idx=1)
 u.check(shell.GetPointData().GetArray("VolumeTexture") is not None, "the shell output carries VolumeTexture")
 
-view = CreateView("RenderView")
-view.ViewSize = [400, 300]
-if hasattr(view, "UseColorPaletteForBackground"):
-    view.UseColorPaletteForBackground = 0
-view.Background = [1.0, 1.0, 1.0]
-view.OrientationAxesVisibility = 0
+view = u.white_view()
 display = Show(vol, view)
 display.Representation = "Volume"
 ColorBy(display, ("POINTS", "VolumeTexture"))
@@ -47,20 +41,6 @@ if os.path.exists(path):
     os.remove(path)
 SaveScreenshot(path, view, ImageResolution=[400, 300])
 u.check(os.path.exists(path), "screenshot written: " + path)
-reader = vtkPNGReader()
-reader.SetFileName(path)
-reader.Update()
-img = reader.GetOutput()
-scalars = img.GetPointData().GetScalars()
-nx, ny, _ = img.GetDimensions()
-background = 0
-colours = set()
-for i in range(0, nx * ny, 7):
-    px = tuple(int(scalars.GetComponent(i, c)) for c in range(3))
-    if all(c >= 250 for c in px):
-        background += 1
-    else:
-        colours.add(tuple(c // 16 for c in px))
-covered = 1.0 - background / len(range(0, nx * ny, 7))
+covered, colours = u.screenshot_coverage(path)
 u.check(covered > 0.1, "the volume covers %.0f%% of the image" % (100 * covered))
-u.check(len(colours) >= 5, "%d distinct colours" % len(colours))
+u.check(colours >= 5, "%d distinct colours" % colours)

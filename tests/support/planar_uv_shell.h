@@ -1,0 +1,17 @@
+#pragma once
+// The normal-offset shell of the planar unit patch of nx x nx squares in its UV texture space
+// (UVs = x, y): a perfect shell map, (x, y, z) <-> (u, v, w) with w = z H / h and H = h.
+#include "core/procedural_meshes.h"
+#include "core/shell_generation.h"
+
+namespace shellmaps::test {
+
+inline ShellResult planar_uv_shell(int nx, double height_fraction = 0.1) {
+  ShellOptions o;
+  o.method = OffsetMethod::Normal;
+  o.height = height_fraction;
+  o.texture = TextureSpaceKind::UV;
+  return generate_shell(make_planar_patch(nx, nx), o);
+}
+
+}  // namespace shellmaps::test
