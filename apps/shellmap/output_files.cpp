@@ -19,10 +19,12 @@
 #include "readers/vtk_messages.h"
 #include "vtkDataObject.h"
 #include "vtkDataSetWriter.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkXMLImageDataWriter.h"
 #include "vtkXMLPolyDataWriter.h"
 #include "vtkXMLUnstructuredGridWriter.h"
 #include "vtkXMLWriter.h"
@@ -34,7 +36,7 @@ namespace fs = std::filesystem;
 const std::vector<std::string>& output_extensions(OutputKind kind) {
   static const std::vector<std::string> shell = {".vtu"}, grid = {".vtu"}, surface = {".vtp", ".vtk"},
                                         mapped = {".vtp", ".vtu"}, uv_mesh = {".obj", ".vtp"},
-                                        mesh = {".obj", ".off", ".vtp", ".ply"}, any = {};
+                                        mesh = {".obj", ".off", ".vtp", ".ply"}, image = {".vti"}, any = {};
   switch (kind) {
     case OutputKind::Shell: return shell;
     case OutputKind::Grid: return grid;
@@ -42,6 +44,7 @@ const std::vector<std::string>& output_extensions(OutputKind kind) {
     case OutputKind::MappedTexture: return mapped;
     case OutputKind::UVMesh: return uv_mesh;
     case OutputKind::Mesh: return mesh;
+    case OutputKind::Image: return image;
     case OutputKind::Text: return any;
   }
   return any;
@@ -197,10 +200,12 @@ void OutputFiles::write_dataset(const std::string& path, vtkDataObject* data) {
   if (ext == ".vtu" && !vtkUnstructuredGrid::SafeDownCast(data))
     refuse(o.path, "the result is not an unstructured grid (use .vtp)");
   if (ext == ".vtp" && !vtkPolyData::SafeDownCast(data)) refuse(o.path, "the result is not a polydata (use .vtu)");
+  if (ext == ".vti" && !vtkImageData::SafeDownCast(data)) refuse(o.path, "the result is not an image");
   vtkSmartPointer<vtkXMLWriter> xml;
   vtkSmartPointer<vtkDataSetWriter> legacy;
   if (ext == ".vtu") xml = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
   else if (ext == ".vtp") xml = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+  else if (ext == ".vti") xml = vtkSmartPointer<vtkXMLImageDataWriter>::New();
   else if (ext == ".vtk") legacy = vtkSmartPointer<vtkDataSetWriter>::New();
   else refuse(o.path, "unsupported extension '" + ext + "'");
   vtkAlgorithm* writer = xml ? static_cast<vtkAlgorithm*>(xml) : static_cast<vtkAlgorithm*>(legacy);

@@ -24,6 +24,7 @@ enum class OutputKind {
   MappedTexture, // shellmap map -o: a polydata or a grid
   UVMesh,        // a mesh with per-corner UVs (atlas -o)
   Mesh,          // a triangle mesh (make-mesh -o, demo)
+  Image,         // a vtkImageData (volume -o)
   Text,          // JSON, CSV: any extension
 };
 
