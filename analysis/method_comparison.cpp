@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/height_ceiling.h"
 #include "core/intersection_prevention.h"
 #include "core/shell_intersections.h"
 
@@ -25,19 +26,14 @@ MethodRow measure_shell(const TriMesh& mesh, const ShellResult& result, int thre
     row.base_intersections = found.offset_base_intersections();
     row.valid = found.valid();
   }
-  const int n = s.base_vertices, k = s.layers;
-  double sum = 0;
-  int counted = 0;
-  for (int i = 0; i < n; ++i) {
-    // Against the requested height: prevention (spec §5) lowers vertex_height where it must.
-    const Eigen::VectorXd& asked =
-        result.requested_vertex_height.size() == n ? result.requested_vertex_height : result.vertex_height;
-    const double h = asked.size() == n ? asked[i] : result.height;
-    if (!(h > 0)) continue;
-    sum += (s.X.row(s.point_id(k, i)) - s.X.row(i)).norm() / h;
-    ++counted;
-  }
-  row.mean_offset_over_h = counted ? sum / counted : 0.0;
+  const int n = s.base_vertices;
+  // Against the requested height: prevention (spec §5) lowers vertex_height where it must.
+  Eigen::VectorXd requested = result.requested_vertex_height;
+  if (requested.size() != n) requested = result.vertex_height;
+  if (requested.size() != n) requested = Eigen::VectorXd::Constant(n, result.height);
+  const OffsetPerHeight oh = offset_per_height(s, requested);
+  row.mean_offset_over_h = oh.mean;
+  row.max_offset_over_h = oh.max;
   row.iterations = result.prevention_iterations;
   const Eigen::VectorXd& asked = result.requested_vertex_height;
   if (asked.size() == n && result.vertex_height.size() == n && (asked.array() > 0).all())

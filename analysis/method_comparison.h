@@ -25,6 +25,7 @@ struct MethodRow {
   long long base_intersections = -1;  // offset-base intersecting face pairs
   bool valid = false;                 // spec §5: no intersection, inversion or degenerate face
   double mean_offset_over_h = 0;  // mean over base vertices of |x_{k,i} - x_{0,i}| / requested h_i
+  double max_offset_over_h = 0;   // spec §10: max over shell vertices of |x_{l,i} - x_{0,i}| / ((l / k) h_i)
   double full_height_face_share = 1;  // base faces whose three vertices kept the requested h_i
   int iterations = 0;     // offset solves of the prevention loop (spec §5; 0 without prevention)
   double height = 0;      // absolute global h used

@@ -13,6 +13,7 @@
 
 #include "core/detached_prisms.h"
 #include "core/extrusion_directions.h"
+#include "core/height_ceiling.h"
 #include "core/parallel_for.h"
 #include "core/shell.h"
 #include "core/shell_intersections.h"
@@ -306,6 +307,13 @@ class BarrierProblem {
     }
   }
 
+  // Adds lambda a a^T to the 3x3 diagonal block of unknown u (entry (c, d) of the block sits
+  // at diag_[3 u + d] - d + c).
+  void add_to_block(Eigen::Index u, const Eigen::RowVector3d& a, double lambda) {
+    double* val = H_.valuePtr();
+    for (int d = 0; d < 3; ++d)
+      for (int c = 0; c < 3; ++c) val[diag_[3 * u + d] - d + c] += lambda * a[c] * a[d];
+  }
   // Adds mu to the diagonal of H.
   void add_diagonal(double mu) {
     double* val = H_.valuePtr();
@@ -493,6 +501,11 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
                        .at_vertex(i);
       return res;
     }
+  if (!(o.max_height_ratio >= 1)) {
+    res.status = Status::Error(StatusCode::InvalidArgument, "the maximum height ratio must be >= 1 (got " +
+                                                                std::to_string(o.max_height_ratio) + ")");
+    return res;
+  }
   const int threads = o.threads > 0 ? o.threads : default_thread_count();
   const int detect_threads = std::min(threads, 2);
   auto aborted = [&]() {
@@ -572,6 +585,10 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
   t0 = Clock::now();
   const double detect_before = res.seconds_detect;
   const MatrixX3d fn = face_normals(mesh);
+  // The height ceiling (spec §10), a constraint of the descent: see the line search below.
+  const Eigen::VectorXd radii = ceiling_radii(h, k, o.max_height_ratio);
+  const bool ceiling = radii.array().isFinite().any();
+  MatrixX3d active_normal;
   Eigen::VectorXd target = Eigen::VectorXd::Ones(n);
   const Eigen::Index nu = static_cast<Eigen::Index>(k) * n;
   MatrixX3d X = shell.X;  // current (valid) shell points
@@ -647,6 +664,15 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
           tp = Clock::now();
           // A tiny shift keeps the projected (semidefinite) Hessian definite; raised on failure.
           double mu = 1e-8 * std::max(problem.mean_diagonal(), 1e-300);
+          // Vertices on their ceiling that the descent pushes outward lose their radial freedom:
+          // their gradient's radial part is removed and a stiff radial term pins the step
+          // (the reduced Newton step of projected Newton).
+          if (ceiling && ceiling_active_set(mesh.V, X.bottomRows(nu), G, radii, active_normal) > 0) {
+            remove_normal_components(active_normal, G);
+            const double stiff = 1e6 * std::max(problem.mean_diagonal(), 1e-300);
+            for (Eigen::Index u = 0; u < nu; ++u)
+              if (active_normal.row(u).squaredNorm() > 0) problem.add_to_block(u, active_normal.row(u), stiff);
+          }
           problem.add_diagonal(mu);
           if (!hchol.analyzed()) {
             res.status = hchol.analyze(problem.hessian(), SparseCholesky::Triangle::Upper);
@@ -672,8 +698,11 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
           problem.gradient(X, G);
           res.seconds_system += seconds_since(tp);
           tp = Clock::now();
+          const bool any_active = ceiling && ceiling_active_set(mesh.V, X.bottomRows(nu), G, radii, active_normal) > 0;
+          if (any_active) remove_normal_components(active_normal, G);
           res.status = chol.solve(-0.5 * G, D);  // D = -(2 L_UU)^-1 G: Newton's step for |J - I|^2
           if (!res.status.ok()) return false;
+          if (any_active) remove_normal_components(active_normal, D);
         }
         res.seconds_solve += seconds_since(tp);
         tp = Clock::now();
@@ -687,15 +716,31 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
         dX.bottomRows(nu) = D;
         double amax = 0, a = 0, En = kInf;
         MatrixX3d Xn;
-        // The flip-free bound along dX, then Armijo backtracking from 0.9 of it.
+        // The flip-free bound along dX, then Armijo backtracking from 0.9 of it. Each trial point
+        // is projected onto the height ceiling (spec §10); a projected one is accepted only when
+        // the straight segment to it is flip-free too (it stays under the ceiling: the balls are
+        // convex) and by the Armijo test along it (Bertsekas' projection arc).
         auto line_search = [&](double slope_dx) {
           amax = problem.max_step(X, dX);
           a = std::min(1.0, 0.9 * amax);
           En = kInf;
           for (int bt = 0; bt < 40; ++bt) {
             Xn = X + a * dX;
+            double predicted = a * slope_dx;
+            if (ceiling) {
+              MatrixX3d top = Xn.bottomRows(nu);
+              if (clamp_to_ceiling(mesh.V, top, radii) > 0) {
+                Xn.bottomRows(nu) = top;
+                const MatrixX3d step = Xn - X;
+                predicted = (G.array() * step.bottomRows(nu).array()).sum();
+                if (!(problem.max_step(X, step) > 1) || !(predicted < 0)) {
+                  a *= 0.5;
+                  continue;
+                }
+              }
+            }
             En = problem.energy(Xn);
-            if (En <= E + 1e-4 * a * slope_dx) break;
+            if (En <= E + 1e-4 * predicted) break;
             a *= 0.5;
             En = kInf;
           }

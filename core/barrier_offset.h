@@ -14,6 +14,8 @@
 // target height of those faces' vertices is lowered before the descent continues; after such a
 // round every step is checked, and the vertices of the faces it would make offending are held
 // still for that step (their targets lowered).
+// Every shell vertex stays within its height ceiling (spec §10, BarrierOptions::max_height_ratio):
+// projected Newton, every trial point projected onto the ceiling and its segment checked flip-free.
 // By default the descent has two stages: as-rigid-as-possible (plus the inverse barrier) as a
 // warm start, then the Stretch energy, the metric L2n itself plus the barrier.
 #include <string>
@@ -74,6 +76,10 @@ struct BarrierOptions {
   double lower_factor = 0.7;     // target height factor applied to offending vertices per round
   int ring = 1;                  // vertex rings around offending faces also lowered
   int threads = 0;               // 0 = default_thread_count()
+  // The height ceiling (spec §10): |p_(l,i) - p_(0,i)| <= (l / k) R h_i for every shell vertex,
+  // a constraint of the descent (projected Newton, core/height_ceiling.h). R >= 1; +inf lets
+  // the offset fluctuate freely.
+  double max_height_ratio = 1.0;
 };
 
 struct BarrierResult {

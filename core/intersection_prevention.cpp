@@ -2,11 +2,13 @@
 #include "core/intersection_prevention.h"
 
 #include "core/extrusion_directions.h"
+#include "core/height_ceiling.h"
 #include "core/vertex_normals.h"
 
 #include <algorithm>
 #include <chrono>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/sparse_cholesky.h"
@@ -52,8 +54,9 @@ int redirect_invalid_displacements(const TriMesh& mesh, const MatrixX3d& unit_fa
 
 class OffsetResolver {
  public:
-  OffsetResolver(const TriMesh& mesh, const ShellOptions& options, int threads)
-      : mesh_(mesh), options_(options), threads_(threads) {}
+  // radii: the height ceiling of the requested heights (spec §10, core/height_ceiling.h).
+  OffsetResolver(const TriMesh& mesh, const ShellOptions& options, int threads, Eigen::VectorXd radii)
+      : mesh_(mesh), options_(options), threads_(threads), radii_(std::move(radii)) {}
 
   // Layer points (k n x 3, row (l - 1) n + i) for absolute heights h.
   Status solve(const Eigen::VectorXd& h, MatrixX3d& layer_points) {
@@ -86,6 +89,7 @@ class OffsetResolver {
     if (!st.ok()) return st;
     if (!X.allFinite()) return Status::Error(StatusCode::NumericalFailure, "the Poisson re-solve produced non-finite positions");
     layer_points = X;
+    clamp_to_ceiling(mesh_.V, layer_points, radii_);
     return Status::Success();
   }
 
@@ -93,6 +97,7 @@ class OffsetResolver {
   ShellOptions options_;
   int threads_;
   SparseCholesky chol_;
+  Eigen::VectorXd radii_;
 };
 
 // Base vertices of the offending offset faces, grown by `ring` rings.
@@ -214,7 +219,8 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
   bool have_valid = false;
   Eigen::VectorXd valid_phi;
   MatrixX3d valid_points;
-  OffsetResolver resolver(mesh, base_options, prevention.threads);
+  OffsetResolver resolver(mesh, base_options, prevention.threads,
+                          ceiling_radii(requested, k, base_options.max_height_ratio));
   ShellIntersections det = out.initial;
   out.stop_reason = "converged";
 
@@ -351,6 +357,9 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
   final_result.height = requested_global;
   final_result.vertex_height = requested.cwiseProduct(valid_phi);
   final_result.requested_vertex_height = requested;
+  const OffsetPerHeight oh = offset_per_height(final_result.shell, requested);
+  final_result.max_offset_over_h = oh.max;
+  final_result.mean_offset_over_h = oh.mean;
   final_result.time.total = seconds_since(t0);
   out.result = std::move(final_result);
   out.final_check = detect_shell_intersections(out.result.shell, detect_threads);

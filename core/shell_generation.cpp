@@ -6,6 +6,7 @@
 
 #include "core/barrier_offset.h"
 #include "core/distance_gradient_offset.h"
+#include "core/height_ceiling.h"
 #include "core/intersection_prevention.h"
 #include "core/mesh_checks.h"
 #include "core/normal_offset.h"
@@ -171,6 +172,7 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
       bo.max_iterations = options.barrier_iterations;
       bo.tolerance = options.barrier_tolerance;
       bo.stretch_refinement = options.barrier_stretch_refinement;
+      bo.max_height_ratio = options.max_height_ratio;
       BarrierResult b = barrier_offset(mesh, h, k, bo, solve_progress);
       res.status = b.status;
       res.time.assemble = b.seconds_start;
@@ -187,6 +189,11 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
     }
   }
   if (!res.status.ok()) return res;
+  if (!(options.max_height_ratio >= 1)) {
+    res.status = Status::Error(StatusCode::InvalidArgument, "the maximum height ratio must be >= 1 (got " +
+                                                                std::to_string(options.max_height_ratio) + ")");
+    return res;
+  }
   if (progress.should_abort()) {
     res.status = Status::Error(StatusCode::Aborted, "aborted");
     return res;
@@ -201,6 +208,8 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
   s.height = height;
   s.X.resize(static_cast<Eigen::Index>(k + 1) * n, 3);
   s.X.topRows(n) = mesh.V;
+  if (options.method != OffsetMethod::Barrier)  // spec §10 (the barrier holds it in its descent)
+    res.ceiling_clamped = clamp_to_ceiling(mesh.V, layer_points, ceiling_radii(h, k, options.max_height_ratio));
   s.X.bottomRows(static_cast<Eigen::Index>(k) * n) = layer_points;
   s.T = split_prisms(mesh.F, n, k, &s.prism_id, &s.layer);
   TextureCorners tc;
@@ -214,6 +223,9 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
   res.height = height;
   res.vertex_height = h;
   res.requested_vertex_height = h;
+  const OffsetPerHeight oh = offset_per_height(s, h);
+  res.max_offset_over_h = oh.max;
+  res.mean_offset_over_h = oh.mean;
   if (barrier_target.size() == n) {  // the heights its energy was certified at (spec §5 fields)
     const AchievedHeight a = summarize_achieved_height(mesh, h, barrier_target);
     res.achieved_vertex_height = a.vertex;

@@ -48,6 +48,10 @@ struct ShellOptions {
   int barrier_iterations = BarrierOptions{}.max_iterations;
   double barrier_tolerance = BarrierOptions{}.tolerance;
   bool barrier_stretch_refinement = BarrierOptions{}.stretch_refinement;
+  // The height ceiling (spec §10): every shell vertex within (l / k) R h_i of its base vertex.
+  // Method Barrier holds it inside its descent; the other methods' points beyond it are moved
+  // back onto it (before the prevention loop's detection, when that runs). R >= 1, +inf: none.
+  double max_height_ratio = BarrierOptions{}.max_height_ratio;
 };
 
 struct ShellTimings {  // seconds
@@ -72,6 +76,10 @@ struct ShellResult {
   // Method Barrier: accepted descent steps and the energy per unit reference volume.
   int iterations = 0;
   double energy_start = 0, energy_end = 0;
+  // Spec §10: largest |p_(l,i) - p_(0,i)| / ((l / k) h_i) over the shell and the mean of the
+  // top layer's |p_(k,i) - p_(0,i)| / h_i, both against the requested heights.
+  double max_offset_over_h = 0, mean_offset_over_h = 0;
+  int ceiling_clamped = 0;  // points moved back onto the ceiling (methods other than Barrier)
 };
 
 // Builds the shell of `mesh` (which must pass validate_for_shell). On failure the

@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -317,4 +319,69 @@ TEST(BarrierOffset, RejectsBadInput) {
   const BarrierResult r = barrier_offset(mesh, h, 1);
   EXPECT_EQ(r.status.code, StatusCode::InvalidArgument);
   EXPECT_EQ(r.status.vertex, 5);
+}
+
+namespace {
+
+// Spec §10: the largest |p_(l,i) - p_(0,i)| / ((l / k) h_i) over the shell.
+double largest_offset_over_ceiling(const TriMesh& mesh, const MatrixX3d& layer_points, const Eigen::VectorXd& h,
+                                   int k) {
+  const int n = mesh.num_vertices();
+  double m = 0;
+  for (int l = 1; l <= k; ++l)
+    for (int i = 0; i < n; ++i)
+      m = std::max(m, (layer_points.row((l - 1) * n + i) - mesh.V.row(i)).norm() / (h[i] * l / k));
+  return m;
+}
+
+}  // namespace
+
+TEST(BarrierOffset, EveryShellVertexStaysUnderItsHeightCeiling) {
+  // Spec §10 at 2, 5 and 10% and with a height field varying by 3x over the mesh; one case with
+  // two layers (layer l at most l h_i / k). Without the ceiling the 10% shell rises above h.
+  const TriMesh mesh = make_bumpy_sphere(2, 0.4, 3.0);
+  const int n = mesh.num_vertices();
+  const double d = diag(mesh);
+  struct Run {
+    Eigen::VectorXd h;
+    int k;
+  };
+  std::vector<Run> runs;
+  for (double frac : {0.02, 0.05, 0.10}) runs.push_back({Eigen::VectorXd::Constant(n, frac * d), 1});
+  Eigen::VectorXd field(n);
+  for (int i = 0; i < n; ++i) field[i] = 0.1 * d * (0.5 + 0.25 * (1 + std::sin(3 * mesh.V(i, 0) + 2 * mesh.V(i, 2))));
+  runs.push_back({field, 1});
+  runs.push_back({Eigen::VectorXd::Constant(n, 0.1 * d), 2});
+  for (const Run& run : runs) {
+    BarrierOptions o;
+    o.max_iterations = 20;
+    const BarrierResult r = barrier_offset(mesh, run.h, run.k, o);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    EXPECT_LE(largest_offset_over_ceiling(mesh, r.layer_points, run.h, run.k), 1 + 1e-6) << run.h.mean() / d;
+    const Shell s = as_shell(mesh, r.layer_points, run.k);
+    EXPECT_TRUE(detect_shell_intersections(s).valid());
+    EXPECT_TRUE(all_tets_positive(s));
+    expect_non_increasing_within_rounds(r, "ceiling");
+  }
+  BarrierOptions free;
+  free.max_iterations = 20;
+  free.max_height_ratio = std::numeric_limits<double>::infinity();
+  const BarrierResult r = barrier_offset(mesh, runs[2].h, 1, free);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_GT(largest_offset_over_ceiling(mesh, r.layer_points, runs[2].h, 1), 1.0);  // the ceiling matters here
+}
+
+TEST(BarrierOffset, ARatioAboveOneLetsTheOffsetAboveHButNeverAboveRh) {
+  const TriMesh mesh = make_bumpy_sphere(2, 0.4, 3.0);
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.1 * diag(mesh));
+  BarrierOptions o;
+  o.max_iterations = 20;
+  o.max_height_ratio = 1.5;
+  const BarrierResult r = barrier_offset(mesh, h, 1, o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  const double m = largest_offset_over_ceiling(mesh, r.layer_points, h, 1);
+  EXPECT_GT(m, 1.0);
+  EXPECT_LE(m, 1.5 * (1 + 1e-6));
+  o.max_height_ratio = 0.9;
+  EXPECT_EQ(barrier_offset(mesh, h, 1, o).status.code, StatusCode::InvalidArgument);
 }
