@@ -1,19 +1,25 @@
-// Barrier benchmark (issue 9): the barrier method side by side with plain Poisson (energy
-// reading, no prevention) and the normal offset in the same run, on bunny 10k, bunny 30k,
-// gargoyle 10k, tweety Loop-subdivided to ~12k vertices and camelhead 11k, at 10% and 2% of
-// the bounding-box diagonal: L2n and Linf (intrinsic texture space, spec §6), mean offset / h,
-// inverted tets, self-intersections (exact detection, spec §5), iterations, time, and the
-// barrier's L2n and time as ratios to Poisson's. The barrier runs its default two stages (ARAP
-// warm start, then the Stretch energy); the row arap-only is the warm-start energy alone.
-// Needs ../shared/data/meshes.
-// Usage: bench_barrier [--quick]   (--quick: bunny 10k only)
+// Barrier benchmark (issues 9, 18): the default shell (barrier under the height ceiling of
+// spec §10) beside the barrier without a ceiling (R = inf), Poisson with prevention (the valid
+// Poisson shell, spec §5) and plain Poisson (energy reading, no prevention), in the same run, on
+// bunny 10k, bunny 30k, gargoyle 10k, tweety Loop-subdivided to ~12k vertices and camelhead 11k
+// (or the meshes given), at 10% and 2% of the bounding-box diagonal: L2n and Linf (intrinsic
+// texture space, spec §6), largest and mean offset / h (spec §10), inverted tets,
+// self-intersections (exact detection, spec §5), iterations, time and time / plain Poisson.
+// Checks: the default stays under its ceiling and its L2n is at most the valid Poisson's, at a
+// mean offset at least as large; time ratios (default <= 30x plain Poisson, valid Poisson <= 10x)
+// are printed beside the goals (10x, 5x). Timings are one process: run it on a quiet machine.
+// Needs ../shared/data/meshes unless meshes are given.
+// Usage: bench_barrier [--quick] [--loop N] [MESH...]   (--quick: bunny 10k only)
 #include <chrono>
+#include <cstdlib>
+#include <limits>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "core/height_ceiling.h"
 #include "core/loop_subdivision.h"
 #include "core/prism_split.h"
 #include "core/shell_generation.h"
@@ -30,15 +36,8 @@ double now() { return std::chrono::duration<double>(std::chrono::steady_clock::n
 
 std::string mesh_path(const char* name) { return (std::filesystem::path(SHELLMAPS_SHARED_MESHES) / name).string(); }
 
-double mean_offset_over_h(const Shell& s, const Eigen::VectorXd& requested) {
-  const int n = s.base_vertices;
-  double sum = 0;
-  for (int i = 0; i < n; ++i) sum += (s.X.row(s.layers * n + i) - s.X.row(i)).norm() / requested[i];
-  return n ? sum / n : 0;
-}
-
 struct Row {
-  double l2n = 0, linf = 0, offset = 0, seconds = 0;
+  double l2n = 0, linf = 0, offset = 0, max_offset = 0, seconds = 0;
   long long inverted = 0;
   int self = 0, iterations = 0;
   bool ok = false;
@@ -50,7 +49,9 @@ Row measure(const Shell& s, const Eigen::VectorXd& h, double seconds, int iterat
   r.l2n = g.l2;
   r.linf = g.linf;
   r.inverted = g.inverted;
-  r.offset = mean_offset_over_h(s, h);
+  const OffsetPerHeight oh = offset_per_height(s, h);
+  r.offset = oh.mean;
+  r.max_offset = oh.max;
   const ShellIntersections f = detect_shell_intersections(s, 2);
   r.self = f.offset_self_intersections() + f.offset_base_intersections() + static_cast<int>(f.degenerate_faces.size());
   r.seconds = seconds;
@@ -59,9 +60,11 @@ Row measure(const Shell& s, const Eigen::VectorXd& h, double seconds, int iterat
   return r;
 }
 
-void print(const char* mesh, double frac, const char* method, const Row& r) {
-  std::printf("  %-12s %4.0f%%  %-9s L2n %.4f  Linf %7.3f  offset %.3fh  inverted %6lld  self-int %5d  iters %3d  %7.3fs  %s\n",
-              mesh, 100 * frac, method, r.l2n, r.linf, r.offset, r.inverted, r.self, r.iterations, r.seconds,
+void print(const char* mesh, double frac, const char* method, const Row& r, double plain_seconds) {
+  std::printf("  %-12s %4.0f%%  %-13s L2n %.4f  Linf %7.3f  max %.3fh  mean %.3fh  inverted %6lld  self-int %5d  "
+              "iters %3d  %7.3fs  %6.1fx  %s\n",
+              mesh, 100 * frac, method, r.l2n, r.linf, r.max_offset, r.offset, r.inverted, r.self, r.iterations,
+              r.seconds, plain_seconds > 0 ? r.seconds / plain_seconds : 0.0,
               r.inverted == 0 && r.self == 0 ? "valid" : "INVALID");
 }
 
@@ -69,62 +72,73 @@ void print(const char* mesh, double frac, const char* method, const Row& r) {
 
 int main(int argc, char** argv) {
   bool quick = false;
+  int loop = 0;
+  struct Input {
+    std::string label, file;
+    int loop;
+  };
+  std::vector<Input> inputs;
   for (int a = 1; a < argc; ++a) {
     if (std::strcmp(argv[a], "--quick") == 0) quick = true;
+    else if (std::strcmp(argv[a], "--loop") == 0 && a + 1 < argc) loop = std::atoi(argv[++a]);
+    else if (argv[a][0] != '-') inputs.push_back({std::filesystem::path(argv[a]).stem().string(), argv[a], -1});
     else {
-      std::fprintf(stderr, "usage: bench_barrier [--quick]\n");
+      std::fprintf(stderr, "usage: bench_barrier [--quick] [--loop N] [MESH...]\n");
       return 2;
     }
   }
-  struct Input {
-    const char* label;
-    const char* file;
-    int loop;
-  };
-  std::vector<Input> inputs = {{"bunny10k", "bunny_closed_10k_decimated.obj", 0},
-                               {"bunny30k", "bunny_closed_30k.obj", 0},
-                               {"gargoyle10k", "gargoyle_10k.off", 0},
-                               {"tweety-loop", "tweety_192.off", 3},
-                               {"camelhead", "camelhead_11k.off", 0}};
-  if (quick) inputs.resize(1);
-  std::printf("bench_barrier: poisson = energy reading without prevention; barrier = ARAP then Stretch\n");
+  for (Input& in : inputs) in.loop = loop;
+  if (inputs.empty()) {
+    inputs = {{"bunny10k", mesh_path("bunny_closed_10k_decimated.obj"), 0},
+              {"bunny30k", mesh_path("bunny_closed_30k.obj"), 0},
+              {"gargoyle10k", mesh_path("gargoyle_10k.off"), 0},
+              {"tweety-loop", mesh_path("tweety_192.off"), 3},
+              {"camelhead", mesh_path("camelhead_11k.off"), 0}};
+    if (quick) inputs.resize(1);
+  }
+  std::printf("bench_barrier: default = barrier under the ceiling R = 1; barrier-free = R = inf; "
+              "poisson-valid = prevention on; poisson = plain (the time ratios' baseline)\n");
   int failures = 0;
   for (const Input& in : inputs) {
     TriMesh mesh;
-    const Status st = read_mesh(mesh_path(in.file), mesh);
+    const Status st = read_mesh(in.file, mesh);
     if (!st.ok()) {
-      std::printf("bench_barrier: %s not available (%s), skipped\n", in.file, st.message.c_str());
+      std::printf("bench_barrier: %s not available (%s), skipped\n", in.file.c_str(), st.message.c_str());
       continue;
     }
     if (in.loop > 0) mesh = loop_subdivide(mesh, in.loop);
-    std::printf("%s: %d vertices, %d faces\n", in.label, mesh.num_vertices(), mesh.num_faces());
+    std::printf("%s: %d vertices, %d faces\n", in.label.c_str(), mesh.num_vertices(), mesh.num_faces());
     for (double frac : {0.10, 0.02}) {
-      ShellOptions o;
-      o.height = frac;
-      Row rows[4];
-      const char* names[4] = {"normal", "poisson", "barrier", "arap-only"};
-      const OffsetMethod methods[4] = {OffsetMethod::Normal, OffsetMethod::Poisson, OffsetMethod::Barrier,
-                                       OffsetMethod::Barrier};
-      for (int m = 0; m < 4; ++m) {
-        o.method = methods[m];
-        o.barrier_stretch_refinement = m != 3;  // the last row: the warm-start energy alone
+      enum { Plain, Valid, Default, Free, Count };
+      Row rows[Count];
+      const char* names[Count] = {"poisson", "poisson-valid", "default", "barrier-free"};
+      for (int m = 0; m < Count; ++m) {
+        ShellOptions o;
+        o.height = frac;
+        o.method = m == Plain || m == Valid ? OffsetMethod::Poisson : OffsetMethod::Barrier;
+        o.prevent_intersections = m == Valid;
+        if (m == Free) o.max_height_ratio = std::numeric_limits<double>::infinity();
         const double t0 = now();
         const ShellResult r = generate_shell(mesh, o);
         const double secs = now() - t0;
         if (!r.status.ok()) {
-          std::printf("  %-12s %4.0f%%  %-9s FAILED: %s\n", in.label, 100 * frac, names[m], r.status.message.c_str());
+          std::printf("  %-12s %4.0f%%  %-13s FAILED: %s\n", in.label.c_str(), 100 * frac, names[m],
+                      r.status.message.c_str());
           ++failures;
           continue;
         }
-        rows[m] = measure(r.shell, r.vertex_height, secs, r.iterations);
-        print(in.label, frac, names[m], rows[m]);
+        rows[m] = measure(r.shell, r.requested_vertex_height, secs, m == Valid ? r.prevention_iterations : r.iterations);
+        print(in.label.c_str(), frac, names[m], rows[m], rows[Plain].seconds);
       }
-      if (rows[1].ok && rows[2].ok) {
-        const bool must = rows[2].inverted == 0 && rows[2].self == 0 && rows[2].l2n < rows[1].l2n &&
-                          rows[2].offset > rows[1].offset;
-        std::printf("  %-12s %4.0f%%  barrier/poisson: L2n ratio %.4f, offset ratio %.3f, time ratio %.2f  -> must %s\n",
-                    in.label, 100 * frac, rows[2].l2n / rows[1].l2n, rows[2].offset / rows[1].offset,
-                    rows[2].seconds / rows[1].seconds, must ? "met" : "NOT met");
+      if (rows[Valid].ok && rows[Default].ok && rows[Plain].ok) {
+        const Row &d = rows[Default], &v = rows[Valid];
+        const bool must = d.inverted == 0 && d.self == 0 && d.max_offset <= 1 + 1e-6 && d.l2n <= v.l2n &&
+                          d.offset >= v.offset && d.seconds <= 30 * rows[Plain].seconds &&
+                          v.seconds <= 10 * rows[Plain].seconds;
+        std::printf("  %-12s %4.0f%%  default/poisson-valid: L2n %.4f, mean offset %.3f; time / plain: default %.1fx "
+                    "(goal 10, must 30), poisson-valid %.1fx (goal 5, must 10)  -> must %s\n",
+                    in.label.c_str(), 100 * frac, d.l2n / v.l2n, d.offset / v.offset, d.seconds / rows[Plain].seconds,
+                    v.seconds / rows[Plain].seconds, must ? "met" : "NOT met");
         if (!must) ++failures;
       }
     }

@@ -12,7 +12,7 @@ target_include_directories(shellmaps_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/shellmaps>)
 target_link_libraries(shellmaps_core
   PUBLIC Eigen3::Eigen
-  PRIVATE SuiteSparse::CHOLMOD SuiteSparse::SPQR CGAL::CGAL Threads::Threads
+  PRIVATE SuiteSparse::CHOLMOD SuiteSparse::SPQR CGAL::CGAL Threads::Threads ${CMAKE_DL_LIBS}
   $<BUILD_INTERFACE:shellmaps_build_flags> $<BUILD_INTERFACE:shellmaps_pedantic>)
 install(TARGETS shellmaps_core EXPORT ShellMapsTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -11,6 +11,7 @@
 
 #include <Eigen/Dense>
 
+#include "core/blas_threads.h"
 #include "core/detached_prisms.h"
 #include "core/extrusion_directions.h"
 #include "core/height_ceiling.h"
@@ -507,6 +508,7 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
     return res;
   }
   const int threads = o.threads > 0 ? o.threads : default_thread_count();
+  const ScopedBlasThreads blas(o.blas_threads);
   const int detect_threads = std::min(threads, 2);
   auto aborted = [&]() {
     if (!progress.should_abort()) return false;

@@ -80,6 +80,8 @@ struct BarrierOptions {
   // a constraint of the descent (projected Newton, core/height_ceiling.h). R >= 1; +inf lets
   // the offset fluctuate freely.
   double max_height_ratio = 1.0;
+  // Threads of the BLAS under CHOLMOD during the descent (core/blas_threads.h); 0 leaves it.
+  int blas_threads = 0;
 };
 
 struct BarrierResult {

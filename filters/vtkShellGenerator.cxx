@@ -59,6 +59,7 @@ void vtkShellGenerator::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "PreventIntersections: " << (this->PreventIntersections ? "on" : "off") << "\n";
   os << indent << "BarrierIterations: " << this->BarrierIterations << "\n";
   os << indent << "BarrierTolerance: " << this->BarrierTolerance << "\n";
+  os << indent << "MaxHeightRatio: " << this->MaxHeightRatio << "\n";
   os << indent << "LastErrorMessage: " << this->LastErrorMessage << "\n";
 }
 
@@ -121,6 +122,7 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   options.prevent_intersections = this->PreventIntersections;
   options.barrier_iterations = this->BarrierIterations;
   options.barrier_tolerance = this->BarrierTolerance;
+  options.max_height_ratio = this->MaxHeightRatio;
   if (!height_array.empty()) {
     vtkDataArray* a = input->GetPointData()->GetArray(height_array.c_str());
     if (!a) return fail("the input has no point array '" + height_array + "' for the height");
@@ -165,6 +167,9 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   shellmaps::set_field_value(fd, "TimeSolve", result.time.solve);
   shellmaps::set_field_value(fd, "TimeTotal", result.time.total);
   shellmaps::set_field_value(fd, "HeightAbsolute", result.height);
+  shellmaps::set_field_value(fd, "MaxOffsetOverH", result.max_offset_over_h);
+  shellmaps::set_field_value(fd, "MeanOffsetOverH", result.mean_offset_over_h);
+  shellmaps::set_field_value(fd, "MaxHeightRatio", options.max_height_ratio);
   if (options.method == shellmaps::OffsetMethod::Barrier) {
     shellmaps::set_field_value(fd, "BarrierIterations", result.iterations);
     shellmaps::set_field_value(fd, "EnergyStart", result.energy_start);

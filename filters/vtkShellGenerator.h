@@ -8,7 +8,8 @@
 // Output port 0: vtkUnstructuredGrid of VTK_TETRA cells in the contract of
 // filters/shell_array_names.h (layer-major points, TextureCorners, PrismId, Layer,
 // BaseVertexId, field data Method, Height, Layers, TextureSpace, ...), plus field data
-// TimeAssemble, TimeFactor, TimeSolve, TimeTotal (seconds) and HeightAbsolute.
+// TimeAssemble, TimeFactor, TimeSolve, TimeTotal (seconds), HeightAbsolute, and MaxOffsetOverH /
+// MeanOffsetOverH (spec §10: largest |p_(l,i) - p_(0,i)| / ((l / k) h_i), mean top-layer offset / h_i).
 // Output port 1: the offset surface S' (layer k) as vtkPolyData with the base connectivity.
 // Bad input (non-manifold, non-orientable, degenerate face, height <= 0, bad height array)
 // fails RequestData with a vtkErrorMacro naming the face, edge or vertex; the message is
@@ -81,6 +82,11 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   vtkSetClampMacro(BarrierTolerance, double, 0.0, 1.0);
   vtkGetMacro(BarrierTolerance, double);
 
+  // The height ceiling R (spec §10, >= 1, default 1): every shell vertex within (l / k) R h_i of
+  // its base vertex. The barrier method holds it in its descent; the others are clamped to it.
+  vtkSetClampMacro(MaxHeightRatio, double, 1.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaxHeightRatio, double);
+
   vtkSetMacro(PreventIntersections, bool);
   vtkGetMacro(PreventIntersections, bool);
   vtkBooleanMacro(PreventIntersections, bool);
@@ -107,6 +113,7 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   bool PreventIntersections = true;
   int BarrierIterations = 60;
   double BarrierTolerance = 3e-3;
+  double MaxHeightRatio = 1.0;
   std::string LastErrorMessage;
 
  private:

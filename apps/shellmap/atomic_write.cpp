@@ -42,7 +42,7 @@ void check_parent(const std::string& path) {
 
 }  // namespace
 
-void write_dataset_atomically(vtkDataObject* data, const std::string& path) {
+void write_dataset_atomically(vtkDataObject* data, const std::string& path, XmlCompression compression) {
   check_parent(path);
   const std::string ext = fs::path(path).extension().string();
   const std::string tmp = temp_path_for(path);
@@ -55,7 +55,9 @@ void write_dataset_atomically(vtkDataObject* data, const std::string& path) {
     w->SetFileName(tmp.c_str());
     // Inline binary: this VTK build (ParaView 5.11) fails to read back appended data past ~4 KB.
     w->SetDataModeToBinary();
-    w->SetCompressorTypeToZLib();
+    if (compression == XmlCompression::LZ4) w->SetCompressorTypeToLZ4();
+    else if (compression == XmlCompression::ZLib) w->SetCompressorTypeToZLib();
+    else w->SetCompressorTypeToNone();
     ok = w->Write();
   } else if (ext == ".vtk") {
     vtkNew<vtkDataSetWriter> w;

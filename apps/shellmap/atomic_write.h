@@ -9,7 +9,11 @@ class vtkDataObject;
 
 namespace shellmap {
 
-void write_dataset_atomically(vtkDataObject* data, const std::string& path);
+// The compressor of .vtu / .vtp files (VTK's vtkLZ4DataCompressor, vtkZLibDataCompressor or none).
+enum class XmlCompression { LZ4, ZLib, None };
+
+void write_dataset_atomically(vtkDataObject* data, const std::string& path,
+                              XmlCompression compression = XmlCompression::ZLib);
 
 // Writes text (JSON, CSV) the same way.
 void write_text_atomically(const std::string& text, const std::string& path);

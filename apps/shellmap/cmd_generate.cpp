@@ -1,8 +1,10 @@
 // shellmap generate MESH -o SHELL.vtu [--method M] [--height H | --height-fraction F]
 // [--layers K] [--height-array NAME] [--texture intrinsic|uv|lscm] [--offset-surface OUT.vtp]
 // [--iterations N] [--tolerance T] (method barrier) [--no-prevent-intersections]
+// [--max-height-ratio R] [--compression lz4|zlib|none]
 // [--json] [--quiet]: the shell of a mesh file (vtkShellGenerator), written atomically.
 #include <algorithm>
+#include <chrono>
 #include <cctype>
 #include <filesystem>
 #include <iostream>
@@ -94,6 +96,9 @@ int run_generate(const Args& args) {
       "iterations", po::value<int>()->default_value(GenerateRequest{}.iterations), "method barrier: descent iterations in all (>= 1)")(
       "tolerance", po::value<double>()->default_value(GenerateRequest{}.tolerance, shortest(GenerateRequest{}.tolerance)),
       "method barrier: stop when one step lowers the energy by less than this fraction")(
+      "max-height-ratio", po::value<double>()->default_value(GenerateRequest{}.max_height_ratio),
+      "height ceiling R >= 1: no shell vertex farther than R h from its base vertex")(
+      "compression", po::value<std::string>()->default_value("lz4"), "compressor of the .vtu: lz4 | zlib | none")(
       "no-prevent-intersections", "keep the full height everywhere, even where the shell self-intersects (not barrier: always certified)")(
       "json", "print a JSON summary on stdout")("quiet,q", "no progress bar or messages");
   po::options_description hidden;
@@ -134,7 +139,17 @@ int run_generate(const Args& args) {
   req.tolerance = vm["tolerance"].as<double>();
   if (req.iterations < 1) throw UsageError("--iterations must be >= 1");
   if (!(req.tolerance >= 0.0 && req.tolerance < 1.0)) throw UsageError("--tolerance must be in [0, 1)");
+  req.max_height_ratio = vm["max-height-ratio"].as<double>();
+  if (!(req.max_height_ratio >= 1.0)) throw UsageError("--max-height-ratio must be >= 1");
+  const std::string compression = vm["compression"].as<std::string>();
+  XmlCompression compressor = XmlCompression::LZ4;
+  if (compression == "zlib") compressor = XmlCompression::ZLib;
+  else if (compression == "none") compressor = XmlCompression::None;
+  else if (compression != "lz4") throw UsageError("unknown --compression '" + compression + "' (lz4, zlib or none)");
   const bool quiet = vm.count("quiet") > 0, json = vm.count("json") > 0;
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  const auto t_read = Clock::now();
   const std::string mesh_path = vm["mesh"].as<std::string>(), out = vm["output"].as<std::string>();
 
   vtkSmartPointer<vtkPolyData> input;
@@ -153,11 +168,21 @@ int run_generate(const Args& args) {
     input = read_polydata_with_arrays(mesh_path);
   }
 
+  const double read_s = since(t_read);
+  const auto t_compute = Clock::now();
   auto gen = run_shell_generator(input, req, mesh_path, quiet || json);
+  const double compute_s = since(t_compute);
   nlohmann::json summary = shell_summary(gen);
   add_validity(summary, gen->GetOutput());
-  write_dataset_atomically(gen->GetOutput(), out);
-  if (vm.count("offset-surface")) write_dataset_atomically(gen->GetOffsetSurface(), vm["offset-surface"].as<std::string>());
+  const auto t_write = Clock::now();
+  write_dataset_atomically(gen->GetOutput(), out, compressor);
+  if (vm.count("offset-surface"))
+    write_dataset_atomically(gen->GetOffsetSurface(), vm["offset-surface"].as<std::string>(), compressor);
+  // End to end: reading the mesh, the generator's run, writing (the summary's checks between are not counted).
+  summary["time_s"]["read"] = read_s;
+  summary["time_s"]["compute"] = compute_s;
+  summary["time_s"]["write"] = since(t_write);
+  summary["compression"] = compression;
   if (json) {
     summary["input"] = mesh_path;
     summary["output"] = out;

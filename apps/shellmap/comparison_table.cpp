@@ -8,8 +8,8 @@ void print_comparison_table(std::ostream& os, const std::string& title,
                             const std::vector<shellmaps::MethodRow>& rows) {
   os << title << "\n";
   char line[256];
-  std::snprintf(line, sizeof line, "%-18s %9s %9s %9s %9s %9s %12s %10s %6s %6s %9s\n", "method", "L2n", "L2 raw",
-                "Linf", "inverted", "self-int", "avg dist", "offset/h", "full", "iters", "time s");
+  std::snprintf(line, sizeof line, "%-18s %9s %9s %9s %9s %9s %12s %10s %7s %6s %6s %9s\n", "method", "L2n",
+                "L2 raw", "Linf", "inverted", "self-int", "avg dist", "offset/h", "max/h", "full", "iters", "time s");
   os << line;
   for (const auto& r : rows) {
     if (!r.status.ok()) {
@@ -17,10 +17,10 @@ void print_comparison_table(std::ostream& os, const std::string& title,
          << "\n";
       continue;
     }
-    std::snprintf(line, sizeof line, "%-18s %9.4f %9.4f %9.4f %9lld %9lld %12.6g %10.4f %6.3f %6d %9.3f\n",
+    std::snprintf(line, sizeof line, "%-18s %9.4f %9.4f %9.4f %9lld %9lld %12.6g %10.4f %7.4f %6.3f %6d %9.3f\n",
                   r.name.c_str(), r.stretch.l2, r.stretch.l2_raw, r.stretch.linf, r.stretch.inverted,
                   r.self_intersections + r.base_intersections, r.average_distance, r.mean_offset_over_h,
-                  r.full_height_face_share, r.iterations, r.seconds);
+                  r.max_offset_over_h, r.full_height_face_share, r.iterations, r.seconds);
     os << line;
   }
 }
@@ -43,6 +43,7 @@ nlohmann::json comparison_json(const std::vector<shellmaps::MethodRow>& rows) {
     j["base_intersections"] = r.base_intersections;
     j["valid"] = r.valid;
     j["mean_offset_over_h"] = r.mean_offset_over_h;
+    j["max_offset_over_h"] = r.max_offset_over_h;
     j["full_height_face_share"] = r.full_height_face_share;
     j["iterations"] = r.iterations;
     j["height"] = r.height;

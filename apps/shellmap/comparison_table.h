@@ -18,7 +18,7 @@ void print_comparison_table(std::ostream& os, const std::string& title,
                             const std::vector<shellmaps::MethodRow>& rows);
 
 // {"methods": [{"method", "ok", "error", "L2", "L2_raw", "Linf", "Linf_raw", "inverted",
-// "tets", "average_distance", "mean_offset_over_h", "height", "seconds"}, ...]}.
+// "tets", "average_distance", "mean_offset_over_h", "max_offset_over_h", "height", "seconds"}, ...]}.
 nlohmann::json comparison_json(const std::vector<shellmaps::MethodRow>& rows);
 
 // Runs compare_methods on `mesh` and prints the table (the demo's closing step).

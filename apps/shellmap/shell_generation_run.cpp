@@ -50,6 +50,7 @@ vtkSmartPointer<vtkShellGenerator> run_shell_generator(vtkPolyData* input, const
   gen->SetPreventIntersections(request.prevent_intersections);
   gen->SetBarrierIterations(request.iterations);
   gen->SetBarrierTolerance(request.tolerance);
+  gen->SetMaxHeightRatio(request.max_height_ratio);
   if (!request.height_array.empty()) gen->SetHeightArrayName(request.height_array.c_str());
   // The CLI prints its own one-line message: keep VTK's multi-line error off stderr.
   vtkNew<vtkCallbackCommand> swallow;
@@ -90,6 +91,8 @@ nlohmann::json shell_summary(vtkShellGenerator* generator) {
   j["layers"] = k;
   j["height"] = shell.height;
   j["mean_offset"] = mean_offset;
+  j["max_offset_over_h"] = field(fd, "MaxOffsetOverH");
+  j["mean_offset_over_h"] = field(fd, "MeanOffsetOverH");
   j["inverted_tets"] = inverted;
   if (fd && fd->GetArray("BarrierIterations")) {  // issue 9
     j["iterations"] = static_cast<long long>(field(fd, "BarrierIterations"));

@@ -24,6 +24,7 @@ struct GenerateRequest {
   bool prevent_intersections = true;  // spec §5 (vtkShellGenerator::PreventIntersections)
   int iterations = shellmaps::ShellOptions{}.barrier_iterations;  // method barrier: descent iterations in all
   double tolerance = shellmaps::ShellOptions{}.barrier_tolerance;  // method barrier: relative energy drop that stops it
+  double max_height_ratio = shellmaps::ShellOptions{}.max_height_ratio;  // spec §10 height ceiling R
 };
 
 // Parses "poisson|poisson-lsq|normal|distance-gradient|barrier" into vtkShellGenerator's Method;
@@ -37,8 +38,9 @@ vtkSmartPointer<vtkShellGenerator> run_shell_generator(vtkPolyData* input, const
                                                        const std::string& what, bool quiet);
 
 // The summary of a finished generator: method, vertices, tets, layers, height (absolute),
-// mean_offset (mean |top vertex - base vertex|), inverted_tets (det J <= 0 against the
-// texture corners, spec §6), texture_space, time_s {assemble, factor, solve, total}.
+// mean_offset (mean |top vertex - base vertex|), max_offset_over_h / mean_offset_over_h (spec §10),
+// inverted_tets (det J <= 0 against the texture corners, spec §6), texture_space,
+// time_s {assemble, factor, solve, total}.
 nlohmann::json shell_summary(vtkShellGenerator* generator);
 
 }  // namespace shellmap

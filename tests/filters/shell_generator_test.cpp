@@ -284,6 +284,7 @@ TEST(ShellGenerator, DefaultsAreTheCoreDefaults) {
   EXPECT_DOUBLE_EQ(g->GetBarrierTolerance(), o.barrier_tolerance);
   EXPECT_DOUBLE_EQ(g->GetHeight(), o.height);
   EXPECT_EQ(g->GetLayers(), o.layers);
+  EXPECT_DOUBLE_EQ(g->GetMaxHeightRatio(), o.max_height_ratio);
 }
 
 TEST(ShellGenerator, PropertiesClampAndPrint) {

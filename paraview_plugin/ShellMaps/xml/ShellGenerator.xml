@@ -68,6 +68,10 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="4"/>
         </Hints>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaxHeightRatio" command="SetMaxHeightRatio" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="1" max="3"/>
+        <Documentation>The height ceiling R: no shell vertex lies farther than R times its height from its base vertex (layer l of k: l R h / k). 1 keeps the shell within the height asked for; above 1 the offset may fluctuate above it. The barrier method holds the ceiling during its descent; the other methods are clamped to it. The field data MaxOffsetOverH and MeanOffsetOverH report the offsets reached.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Layers" command="SetLayers" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="1" max="16"/>
         <Documentation>Number k of stacked layers; the shell has 3 k F tets for F triangles.</Documentation>

@@ -1,0 +1,18 @@
+// Tests for core/blas_threads.h: the count is set, read back and restored.
+#include "core/blas_threads.h"
+
+#include <gtest/gtest.h>
+
+using namespace shellmaps;
+
+TEST(BlasThreads, ScopedCountIsSetAndRestored) {
+  const int before = blas_threads();
+  if (before == 0) GTEST_SKIP() << "this BLAS has no thread-count entry points";
+  const int other = before == 1 ? 2 : 1;
+  {
+    ScopedBlasThreads scoped(other);
+    EXPECT_EQ(blas_threads(), other);
+  }
+  EXPECT_EQ(blas_threads(), before);
+  EXPECT_FALSE(set_blas_threads(0));
+}
