@@ -12,6 +12,7 @@
 #include "core/normal_offset.h"
 #include "core/poisson_offset.h"
 #include "core/prism_split.h"
+#include "core/tet_stretch.h"
 #include "core/texture_space.h"
 
 namespace shellmaps {
@@ -104,6 +105,38 @@ Status resolve_heights(const TriMesh& mesh, const ShellOptions& o, Eigen::Vector
 }  // namespace
 
 ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, const Progress& progress) {
+  if (options.method == OffsetMethod::Barrier && options.barrier_poisson_guard) {
+    // Never worse than the paper's method: the valid Poisson shell too, the lower L2n kept.
+    ShellOptions b = options;
+    b.barrier_poisson_guard = false;
+    ShellResult barrier = generate_shell(mesh, b, progress.sub(0.0, 0.75));
+    if (!barrier.status.ok() || progress.should_abort()) return barrier;
+    ShellOptions p = b;
+    p.method = OffsetMethod::Poisson;
+    p.prevent_intersections = true;
+    const auto t0 = std::chrono::steady_clock::now();
+    ShellResult poisson = generate_shell(mesh, p, progress.sub(0.75, 0.95));
+    const double guard_seconds = seconds_since(t0);
+    auto l2n = [](const Shell& s) { return finalize_stretch(stretch_sums(compute_tet_stretch(s))).l2; };
+    barrier.guard_barrier_l2n = l2n(barrier.shell);
+    if (poisson.status.ok()) {
+      barrier.guard_poisson_l2n = l2n(poisson.shell);
+      if (barrier.guard_poisson_l2n < barrier.guard_barrier_l2n) {
+        poisson.guard_barrier_l2n = barrier.guard_barrier_l2n;
+        poisson.guard_poisson_l2n = barrier.guard_poisson_l2n;
+        poisson.guard_kept_poisson = true;
+        poisson.iterations = barrier.iterations;
+        poisson.energy_start = barrier.energy_start;
+        poisson.energy_end = barrier.energy_end;
+        poisson.time.total += barrier.time.total;
+        progress(1.0, "done");
+        return poisson;
+      }
+    }
+    barrier.time.total += guard_seconds;
+    progress(1.0, "done");
+    return barrier;
+  }
   // Spec §5: core/intersection_prevention.cpp; the barrier certifies its own shell (and fills
   // the achieved heights from its targets below), so it is never wrapped.
   if (options.prevent_intersections && options.method != OffsetMethod::Barrier) {

@@ -52,6 +52,10 @@ struct ShellOptions {
   // Method Barrier holds it inside its descent; the other methods' points beyond it are moved
   // back onto it (before the prevention loop's detection, when that runs). R >= 1, +inf: none.
   double max_height_ratio = BarrierOptions{}.max_height_ratio;
+  // Method Barrier: never worse than the paper's method. The valid Poisson shell (spec §3.4 with
+  // §5 prevention, under the same ceiling) is generated too, and returned instead when its L2n
+  // (spec §6, each shell against its own texture corners) is lower. Costs the prevention loop.
+  bool barrier_poisson_guard = true;
 };
 
 struct ShellTimings {  // seconds
@@ -80,6 +84,10 @@ struct ShellResult {
   // top layer's |p_(k,i) - p_(0,i)| / h_i, both against the requested heights.
   double max_offset_over_h = 0, mean_offset_over_h = 0;
   int ceiling_clamped = 0;  // points moved back onto the ceiling (methods other than Barrier)
+  // Method Barrier with barrier_poisson_guard: the L2n of both shells, and whether the valid
+  // Poisson shell was returned (its prevention fields then describe it).
+  double guard_barrier_l2n = 0, guard_poisson_l2n = 0;
+  bool guard_kept_poisson = false;
 };
 
 // Builds the shell of `mesh` (which must pass validate_for_shell). On failure the

@@ -174,6 +174,10 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
     shellmaps::set_field_value(fd, "BarrierIterations", result.iterations);
     shellmaps::set_field_value(fd, "EnergyStart", result.energy_start);
     shellmaps::set_field_value(fd, "EnergyEnd", result.energy_end);
+    // Never worse than the paper's method: the valid Poisson shell is returned where its L2n is lower.
+    shellmaps::set_field_value(fd, "GuardKeptPoisson", result.guard_kept_poisson ? 1 : 0);
+    shellmaps::set_field_value(fd, "GuardBarrierL2n", result.guard_barrier_l2n);
+    shellmaps::set_field_value(fd, "GuardPoissonL2n", result.guard_poisson_l2n);
   }
   if (this->PreventIntersections) {  // spec §5: the height each point and prism reached
     const Eigen::Index nb = result.shell.base_vertices, nf = result.shell.base_faces;

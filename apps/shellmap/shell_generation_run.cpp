@@ -98,6 +98,9 @@ nlohmann::json shell_summary(vtkShellGenerator* generator) {
     j["iterations"] = static_cast<long long>(field(fd, "BarrierIterations"));
     j["energy_start"] = field(fd, "EnergyStart");
     j["energy_end"] = field(fd, "EnergyEnd");
+    j["kept_valid_poisson"] = field(fd, "GuardKeptPoisson") == 1;
+    j["barrier_l2n"] = field(fd, "GuardBarrierL2n");
+    j["valid_poisson_l2n"] = field(fd, "GuardPoissonL2n");
   }
   j["time_s"] = {{"assemble", field(fd, "TimeAssemble")},
                  {"factor", field(fd, "TimeFactor")},

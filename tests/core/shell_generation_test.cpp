@@ -10,6 +10,7 @@
 #include "core/detached_prisms.h"
 #include "core/prism_split.h"
 #include "core/procedural_meshes.h"
+#include "core/tet_stretch.h"
 
 namespace shellmaps {
 namespace {
@@ -183,4 +184,43 @@ TEST(ShellGeneration, PoissonAndNormalCommuteWithRigidMotionAndScaling) {
 }
 
 }  // namespace
+}  // namespace shellmaps
+
+namespace shellmaps {
+namespace {
+double l2n_of(const Shell& s) { return finalize_stretch(stretch_sums(compute_tet_stretch(s))).l2; }
+}  // namespace
+
+TEST(ShellGeneration, TheDefaultIsNeverWorseThanTheValidPoissonShell) {
+  // Issue 18: the default (barrier with the Poisson guard) has at most the L2n of Poisson with
+  // prevention, recomputed here from both shells; with a one-step budget the barrier stays
+  // near its thin start and the guard returns the valid Poisson shell itself (on the blob).
+  int kept = 0;
+  for (const TriMesh& mesh : {make_bumpy_sphere(2, 0.4, 3.0), make_implicit_blob(10)}) {
+    for (double frac : {0.05, 0.10}) {
+      ShellOptions poisson;
+      poisson.method = OffsetMethod::Poisson;
+      poisson.prevent_intersections = true;
+      poisson.height = frac;
+      const ShellResult p = generate_shell(mesh, poisson);
+      ASSERT_TRUE(p.status.ok()) << p.status.message;
+      for (int iterations : {1, 20}) {
+        ShellOptions o;
+        o.height = frac;
+        o.barrier_iterations = iterations;
+        const ShellResult d = generate_shell(mesh, o);
+        ASSERT_TRUE(d.status.ok()) << d.status.message;
+        EXPECT_LE(l2n_of(d.shell), l2n_of(p.shell) * (1 + 1e-12)) << frac << " " << iterations;
+        EXPECT_LE(d.max_offset_over_h, 1 + 1e-6);
+        if (d.guard_kept_poisson) {
+          EXPECT_EQ(d.shell.X, p.shell.X);  // the same valid Poisson shell
+          EXPECT_LT(d.guard_poisson_l2n, d.guard_barrier_l2n);
+        }
+        kept += d.guard_kept_poisson ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(kept, 0);  // the one-step runs exercise the guard
+}
+
 }  // namespace shellmaps
