@@ -172,16 +172,19 @@ int run_generate(const Args& args) {
   const auto t_compute = Clock::now();
   auto gen = run_shell_generator(input, req, mesh_path, quiet || json);
   const double compute_s = since(t_compute);
+  const auto t_summary = Clock::now();
   nlohmann::json summary = shell_summary(gen);
-  add_validity(summary, gen->GetOutput());
+  if (json) add_validity(summary, gen->GetOutput());  // the exact check (spec §5): only when it is printed
+  const double summary_s = since(t_summary);
   const auto t_write = Clock::now();
   write_dataset_atomically(gen->GetOutput(), out, compressor);
   if (vm.count("offset-surface"))
     write_dataset_atomically(gen->GetOffsetSurface(), vm["offset-surface"].as<std::string>(), compressor);
-  // End to end: reading the mesh, the generator's run, writing (the summary's checks between are not counted).
+  // End to end: reading the mesh, the generator's run, the summary (with --json: its exact check), writing.
   summary["time_s"]["read"] = read_s;
   summary["time_s"]["compute"] = compute_s;
   summary["time_s"]["write"] = since(t_write);
+  summary["time_s"]["summary"] = summary_s;
   summary["compression"] = compression;
   if (json) {
     summary["input"] = mesh_path;
