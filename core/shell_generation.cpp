@@ -241,7 +241,10 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
   s.height = height;
   s.X.resize(static_cast<Eigen::Index>(k + 1) * n, 3);
   s.X.topRows(n) = mesh.V;
-  if (options.method != OffsetMethod::Barrier)  // spec §10 (the barrier holds it in its descent)
+  // Spec §10: the Poisson readings are clamped to the ceiling (normal offsets lie on it, the
+  // barrier holds it in its descent); the distance-gradient baseline (Peng et al.) is kept as
+  // published, its offsets may exceed h where the flow curves (max_offset_over_h reports it).
+  if (options.method == OffsetMethod::Poisson || options.method == OffsetMethod::PoissonLsq)
     res.ceiling_clamped = clamp_to_ceiling(mesh.V, layer_points, ceiling_radii(h, k, options.max_height_ratio));
   s.X.bottomRows(static_cast<Eigen::Index>(k) * n) = layer_points;
   s.T = split_prisms(mesh.F, n, k, &s.prism_id, &s.layer);

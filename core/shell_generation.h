@@ -49,8 +49,9 @@ struct ShellOptions {
   double barrier_tolerance = BarrierOptions{}.tolerance;
   bool barrier_stretch_refinement = BarrierOptions{}.stretch_refinement;
   // The height ceiling (spec §10): every shell vertex within (l / k) R h_i of its base vertex.
-  // Method Barrier holds it inside its descent; the other methods' points beyond it are moved
-  // back onto it (before the prevention loop's detection, when that runs). R >= 1, +inf: none.
+  // Method Barrier holds it inside its descent; Poisson's points beyond it are moved back onto
+  // it (before the prevention loop's detection, when that runs); normal offsets lie on it; the
+  // distance-gradient baseline is left as published (it may exceed h). R >= 1, +inf: none.
   double max_height_ratio = BarrierOptions{}.max_height_ratio;
   // Method Barrier: never worse than the paper's method. The valid Poisson shell (spec §3.4 with
   // §5 prevention, under the same ceiling) is generated too, and returned instead when its L2n
@@ -83,7 +84,7 @@ struct ShellResult {
   // Spec §10: largest |p_(l,i) - p_(0,i)| / ((l / k) h_i) over the shell and the mean of the
   // top layer's |p_(k,i) - p_(0,i)| / h_i, both against the requested heights.
   double max_offset_over_h = 0, mean_offset_over_h = 0;
-  int ceiling_clamped = 0;  // points moved back onto the ceiling (methods other than Barrier)
+  int ceiling_clamped = 0;  // points moved back onto the ceiling (methods Poisson, PoissonLsq)
   // Method Barrier with barrier_poisson_guard: the L2n of both shells, and whether the valid
   // Poisson shell was returned (its prevention fields then describe it).
   double guard_barrier_l2n = 0, guard_poisson_l2n = 0;

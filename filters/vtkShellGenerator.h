@@ -83,7 +83,8 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   vtkGetMacro(BarrierTolerance, double);
 
   // The height ceiling R (spec §10, >= 1, default 1): every shell vertex within (l / k) R h_i of
-  // its base vertex. The barrier method holds it in its descent; the others are clamped to it.
+  // its base vertex. The barrier method holds it in its descent, Poisson is clamped to it; the
+  // distance-gradient baseline is left as published (MaxOffsetOverH shows where it exceeds h).
   vtkSetClampMacro(MaxHeightRatio, double, 1.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MaxHeightRatio, double);
 

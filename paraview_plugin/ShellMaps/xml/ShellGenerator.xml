@@ -70,7 +70,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaxHeightRatio" command="SetMaxHeightRatio" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="1" max="3"/>
-        <Documentation>The height ceiling R: no shell vertex lies farther than R times its height from its base vertex (layer l of k: l R h / k). 1 keeps the shell within the height asked for; above 1 the offset may fluctuate above it. The barrier method holds the ceiling during its descent; the other methods are clamped to it. The field data MaxOffsetOverH and MeanOffsetOverH report the offsets reached.</Documentation>
+        <Documentation>The height ceiling R: no shell vertex lies farther than R times its height from its base vertex (layer l of k: l R h / k). 1 keeps the shell within the height asked for; above 1 the offset may fluctuate above it. The barrier method holds the ceiling during its descent and Poisson is clamped to it; the distance-gradient baseline is left as published and may exceed it. The field data MaxOffsetOverH and MeanOffsetOverH report the offsets reached.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Layers" command="SetLayers" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="1" max="16"/>
