@@ -6,11 +6,13 @@
 
 #include "core/barrier_offset.h"
 #include "core/distance_gradient_offset.h"
+#include "core/height_ceiling.h"
 #include "core/intersection_prevention.h"
 #include "core/mesh_checks.h"
 #include "core/normal_offset.h"
 #include "core/poisson_offset.h"
 #include "core/prism_split.h"
+#include "core/tet_stretch.h"
 #include "core/texture_space.h"
 
 namespace shellmaps {
@@ -103,6 +105,38 @@ Status resolve_heights(const TriMesh& mesh, const ShellOptions& o, Eigen::Vector
 }  // namespace
 
 ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, const Progress& progress) {
+  if (options.method == OffsetMethod::Barrier && options.barrier_poisson_guard) {
+    // Never worse than the paper's method: the valid Poisson shell too, the lower L2n kept.
+    ShellOptions b = options;
+    b.barrier_poisson_guard = false;
+    ShellResult barrier = generate_shell(mesh, b, progress.sub(0.0, 0.75));
+    if (!barrier.status.ok() || progress.should_abort()) return barrier;
+    ShellOptions p = b;
+    p.method = OffsetMethod::Poisson;
+    p.prevent_intersections = true;
+    const auto t0 = std::chrono::steady_clock::now();
+    ShellResult poisson = generate_shell(mesh, p, progress.sub(0.75, 0.95));
+    const double guard_seconds = seconds_since(t0);
+    auto l2n = [](const Shell& s) { return finalize_stretch(stretch_sums(compute_tet_stretch(s))).l2; };
+    barrier.guard_barrier_l2n = l2n(barrier.shell);
+    if (poisson.status.ok()) {
+      barrier.guard_poisson_l2n = l2n(poisson.shell);
+      if (barrier.guard_poisson_l2n < barrier.guard_barrier_l2n) {
+        poisson.guard_barrier_l2n = barrier.guard_barrier_l2n;
+        poisson.guard_poisson_l2n = barrier.guard_poisson_l2n;
+        poisson.guard_kept_poisson = true;
+        poisson.iterations = barrier.iterations;
+        poisson.energy_start = barrier.energy_start;
+        poisson.energy_end = barrier.energy_end;
+        poisson.time.total += barrier.time.total;
+        progress(1.0, "done");
+        return poisson;
+      }
+    }
+    barrier.time.total += guard_seconds;
+    progress(1.0, "done");
+    return barrier;
+  }
   // Spec §5: core/intersection_prevention.cpp; the barrier certifies its own shell (and fills
   // the achieved heights from its targets below), so it is never wrapped.
   if (options.prevent_intersections && options.method != OffsetMethod::Barrier) {
@@ -171,6 +205,7 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
       bo.max_iterations = options.barrier_iterations;
       bo.tolerance = options.barrier_tolerance;
       bo.stretch_refinement = options.barrier_stretch_refinement;
+      bo.max_height_ratio = options.max_height_ratio;
       BarrierResult b = barrier_offset(mesh, h, k, bo, solve_progress);
       res.status = b.status;
       res.time.assemble = b.seconds_start;
@@ -187,6 +222,11 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
     }
   }
   if (!res.status.ok()) return res;
+  if (!(options.max_height_ratio >= 1)) {
+    res.status = Status::Error(StatusCode::InvalidArgument, "the maximum height ratio must be >= 1 (got " +
+                                                                std::to_string(options.max_height_ratio) + ")");
+    return res;
+  }
   if (progress.should_abort()) {
     res.status = Status::Error(StatusCode::Aborted, "aborted");
     return res;
@@ -201,6 +241,11 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
   s.height = height;
   s.X.resize(static_cast<Eigen::Index>(k + 1) * n, 3);
   s.X.topRows(n) = mesh.V;
+  // Spec §10: the Poisson readings are clamped to the ceiling (normal offsets lie on it, the
+  // barrier holds it in its descent); the distance-gradient baseline (Peng et al.) is kept as
+  // published, its offsets may exceed h where the flow curves (max_offset_over_h reports it).
+  if (options.method == OffsetMethod::Poisson || options.method == OffsetMethod::PoissonLsq)
+    res.ceiling_clamped = clamp_to_ceiling(mesh.V, layer_points, ceiling_radii(h, k, options.max_height_ratio));
   s.X.bottomRows(static_cast<Eigen::Index>(k) * n) = layer_points;
   s.T = split_prisms(mesh.F, n, k, &s.prism_id, &s.layer);
   TextureCorners tc;
@@ -214,6 +259,9 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
   res.height = height;
   res.vertex_height = h;
   res.requested_vertex_height = h;
+  const OffsetPerHeight oh = offset_per_height(s, h);
+  res.max_offset_over_h = oh.max;
+  res.mean_offset_over_h = oh.mean;
   if (barrier_target.size() == n) {  // the heights its energy was certified at (spec §5 fields)
     const AchievedHeight a = summarize_achieved_height(mesh, h, barrier_target);
     res.achieved_vertex_height = a.vertex;

@@ -63,6 +63,7 @@ void vtkShellGenerator::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "BarrierTolerance: " << this->BarrierTolerance << "\n";
   os << indent << "Solver: " << (this->Solver == SOLVER_DISTRIBUTED ? "distributed" : "direct") << "\n";
   os << indent << "MaxGatheredFaces: " << this->MaxGatheredFaces << "\n";
+  os << indent << "MaxHeightRatio: " << this->MaxHeightRatio << "\n";
   os << indent << "LastErrorMessage: " << this->LastErrorMessage << "\n";
 }
 
@@ -140,6 +141,7 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   options.prevent_intersections = this->PreventIntersections;
   options.barrier_iterations = this->BarrierIterations;
   options.barrier_tolerance = this->BarrierTolerance;
+  options.max_height_ratio = this->MaxHeightRatio;
   if (!height_array.empty()) {
     vtkDataArray* a = input->GetPointData()->GetArray(height_array.c_str());
     if (!a) return fail("the input has no point array '" + height_array + "' for the height");
@@ -188,10 +190,17 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   shellmaps::set_field_value(fd, "HeightAbsolute", result.height);
   shellmaps::set_field_value(fd, "ReorientedFaces", orientation.flipped_faces);
   if (gathered_for_distributed) shellmaps::set_field_text(fd, "Solver", "direct (gathered on rank 0)");
+  shellmaps::set_field_value(fd, "MaxOffsetOverH", result.max_offset_over_h);
+  shellmaps::set_field_value(fd, "MeanOffsetOverH", result.mean_offset_over_h);
+  shellmaps::set_field_value(fd, "MaxHeightRatio", options.max_height_ratio);
   if (options.method == shellmaps::OffsetMethod::Barrier) {
     shellmaps::set_field_value(fd, "BarrierIterations", result.iterations);
     shellmaps::set_field_value(fd, "EnergyStart", result.energy_start);
     shellmaps::set_field_value(fd, "EnergyEnd", result.energy_end);
+    // Never worse than the paper's method: the valid Poisson shell is returned where its L2n is lower.
+    shellmaps::set_field_value(fd, "GuardKeptPoisson", result.guard_kept_poisson ? 1 : 0);
+    shellmaps::set_field_value(fd, "GuardBarrierL2n", result.guard_barrier_l2n);
+    shellmaps::set_field_value(fd, "GuardPoissonL2n", result.guard_poisson_l2n);
   }
   if (this->PreventIntersections) {  // spec §5: the height each point and prism reached
     const Eigen::Index nb = result.shell.base_vertices, nf = result.shell.base_faces;

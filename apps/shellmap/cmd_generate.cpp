@@ -1,8 +1,10 @@
 // shellmap generate MESH -o SHELL.vtu [--method M] [--height H | --height-fraction F]
 // [--layers K] [--height-array NAME] [--texture auto|intrinsic|uv|lscm|atlas] [--offset-surface OUT.vtp]
 // [--iterations N] [--tolerance T] (method barrier) [--no-prevent-intersections]
+// [--max-height-ratio R] [--compression lz4|zlib|none]
 // [--repair] [--json] [--quiet]: the shell of a mesh file (vtkShellGenerator), written atomically.
 #include <algorithm>
+#include <chrono>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -137,6 +139,9 @@ int run_generate(const Args& args) {
       "iterations", po::value<int>()->default_value(GenerateRequest{}.iterations), "method barrier: descent iterations in all (>= 1)")(
       "tolerance", po::value<double>()->default_value(GenerateRequest{}.tolerance, shortest(GenerateRequest{}.tolerance)),
       "method barrier: stop when one step lowers the energy by less than this fraction")(
+      "max-height-ratio", po::value<double>()->default_value(GenerateRequest{}.max_height_ratio),
+      "height ceiling R >= 1: no shell vertex farther than R h from its base vertex")(
+      "compression", po::value<std::string>()->default_value("lz4"), "compressor of the .vtu: lz4 | zlib | none")(
       "no-prevent-intersections", "keep the full height everywhere, even where the shell self-intersects (not barrier: always certified)")(
       "repair", "repair the mesh first, as `shellmap repair` does (duplicates, non-manifold, zero-area faces, ...)")(
       "json", "print a JSON summary on stdout")("quiet,q", "no progress bar or messages");
@@ -180,7 +185,17 @@ int run_generate(const Args& args) {
   req.tolerance = vm["tolerance"].as<double>();
   if (req.iterations < 1) throw UsageError("--iterations must be >= 1");
   if (!(req.tolerance >= 0.0 && req.tolerance < 1.0)) throw UsageError("--tolerance must be in [0, 1)");
+  req.max_height_ratio = vm["max-height-ratio"].as<double>();
+  if (!(req.max_height_ratio >= 1.0)) throw UsageError("--max-height-ratio must be >= 1");
+  const std::string compression = vm["compression"].as<std::string>();
+  XmlCompression compressor = XmlCompression::LZ4;
+  if (compression == "zlib") compressor = XmlCompression::ZLib;
+  else if (compression == "none") compressor = XmlCompression::None;
+  else if (compression != "lz4") throw UsageError("unknown --compression '" + compression + "' (lz4, zlib or none)");
   const bool quiet = vm.count("quiet") > 0, json = vm.count("json") > 0;
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  const auto t_read = Clock::now();
   const std::string mesh_path = vm["mesh"].as<std::string>(), out = vm["output"].as<std::string>();
 
   // Every output is checked before the (possibly long) computation.
@@ -221,12 +236,25 @@ int run_generate(const Args& args) {
     throw UsageError("the height " + shortest(h) + " overflows (heights and coordinates must stay below 1e100)");
 
   check_shell_memory(input->GetNumberOfPolys() + input->GetNumberOfStrips(), req.layers, req.method, mesh_path);
+  const double read_s = since(t_read);
+  const auto t_compute = Clock::now();
   auto gen = run_shell_generator(input, req, mesh_path, quiet || json);
+  const double compute_s = since(t_compute);
+  const auto t_summary = Clock::now();
   nlohmann::json summary = shell_summary(gen);
-  add_validity(summary, gen->GetOutput());
+  if (json) add_validity(summary, gen->GetOutput());  // the exact check (spec §5): only when it is printed
+  const double summary_s = since(t_summary);
+  const auto t_write = Clock::now();
+  files.set_compression(compressor);
   files.write_dataset(out, gen->GetOutput());
   if (!surface_out.empty()) files.write_dataset(surface_out, gen->GetOffsetSurface());
   files.commit();
+  // End to end: reading the mesh, the generator's run, the summary (with --json: its exact check), writing.
+  summary["time_s"]["read"] = read_s;
+  summary["time_s"]["compute"] = compute_s;
+  summary["time_s"]["write"] = since(t_write);
+  summary["time_s"]["summary"] = summary_s;
+  summary["compression"] = compression;
   if (json) {
     if (!repair.is_null()) summary["repair"] = repair;
     summary["input"] = mesh_path;

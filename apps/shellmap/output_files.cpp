@@ -217,7 +217,9 @@ void OutputFiles::write_dataset(const std::string& path, vtkDataObject* data) {
     xml->SetFileName(o.temp.c_str());
     // Inline binary: this VTK build (ParaView 5.11) fails to read back appended data past ~4 KB.
     xml->SetDataModeToBinary();
-    xml->SetCompressorTypeToZLib();
+    if (compression_ == XmlCompression::LZ4) xml->SetCompressorTypeToLZ4();
+    else if (compression_ == XmlCompression::ZLib) xml->SetCompressorTypeToZLib();
+    else xml->SetCompressorTypeToNone();
     ok = xml->Write();
   } else {
     legacy->SetFileName(o.temp.c_str());

@@ -28,6 +28,9 @@ enum class OutputKind {
   Text,          // JSON, CSV: any extension
 };
 
+// The compressor of .vtu / .vtp / .vti files (VTK's vtkLZ4DataCompressor, vtkZLibDataCompressor or none).
+enum class XmlCompression { LZ4, ZLib, None };
+
 // The one table of lower-case extensions each kind can be written as (empty: any).
 const std::vector<std::string>& output_extensions(OutputKind kind);
 // "'.vtu'" or "'.vtp', '.vtk'": for help texts and messages.
@@ -45,6 +48,8 @@ class OutputFiles {
   void add(const std::string& path, OutputKind kind);
   // Write into the temporary of a declared output.
   void write_dataset(const std::string& path, vtkDataObject* data);
+  // The compressor of the XML datasets written from now on (zlib unless set).
+  void set_compression(XmlCompression c) { compression_ = c; }
   void write_text(const std::string& path, const std::string& text);
   void write_mesh(const std::string& path, const shellmaps::TriMesh& mesh);
   // Renames every written temporary into place (all outputs must have been written).
@@ -61,6 +66,7 @@ class OutputFiles {
   Output& find(const std::string& path);
   std::vector<std::pair<dev_t, ino_t>> inputs_;
   std::vector<Output> outputs_;
+  XmlCompression compression_ = XmlCompression::ZLib;
 };
 
 }  // namespace shellmap

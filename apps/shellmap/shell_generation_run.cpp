@@ -79,6 +79,7 @@ vtkSmartPointer<vtkShellGenerator> run_shell_generator(vtkPolyData* input, const
   gen->SetPreventIntersections(request.prevent_intersections);
   gen->SetBarrierIterations(request.iterations);
   gen->SetBarrierTolerance(request.tolerance);
+  gen->SetMaxHeightRatio(request.max_height_ratio);
   if (!request.height_array.empty()) gen->SetHeightArrayName(request.height_array.c_str());
   // The CLI prints its own one-line message: keep VTK's multi-line error off stderr.
   vtkNew<vtkCallbackCommand> swallow;
@@ -131,12 +132,17 @@ nlohmann::json shell_summary(vtkShellGenerator* generator) {
   j["layers"] = k;
   j["height"] = shell.height;
   j["mean_offset"] = mean_offset;
+  j["max_offset_over_h"] = field(fd, "MaxOffsetOverH");
+  j["mean_offset_over_h"] = field(fd, "MeanOffsetOverH");
   j["inverted_tets"] = inverted;
   if (fd && fd->GetArray("ReorientedFaces")) j["reoriented_faces"] = static_cast<long long>(field(fd, "ReorientedFaces"));
   if (fd && fd->GetArray("BarrierIterations")) {  // issue 9
     j["iterations"] = static_cast<long long>(field(fd, "BarrierIterations"));
     j["energy_start"] = field(fd, "EnergyStart");
     j["energy_end"] = field(fd, "EnergyEnd");
+    j["kept_valid_poisson"] = field(fd, "GuardKeptPoisson") == 1;
+    j["barrier_l2n"] = field(fd, "GuardBarrierL2n");
+    j["valid_poisson_l2n"] = field(fd, "GuardPoissonL2n");
   }
   j["time_s"] = {{"assemble", field(fd, "TimeAssemble")},
                  {"factor", field(fd, "TimeFactor")},
