@@ -1,5 +1,6 @@
 // shellmap make-mesh NAME -o FILE [--subdivide N]: writes one of the project's own
-// procedural meshes (core/procedural_meshes.h), optionally Loop-subdivided.
+// procedural meshes (core/procedural_meshes.h) or tile meshes in the unit box
+// (core/tile_meshes.h), optionally Loop-subdivided.
 #include <iostream>
 #include <string>
 
@@ -7,6 +8,7 @@
 #include "command.h"
 #include "core/loop_subdivision.h"
 #include "core/procedural_meshes.h"
+#include "core/tile_meshes.h"
 #include "readers/read_mesh.h"
 
 namespace shellmap {
@@ -16,6 +18,7 @@ namespace {
 int run_make_mesh(const Args& args) {
   std::string names;
   for (const auto& n : shellmaps::named_meshes()) names += (names.empty() ? "" : ", ") + n;
+  for (const auto& n : shellmaps::tile_meshes()) names += ", " + n;
   po::options_description opts("make-mesh options");
   opts.add_options()("output,o", po::value<std::string>(), "output file (.obj .off .vtp .ply)")(
       "subdivide", po::value<int>()->default_value(0), "rounds of Loop subdivision (0-6)");
@@ -34,7 +37,8 @@ int run_make_mesh(const Args& args) {
   if (levels < 0 || levels > 6) throw UsageError("--subdivide must be between 0 and 6, got " + std::to_string(levels));
 
   shellmaps::Status s;
-  shellmaps::TriMesh mesh = shellmaps::make_named_mesh(name, &s);
+  const bool tile = name.rfind("tile-", 0) == 0;  // geometric textures in the unit box
+  shellmaps::TriMesh mesh = tile ? shellmaps::make_tile_mesh(name, &s) : shellmaps::make_named_mesh(name, &s);
   if (!s.ok()) throw UsageError(s.message);
   if (levels > 0) {
     mesh = shellmaps::loop_subdivide(mesh, levels, &s);
@@ -48,6 +52,6 @@ int run_make_mesh(const Args& args) {
 
 }  // namespace
 
-SHELLMAP_COMMAND("make-mesh", "write a built-in mesh (icosphere, torus, bumpy-sphere, blob, ...)", run_make_mesh);
+SHELLMAP_COMMAND("make-mesh", "write a built-in mesh (icosphere, torus, bumpy-sphere, blob, ..., tile-weave)", run_make_mesh);
 
 }  // namespace shellmap

@@ -1,6 +1,8 @@
 // shellmap make-mesh: every named mesh is written, reads back closed/oriented as its
 // documentation says, and --subdivide follows Loop's counts (V + E vertices, 4F faces).
 #include <gtest/gtest.h>
+
+#include <tuple>
 #include <nlohmann/json.hpp>
 
 #include "support/run_command.h"
@@ -44,6 +46,19 @@ TEST(make_mesh, WritesEveryNamedMeshInEveryFormat) {
     EXPECT_EQ(j["oriented"], true);
     EXPECT_EQ(j["has_uv"], e.has_uv);
     EXPECT_EQ(j["vertices"], j["referenced_vertices"]);
+  }
+  // Tile meshes (core/tile_meshes.h): components and boundaries as documented.
+  const std::tuple<const char*, int, int> tiles[] = {
+      {"tile-spikes", 4, 0}, {"tile-rings", 1, 0}, {"tile-scales", 4, 0}, {"tile-weave", 4, 8}};
+  for (const auto& [name, components, loops] : tiles) {
+    SCOPED_TRACE(name);
+    const fs::path out = dir / (std::string(name) + ".obj");
+    ASSERT_EQ(run_command(kExe + " make-mesh " + name + " -o " + quoted(out.string()), dir).exit_code, 0);
+    const auto j = info_of(out, dir);
+    EXPECT_EQ(j["components"], components);
+    EXPECT_EQ(j["boundary_loops"], loops);
+    EXPECT_EQ(j["manifold"], true);
+    EXPECT_EQ(j["oriented"], true);
   }
   // The same mesh through each writable format gives the same counts.
   nlohmann::json first;
