@@ -10,6 +10,7 @@
 
 #include "core/closest_point.h"
 #include "core/normal_offset.h"
+#include "core/regularized_distance.h"
 #include "core/vertex_normals.h"
 
 namespace shellmaps {
@@ -57,48 +58,74 @@ Status distance_gradient_offset(const TriMesh& mesh, const Eigen::VectorXd& h, i
   progress(0.0, "distance-gradient: spatial index");
   const ClosestPointQuery query(mesh.V, mesh.F);
   const Eigen::VectorXd edge = mean_edge_length(mesh);
-  progress(0.1, "distance-gradient: flow");
 
   layer_points.resize(static_cast<Eigen::Index>(k) * n, 3);
   std::vector<VertexFlow> flow(static_cast<size_t>(n));
-  const int max_steps = 64 + 16 * k;
+  const int max_steps = 256 + 64 * k;
 
-  // Spec §4 (Peng et al. 2004): explicit steps along grad d from v_i + eps N_i.
+  // Spec §4, read as Peng, Kristjansson and Zorin 2004 do: the flow follows the regularized
+  // distance phi = G_sigma * d^2 (core/regularized_distance.h), sigma = h / 2 (h: the mean
+  // height), whose flow lines do not meet on the medial sheet. Within sigma of S the
+  // direction blends in from grad d itself (phi's minimum sits a little off S where S is
+  // curved), and it never descends: its component along grad d is kept >= 0.1.
+  const double mean_h = h.mean(), max_h = h.maxCoeff();
+  const Eigen::Vector3d lo = mesh.V.colwise().minCoeff().transpose(), hi = mesh.V.colwise().maxCoeff().transpose();
+  const RegularizedDistance field(query, lo, hi, max_h, 0.5 * mean_h, mean_h / 3.0, 64, threads);
+  const double sigma = field.sigma(), cell = field.cell();
+  progress(0.2, "distance-gradient: flow");
+  auto direction = [&](const Eigen::Vector3d& x, const ClosestPointQuery::Hit& at, const Eigen::Vector3d& Ni) {
+    const double d = std::sqrt(at.squared_distance);
+    const Eigen::Vector3d gd = d > 0.0 ? Eigen::Vector3d((x - at.point) / d) : Ni;
+    const Eigen::Vector3d gp = field.gradient(x);
+    if (gp.squaredNorm() == 0.0) return gd;
+    const double s = std::min(1.0, d / sigma), w = s * s * (3.0 - 2.0 * s);  // smoothstep
+    Eigen::Vector3d u = (1.0 - w) * gd + w * gp.normalized();
+    const double up = u.dot(gd);
+    if (up < 0.1) u += (0.1 - up) * gd;
+    return Eigen::Vector3d(u.normalized());
+  };
   auto flow_vertex = [&](int i) {
     VertexFlow& out = flow[static_cast<size_t>(i)];
     const Eigen::Vector3d Ni = N.row(i).transpose();
-    const double hi = h[i], li = edge[i], tol = 1e-10 * hi;
-    const double eps = 1e-3 * std::min(hi / k, li > 0 ? li : hi);
+    const double hi_ = h[i], li = edge[i], tol = 1e-10 * hi_;
+    const double eps = 1e-3 * std::min(hi_ / k, li > 0 ? li : hi_);
     Eigen::Vector3d x = mesh.V.row(i).transpose() + eps * Ni;
     ClosestPointQuery::Hit hit = query.closest(x);
     double d = std::sqrt(hit.squared_distance);
     int steps = 0;
     for (int l = 1; l <= k; ++l) {
-      const double target = hi * l / k;
+      const double target = hi_ * l / k;
       while (target - d > tol && steps < max_steps) {
-        // grad d = (x - cp) / |x - cp|; where x sits on S (d = 0) the normal stands in.
-        const Eigen::Vector3d g = d > 0.0 ? Eigen::Vector3d((x - hit.point) / d) : Ni;
-        const double s = std::min(target - d, std::max(0.5 * li, 0.25 * d));
-        Eigen::Vector3d next = x + s * g;
+        // A midpoint (RK2) step of at most half a cell of the field, at least the rest
+        // of the way when grad d and the flow agree.
+        const double s = std::min(0.5 * cell, std::max(target - d, 1e-3 * hi_));
+        const Eigen::Vector3d u0 = direction(x, hit, Ni);
+        const Eigen::Vector3d mid = x + 0.5 * s * u0;
+        const Eigen::Vector3d u1 = direction(mid, query.closest(mid), u0);
+        Eigen::Vector3d next = x + s * u1;
         ClosestPointQuery::Hit next_hit = query.closest(next);
         double next_d = std::sqrt(next_hit.squared_distance);
-        // Away from the medial axis flow lines are straight (cp stays put, g is constant). A
-        // jump of g means the step crossed the medial sheet between the part of S behind x
-        // (plane through cp with normal g) and another part (plane through cp' with normal
-        // g'). Walk to the crossing, where d + t = (x + t g - cp') . g', then spend the rest
-        // of the step along the sheet, normalize(g + g'). This keeps the flow on the sheet
-        // instead of zigzagging across it, and depends continuously on x.
-        const Eigen::Vector3d g2 = next_d > 0.0 ? Eigen::Vector3d((next - next_hit.point) / next_d) : g;
-        const double cos_turn = g.dot(g2);
-        const Eigen::Vector3d along = g + g2;
-        // Applied at every step: where g' = g the continuation is x + s g whatever t is, so the
-        // result is continuous in x (no threshold decides between two rules).
-        if (along.squaredNorm() > 1e-12) {
-          const double t = cos_turn < 1.0
-                               ? std::clamp(((x - next_hit.point).dot(g2) - d) / (1.0 - cos_turn), 0.0, s)
-                               : s;
-          next = x + t * g + (s - t) * along.normalized();
-          next_hit = query.closest(next);
+        if (next_d > target) {
+          // The layer lies within this step: regula falsi (Illinois) on the segment for
+          // d = target (d is 1-Lipschitz along it, so this converges fast).
+          double a = 0.0, fa = d - target, b = 1.0, fb = next_d - target;
+          int side = 0;
+          for (int it = 0; it < 60 && std::abs(fb) > tol; ++it) {
+            const double c = (fa * b - fb * a) / (fa - fb);
+            const Eigen::Vector3d pc = x + c * s * u1;
+            const ClosestPointQuery::Hit hc = query.closest(pc);
+            const double fc = std::sqrt(hc.squared_distance) - target;
+            if ((fc > 0) == (fb > 0)) {
+              b = c, fb = fc, next = pc, next_hit = hc;
+              if (side == -1) fa *= 0.5;
+              side = -1;
+            } else {
+              a = c, fa = fc;
+              if (side == 1) fb *= 0.5;
+              side = 1;
+              if (std::abs(fc) <= tol) b = c, fb = fc, next = pc, next_hit = hc;
+            }
+          }
           next_d = std::sqrt(next_hit.squared_distance);
         }
         x = next;
@@ -106,11 +133,11 @@ Status distance_gradient_offset(const TriMesh& mesh, const Eigen::VectorXd& h, i
         d = next_d;
         ++steps;
       }
-      if (target - d > tol) out.converged = false;
+      if (std::abs(target - d) > tol && target - d > tol) out.converged = false;
       layer_points.row(static_cast<Eigen::Index>(l - 1) * n + i) = x.transpose();
     }
     out.steps = steps;
-    out.reached = d / hi;
+    out.reached = d / hi_;
   };
 
   // Vertices in blocks handed out by an atomic counter; results do not depend on the order.
@@ -131,7 +158,7 @@ Status distance_gradient_offset(const TriMesh& mesh, const Eigen::VectorXd& h, i
       const int finished = done.fetch_add(1, std::memory_order_relaxed) + 1;
       if (main_thread) {
         if (progress.should_abort()) stop.store(true);
-        progress(0.1 + 0.9 * finished / blocks, "distance-gradient: flow");
+        progress(std::min(1.0, 0.2 + 0.8 * finished / blocks), "distance-gradient: flow");
       }
     }
   };
@@ -152,6 +179,8 @@ Status distance_gradient_offset(const TriMesh& mesh, const Eigen::VectorXd& h, i
       report->unconverged += f.converged ? 0 : 1;
       report->min_reached = std::min(report->min_reached, f.reached);
     }
+    report->sigma = sigma;
+    report->cell = cell;
   }
   progress(1.0, "distance-gradient: done");
   return Status::Success();

@@ -1,7 +1,7 @@
-// Tests of core/distance_gradient_offset.h: the planar closed form, the exact distance h
-// on an icosphere (checked by the closest-point query) and agreement with the normal
-// offset on convex meshes (flow lines from a convex vertex are straight normal rays),
-// covariance, determinism over threads, progress/abort, and smoothness in concavities.
+// Tests of core/distance_gradient_offset.h: the planar closed form (the regularized
+// distance of a plane is the plane's own), the exact distance h on an icosphere (checked by
+// the closest-point query), nearly radial flow on a sphere, covariance, determinism over
+// threads, progress/abort, and in concavities neither folds nor faces squeezed together.
 #include "core/distance_gradient_offset.h"
 
 #include <gtest/gtest.h>
@@ -33,18 +33,28 @@ TriMesh bumpy_sphere(int subdivisions, double amplitude, double frequency = 4) {
 
 double diagonal(const TriMesh& m) { return (m.V.colwise().maxCoeff() - m.V.colwise().minCoeff()).norm(); }
 
-TEST(DistanceGradientOffset, PlanarPatchIsExactlyVPlusHN) {
-  const TriMesh m = make_planar_patch(8, 5, 2.0, 1.25);
+TEST(DistanceGradientOffset, PlanarPatchIsExactlyVPlusHNAwayFromItsRim) {
+  // phi = G_sigma * d^2 = z^2 + const wherever the smoothing sees only the plane (farther
+  // than 3 sigma + 2 cells from the rim), and its grid gradient is exact for a quadratic.
+  const TriMesh m = make_planar_patch(24, 24, 6.0, 6.0);
   const int n = m.num_vertices(), k = 3;
   const Eigen::VectorXd h = Eigen::VectorXd::Constant(n, 0.4);
   MatrixX3d P;
-  ASSERT_TRUE(distance_gradient_offset(m, h, k, P).ok());
+  DistanceGradientReport rep;
+  ASSERT_TRUE(distance_gradient_offset(m, h, k, P, {}, &rep).ok());
   ASSERT_EQ(P.rows(), k * n);
+  EXPECT_NEAR(rep.sigma, 0.2, 1e-12);
+  const double margin = 3 * rep.sigma + 2 * rep.cell;
+  int checked = 0;
   for (int l = 1; l <= k; ++l)
     for (int i = 0; i < n; ++i) {
+      const double x = m.V(i, 0), y = m.V(i, 1);
+      if (std::min({x, y, 6.0 - x, 6.0 - y}) < margin) continue;
       const Eigen::RowVector3d expect = m.V.row(i) + Eigen::RowVector3d(0, 0, 0.4 * l / k);
-      EXPECT_NEAR((P.row((l - 1) * n + i) - expect).norm(), 0.0, 1e-12) << l << " " << i;
+      EXPECT_NEAR((P.row((l - 1) * n + i) - expect).norm(), 0.0, 1e-9) << l << " " << i;
+      ++checked;
     }
+  EXPECT_GT(checked, k * n / 4);
 }
 
 TEST(DistanceGradientOffset, IcosphereLayersAreAtTheirDistanceAndOutside) {
@@ -65,16 +75,18 @@ TEST(DistanceGradientOffset, IcosphereLayersAreAtTheirDistanceAndOutside) {
     }
 }
 
-TEST(DistanceGradientOffset, EqualsTheNormalOffsetOnAConvexMesh) {
-  // From a convex vertex the closest point of v + eps N is v itself (N lies in its normal
-  // cone), so the flow line is the straight ray v + t N: the normal offset.
+TEST(DistanceGradientOffset, NearlyRadialOnASphere) {
+  // By symmetry the regularized flow from a sphere is radial; only the grid breaks the
+  // symmetry, by much less than the height.
   const TriMesh m = make_icosphere(2, 2.0);
   const int n = m.num_vertices();
   const Eigen::VectorXd h = Eigen::VectorXd::Constant(n, 0.3);
   MatrixX3d P, Q;
   ASSERT_TRUE(distance_gradient_offset(m, h, 2, P).ok());
   ASSERT_TRUE(normal_offset(m, h, 2, Q).ok());
-  EXPECT_LT((P - Q).cwiseAbs().maxCoeff(), 1e-9);
+  const double worst = (P - Q).rowwise().norm().maxCoeff();
+  RecordProperty("worst_over_h", std::to_string(worst / 0.3));
+  EXPECT_LT(worst, 0.05 * 0.3);
 }
 
 TEST(DistanceGradientOffset, VariableHeightIsReachedPerVertex) {
@@ -93,34 +105,36 @@ TEST(DistanceGradientOffset, VariableHeightIsReachedPerVertex) {
   EXPECT_LE(rep.unconverged, n / 100);
 }
 
-void expect_covariant(const TriMesh& m, double h) {
+// The offset of a moved and scaled copy is the moved and scaled offset: to 1e-4 h (rounding,
+// carried along the flow) for a translation and a uniform scaling (the field's grid moves and scales with the mesh), to
+// a small share of h for a rotation (the grid stays axis-aligned).
+void expect_covariant(const TriMesh& m, double h, bool rotate, double tolerance_over_h) {
   const int n = m.num_vertices(), k = 2;
   const double s = 0.37;
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(2.1, Eigen::Vector3d(-1, 0.5, 0.2).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d R = rotate ? Eigen::AngleAxisd(2.1, Eigen::Vector3d(-1, 0.5, 0.2).normalized()).toRotationMatrix()
+                                   : Eigen::Matrix3d::Identity();
   const Eigen::Vector3d t(-3, 7, 0.5);
   TriMesh mt = m;
   for (int i = 0; i < n; ++i) mt.V.row(i) = (s * R * m.V.row(i).transpose() + t).transpose();
   MatrixX3d P, Pt;
   ASSERT_TRUE(distance_gradient_offset(m, Eigen::VectorXd::Constant(n, h), k, P).ok());
   ASSERT_TRUE(distance_gradient_offset(mt, Eigen::VectorXd::Constant(n, s * h), k, Pt).ok());
-  const double scale = s * diagonal(m);
   double worst = 0;
   for (int r = 0; r < P.rows(); ++r)
     worst = std::max(worst, (s * R * P.row(r).transpose() + t - Pt.row(r).transpose()).norm());
-  EXPECT_LT(worst, 1e-6 * scale);
+  EXPECT_LT(worst, tolerance_over_h * s * h) << (rotate ? "rotated" : "translated and scaled");
 }
 
-TEST(DistanceGradientOffset, CommutesWithRigidMotionAndUniformScaling) {
+TEST(DistanceGradientOffset, CommutesWithMotionAndUniformScaling) {
   // A torus (saddles: flows cross medial sheets near the inner equator), its vertices
-  // jittered so that no start point sits exactly on a sheet (an exact tie, which the
-  // closest-point query breaks by face order, frame-dependently).
+  // jittered so that no start point sits exactly on a sheet.
   TriMesh t = make_torus(1.0, 0.4, 24, 12);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-0.01, 0.01);
   for (int i = 0; i < t.num_vertices(); ++i)
     for (int c = 0; c < 3; ++c) t.V(i, c) += u(rng);
-  expect_covariant(t, 0.15);
-  expect_covariant(make_icosphere(3), 0.3);
+  expect_covariant(make_icosphere(3), 0.3, false, 1e-4);
+  expect_covariant(t, 0.15, true, 0.05);
 }
 
 TEST(DistanceGradientOffset, DeterministicWhateverTheThreadCount) {
@@ -134,7 +148,7 @@ TEST(DistanceGradientOffset, DeterministicWhateverTheThreadCount) {
 
 TEST(DistanceGradientOffset, ReportsProgressAndHonoursAbort) {
   const TriMesh m = make_icosphere(3);
-  const Eigen::VectorXd h = Eigen::VectorXd::Constant(m.num_vertices(), 0.1);
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(m.num_vertices(), 0.3);
   std::vector<double> seen;
   Progress p;
   p.report = [&](double f, const std::string&) { seen.push_back(f); };
@@ -183,7 +197,20 @@ TEST(DistanceGradientOffset, FoldsLessThanTheNormalOffsetInConcavities) {
   RecordProperty("folded_dg", fold_dg);
   RecordProperty("folded_normal", fold_normal);
   EXPECT_GT(fold_normal, m.num_faces() / 50);  // the case is hard enough to fold the baseline
-  EXPECT_LT(fold_dg, 0.75 * fold_normal) << "dg " << fold_dg << " normal " << fold_normal;
+  EXPECT_LT(fold_dg, 0.25 * fold_normal) << "dg " << fold_dg << " normal " << fold_normal;
+  // Flow lines that do not meet do not squeeze faces to nothing: the literal grad d flow
+  // lands whole valleys on their medial sheet (offset faces of almost no area).
+  TriMesh o = m;
+  o.V = P;
+  int squeezed = 0;
+  for (int f = 0; f < m.num_faces(); ++f) {
+    auto area = [&](const MatrixX3d& V) {
+      return (V.row(m.F(f, 1)) - V.row(m.F(f, 0))).cross(V.row(m.F(f, 2)) - V.row(m.F(f, 0))).norm();
+    };
+    squeezed += area(P) < 0.05 * area(m.V) ? 1 : 0;
+  }
+  RecordProperty("squeezed_dg", squeezed);
+  EXPECT_LT(squeezed, m.num_faces() / 100) << squeezed;
 }
 
 }  // namespace
