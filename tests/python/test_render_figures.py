@@ -1,38 +1,88 @@
-"""Under Xvfb (scripts/with-xvfb): python/figures.py on a generated bumpy sphere writes, per method, the
-checkerboard and stretch-cut pictures, the histogram plot and the tiled picture; none blank."""
+"""Under Xvfb (scripts/with-xvfb): python/figures.py on a generated icosphere, with nothing but what the
+project makes itself (the tile is the built-in tile-weave), writes the montage (PNG, PDF), the histograms
+(PNG, PDF), the multi-layer picture and every panel, and their content is what the figures claim:
+  - a checkerboard panel is two-coloured (orange and blue squares, both well represented) with sharp
+    edges (few pixels of an in-between colour);
+  - the montage's colour bar has dark tick labels beside it and a dark label; every method's column
+    title is drawn in dark text; the histogram legend names every method with its L2n;
+  - the mapped-tile panels exist and show the tile's colour."""
+import json
 import os
 import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from paraview.vtk.vtkIOImage import vtkPNGReader  # noqa: E402
+from paraview.vtk.util import numpy_support as ns  # noqa: E402
+import numpy as np  # noqa: E402
 import shellmaps_test_util as u  # noqa: E402
 
 scratch = u.scratch("figures")
-mesh = os.path.join(scratch, "bumpy.off")
-tile = os.path.join(scratch, "tile.obj")
+mesh = os.path.join(scratch, "ball.off")
 out = os.path.join(scratch, "out")
-subprocess.run([os.environ["SHELLMAP_EXE"], "make-mesh", "bumpy-sphere", "-o", mesh], check=True)
-subprocess.run([os.environ["SHELLMAP_EXE"], "make-mesh", "plane", "-o", tile], check=True)
+subprocess.run([os.environ["SHELLMAP_EXE"], "make-mesh", "icosphere", "-o", mesh], check=True)
 methods = ["normal", "poisson"]
 run = subprocess.run([os.environ["SHELLMAPS_PVPYTHON"], os.path.join(os.environ["SHELLMAPS_SOURCE_DIR"], "python", "figures.py"),
-                      mesh, "--out", out, "--methods", ",".join(methods), "--tile", tile, "--tile-size", "0.25",
-                      "--size", "320x240", "--plugin", os.environ["SHELLMAPS_PLUGIN"]],
+                      mesh, "--out", out, "--methods", ",".join(methods), "--size", "320x280", "--layers", "2",
+                      "--plugin", os.environ["SHELLMAPS_PLUGIN"], "--shellmap", os.environ["SHELLMAP_EXE"]],
                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=600)
 print(run.stdout)
 u.check(run.returncode == 0, "figures.py exits 0")
-expected = ["bumpy.%s.%s.png" % (m, kind) for m in methods for kind in ("checkerboard", "stretch_cut")]
-expected += ["bumpy.stretch_histograms.png", "bumpy.tiled.png"]
+
+
+def pixels(path):
+    """The PNG as an h x w x 3 uint8 array, first row at the top."""
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    img = r.GetOutput()
+    w, h, _ = img.GetDimensions()
+    a = ns.vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, -1)[::-1, :, :3]
+    return a.astype(np.int32)
+
+
+expected = ["ball.%s.%s.png" % (m, kind) for m in methods for kind in ("checkerboard", "stretch_cut", "tiled")]
+expected += ["ball.montage.png", "ball.montage.pdf", "ball.stretch_histograms.png", "ball.stretch_histograms.pdf",
+             "ball.layers.png"]
 for name in expected:
     path = os.path.join(out, name)
-    u.check(os.path.exists(path) and ("wrote " + path) in run.stdout, name + " written and reported")
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    img = reader.GetOutput()
-    s = img.GetPointData().GetScalars()
-    n = img.GetNumberOfPoints()
-    step = max(1, n // 5000)
-    px = [tuple(int(s.GetComponent(i, c)) for c in range(3)) for i in range(0, n, step)]
-    covered = sum(1 for p in px if not all(c >= 250 for c in p)) / len(px)
-    u.check(covered > 0.05 and len(set(p[0] // 32 for p in px)) >= 2, "%s is not blank (%.0f%% covered)" % (name, 100 * covered))
+    u.check(os.path.exists(path) and os.path.getsize(path) > 0 and ("wrote " + path) in run.stdout,
+            name + " written and reported")
+
+# Two colours, sharp: classify covered pixels by hue (orange: r >> b, blue: b >> r).
+for m in methods:
+    a = pixels(os.path.join(out, "ball.%s.checkerboard.png" % m))
+    covered = a[(a < 235).any(axis=2)]
+    r, b = covered[:, 0], covered[:, 2]
+    orange, blue = (r > 1.5 * b + 10).mean(), (b > 1.5 * r + 10).mean()
+    between = 1.0 - orange - blue
+    u.check(len(covered) > 0.1 * a.shape[0] * a.shape[1], "%s checkerboard covers the panel" % m)
+    u.check(orange > 0.25 and blue > 0.25, "%s checkerboard is two-coloured (orange %.2f, blue %.2f)" % (m, orange, blue))
+    u.check(between < 0.08, "%s checkerboard edges are sharp (%.3f in-between pixels)" % (m, between))
+    t = pixels(os.path.join(out, "ball.%s.tiled.png" % m))
+    tile = ((t[:, :, 0] > t[:, :, 2] + 60) & (t[:, :, 0] > 120)).mean()
+    u.check(tile > 0.03, "%s mapped tile is drawn (%.2f of the panel in its colour)" % (m, tile))
+
+
+def dark(a, box, level=90):
+    x0, y0, x1, y1 = box
+    region = a[max(0, y0):y1, max(0, x0):x1]
+    return int(((region < level).all(axis=2)).sum())
+
+
+montage = pixels(os.path.join(out, "ball.montage.png"))
+layout = json.load(open(os.path.join(out, "ball.montage.json")))
+u.check(list(montage.shape[:2]) == layout["size"][::-1], "montage layout matches the PNG size")
+u.check([t["method"] for t in layout["titles"]] == methods, "one column title per method, in order")
+for t in layout["titles"]:
+    u.check(t["method"] in t["text"] and "L2n" in t["text"] and "offset/h" in t["text"], "title says " + t["text"].replace("\n", " "))
+    u.check(dark(montage, t["box"]) > 30, "title of %s is dark text on white" % t["method"])
+bar = layout["colorbar"]["bar"]
+beside = [bar[2] + 1, bar[1] - 6, bar[2] + 45, bar[3] + 6]  # where the tick labels are
+u.check(dark(montage, beside) > 40, "dark tick labels beside the colour bar (%d dark pixels)" % dark(montage, beside))
+u.check(dark(montage, layout["colorbar"]["label"]) > 20, "the colour bar's label is dark text")
+hist = pixels(os.path.join(out, "ball.stretch_histograms.png"))
+legend = json.load(open(os.path.join(out, "ball.stretch_histograms.json")))["legend"]
+for m in methods:
+    entries = [e for e in legend if e["text"].startswith(m + " (L2n ")]
+    u.check(len(entries) == 1 and dark(hist, entries[0]["box"]) > 20, "histogram legend names %s with its L2n" % m)
