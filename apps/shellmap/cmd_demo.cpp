@@ -1,7 +1,8 @@
 // shellmap demo [--out DIR] [--quiet]: the shells of a built-in mesh (bumpy-sphere, 5120
 // faces, core/procedural_meshes.h) by every method, written into DIR with the base mesh
-// and the offset surfaces. The runs are a list and a loop so that more methods, or a
-// comparison table over `runs`, can be added at the end.
+// and the offset surfaces, then the comparison table (paper Figure 5) measured on the
+// shells as written: each .vtu is read back from DIR and measured, so the table describes
+// the files (one computation, one truth), under the settings it prints.
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -12,10 +13,14 @@
 #include "command.h"
 #include "comparison_table.h"
 #include "core/procedural_meshes.h"
+#include "filters/shell_grid.h"
 #include "filters/vtkShellGenerator.h"
 #include "readers/read_mesh.h"
 #include "readers/trimesh_polydata.h"
+#include "shell_file.h"
 #include "shell_generation_run.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -43,6 +48,27 @@ struct DemoRun {
   nlohmann::json summary;                        // shell_summary()
   std::string shell_path, surface_path;
 };
+
+// The Figure 5 row of the shell in `path`: read back, converted to the core shell and
+// measured by measure_shell; its generation time is the one the file records.
+shellmaps::MethodRow measure_written_shell(const shellmaps::TriMesh& mesh, const std::string& path,
+                                           const std::string& method, std::string* texture) {
+  const auto reader = read_shell_file(path);
+  shellmaps::ShellResult result;
+  shellmaps::ShellGridLabels labels;
+  result.status = shellmaps::grid_to_shell(reader->GetOutput(), result.shell, &labels);
+  if (!result.status.ok()) throw InputError(path + ": " + result.status.message);
+  result.height = result.shell.height;
+  result.requested_vertex_height = Eigen::VectorXd::Constant(result.shell.base_vertices, result.height);
+  vtkDataArray* total = reader->GetOutput()->GetFieldData()->GetArray("TimeTotal");
+  result.time.total = total && total->GetNumberOfTuples() > 0 ? total->GetTuple1(0) : 0.0;
+  shellmaps::MethodRow row = shellmaps::measure_shell(mesh, result);
+  row.name = method;
+  row.full_height_face_share = -1;  // the file holds neither per-vertex achieved heights
+  row.iterations = -1;              // nor the prevention loop's solves
+  *texture = labels.texture_space;
+  return row;
+}
 
 int run_demo(const Args& args) {
   po::options_description opts("demo options");
@@ -85,9 +111,16 @@ int run_demo(const Args& args) {
               << run.summary["time_s"]["total"] << " s) and " << run.surface_path << "\n";
     runs.push_back(std::move(run));
   }
-  // More reports over `runs` (e.g. a stretch comparison table) go here.
-  std::cout << "\n";
-  print_method_comparison(std::cout, mesh, 0.1, 1, mesh_name + ": stretch by method (paper Figure 5), h = 10% of the diagonal, k = 1");
+  // The table of the shells on disk, each read back and measured (spec §5, §6, §9).
+  std::vector<shellmaps::MethodRow> rows;
+  std::string texture;
+  for (const DemoRun& run : runs) rows.push_back(measure_written_shell(mesh, run.shell_path, run.method, &texture));
+  std::cout << "\n" << mesh_name << ": the shells written above, read back from " << dir.string()
+            << " and measured (paper Figure 5)\nsettings: h = " << request.height * 100
+            << "% of the bounding-box diagonal (" << runs.front().summary["height"] << "), k = " << request.layers
+            << " layer, texture space " << texture << ", intersection prevention "
+            << (request.prevent_intersections ? "on" : "off") << "\n";
+  print_comparison_table(std::cout, "", rows);
   return 0;
 }
 

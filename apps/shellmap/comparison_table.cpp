@@ -6,7 +6,7 @@ namespace shellmap {
 
 void print_comparison_table(std::ostream& os, const std::string& title,
                             const std::vector<shellmaps::MethodRow>& rows) {
-  os << title << "\n";
+  if (!title.empty()) os << title << "\n";
   char line[256];
   std::snprintf(line, sizeof line, "%-18s %9s %9s %9s %9s %9s %12s %10s %6s %6s %9s\n", "method", "L2n", "L2 raw",
                 "Linf", "inverted", "self-int", "avg dist", "offset/h", "full", "iters", "time s");
@@ -17,10 +17,13 @@ void print_comparison_table(std::ostream& os, const std::string& title,
          << "\n";
       continue;
     }
-    std::snprintf(line, sizeof line, "%-18s %9.4f %9.4f %9.4f %9lld %9lld %12.6g %10.4f %6.3f %6d %9.3f\n",
+    char full[16] = "     -", iters[16] = "     -";  // not known (a shell read back from a file)
+    if (r.full_height_face_share >= 0) std::snprintf(full, sizeof full, "%6.3f", r.full_height_face_share);
+    if (r.iterations >= 0) std::snprintf(iters, sizeof iters, "%6d", r.iterations);
+    std::snprintf(line, sizeof line, "%-18s %9.4f %9.4f %9.4f %9lld %9lld %12.6g %10.4f %6s %6s %9.3f\n",
                   r.name.c_str(), r.stretch.l2, r.stretch.l2_raw, r.stretch.linf, r.stretch.inverted,
-                  r.self_intersections + r.base_intersections, r.average_distance, r.mean_offset_over_h,
-                  r.full_height_face_share, r.iterations, r.seconds);
+                  r.self_intersections + r.base_intersections, r.average_distance, r.mean_offset_over_h, full,
+                  iters, r.seconds);
     os << line;
   }
 }
@@ -52,19 +55,6 @@ nlohmann::json comparison_json(const std::vector<shellmaps::MethodRow>& rows) {
   nlohmann::json out;
   out["methods"] = methods;
   return out;
-}
-
-bool print_method_comparison(std::ostream& os, const shellmaps::TriMesh& mesh, double height_fraction,
-                             int layers, const std::string& title) {
-  shellmaps::ComparisonOptions o;
-  o.shell.height = height_fraction;
-  o.shell.height_is_fraction = true;
-  o.shell.layers = layers;
-  const auto rows = shellmaps::compare_methods(mesh, o);
-  print_comparison_table(os, title, rows);
-  for (const auto& r : rows)
-    if (r.status.ok()) return true;
-  return false;
 }
 
 }  // namespace shellmap

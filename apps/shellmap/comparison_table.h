@@ -1,7 +1,7 @@
 #pragma once
 // The paper's Figure 5 table (one row per offset method: L2n, L2 raw, Linf, inverted tets,
 // average distance, mean offset / h, time), as text or JSON. Used by `shellmap compare`
-// and at the end of `shellmap demo`.
+// and at the end of `shellmap demo` (on the shells it wrote).
 #include <nlohmann/json.hpp>
 
 #include <ostream>
@@ -20,10 +20,5 @@ void print_comparison_table(std::ostream& os, const std::string& title,
 // {"methods": [{"method", "ok", "error", "L2", "L2_raw", "Linf", "Linf_raw", "inverted",
 // "tets", "average_distance", "mean_offset_over_h", "height", "seconds"}, ...]}.
 nlohmann::json comparison_json(const std::vector<shellmaps::MethodRow>& rows);
-
-// Runs compare_methods on `mesh` and prints the table (the demo's closing step).
-// Returns false when no method succeeded.
-bool print_method_comparison(std::ostream& os, const shellmaps::TriMesh& mesh, double height_fraction,
-                             int layers, const std::string& title);
 
 }  // namespace shellmap

@@ -251,6 +251,29 @@ TEST(demo, WritesTheBaseMeshAndEveryMethodsShell) {
   EXPECT_EQ(vtu, 5);  // barrier, poisson, poisson-lsq, normal, distance-gradient
   EXPECT_EQ(vtp, 5);
   EXPECT_EQ(obj, 1);
+  // The table describes the files: each row's L2n and inverted tets are what `stretch`
+  // measures on the written shell, its intersections what `check` finds there.
+  EXPECT_NE(r.out.find("settings: h = 10% of the bounding-box diagonal"), std::string::npos) << r.out;
+  for (const char* m : {"barrier", "poisson", "poisson-lsq", "normal", "distance-gradient"}) {
+    SCOPED_TRACE(m);
+    const std::string shell = quoted((dir / "out" / (std::string("bumpy-sphere_") + m + ".vtu")).string());
+    const auto s = run_command(kExe + " stretch --json " + shell, dir);
+    const auto c = run_command(kExe + " check --json " + shell, dir);
+    ASSERT_EQ(s.exit_code, 0) << s.err;
+    ASSERT_EQ(c.exit_code, 0) << c.err;
+    const auto js = nlohmann::json::parse(s.out), jc = nlohmann::json::parse(c.out);
+    const size_t at = r.out.find("\n" + std::string(m) + " ", r.out.find("settings:"));
+    ASSERT_NE(at, std::string::npos) << r.out;
+    std::istringstream row(r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1));
+    std::string name;
+    double l2n, l2raw, linf;
+    long long inverted, intersections;
+    row >> name >> l2n >> l2raw >> linf >> inverted >> intersections;
+    EXPECT_NEAR(l2n, js["L2"].get<double>(), 1e-4);
+    EXPECT_EQ(inverted, js["inverted"].get<long long>());
+    EXPECT_EQ(intersections, jc["offset_self_intersections"].get<long long>() +
+                                 jc["offset_base_intersections"].get<long long>());
+  }
   const auto h = run_command(kExe + " demo --help", dir);
   EXPECT_EQ(h.exit_code, 0);
 }
