@@ -100,7 +100,7 @@ def histograms(rows, title, stem):
                 label="%s (L2n %.4f)" % (name, l2n))
     ax.set_xlabel("L2 stretch of a tet")
     ax.set_ylabel("share of shell volume (density)")
-    ax.set_title(title, fontsize=8)
+    ax.set_title(title.replace(", h =", "\nh =", 1), fontsize=8)  # the mesh name on a line of its own
     legend = ax.legend(fontsize=6.5, frameon=False)
     fig.tight_layout()
     fig.canvas.draw()

@@ -62,6 +62,9 @@ def tile_path(arg, out, shellmap):
     """The tile mesh: a file, or a built-in tile written by `shellmap make-mesh NAME`."""
     if not arg.startswith("tile-"):
         return arg
+    if not os.path.exists(shellmap):
+        print("figures: no shellmap executable at %s to make %s (pass --shellmap)" % (shellmap, arg))
+        return ""
     path = os.path.join(out, arg + ".obj")
     subprocess.run([shellmap, "make-mesh", arg, "-o", path], check=True, stdout=subprocess.DEVNULL)
     return path
@@ -92,9 +95,10 @@ def main():
     size = [int(v) for v in args.size.lower().split("x")]
     load_plugin(args.plugin, globals(), "figures")
     os.makedirs(args.out, exist_ok=True)
-    plugin = args.plugin or os.environ.get("SHELLMAPS_PLUGIN") or os.path.join(HERE, "..", "build", "lib")
-    shellmap = args.shellmap or os.environ.get("SHELLMAP_EXE") or os.path.join(
-        os.path.dirname(os.path.abspath(plugin)), "..", "..", "..", "bin", "shellmap")
+    plugin = args.plugin or os.environ.get("SHELLMAPS_PLUGIN")
+    shellmap = args.shellmap or os.environ.get("SHELLMAP_EXE") or (
+        os.path.join(os.path.dirname(os.path.abspath(plugin)), "..", "..", "..", "bin", "shellmap") if plugin
+        else os.path.join(HERE, "..", "build", "bin", "shellmap"))
     base = os.path.splitext(os.path.basename(args.mesh))[0]
     mesh = open_mesh(os.path.abspath(args.mesh), globals(), "figures")
     b = servermanager.Fetch(mesh).GetBounds()
@@ -105,7 +109,7 @@ def main():
     tile = None
     if args.tile:
         tile_file = tile_path(args.tile, args.out, shellmap)
-        if os.path.exists(tile_file):
+        if tile_file and os.path.exists(tile_file):
             tile = open_mesh(os.path.abspath(tile_file), globals(), "figures")
         else:
             print("figures: no tile mesh at %s, the mapped-tile row is skipped" % tile_file)
@@ -121,7 +125,7 @@ def main():
                "inverted": int(field(grid, "InvertedTetCount")), "panels": []}
         stem = os.path.join(args.out, "%s.%s" % (base, m))
         atlas = shell_of(mesh, m, args.height_fraction, texture=3)
-        atlas_grid = servermanager.Fetch(TetStretch(Input=atlas))
+        atlas_grid = servermanager.Fetch(atlas)
         poly = panels.textured_offset_surface(atlas_grid, args.squares, diag / math.sqrt(3.0))
         col["panels"].append(panels.render_checkerboard(poly, texture_png, camera, stem + ".checkerboard.png", size))
         col["panels"].append(panels.render_stretch_cut(stretch, camera, stem + ".stretch_cut.png", size, (lo, hi)))
