@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "core/closest_point.h"
 #include "core/detached_prisms.h"
 #include "core/prism_split.h"
 #include "core/procedural_meshes.h"
@@ -57,9 +58,18 @@ TEST(ShellGeneration, PlanarPatchShellHasTheContractLayout) {
     ASSERT_EQ(s.num_points(), (k + 1) * n);
     ASSERT_EQ(s.num_tets(), 3 * k * nf);
     EXPECT_EQ(s.X.topRows(n), mesh.V);
+    // Layer l lies at h l / k above the plane; the distance-gradient flow bends outward within
+    // a few sigma of the rim of so small a patch (core/regularized_distance.h), so for it the
+    // layer lies at distance h l / k from the patch instead.
+    const ClosestPointQuery patch(mesh.V, mesh.F);
     for (int l = 0; l <= k; ++l)
-      for (int i = 0; i < n; ++i)
-        EXPECT_LT((s.X.row(s.point_id(l, i)) - mesh.V.row(i) - Eigen::RowVector3d(0, 0, h * l / k)).norm(), 1e-9);
+      for (int i = 0; i < n; ++i) {
+        const Eigen::RowVector3d x = s.X.row(s.point_id(l, i));
+        if (method == OffsetMethod::DistanceGradient)
+          EXPECT_NEAR(std::sqrt(patch.closest(x.transpose()).squared_distance), h * l / k, 1e-9);
+        else
+          EXPECT_LT((x - mesh.V.row(i) - Eigen::RowVector3d(0, 0, h * l / k)).norm(), 1e-9);
+      }
     Eigen::VectorXi pid, lay;
     EXPECT_EQ(s.T, split_prisms(mesh.F, n, k, &pid, &lay));
     EXPECT_EQ(s.prism_id, pid);
