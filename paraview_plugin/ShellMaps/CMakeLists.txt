@@ -15,4 +15,5 @@ paraview_add_plugin(ShellMaps
   VERSION "${PROJECT_VERSION}"
   MODULES ShellMaps::Readers ShellMaps::Filters
   SERVER_MANAGER_XML ${shellmaps_xmls}
-  XML_DOCUMENTATION ${shellmaps_xml_documentation})
+  XML_DOCUMENTATION ${shellmaps_xml_documentation}
+  UI_RESOURCES icons/ShellMapsIcons.qrc)  # the filters' menu icons (ShowInMenu icon=":/ShellMaps/...")

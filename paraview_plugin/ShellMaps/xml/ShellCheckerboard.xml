@@ -39,7 +39,7 @@
         <Documentation>Threads for point location; 0 uses SHELLMAPS_NUM_THREADS or every core.</Documentation>
       </IntVectorProperty>
       <Hints>
-        <ShowInMenu category="Shell Maps"/>
+        <ShowInMenu category="Shell Maps" icon=":/ShellMaps/ShellCheckerboard.png"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -85,7 +85,7 @@
       <OutputPort name="Shell" index="0"/>
       <OutputPort name="Offset Surface" index="1"/>
       <Hints>
-        <ShowInMenu category="Shell Maps"/>
+        <ShowInMenu category="Shell Maps" icon=":/ShellMaps/ShellGenerator.png"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -55,7 +55,7 @@
         <Documentation>Threads for point location; 0 uses SHELLMAPS_NUM_THREADS or every core. The results do not depend on it.</Documentation>
       </IntVectorProperty>
       <Hints>
-        <ShowInMenu category="Shell Maps"/>
+        <ShowInMenu category="Shell Maps" icon=":/ShellMaps/ShellMapper.png"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

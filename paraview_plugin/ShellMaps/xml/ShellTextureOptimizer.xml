@@ -38,7 +38,7 @@
         <Documentation>Random directions tried per vertex and pass, each with a bisection line search within a radius tied to the local edge length.</Documentation>
       </IntVectorProperty>
       <Hints>
-        <ShowInMenu category="Shell Maps"/>
+        <ShowInMenu category="Shell Maps" icon=":/ShellMaps/ShellTextureOptimizer.png"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -26,7 +26,7 @@
         <Documentation>Threads for the pair and tet tests; 0 uses 2. The results do not depend on it.</Documentation>
       </IntVectorProperty>
       <Hints>
-        <ShowInMenu category="Shell Maps"/>
+        <ShowInMenu category="Shell Maps" icon=":/ShellMaps/ShellValidity.png"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

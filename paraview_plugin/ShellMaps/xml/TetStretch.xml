@@ -31,7 +31,7 @@
         <Documentation>Reduce the global sums across MPI ranks so every rank reports the figures of the whole shell.</Documentation>
       </IntVectorProperty>
       <Hints>
-        <ShowInMenu category="Shell Maps"/>
+        <ShowInMenu category="Shell Maps" icon=":/ShellMaps/TetStretch.png"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

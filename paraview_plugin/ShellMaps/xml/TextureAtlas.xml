@@ -43,7 +43,7 @@
         <Documentation>Rotate each chart to its minimal-area bounding box before packing.</Documentation>
       </IntVectorProperty>
       <Hints>
-        <ShowInMenu category="Shell Maps"/>
+        <ShowInMenu category="Shell Maps" icon=":/ShellMaps/TextureAtlas.png"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>
