@@ -191,7 +191,7 @@ std::vector<Case> catalogue(const fs::path& base) {
       {"non_utf8_name_in_json", text("\xff.obj", tri + "f 1 2 3\n"), "info --json @/\xff.obj", 0, "\"faces\": 1"},
       {"path_too_long", copy({"shell.vtu"}), "stretch @/shell.vtu -o @/" + std::string(300, 'p') + ".vtu", 2,
        "longer than 255 bytes"},
-      {"optimize_intrinsic_names_the_texture_space", copy({"shell.vtu"}), "optimize @/shell.vtu -o @/o.vtu", 2,
+      {"optimize_intrinsic_names_the_texture_space", copy({"intrinsic.vtu"}), "optimize @/intrinsic.vtu -o @/o.vtu", 2,
        "texture space is 'intrinsic'"},
       {"mobius_strip_genus", text("mobius.obj", cat::mobius_obj()), "info @/mobius.obj", 0, "undefined (not orientable)"},
   };
@@ -208,6 +208,11 @@ TEST(bad_input_catalogue, EveryCaseIsRefusedCleanlyOrAcceptedRightly) {
     ASSERT_EQ(run_command(ok + " make-mesh icosphere -o " + quoted((base / f).string()), base).exit_code, 0) << f;
   ASSERT_EQ(run_command(ok + " generate " + quoted((base / "ico.obj").string()) + " -o " +
                             quoted((base / "shell.vtu").string()) + " --method normal -q",
+                        base)
+                .exit_code,
+            0);
+  ASSERT_EQ(run_command(ok + " generate " + quoted((base / "ico.obj").string()) + " -o " +
+                            quoted((base / "intrinsic.vtu").string()) + " --method normal --texture intrinsic -q",
                         base)
                 .exit_code,
             0);
