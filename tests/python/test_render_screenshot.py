@@ -17,12 +17,7 @@ stretch = TetStretch(Input=gen)
 clip = Clip(Input=stretch)  # a cut through the shell shows its thickness
 clip.ClipType = "Plane"
 clip.ClipType.Normal = [1.0, 0.0, 0.0]
-view = CreateView("RenderView")
-view.ViewSize = [400, 300]
-if hasattr(view, "UseColorPaletteForBackground"):
-    view.UseColorPaletteForBackground = 0
-view.Background = [1.0, 1.0, 1.0]
-view.OrientationAxesVisibility = 0
+view = u.white_view(400, 300)
 display = Show(clip, view)
 ColorBy(display, ("CELLS", "L2Stretch"))
 display.RescaleTransferFunctionToDataRange(True)
@@ -39,20 +34,8 @@ u.check(os.path.exists(path), "screenshot written: " + path)
 reader = vtkPNGReader()
 reader.SetFileName(path)
 reader.Update()
-img = reader.GetOutput()
-scalars = img.GetPointData().GetScalars()
-nx, ny, _ = img.GetDimensions()
+nx, ny, _ = reader.GetOutput().GetDimensions()
 u.check((nx, ny) == (400, 300), "image is 400 x 300")
-comps = scalars.GetNumberOfComponents()
-background = 0
-colours = set()
-for i in range(0, nx * ny, 7):
-    px = tuple(int(scalars.GetComponent(i, c)) for c in range(min(3, comps)))
-    if all(c >= 250 for c in px):
-        background += 1
-    else:
-        colours.add(tuple(c // 16 for c in px))
-samples = len(range(0, nx * ny, 7))
-covered = 1.0 - background / samples
+covered, colours = u.screenshot_coverage(path)
 u.check(covered > 0.1, "the shell covers %.0f%% of the image" % (100 * covered))
-u.check(len(colours) >= 5, "%d distinct colours (stretch is not uniform)" % len(colours))
+u.check(colours >= 5, "%d distinct colours (stretch is not uniform)" % colours)
