@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "field_data.h"
+#include "core/corner_uv_transfer.h"
+#include "core/covered_share.h"
 #include "core/geometric_texture.h"
 #include "core/seam_mapping.h"
 #include "core/seam_transitions.h"
@@ -18,6 +20,7 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
@@ -50,6 +53,27 @@ vtkSmartPointer<vtkPoints> to_points(const shellmaps::MatrixX3d& P) {
   pts->SetNumberOfPoints(P.rows());
   for (Eigen::Index i = 0; i < P.rows(); ++i) pts->SetPoint(i, P(i, 0), P(i, 1), P(i, 2));
   return pts;
+}
+
+// The tile's own per-corner UVs (cell array CornerUV, as the OBJ reader gives them) carried
+// onto the output triangles at the corners' positions on their tile faces; copying the cell
+// value would give a subdivided triangle its whole tile face's corners. Dropped if not carried.
+void carry_corner_uvs(vtkCellData* tile_cd, const shellmaps::MatrixX3i& tile_F, const shellmaps::MatrixX3i& out_F,
+                      const shellmaps::GeometricTexture& g, const Eigen::VectorXi& point_source, vtkCellData* out_cd) {
+  vtkDataArray* in = tile_cd->GetArray("CornerUV");
+  if (!in || in->GetNumberOfComponents() != 6 || in->GetNumberOfTuples() != tile_F.rows()) return;
+  shellmaps::MatrixX6d tile_uv(tile_F.rows(), 6), uv;
+  for (Eigen::Index f = 0; f < tile_F.rows(); ++f)
+    for (int k = 0; k < 6; ++k) tile_uv(f, k) = in->GetComponent(f, k);
+  out_cd->RemoveArray("CornerUV");
+  if (!shellmaps::transfer_corner_uvs(tile_F, tile_uv, out_F, g.face_origin, g.origin, point_source, uv).ok()) return;
+  vtkNew<vtkDoubleArray> out;
+  out->SetName("CornerUV");
+  out->SetNumberOfComponents(6);
+  out->SetNumberOfTuples(uv.rows());
+  for (Eigen::Index f = 0; f < uv.rows(); ++f)
+    for (int k = 0; k < 6; ++k) out->SetComponent(f, k, uv(f, k));
+  out_cd->AddArray(out);
 }
 
 // Outside and TetId point arrays of a mapping.
@@ -300,6 +324,7 @@ int vtkShellMapper::RequestData(vtkInformation*, vtkInformationVector** inputVec
       vtkCellData* out_cd = out_poly->GetCellData();
       out_cd->CopyAllocate(source->GetCellData(), out_F.rows());
       for (Eigen::Index f = 0; f < out_F.rows(); ++f) out_cd->CopyData(source->GetCellData(), g.face_origin[f], f);
+      carry_corner_uvs(source->GetCellData(), F, out_F, g, cross ? whole.source : Eigen::VectorXi(), out_cd);
       // A triangle with a corner outside, or with corners in two texture charts (it crosses
       // the gap between charts, so its image is torn across the surface), is flagged; with
       // CrossSeams only those the seam transitions could not make whole.
@@ -343,6 +368,7 @@ int vtkShellMapper::RequestData(vtkInformation*, vtkInformationVector** inputVec
         out_cd->CopyData(geometry->GetCellData(), cell, id);
       }
   }
+  shellmaps::set_field_value(fd, "CoveredShare", shellmaps::covered_share(shell, m.tet));
   shellmaps::set_field_count(fd, "MappedPoints", nv - m.outside);
   shellmaps::set_field_count(fd, "OutsidePoints", m.outside);
   shellmaps::set_field_count(fd, "TileCopies", copies);

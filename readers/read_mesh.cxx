@@ -40,6 +40,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSTLReader.h"
+#include "vtkSTLWriter.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLPolyDataReader.h"
@@ -274,7 +275,7 @@ Status write_mesh_file(const std::string& path, const TriMesh& mesh, const std::
     out << text;
     out.close();
     if (!out) error = errno ? std::strerror(errno) : "write error";
-  } else if (ext == ".vtp" || ext == ".ply") {
+  } else if (ext == ".vtp" || ext == ".ply" || ext == ".stl") {
     CaptureScope capture;
     vtkSmartPointer<vtkPolyData> poly = trimesh_to_polydata(mesh);
     int ok = 0;
@@ -286,6 +287,14 @@ Status write_mesh_file(const std::string& path, const TriMesh& mesh, const std::
       // Inline binary: this VTK build cannot read back appended data past ~4 KB.
       w->SetDataModeToBinary();
       w->SetCompressorTypeToZLib();
+      ok = w->Write();
+      error = msgs.error;
+    } else if (ext == ".stl") {
+      vtkNew<vtkSTLWriter> w;
+      VTKMessages msgs(w);
+      w->SetInputData(poly);
+      w->SetFileName(path.c_str());
+      w->SetFileTypeToBinary();
       ok = w->Write();
       error = msgs.error;
     } else {
@@ -301,7 +310,7 @@ Status write_mesh_file(const std::string& path, const TriMesh& mesh, const std::
     if (error.empty() && ok != 1) error = "the writer failed";
   } else {
     return file_error(path, StatusCode::Unsupported,
-                      "cannot write extension '" + ext + "' (use .obj, .off, .vtp or .ply)");
+                      "cannot write extension '" + ext + "' (use .obj, .off, .vtp, .ply or .stl)");
   }
   if (!error.empty()) {
     std::error_code ec;

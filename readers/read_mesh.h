@@ -31,14 +31,14 @@ SHELLMAPSREADERS_EXPORT Status read_mesh(const std::string& path, TriMesh& mesh,
 SHELLMAPSREADERS_EXPORT Status read_mesh(const std::string& path, TriMesh& mesh, std::vector<std::string>* warnings,
                                          const ReadMeshOptions& options);
 
-// Writes `mesh` to .obj (with per-corner UVs), .off, .vtp (CornerUV cell array) or .ply
-// (binary; positions as VTK's PLY writer stores them, faces, no UVs) through "<path>.tmp-<pid>" renamed into place, so that nothing
+// Writes `mesh` to .obj (with per-corner UVs), .off, .vtp (CornerUV cell array), .ply or .stl
+// (binary; positions as VTK's PLY / STL writers store them, faces, no UVs) through "<path>.tmp-<pid>" renamed into place, so that nothing
 // half-written is left at `path`. Fails naming the path (bad extension, missing folder,
 // I/O error, face index out of range).
 SHELLMAPSREADERS_EXPORT Status write_mesh(const std::string& path, const TriMesh& mesh);
 
 // Writes `mesh` straight to `path` in the format of `format` (".obj", ".off", ".vtp",
-// ".ply"; "" = path's extension), for callers that manage their own temporaries; a
+// ".ply", ".stl"; "" = path's extension), for callers that manage their own temporaries; a
 // failed write removes what it wrote. Messages name `path` and the cause.
 SHELLMAPSREADERS_EXPORT Status write_mesh_file(const std::string& path, const TriMesh& mesh,
                                                const std::string& format = "");

@@ -74,9 +74,15 @@ long long field_count(vtkDataObject* d, const char* name) {
   return a && a->GetNumberOfTuples() > 0 ? static_cast<long long>(a->GetTuple1(0)) : -1;
 }
 
+double field_value(vtkDataObject* d, const char* name) {
+  vtkDataArray* a = d->GetFieldData()->GetArray(name);
+  return a && a->GetNumberOfTuples() > 0 ? a->GetTuple1(0) : 0.0;
+}
+
 int run_map(const Args& args) {
   po::options_description opts("map options");
-  opts.add_options()("output,o", po::value<std::string>(), "output file (.vtp for surfaces, .vtu for grids)")(
+  opts.add_options()("output,o", po::value<std::string>(), "output file: a surface to .vtp/.vtk (every array) or .obj (with the tile's own UVs), .off, .ply, .stl, "
+      ".glb (triangles wholly in the shell); a grid to .vtu/.vtk")(
       "tile-size", po::value<double>()->default_value(0.0), "UV side of one tile copy (0: place the tile once)")(
       "fit", po::value<std::string>()->default_value("box"),
       "fit the tile into the unit tile: box (each axis onto [0,1]) | uniform (proportions kept) | none")(
@@ -122,8 +128,9 @@ int run_map(const Args& args) {
   const std::string out_ext = lower_extension(out_path);
   if (grid_out && out_ext != ".vtu" && out_ext != ".vtk")
     throw UsageError("the geometry is an unstructured grid: write it to .vtu or .vtk, not '" + out_path + "'");
-  if (!grid_out && out_ext != ".vtp" && out_ext != ".vtk")
-    throw UsageError("the geometry is a surface: write it to .vtp or .vtk, not '" + out_path + "'");
+  if (!grid_out && out_ext == ".vtu")
+    throw UsageError("the geometry is a surface: write it to " + extension_list(OutputKind::Surface) + ", not '" +
+                     out_path + "'");
 
   vtkNew<vtkShellMapper> mapper;
   mapper->SetInputConnection(0, reader->GetOutputPort());
@@ -168,7 +175,11 @@ int run_map(const Args& args) {
     j["mapped"] = mapped;
     j["outside"] = outside;
     j["tile_copies"] = copies;
-    if (!p.vm.count("inverse")) j["fit"] = shellmaps::to_string(fit);
+    if (!p.vm.count("inverse")) {
+      j["fit"] = shellmaps::to_string(fit);
+      // Area share of the base faces whose prisms receive mapped geometry (core/covered_share.h).
+      j["covered_share"] = field_value(out, "CoveredShare");
+    }
     if (field_count(out, "TornTriangles") >= 0) {
       j["torn_triangles"] = field_count(out, "TornTriangles");
       j["torn_triangles_without_seams"] = field_count(out, "TornTrianglesBefore");
@@ -187,6 +198,10 @@ int run_map(const Args& args) {
       std::snprintf(line, sizeof line, "  torn          %lld (%lld without seam transitions; %lld carried across)\n",
                     field_count(out, "TornTriangles"), field_count(out, "TornTrianglesBefore"),
                     field_count(out, "SeamCrossings"));
+      std::cout << line;
+    }
+    if (!p.vm.count("inverse")) {
+      std::snprintf(line, sizeof line, "  covered       %.1f%% of the surface area\n", 100 * field_value(out, "CoveredShare"));
       std::cout << line;
     }
     std::snprintf(line, sizeof line, "  time          %.3f s\n", seconds);

@@ -16,6 +16,7 @@
 
 #include "command.h"
 #include "readers/read_mesh.h"
+#include "readers/surface_writers.h"
 #include "readers/vtk_messages.h"
 #include "vtkDataObject.h"
 #include "vtkDataSetWriter.h"
@@ -34,8 +35,10 @@ namespace shellmap {
 namespace fs = std::filesystem;
 
 const std::vector<std::string>& output_extensions(OutputKind kind) {
-  static const std::vector<std::string> shell = {".vtu"}, grid = {".vtu"}, surface = {".vtp", ".vtk"},
-                                        mapped = {".vtp", ".vtu"}, uv_mesh = {".obj", ".vtp"},
+  static const std::vector<std::string> shell = {".vtu"}, grid = {".vtu"},
+                                        surface = {".vtp", ".vtk", ".obj", ".off", ".ply", ".stl", ".glb"},
+                                        mapped = {".vtp", ".vtu", ".vtk", ".obj", ".off", ".ply", ".stl", ".glb"},
+                                        uv_mesh = {".obj", ".vtp"},
                                         mesh = {".obj", ".off", ".vtp", ".ply"}, image = {".vti"}, any = {};
   switch (kind) {
     case OutputKind::Shell: return shell;
@@ -201,6 +204,18 @@ void OutputFiles::write_dataset(const std::string& path, vtkDataObject* data) {
     refuse(o.path, "the result is not an unstructured grid (use .vtp)");
   if (ext == ".vtp" && !vtkPolyData::SafeDownCast(data)) refuse(o.path, "the result is not a polydata (use .vtu)");
   if (ext == ".vti" && !vtkImageData::SafeDownCast(data)) refuse(o.path, "the result is not an image");
+  if (ext == ".obj" || ext == ".off" || ext == ".ply" || ext == ".stl" || ext == ".glb") {
+    // Graphics formats: triangles, positions and UVs only (readers/surface_writers.h).
+    auto* poly = vtkPolyData::SafeDownCast(data);
+    if (!poly) refuse(o.path, "the result is not a surface (use .vtu or .vtk)");
+    const shellmaps::Status st = shellmaps::write_surface_file(o.temp, poly, ext);
+    if (!st.ok()) {
+      const size_t p = st.message.find("cannot write: ");
+      refuse(o.path, p == std::string::npos ? st.message : st.message.substr(p + 14));
+    }
+    o.written = true;
+    return;
+  }
   vtkSmartPointer<vtkXMLWriter> xml;
   vtkSmartPointer<vtkDataSetWriter> legacy;
   if (ext == ".vtu") xml = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();

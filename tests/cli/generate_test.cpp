@@ -183,6 +183,37 @@ TEST(generate, UnknownMethodExitsTwoListingTheMethods) {
   EXPECT_FALSE(fs::exists(dir / "s.vtu"));
 }
 
+TEST(generate, OffsetSurfaceGoesToGraphicsFormats) {
+  // A planar patch offsets by exactly h: the .obj holds n vertices at z = h and the F triangles.
+  const fs::path dir = shellmaps::test::scratch_dir("generate_offset_formats");
+  const int nx = 4, ny = 3, n = (nx + 1) * (ny + 1), F = 2 * nx * ny;
+  const std::string mesh = write_patch(dir, nx, ny);
+  for (const std::string ext : {".obj", ".off", ".ply", ".stl", ".glb"}) {
+    const fs::path top = dir / ("top" + ext);
+    const auto r = run_command(kExe + " generate -q --method normal --height 0.05 " + quoted(mesh) + " -o " +
+                                   quoted((dir / "s.vtu").string()) + " --offset-surface " + quoted(top.string()),
+                               dir);
+    ASSERT_EQ(r.exit_code, 0) << ext << ": " << r.err;
+    EXPECT_GT(fs::file_size(top), 0u) << ext;
+  }
+  std::ifstream in(dir / "top.obj");
+  std::string line;
+  int vertices = 0, faces = 0;
+  while (std::getline(in, line)) {
+    std::istringstream ss(line);
+    std::string tag;
+    double x, y, z;
+    ss >> tag;
+    if (tag == "v" && (ss >> x >> y >> z)) {
+      ++vertices;
+      EXPECT_NEAR(z, 0.05, 1e-12) << line;
+    }
+    faces += tag == "f";
+  }
+  EXPECT_EQ(vertices, n);
+  EXPECT_EQ(faces, F);
+}
+
 TEST(generate, NonManifoldMeshExitsTwoNamingTheEdgeAndWritesNothing) {
   const fs::path dir = shellmaps::test::scratch_dir("generate_nonmanifold");
   // Two tetrahedra's surfaces sharing the edge (0, 1): four faces on it.

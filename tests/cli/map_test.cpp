@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "core/procedural_meshes.h"
 #include "core/shell_generation.h"
@@ -19,7 +21,8 @@ using shellmaps::test::quoted;
 using shellmaps::test::run_command;
 namespace fs = std::filesystem;
 
-// ASCII .vtu of a shell of the contract: points, VTK_TETRA cells, TextureCorners.
+// ASCII .vtu of a shell of the contract: points, VTK_TETRA cells, TextureCorners, BaseVertices
+// and BaseFaces.
 void write_shell_vtu(const fs::path& path, const shellmaps::Shell& s) {
   std::ostringstream pts, conn, off, types, tc;
   pts.precision(17);
@@ -33,7 +36,10 @@ void write_shell_vtu(const fs::path& path, const shellmaps::Shell& s) {
   }
   std::ofstream o(path);
   o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-    << "<UnstructuredGrid><Piece NumberOfPoints=\"" << s.num_points() << "\" NumberOfCells=\"" << s.num_tets()
+    << "<UnstructuredGrid><FieldData>"
+    << "<DataArray type=\"Float64\" Name=\"BaseVertices\" NumberOfTuples=\"1\" format=\"ascii\">" << s.base_vertices
+    << "</DataArray><DataArray type=\"Float64\" Name=\"BaseFaces\" NumberOfTuples=\"1\" format=\"ascii\">"
+    << s.base_faces << "</DataArray></FieldData><Piece NumberOfPoints=\"" << s.num_points() << "\" NumberOfCells=\"" << s.num_tets()
     << "\">\n<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">" << pts.str()
     << "</DataArray></Points>\n<Cells>"
     << "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">" << conn.str() << "</DataArray>"
@@ -131,6 +137,94 @@ TEST(MapCommand, PlacedOnceEveryPointMapsAndInverseMapsBack) {
   EXPECT_EQ(b["points"], j["points"]);
   EXPECT_EQ(b["outside"].get<long long>(), 0);
   EXPECT_TRUE(fs::is_regular_file(back));
+}
+
+// A minimal OBJ reader for the tests: v, vt, and f a/t corners (1-based).
+struct Obj {
+  std::vector<std::array<double, 3>> v;
+  std::vector<std::array<double, 2>> vt;
+  std::vector<std::array<std::array<int, 2>, 3>> f;
+};
+
+Obj read_obj(const fs::path& path) {
+  Obj o;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ss(line);
+    std::string tag;
+    ss >> tag;
+    if (tag == "v") {
+      std::array<double, 3> p{};
+      ss >> p[0] >> p[1] >> p[2];
+      o.v.push_back(p);
+    } else if (tag == "vt") {
+      std::array<double, 2> t{};
+      ss >> t[0] >> t[1];
+      o.vt.push_back(t);
+    } else if (tag == "f") {
+      std::array<std::array<int, 2>, 3> c{};
+      for (auto& k : c) {
+        std::string w;
+        ss >> w;
+        const size_t slash = w.find('/');
+        k[0] = std::stoi(w.substr(0, slash)) - 1;
+        k[1] = slash == std::string::npos ? -1 : std::stoi(w.substr(slash + 1)) - 1;
+      }
+      o.f.push_back(c);
+    }
+  }
+  return o;
+}
+
+TEST(MapCommand, GraphicsFormatsCarryTheMappedTileWithItsOwnUVs) {
+  // A tile with its own UVs (0.3 + 0.5 x, 0.7 y) placed once over the patch (UVs = x, y, so a
+  // mapped point's (x, y) is its tile (x, y)): every OBJ corner's vt is recomputed from its position.
+  const Fixture f = make_fixture("formats");
+  const fs::path tile = f.dir / "uv_tile.obj";
+  {
+    std::ofstream o(tile);
+    o.precision(17);
+    for (int i = 0; i < f.tile_mesh.num_vertices(); ++i)
+      o << "v " << f.tile_mesh.V(i, 0) << ' ' << f.tile_mesh.V(i, 1) << " 0.5\nvt " << 0.3 + 0.5 * f.tile_mesh.V(i, 0)
+        << ' ' << 0.7 * f.tile_mesh.V(i, 1) << '\n';
+    for (int t = 0; t < f.tile_mesh.num_faces(); ++t) {
+      o << 'f';
+      for (int c = 0; c < 3; ++c) o << ' ' << f.tile_mesh.F(t, c) + 1 << '/' << f.tile_mesh.F(t, c) + 1;
+      o << '\n';
+    }
+  }
+  const fs::path obj = f.dir / "mapped.obj";
+  const auto j = run_json(quoted(f.shell.string()) + " " + quoted(tile.string()) + " -o " + quoted(obj.string()) +
+                              " --edge-tolerance 0.1",
+                          f.dir);
+  ASSERT_FALSE(j.is_null());
+  EXPECT_NEAR(j["covered_share"].get<double>(), 1.0, 1e-12);  // placed once over the whole square
+  const Obj m = read_obj(obj);
+  EXPECT_EQ(static_cast<long long>(m.v.size()), j["points"].get<long long>());
+  EXPECT_EQ(static_cast<long long>(m.f.size()), j["cells"].get<long long>());
+  ASSERT_FALSE(m.vt.empty());
+  for (const auto& face : m.f)
+    for (const auto& c : face) {
+      ASSERT_GE(c[1], 0);
+      const auto& p = m.v[static_cast<size_t>(c[0])];
+      const auto& t = m.vt[static_cast<size_t>(c[1])];
+      EXPECT_NEAR(t[0], 0.3 + 0.5 * p[0], 1e-9);
+      EXPECT_NEAR(t[1], 0.7 * p[1], 1e-9);
+    }
+  for (const std::string ext : {".ply", ".stl", ".off", ".glb", ".vtk"}) {
+    const fs::path out = f.dir / ("mapped" + ext);
+    const auto r = run_command(std::string(SHELLMAP_EXE) + " map -q " + quoted(f.shell.string()) + " " +
+                                   quoted(tile.string()) + " -o " + quoted(out.string()),
+                               f.dir);
+    EXPECT_EQ(r.exit_code, 0) << ext << ": " << r.err;
+    EXPECT_GT(fs::file_size(out), 0u) << ext;
+  }
+  const auto r = run_command(std::string(SHELLMAP_EXE) + " map -q " + quoted(f.shell.string()) + " " +
+                                 quoted(tile.string()) + " -o " + quoted((f.dir / "m.vtu").string()),
+                             f.dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(".obj"), std::string::npos) << r.err;  // says where a surface can go
 }
 
 TEST(MapCommand, BadInputExitsTwoAndWritesNothing) {
