@@ -1,7 +1,8 @@
 // Benchmark of volume-texture sampling (spec §10): on the shell of a generated shape (the
 // built-in torus, or a mesh given; Poisson offset, h = 10% of the diagonal, atlas texture
 // space) it samples the procedural noise texture on an N^3 world grid over the shell's bounds
-// (core/volume_sampling.h, one thread: each tet scans its box of grid points), and prints
+// (core/volume_sampling.h: each tet scans the rows of its box of grid points, over the stretch
+// of each row it can hold; slabs of grid layers on 1 and 2 threads), and prints
 // voxels/s and the ratio against point location alone (the same grid through
 // ShellMap::to_texture on 1 and 2 threads) in the same process. Target:
 // >= 5 M voxels/s on 2 cores. Not a test: prints figures only.
@@ -11,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 
 #include "core/geometric_texture.h"
@@ -23,6 +25,9 @@
 using namespace shellmaps;
 
 namespace {
+
+// Process CPU seconds: on a shared machine the CPU-time ratio is steadier than the wall-time one.
+double cpu() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -67,7 +72,7 @@ int main(int argc, char** argv) {
   std::printf("%d tets, grid %d^3 = %lld voxels\n", r.shell.num_tets(), N, g.size());
   for (int threads : {1, 2}) {
     // Baseline: point location of the same grid, slab by slab as the sampler does.
-    double t0 = now();
+    double t0 = now(), c0 = cpu();
     long long inside = 0;
     const long long slice = static_cast<long long>(N) * N;
     for (int k = 0; k < N; k += std::max(1, static_cast<int>((1 << 20) / slice))) {
@@ -81,14 +86,15 @@ int main(int argc, char** argv) {
       const MappedPoints m = map.to_texture(P, {}, threads);
       inside += P.rows() - m.outside;
     }
-    const double locate = now() - t0;
+    const double locate = now() - t0, locate_cpu = cpu() - c0;
     t0 = now();
-    const VolumeSamples s = sample_volume_texture(r.shell, g, tex, frame);  // one thread
-    const double sample = now() - t0;
+    c0 = cpu();
+    const VolumeSamples s = sample_volume_texture(r.shell, g, tex, frame, {}, 1e-9, threads);
+    const double sample = now() - t0, sample_cpu = cpu() - c0;
     std::printf("%d thread(s): sampling %.2f M voxels/s (%.3f s, %lld inside; location alone %.2f M/s, %lld inside), "
-                "location time / sampling time %.2f\n",
+                "location time / sampling time %.2f (CPU time %.2f)\n",
                 threads, g.size() / sample / 1e6, sample, s.inside_count, g.size() / locate / 1e6, inside,
-                locate / sample);
+                locate / sample, locate_cpu / sample_cpu);
   }
   return 0;
 }

@@ -3,7 +3,9 @@
 // point x of a regular grid, locate x in a shell tet, take the barycentric combination of the
 // tet's texture corners to get (u, v, w), map that to tile coordinates (core/volume_texture.h)
 // and read the texture there. Points in no tet are blank. The grid points are located by
-// scanning each tet's box of grid points (rather than searching a tet per point), with the rule
+// scanning each tet's box of grid points (rather than searching a tet per point), along each
+// grid row only over the stretch where the tet's coordinates, affine in the row, can all be
+// >= -eps (a shell tet is thin: most of its box is outside it), with the rule
 // of core/point_location.h: the tet whose smallest barycentric coordinate is largest, >= -eps,
 // lower id on ties, flat tets left out.
 #include <vector>
@@ -33,8 +35,10 @@ struct VolumeSamples {
 };
 
 // Fails on a grid with a non-positive or non-finite spacing or dimension, or a shell whose
-// texture corners do not match its tets. Runs on one thread.
+// texture corners do not match its tets. Runs on `threads` threads (0: default_thread_count()),
+// slabs of grid layers each on one; the result does not depend on their number.
 VolumeSamples sample_volume_texture(const Shell& shell, const RegularGrid& grid, const VolumeTexture& texture,
-                                    const TileFrame& frame, const Progress& progress = {}, double eps = 1e-9);
+                                    const TileFrame& frame, const Progress& progress = {}, double eps = 1e-9,
+                                    int threads = 0);
 
 }  // namespace shellmaps
