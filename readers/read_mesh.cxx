@@ -289,22 +289,17 @@ Status write_mesh_file(const std::string& path, const TriMesh& mesh, const std::
       w->SetCompressorTypeToZLib();
       ok = w->Write();
       error = msgs.error;
-    } else if (ext == ".stl") {
-      vtkNew<vtkSTLWriter> w;
-      VTKMessages msgs(w);
-      w->SetInputData(poly);
-      w->SetFileName(path.c_str());
-      w->SetFileTypeToBinary();
-      ok = w->Write();
-      error = msgs.error;
-    } else {
-      vtkNew<vtkPLYWriter> w;
-      VTKMessages msgs(w);
-      w->SetInputData(poly);
-      w->SetFileName(path.c_str());
-      w->SetFileTypeToBinary();
-      ok = w->Write();
-      error = msgs.error;
+    } else {  // binary PLY or STL: the writers share their interface, not a base class
+      auto write_binary = [&](auto* w) {
+        VTKMessages msgs(w);
+        w->SetInputData(poly);
+        w->SetFileName(path.c_str());
+        w->SetFileTypeToBinary();
+        ok = w->Write();
+        error = msgs.error;
+      };
+      if (ext == ".stl") write_binary(vtkNew<vtkSTLWriter>().GetPointer());
+      else write_binary(vtkNew<vtkPLYWriter>().GetPointer());
     }
     if (error.empty() && !capture.window->first_error.empty()) error = clean_vtk_message(capture.window->first_error);
     if (error.empty() && ok != 1) error = "the writer failed";

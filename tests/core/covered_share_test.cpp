@@ -9,18 +9,14 @@
 
 #include "core/geometric_texture.h"
 #include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
 #include "core/shell_map.h"
+#include "support/planar_uv_shell.h"
 
 namespace shellmaps {
 namespace {
 
 Shell patch_shell(const TriMesh& patch) {
-  ShellOptions o;
-  o.method = OffsetMethod::Poisson;
-  o.height = 0.05;
-  o.texture = TextureSpaceKind::UV;
-  const ShellResult r = generate_shell(patch, o);
+  const ShellResult r = test::uv_shell(patch, 0.05);
   EXPECT_TRUE(r.status.ok()) << r.status.message;
   return r.shell;
 }

@@ -194,7 +194,7 @@ TEST(write_mesh, LeavesNothingBehindOnFailure) {
   const fs::path dir = test::scratch_dir("write_mesh_fail");
   const TriMesh sphere = make_icosphere(0);
   EXPECT_FALSE(write_mesh((dir / "no_folder" / "a.obj").string(), sphere).ok());
-  EXPECT_FALSE(write_mesh((dir / "a.stl").string(), sphere).ok());
+  EXPECT_FALSE(write_mesh((dir / "a.xyz").string(), sphere).ok());  // no such format
   TriMesh bad = sphere;
   bad.F(3, 1) = 99;
   const Status s = write_mesh((dir / "bad.obj").string(), bad);

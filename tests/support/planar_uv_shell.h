@@ -6,12 +6,17 @@
 
 namespace shellmaps::test {
 
-inline ShellResult planar_uv_shell(int nx, double height_fraction = 0.1) {
+// The normal-offset shell of any mesh with UVs, in its UV texture space.
+inline ShellResult uv_shell(const TriMesh& mesh, double height_fraction = 0.1) {
   ShellOptions o;
   o.method = OffsetMethod::Normal;
   o.height = height_fraction;
   o.texture = TextureSpaceKind::UV;
-  return generate_shell(make_planar_patch(nx, nx), o);
+  return generate_shell(mesh, o);
+}
+
+inline ShellResult planar_uv_shell(int nx, double height_fraction = 0.1) {
+  return uv_shell(make_planar_patch(nx, nx), height_fraction);
 }
 
 }  // namespace shellmaps::test
