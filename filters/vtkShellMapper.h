@@ -9,7 +9,8 @@
 //   triangles of a vtkPolyData (polygons are triangulated) get their edges longer than
 //   EdgeTolerance split (0 = the median shortest texture-tet edge, the local tet size) when
 //   SubdivideEdges is on; then every point is mapped texture -> shell. Point data is
-//   interpolated from the tile's points, cell data copied from the tile's cells. Cells of a
+//   interpolated from the tile's points, cell data copied from the tile's cells, except the
+//   tile's own per-corner UVs (CornerUV), taken at each corner's place on its tile face. Cells of a
 //   vtkUnstructuredGrid are copied per tile, not subdivided; lines and vertices of a
 //   vtkPolyData are dropped (a warning says how many).
 //   Inverse: input 1 lies in shell space; its points are mapped shell -> texture, its cells
@@ -19,6 +20,7 @@
 // forward, triangles: cell array SpansCharts (1 where the image is torn: a corner outside, or
 // corners in different texture charts, core/texture_charts.h; with CrossSeams only where the
 // seam transitions could not make it whole); field data MappedPoints, OutsidePoints, TileCopies,
+// CoveredShare (forward: area share of the base faces whose prisms receive mapped points),
 // and for triangles TornTrianglesBefore / TornTriangles (partly mapped and torn, without / with
 // the seams), SeamCrossings, OutsideTriangles (no corner in the shell). Fails (vtkErrorMacro,
 // RequestData returns 0) on a missing input, a grid that is not a shell, a bad tile, a forward

@@ -5,7 +5,9 @@
 // its long edges split, and mapped into the shell, triangles carried whole across chart seams.
 // --inverse: TEXTURE lies in shell space and is mapped to texture space. Exit 0 on success
 // (points outside the shell are counted, not an error), 2 on bad input or when no point lands
-// in the shell (the message says why), nothing written then.
+// in the shell (the message says why), nothing written then. OUT: .vtp/.vtk with every array,
+// .vtu for a grid tile, or .obj (the tile's own UVs) .off .ply .stl .glb for graphics tools
+// (readers/surface_writers.h: the triangles wholly in the shell).
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
