@@ -127,7 +127,11 @@ int vtkTetStretch::RequestData(vtkInformation*, vtkInformationVector** inputVect
   cd->AddArray(cell_array("JacobianDeterminant", s.det_j));
   cd->AddArray(cell_array("ShellVolume", s.shell_volume));
   cd->AddArray(cell_array("TextureVolume", s.texture_volume));
-  cd->SetActiveScalars("L2Stretch");
+  // Each tet's L2 stretch times the global normalization of spec §6 (GlobalL2Stretch /
+  // GlobalL2StretchRaw): scale-free, 1 for a similarity, the array ParaView colours by.
+  const double factor = g.l2_raw > 0.0 ? g.l2 / g.l2_raw : 0.0;
+  cd->AddArray(cell_array("NormalizedL2Stretch", s.l2 * factor));
+  cd->SetActiveScalars("NormalizedL2Stretch");
   vtkNew<vtkFieldData> fd;
   if (input->GetFieldData()) fd->DeepCopy(input->GetFieldData());
   shellmaps::set_field_value(fd, "GlobalL2Stretch", g.l2);

@@ -36,6 +36,25 @@ foreach(mesh IN ITEMS bumpy-sphere tile-weave)
     COMMENT "Sample data for the plugin's examples: ${mesh}.obj")
   list(APPEND shellmaps_example_outputs "${shellmaps_plugin_out}/data/${mesh}.obj")
 endforeach()
+# Example states (File > Load State): each example run once by the build, in one pvpython process.
+find_program(SHELLMAPS_PVPYTHON pvpython)
+if (SHELLMAPS_PVPYTHON)
+  set(shellmaps_states)
+  foreach(example IN LISTS shellmaps_examples)
+    get_filename_component(name "${example}" NAME_WE)
+    if (NOT name STREQUAL "sample")
+      list(APPEND shellmaps_states "${shellmaps_plugin_out}/states/${name}.pvsm")
+    endif ()
+  endforeach()
+  add_custom_command(OUTPUT ${shellmaps_states}
+    COMMAND ${SHELLMAPS_PVPYTHON} --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/ShellMaps/make_states.py"
+      "${shellmaps_plugin_out}/examples" "${shellmaps_plugin_out}/states"
+    DEPENDS ShellMaps ${shellmaps_example_outputs} "${CMAKE_CURRENT_SOURCE_DIR}/ShellMaps/make_states.py"
+    COMMENT "Example ParaView states of the plugin (states/*.pvsm)")
+  list(APPEND shellmaps_example_outputs ${shellmaps_states})
+else ()
+  message(STATUS "ShellMaps plugin: no pvpython, no example states")
+endif ()
 add_custom_target(ShellMaps_examples ALL DEPENDS ${shellmaps_example_outputs})
-install(DIRECTORY "${shellmaps_plugin_out}/examples" "${shellmaps_plugin_out}/data"
-  DESTINATION "${CMAKE_INSTALL_LIBDIR}/paraview-plugins/ShellMaps")
+install(DIRECTORY "${shellmaps_plugin_out}/examples" "${shellmaps_plugin_out}/data" "${shellmaps_plugin_out}/states"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/paraview-plugins/ShellMaps" OPTIONAL)

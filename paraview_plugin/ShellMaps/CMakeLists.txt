@@ -11,9 +11,18 @@ else ()
   set(shellmaps_xml_documentation OFF)
   message(STATUS "ShellMaps plugin: no help pages (xmlpatterns or Qt5 qhelpgenerator missing)")
 endif ()
+# Default colour maps for the filters' arrays (settings/ShellMapsSettings.json), added to ParaView's
+# settings when the plugin loads: the JSON becomes a string constant of ShellMapsDefaultSettings.cxx.
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/settings/ShellMapsSettings.json" shellmaps_settings_json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/settings/ShellMapsSettings.json")
+file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/ShellMapsSettingsJson.h"
+  CONTENT "// Generated from settings/ShellMapsSettings.json by CMake.\nstatic const char* const shellmaps_settings_json = R\"json(${shellmaps_settings_json})json\";\n")
 paraview_add_plugin(ShellMaps
   VERSION "${PROJECT_VERSION}"
   MODULES ShellMaps::Readers ShellMaps::Filters
+  SOURCES settings/ShellMapsDefaultSettings.cxx
   SERVER_MANAGER_XML ${shellmaps_xmls}
   XML_DOCUMENTATION ${shellmaps_xml_documentation}
   UI_RESOURCES icons/ShellMapsIcons.qrc)  # the filters' menu icons (ShowInMenu icon=":/ShellMaps/...")
+target_include_directories(ShellMaps PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
+target_link_libraries(ShellMaps PRIVATE ParaView::RemotingServerManager)

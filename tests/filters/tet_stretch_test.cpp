@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "core/procedural_meshes.h"
 #include "core/shell_generation.h"
 #include "core/tet_stretch.h"
@@ -101,6 +103,39 @@ TEST(vtkTetStretch, DiagonalMapClosedFormThroughTheFilter) {
   EXPECT_NEAR(field(out, "GlobalLinfStretchRaw"), a, 1e-12);
   EXPECT_NEAR(out->GetCellData()->GetArray("MinSingularValue")->GetTuple1(2), c, 1e-12);
   EXPECT_NEAR(out->GetCellData()->GetArray("ShellVolume")->GetTuple1(0), a * b * c / 6.0, 1e-12);
+}
+
+TEST(vtkTetStretch, NormalizedL2StretchIsScaleFreeAndAveragesToTheGlobalFigure) {
+  // A similarity of scale 2.5: every tet's L2Stretch is 2.5, its normalized stretch 1.
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  vtkNew<vtkTetStretch> f;
+  f->SetInputData(mapped_grid(2.5 * R, 4));
+  f->Update();
+  vtkDataArray* n = f->GetOutput()->GetCellData()->GetArray("NormalizedL2Stretch");
+  ASSERT_NE(n, nullptr);
+  EXPECT_STREQ(f->GetOutput()->GetCellData()->GetScalars()->GetName(), "NormalizedL2Stretch");
+  for (vtkIdType t = 0; t < 4; ++t) {  // points are stored in single precision
+    EXPECT_NEAR(f->GetOutput()->GetCellData()->GetArray("L2Stretch")->GetTuple1(t), 2.5, 1e-6);
+    EXPECT_NEAR(n->GetTuple1(t), 1.0, 1e-6);
+  }
+  // On a generated shell: the shell-volume weighted RMS of the per-tet figure is GlobalL2Stretch.
+  shellmaps::ShellOptions o;
+  o.method = shellmaps::OffsetMethod::Normal;
+  o.height = 0.08;
+  const shellmaps::ShellResult r = shellmaps::generate_shell(shellmaps::make_icosphere(2), o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  vtkNew<vtkTetStretch> g;
+  g->SetInputData(shellmaps::shell_to_grid(r.shell, {"normal", "intrinsic"}));
+  g->Update();
+  vtkCellData* cd = g->GetOutput()->GetCellData();
+  double sq = 0.0, v = 0.0;
+  for (vtkIdType t = 0; t < g->GetOutput()->GetNumberOfCells(); ++t) {
+    const double nt = cd->GetArray("NormalizedL2Stretch")->GetTuple1(t), vt = cd->GetArray("ShellVolume")->GetTuple1(t);
+    sq += nt * nt * vt;
+    v += vt;
+  }
+  EXPECT_NEAR(std::sqrt(sq / v), field(g->GetOutput(), "GlobalL2Stretch"), 1e-12);
+  EXPECT_GT(field(g->GetOutput(), "GlobalL2Stretch"), 1.0);
 }
 
 TEST(vtkTetStretch, ReflectionCountsInvertedAndOrientationUndoesIt) {

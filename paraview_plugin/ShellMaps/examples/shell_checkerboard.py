@@ -1,5 +1,5 @@
 """Shell Checkerboard: the volumetric checkerboard of texture space on the sample shell's offset
-surface, drawn in two colours (the paper's Figures 8-9)."""
+surface, drawn in the plugin's two-colour default map (the paper's Figures 8-9)."""
 import os
 import sys
 
@@ -13,9 +13,7 @@ shell.Method = "Poisson (Ye et al. 2007)"
 board = ShellCheckerboard(Input=OutputPort(shell, 1), Shell=shell)
 view = GetActiveViewOrCreate("RenderView")
 shown = Show(board, view)
-ColorBy(shown, ("POINTS", "Checkerboard"))
-lut = GetColorTransferFunction("Checkerboard")
-lut.ApplyPreset("Black, Orange and White", True)
-lut.Discretize, lut.NumberOfTableValues = 1, 2
-lut.RescaleTransferFunction(0.0, 1.0)
+# coloured by the active Checkerboard array in the plugin's default map (two colours, grey outside
+# the shell); ColorBy would rescale that map to the data's range
+shown.SetScalarBarVisibility(view, True)
 sample.save_state(__file__)

@@ -15,5 +15,5 @@ optimized = ShellTextureOptimizer(Input=shell)
 optimized.Iterations = 2
 stretch = TetStretch(Input=optimized)
 print("L2n after", servermanager.Fetch(stretch).GetFieldData().GetArray("GlobalL2Stretch").GetValue(0))
-ColorBy(Show(stretch, GetActiveViewOrCreate("RenderView")), ("CELLS", "L2Stretch"))
+Show(stretch, GetActiveViewOrCreate("RenderView"))  # coloured by NormalizedL2Stretch, the plugin's default map
 sample.save_state(__file__)

@@ -1,5 +1,6 @@
-"""Tet Stretch: the L2 stretch of every tet of the sample shell, shown on a clip through it on
-the fixed range 1 to 1.5; the global figures are field data (GlobalL2Stretch is L2n)."""
+"""Tet Stretch: the normalized L2 stretch of every tet of the sample shell, shown on a clip through
+it in the plugin's default colour map (fixed range 1 to 1.5); the global figures are field data
+(GlobalL2Stretch is L2n)."""
 import os
 import sys
 
@@ -16,9 +17,7 @@ cut = Clip(Input=stretch)
 cut.ClipType = "Plane"
 cut.Crinkleclip = 1
 view = GetActiveViewOrCreate("RenderView")
-shown = Show(cut, view)
-ColorBy(shown, ("CELLS", "L2Stretch"))
-GetColorTransferFunction("L2Stretch").RescaleTransferFunction(1.0, 1.5)
+shown = Show(cut, view)  # coloured by the active NormalizedL2Stretch (ColorBy would rescale the map to the data)
 shown.SetScalarBarVisibility(view, True)
 print("L2n", servermanager.Fetch(stretch).GetFieldData().GetArray("GlobalL2Stretch").GetValue(0))
 sample.save_state(__file__)

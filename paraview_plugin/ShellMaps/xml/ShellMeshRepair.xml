@@ -26,7 +26,7 @@
         <Documentation>Vertices closer than this fraction of the bounding-box diagonal are merged; 0 merges none.</Documentation>
       </DoubleVectorProperty>
       <Hints>
-        <ShowInMenu category="Shell Maps"/>
+        <ShowInMenu category="Shell Maps" icon=":/ShellMaps/ShellMeshRepair.png"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

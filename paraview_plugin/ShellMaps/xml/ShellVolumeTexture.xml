@@ -52,7 +52,7 @@
       <OutputPort name="Volume" index="0"/>
       <OutputPort name="Shell" index="1"/>
       <Hints>
-        <ShowInMenu category="Shell Maps"/>
+        <ShowInMenu category="Shell Maps" icon=":/ShellMaps/ShellVolumeTexture.png"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

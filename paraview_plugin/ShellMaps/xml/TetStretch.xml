@@ -7,7 +7,9 @@
         J from its texture corners (cell array TextureCorners) to its shell corners, its
         singular values G1 &gt;= G2 &gt;= G3, and the cell arrays L2Stretch
         (sqrt((G1^2+G2^2+G3^2)/3)), LinfStretch (G1), MinSingularValue (G3),
-        JacobianDeterminant, ShellVolume and TextureVolume. Field data: GlobalL2Stretch
+        JacobianDeterminant, ShellVolume, TextureVolume and NormalizedL2Stretch (L2Stretch
+        times the global normalization: scale-free, 1 for a similarity; the array shown by
+        default, on the fixed range 1 to 1.5). Field data: GlobalL2Stretch
         (normalized, the figure the paper prints; 1 is the lower bound), GlobalL2StretchRaw,
         GlobalLinfStretch, GlobalLinfStretchRaw, InvertedTetCount, TetCount. In parallel
         runs the global figures are reduced across ranks and equal the serial ones.
