@@ -16,6 +16,8 @@ import numpy as np
 BOARD_COLOURS = ((235, 130, 35), (35, 90, 175))
 STRETCH_PRESET, STRETCH_CMAP = "Viridis (matplotlib)", "viridis"
 TILE_COLOUR, BASE_COLOUR = [0.85, 0.45, 0.15], [0.78, 0.78, 0.8]
+# One colour per layer of the multi-layer picture (layer 0 on the base surface), repeated past five.
+LAYER_COLOURS = ((0.21, 0.42, 0.72), (0.93, 0.58, 0.18), (0.33, 0.66, 0.37), (0.78, 0.27, 0.32), (0.58, 0.44, 0.74))
 
 _VIEW = []
 
@@ -196,14 +198,14 @@ def _slice(source, camera):
 
 def render_stretch_cut(stretch_source, camera, path, size, value_range):
     """The slice of the shell by the plane x = camera.cut_x, seen face-on, each tet's cut coloured by its
-    L2Stretch on value_range (values outside are clamped to its ends), the base mesh's far half
+    NormalizedL2Stretch on value_range (values outside are clamped to its ends), the base mesh's far half
     in light grey behind it for context."""
     v = view(size)
     _hide_all(v)
     cut = _slice(stretch_source, camera)
     d = Show(cut, v)
-    ColorBy(d, ("CELLS", "L2Stretch"))
-    lut = GetColorTransferFunction("L2Stretch")
+    ColorBy(d, ("CELLS", "NormalizedL2Stretch"))
+    lut = GetColorTransferFunction("NormalizedL2Stretch")
     lut.ApplyPreset(STRETCH_PRESET, True)
     lut.AutomaticRescaleRangeMode = "Never"
     lut.RescaleTransferFunction(value_range[0], value_range[1])
@@ -240,8 +242,8 @@ def render_tile(mesh, mapper, camera, path, size):
 
 
 def render_layers(layered_source, camera, path, size, layers):
-    """A close-up of the slice x = camera.cut_x through a multi-layer shell, each layer its own colour
-    and every cut tet outlined, around the top of the slice."""
+    """A close-up of the slice x = camera.cut_x through a multi-layer shell, layer i in LAYER_COLOURS[i]
+    and every cut tet outlined, around the top of the slice (figure_plots.layers labels it)."""
     v = view(size)
     _hide_all(v)
     cut = _slice(layered_source, camera)
@@ -249,9 +251,9 @@ def render_layers(layered_source, camera, path, size, layers):
     d = Show(cut, v)
     ColorBy(d, ("CELLS", "Layer"))
     lut = GetColorTransferFunction("Layer")
-    lut.ApplyPreset("Rainbow Uniform", True)
-    lut.AutomaticRescaleRangeMode = "Never"
-    lut.RescaleTransferFunction(0.0, max(1.0, layers - 1.0))
+    lut.InterpretValuesAsCategories = 1  # layer i in LAYER_COLOURS[i], as the legend of layers() says
+    lut.Annotations = [v for i in range(layers) for v in (str(i), "layer %d" % i)]
+    lut.IndexedColors = [c for i in range(layers) for c in LAYER_COLOURS[i % len(LAYER_COLOURS)]]
     d.SetRepresentationType("Surface With Edges")
     d.EdgeColor = [0.1, 0.1, 0.1]
     d.Ambient, d.Diffuse = 1.0, 0.0

@@ -9,6 +9,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.image as mpimg  # noqa: E402
 from matplotlib import cm, colors  # noqa: E402
+import numpy as np  # noqa: E402
 
 TEXT = "#111111"
 plt.rcParams.update({"font.size": 9, "text.color": TEXT, "axes.labelcolor": TEXT, "xtick.color": TEXT,
@@ -28,7 +29,6 @@ def _box(fig, artist):
 def _common_crop(images, margin=6):
     """One crop box (rows y0:y1, columns x0:x1) holding every non-white pixel of all images, square
     enough to keep the panels' proportions alike."""
-    import numpy as np
     mask = np.zeros(images[0].shape[:2], dtype=bool)
     for img in images:
         mask |= (img < 0.97).any(axis=2)
@@ -71,7 +71,7 @@ def montage(columns, row_names, title, cmap_range, stem):
     name, lo, hi = cmap_range
     cax = fig.add_subplot(grid[1 if nrow > 1 else 0, ncol])
     bar = fig.colorbar(cm.ScalarMappable(norm=colors.Normalize(lo, hi), cmap=name), cax=cax, extend="max")
-    bar.set_label("L2 stretch (clamped)", fontsize=7)
+    bar.set_label("normalized L2 stretch (clamped)", fontsize=7)
     bar.ax.tick_params(labelsize=6.5)
     sup = fig.suptitle(title, fontsize=8.5, y=0.995)
     fig.canvas.draw()
@@ -90,19 +90,33 @@ def montage(columns, row_names, title, cmap_range, stem):
 
 
 def histograms(rows, title, stem):
-    """rows: [(method, L2n, values, volume weights)]: volume-weighted densities in one plot.
+    """rows: [(method, L2n, values, volume weights)]: volume-weighted densities in one plot, the legend
+    below the axes (clear of the curves).
     Returns the files written and the legend's entries with their pixel boxes."""
-    fig, ax = plt.subplots(figsize=(3.4, 2.4), dpi=DPI)
-    top = min(3.0, max(max(v) for _, _, v, _ in rows if v))
-    edges = [1.0 + i * (top - 1.0) / 40 for i in range(41)]
+    ncol = 1 if len(rows) <= 3 else 2
+    legend_h = 0.16 * ((len(rows) + ncol - 1) // ncol) + 0.1  # inches below the plot
+    height = 2.4 + legend_h
+    fig, ax = plt.subplots(figsize=(3.4, height), dpi=DPI)
+    fig.subplots_adjust(left=0.16, right=0.97, top=1 - 0.42 / height, bottom=(legend_h + 0.42) / height)
+    # The range holding 99.5% of every method's volume (a few slivers would squash the curves); the
+    # tail beyond it is counted in the last bin.
+    def quantile(values, weights, q):
+        order = np.argsort(values)
+        c = np.cumsum(np.asarray(weights, dtype=float)[order])
+        return float(np.asarray(values)[order][min(len(c) - 1, np.searchsorted(c, q * c[-1]))])
+    top = min(3.0, max(quantile(v, w, 0.995) for _, _, v, w in rows if v))
+    low = max(0.5, min(quantile(v, w, 0.005) for _, _, v, w in rows if v))  # a tet may lie below 1
+    top = max(top, low + 0.05)
+    edges = [low + i * (top - low) / 40 for i in range(41)]
     for name, l2n, values, weights in rows:
-        ax.hist(values, bins=edges, weights=weights, histtype="step", linewidth=1.2, density=True,
+        ax.hist(np.clip(values, low, top), bins=edges, weights=weights, histtype="step", linewidth=1.2, density=True,
                 label="%s (L2n %.4f)" % (name, l2n))
-    ax.set_xlabel("L2 stretch of a tet")
+    ax.set_xlabel("normalized L2 stretch of a tet")
     ax.set_ylabel("share of shell volume (density)")
     ax.set_title(title.replace(", h =", "\nh =", 1), fontsize=8)  # the mesh name on a line of its own
-    legend = ax.legend(fontsize=6.5, frameon=False)
-    fig.tight_layout()
+    # Below the axes, clear of the curves whatever their shape.
+    legend = fig.legend(*ax.get_legend_handles_labels(), loc="lower center", ncol=ncol, fontsize=6.5,
+                        frameon=False, bbox_to_anchor=(0.5, 0.0), columnspacing=1.0, handlelength=1.5)
     fig.canvas.draw()
     entries = [{"text": t.get_text(), "box": _box(fig, t)} for t in legend.get_texts()]
     files = []
@@ -111,4 +125,35 @@ def histograms(rows, title, stem):
         print("wrote", stem + ext)
         files.append(stem + ext)
     plt.close(fig)
-    return files, {"legend": entries, "title": title}
+    return files, {"legend": entries, "title": title, "axes": _box(fig, ax)}
+
+
+def layers(panel_png, k, layer_colours, title, note, stem):
+    """The multi-layer panel with its title, a note on what the cut is and a legend naming each
+    layer by its colour (layer 1 on the base surface, layer k ending at the offset surface)."""
+    from matplotlib.patches import Patch
+    img = mpimg.imread(panel_png)[:, :, :3]
+    y0, y1, x0, x1 = _common_crop([img])
+    legend_h = 0.16 * k + 0.1
+    height = 2.9 + legend_h
+    fig = plt.figure(figsize=(3.4, height), dpi=DPI)
+    ax = fig.add_axes([0.03, (legend_h + 0.3) / height, 0.94, 2.2 / height])
+    ax.imshow(img[y0:y1, x0:x1], interpolation="lanczos")
+    ax.set_axis_off()
+    sup = fig.suptitle(title, fontsize=8, y=1 - 0.06 / height, va="top")
+    fig.text(0.5, (legend_h + 0.12) / height, note, ha="center", fontsize=6.5)
+    names = ["layer %d%s" % (i + 1, " (on the base surface)" if i == 0 else " (ends at the offset surface)"
+                             if i == k - 1 else "") for i in range(k)]
+    handles = [Patch(facecolor=layer_colours[i % len(layer_colours)], edgecolor="#222222", label=n)
+               for i, n in enumerate(names)]
+    legend = fig.legend(handles=handles, loc="lower center", ncol=1, fontsize=6.5, frameon=False,
+                        bbox_to_anchor=(0.5, 0.0), handlelength=1.2)
+    fig.canvas.draw()
+    entries = [{"text": t.get_text(), "box": _box(fig, t)} for t in legend.get_texts()]
+    files = []
+    for ext in (".png", ".pdf"):
+        fig.savefig(stem + ext, dpi=DPI)
+        print("wrote", stem + ext)
+        files.append(stem + ext)
+    plt.close(fig)
+    return files, {"legend": entries, "title": title, "title_box": _box(fig, sup), "image": _box(fig, ax)}

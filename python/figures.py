@@ -6,14 +6,17 @@ is no EGL or OSMesa build here), in one montage with a column per method and a r
      labelled colour bar;
   3. a tile (default: the built-in woven tile, `shellmap make-mesh tile-weave`) repeated over the
      atlas and mapped into the shell (Figures 10-11).
-Each column is titled with the method, its L2n and its mean offset / h (measured on the intrinsic
-texture space, as `shellmap compare` does). Also: the volume-weighted L2 histograms of all methods in
+Each column is titled with the method, its L2n and its mean offset / h, measured on the shell its
+panels show (texture space --texture, default auto as `shellmap generate` and `shellmap demo`; with
+--shells DIR the shells DIR/<mesh>_<method>.vtu that `shellmap demo` wrote are read, not regenerated,
+so the montage and the demo's table describe the same files). Also: the volume-weighted L2 histograms of all methods in
 one plot (mesh, height and each L2n in the legend), and a cut through a --layers layer shell. The
 montage and the histogram are written as PNG and PDF; every file written is printed.
 
 usage: scripts/with-xvfb pvpython python/figures.py MESH [--out DIR] [--methods a,b] [--height-fraction F]
                                               [--tile MESH|tile-NAME] [--tile-size S] [--squares N]
                                               [--range LO,HI] [--layers K] [--size WxH] [--plugin PATH]
+                                              [--texture auto|intrinsic|uv|lscm|atlas] [--shells DIR]
 """
 import argparse
 import json
@@ -31,6 +34,7 @@ import figure_plots as plots
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ALL = "normal,distance-gradient,poisson,poisson-lsq,barrier"  # the paper's order, then ours
+TEXTURES = {"auto": -1, "intrinsic": 0, "uv": 1, "lscm": 2, "atlas": 3}  # ShellGenerator.TextureSpace
 
 
 def shell_of(mesh, method, fraction, texture, layers=1):
@@ -45,6 +49,22 @@ def shell_of(mesh, method, fraction, texture, layers=1):
 def field(grid, name):
     a = grid.GetFieldData().GetArray(name)
     return a.GetTuple1(0) if a is not None and a.GetNumberOfTuples() else float("nan")
+
+
+def field_text(grid, name):
+    a = grid.GetFieldData().GetAbstractArray(name)
+    return a.GetVariantValue(0).ToString() if a is not None and a.GetNumberOfTuples() else "?"
+
+
+def method_shell(mesh, method, args, base):
+    """The shell of one method: read from --shells DIR when it holds DIR/<base>_<method>.vtu, else generated."""
+    if args.shells:
+        path = os.path.join(args.shells, "%s_%s.vtu" % (base, method))
+        if os.path.exists(path):
+            print("figures: %s: the shell on disk, %s" % (method, path))
+            return XMLUnstructuredGridReader(FileName=path)
+        print("figures: %s: no %s, generated" % (method, path))
+    return shell_of(mesh, method, args.height_fraction, TEXTURES[args.texture])
 
 
 def mean_offset_over_h(grid):
@@ -82,6 +102,8 @@ def main():
     ap.add_argument("--range", default="1,1.5", help="L2 stretch colour range (clamped)")
     ap.add_argument("--layers", type=int, default=3, help="layers of the multi-layer picture (0 to skip)")
     ap.add_argument("--size", default="480x420", help="size of one panel")
+    ap.add_argument("--texture", default="auto", choices=sorted(TEXTURES), help="texture space of the shells")
+    ap.add_argument("--shells", help="folder of shells written by `shellmap demo` (<mesh>_<method>.vtu) to use")
     ap.add_argument("--plugin")
     ap.add_argument("--shellmap", help="the shellmap executable (default: next to the plugin's build)")
     args = ap.parse_args()
@@ -114,18 +136,23 @@ def main():
         else:
             print("figures: no tile mesh at %s, the mapped-tile row is skipped" % tile_file)
 
-    written, columns, rows = [], [], []
+    written, columns, rows, spaces = [], [], [], set()
     for m in methods:
-        stretch = TetStretch(Input=shell_of(mesh, m, args.height_fraction, texture=0))  # intrinsic: the table's L2n
+        shell = method_shell(mesh, m, args, base)
+        stretch = TetStretch(Input=shell)
         grid = servermanager.Fetch(stretch)
         if grid.GetNumberOfCells() == 0:
             print("figures: %s failed (see the error above)" % m)
             continue
         col = {"method": m, "L2n": field(grid, "GlobalL2Stretch"), "offset_over_h": mean_offset_over_h(grid),
-               "inverted": int(field(grid, "InvertedTetCount")), "panels": []}
+               "inverted": int(field(grid, "InvertedTetCount")), "texture": field_text(grid, "TextureSpace"),
+               "panels": []}
+        spaces.add(col["texture"])
         stem = os.path.join(args.out, "%s.%s" % (base, m))
-        atlas = shell_of(mesh, m, args.height_fraction, texture=3)
-        atlas_grid = servermanager.Fetch(atlas)
+        atlas, atlas_grid = shell, grid  # the checkerboard and the tile need a texture with charts
+        if col["texture"] == "intrinsic":
+            atlas = shell_of(mesh, m, args.height_fraction, TEXTURES["atlas"])
+            atlas_grid = servermanager.Fetch(atlas)
         poly = panels.textured_offset_surface(atlas_grid, args.squares, diag / math.sqrt(3.0))
         col["panels"].append(panels.render_checkerboard(poly, texture_png, camera, stem + ".checkerboard.png", size))
         col["panels"].append(panels.render_stretch_cut(stretch, camera, stem + ".stretch_cut.png", size, (lo, hi)))
@@ -136,13 +163,14 @@ def main():
         written += col["panels"]
         columns.append(col)
         cd = grid.GetCellData()
-        l2, vol = cd.GetArray("L2Stretch"), cd.GetArray("ShellVolume")
+        l2, vol = cd.GetArray("NormalizedL2Stretch"), cd.GetArray("ShellVolume")
         pairs = [(l2.GetValue(t), vol.GetValue(t)) for t in range(grid.GetNumberOfCells())]
         pairs = [(v, w) for v, w in pairs if math.isfinite(v)]
         rows.append((m, col["L2n"], [v for v, _ in pairs], [w for _, w in pairs]))
-    title = "%s, h = %g%% of the diagonal, k = 1" % (base, 100 * args.height_fraction)
+    title = "%s, h = %g%% of the diagonal, k = 1, texture %s" % (base, 100 * args.height_fraction,
+                                                                 "/".join(sorted(spaces)) or args.texture)
     if columns:
-        row_names = ["checkerboard on the texture", "cut, L2 stretch of each tet", "mapped tile"][:len(columns[0]["panels"])]
+        row_names = ["checkerboard on the texture", "cut, normalized L2 stretch", "mapped tile"][:len(columns[0]["panels"])]
         layout = plots.montage(columns, row_names, title, (panels.STRETCH_CMAP, lo, hi), os.path.join(args.out, base + ".montage"))
         written += layout["files"]
         with open(os.path.join(args.out, base + ".montage.json"), "w") as f:
@@ -152,9 +180,18 @@ def main():
         with open(os.path.join(args.out, base + ".stretch_histograms.json"), "w") as f:
             json.dump(legend, f, indent=1)
     if args.layers > 1:
-        layered = TetStretch(Input=shell_of(mesh, "poisson", args.height_fraction, texture=0, layers=args.layers))
-        written.append(panels.render_layers(layered, camera, os.path.join(args.out, "%s.layers.png" % base), size,
-                                            args.layers))
+        layered = TetStretch(Input=shell_of(mesh, "poisson", args.height_fraction, TEXTURES["intrinsic"],
+                                            layers=args.layers))
+        panel = panels.render_layers(layered, camera, os.path.join(args.out, "%s.layers_panel.png" % base), size,
+                                     args.layers)
+        files, legend = plots.layers(panel, args.layers, panels.LAYER_COLOURS,
+                                     "%s: a %d-layer Poisson shell\nh = %g%% of the diagonal"
+                                     % (base, args.layers, 100 * args.height_fraction),
+                                     "close-up of the cut x = %.3g, every cut tet outlined" % camera.cut_x,
+                                     os.path.join(args.out, base + ".layers"))
+        written += [panel] + files
+        with open(os.path.join(args.out, base + ".layers.json"), "w") as f:
+            json.dump(legend, f, indent=1)
     panels.release_view()
     return 0 if written else 1
 

@@ -22,8 +22,15 @@ mesh = os.path.join(scratch, "ball.off")
 out = os.path.join(scratch, "out")
 subprocess.run([os.environ["SHELLMAP_EXE"], "make-mesh", "icosphere", "-o", mesh], check=True)
 methods = ["normal", "poisson"]
+# The poisson shell on disk (as `shellmap demo` writes it): figures.py --shells reads it, not regenerates it.
+shells = os.path.join(scratch, "shells")
+os.makedirs(shells, exist_ok=True)
+on_disk = os.path.join(shells, "ball_poisson.vtu")
+subprocess.run([os.environ["SHELLMAP_EXE"], "generate", mesh, "--method", "poisson", "-o", on_disk], check=True,
+               stdout=subprocess.DEVNULL)
 run = subprocess.run([os.environ["SHELLMAPS_PVPYTHON"], os.path.join(os.environ["SHELLMAPS_SOURCE_DIR"], "python", "figures.py"),
                       mesh, "--out", out, "--methods", ",".join(methods), "--size", "320x280", "--layers", "2",
+                      "--shells", shells,
                       "--plugin", os.environ["SHELLMAPS_PLUGIN"], "--shellmap", os.environ["SHELLMAP_EXE"]],
                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=600)
 print(run.stdout)
@@ -43,7 +50,7 @@ def pixels(path):
 
 expected = ["ball.%s.%s.png" % (m, kind) for m in methods for kind in ("checkerboard", "stretch_cut", "tiled")]
 expected += ["ball.montage.png", "ball.montage.pdf", "ball.stretch_histograms.png", "ball.stretch_histograms.pdf",
-             "ball.layers.png"]
+             "ball.layers.png", "ball.layers.pdf"]
 for name in expected:
     path = os.path.join(out, name)
     u.check(os.path.exists(path) and os.path.getsize(path) > 0 and ("wrote " + path) in run.stdout,
@@ -86,3 +93,26 @@ legend = json.load(open(os.path.join(out, "ball.stretch_histograms.json")))["leg
 for m in methods:
     entries = [e for e in legend if e["text"].startswith(m + " (L2n ")]
     u.check(len(entries) == 1 and dark(hist, entries[0]["box"]) > 20, "histogram legend names %s with its L2n" % m)
+hist_layout = json.load(open(os.path.join(out, "ball.stretch_histograms.json")))
+axes = hist_layout["axes"]
+u.check(all(e["box"][1] >= axes[3] for e in hist_layout["legend"]), "the histogram legend lies below the plot, clear of the curves")
+
+# The multi-layer picture: titled, and its legend names each layer (the first on the base surface).
+layers_png = pixels(os.path.join(out, "ball.layers.png"))
+layers = json.load(open(os.path.join(out, "ball.layers.json")))
+u.check([e["text"].split(" (")[0] for e in layers["legend"]] == ["layer 1", "layer 2"], "the layers legend names each layer")
+u.check("base surface" in layers["legend"][0]["text"] and "offset surface" in layers["legend"][-1]["text"],
+        "the layers legend says which layer is on the base and which ends at the offset surface")
+for e in layers["legend"]:
+    u.check(dark(layers_png, e["box"]) > 15, "%s is dark text" % e["text"])
+u.check(dark(layers_png, layers["title_box"]) > 30 and "2-layer" in layers["title"], "the layers picture is titled")
+
+# The poisson column measures the shell read from disk: its title's L2n is that file's, recomputed here.
+u.check(("the shell on disk, " + on_disk) in run.stdout, "figures.py read the poisson shell from --shells")
+from paraview.simple import XMLUnstructuredGridReader  # noqa: E402
+from paraview import servermanager  # noqa: E402
+u.load_plugin(globals())  # defines TetStretch here
+stretch = TetStretch(Input=XMLUnstructuredGridReader(FileName=on_disk))  # noqa: F821
+l2n = u.field_value(servermanager.Fetch(stretch), "GlobalL2Stretch")
+title = [t["text"] for t in layout["titles"] if t["method"] == "poisson"][0]
+u.check(("L2n %.4f" % l2n) in title, "the poisson title (%s) carries the L2n of the file (%.4f)" % (title.replace("\n", " "), l2n))
