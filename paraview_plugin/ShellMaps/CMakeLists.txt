@@ -24,5 +24,10 @@ paraview_add_plugin(ShellMaps
   SERVER_MANAGER_XML ${shellmaps_xmls}
   XML_DOCUMENTATION ${shellmaps_xml_documentation}
   UI_RESOURCES icons/ShellMapsIcons.qrc)  # the filters' menu icons (ShowInMenu icon=":/ShellMaps/...")
+if (shellmaps_xml_documentation)  # ParaView 5.11's help rules do not depend on the XMLs they read
+  add_custom_command(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/paraview_help/ShellMaps_doc.xslt" APPEND DEPENDS ${shellmaps_xmls})
+  add_custom_command(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/paraview_help/ShellMaps.qch" APPEND
+    DEPENDS "${CMAKE_CURRENT_BINARY_DIR}/paraview_help/ShellMaps_doc.xslt")
+endif ()
 target_include_directories(ShellMaps PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(ShellMaps PRIVATE ParaView::RemotingServerManager)
