@@ -26,6 +26,17 @@ def _box(fig, artist):
     return [int(e.x0), int(h - e.y1), int(e.x1 + 0.999), int(h - e.y0 + 0.999)]
 
 
+def _save(fig, stem):
+    """Saves fig as stem.png and stem.pdf, prints each, closes fig; returns the files."""
+    files = []
+    for ext in (".png", ".pdf"):
+        fig.savefig(stem + ext, dpi=DPI)
+        print("wrote", stem + ext)
+        files.append(stem + ext)
+    plt.close(fig)
+    return files
+
+
 def _common_crop(images, margin=6):
     """One crop box (rows y0:y1, columns x0:x1) holding every non-white pixel of all images, square
     enough to keep the panels' proportions alike."""
@@ -81,11 +92,7 @@ def montage(columns, row_names, title, cmap_range, stem):
                           "range": [lo, hi]}
     layout["suptitle"] = {"text": sup.get_text(), "box": _box(fig, sup)}
     layout["size"] = [int(fig.bbox.width), int(fig.bbox.height)]
-    for ext in (".png", ".pdf"):
-        fig.savefig(stem + ext, dpi=DPI)
-        print("wrote", stem + ext)
-        layout["files"].append(stem + ext)
-    plt.close(fig)
+    layout["files"] = _save(fig, stem)
     return layout
 
 
@@ -119,13 +126,8 @@ def histograms(rows, title, stem):
                         frameon=False, bbox_to_anchor=(0.5, 0.0), columnspacing=1.0, handlelength=1.5)
     fig.canvas.draw()
     entries = [{"text": t.get_text(), "box": _box(fig, t)} for t in legend.get_texts()]
-    files = []
-    for ext in (".png", ".pdf"):
-        fig.savefig(stem + ext, dpi=DPI)
-        print("wrote", stem + ext)
-        files.append(stem + ext)
-    plt.close(fig)
-    return files, {"legend": entries, "title": title, "axes": _box(fig, ax)}
+    layout = {"legend": entries, "title": title, "axes": _box(fig, ax)}
+    return _save(fig, stem), layout
 
 
 def layers(panel_png, k, layer_colours, title, note, stem):
@@ -150,10 +152,5 @@ def layers(panel_png, k, layer_colours, title, note, stem):
                         bbox_to_anchor=(0.5, 0.0), handlelength=1.2)
     fig.canvas.draw()
     entries = [{"text": t.get_text(), "box": _box(fig, t)} for t in legend.get_texts()]
-    files = []
-    for ext in (".png", ".pdf"):
-        fig.savefig(stem + ext, dpi=DPI)
-        print("wrote", stem + ext)
-        files.append(stem + ext)
-    plt.close(fig)
-    return files, {"legend": entries, "title": title, "title_box": _box(fig, sup), "image": _box(fig, ax)}
+    layout = {"legend": entries, "title": title, "title_box": _box(fig, sup), "image": _box(fig, ax)}
+    return _save(fig, stem), layout
