@@ -118,7 +118,9 @@ def histograms(rows, title, stem):
     for name, l2n, values, weights in rows:
         ax.hist(np.clip(values, low, top), bins=edges, weights=weights, histtype="step", linewidth=1.2, density=True,
                 label="%s (L2n %.4f)" % (name, l2n))
-    ax.set_xlabel("normalized L2 stretch of a tet")
+    clipped = any(max(v) > top for _, _, v, _ in rows if v)
+    ax.set_xlabel("normalized L2 stretch of a tet" + (" (last bin: > %.2f)" % top if clipped else ""),
+                  fontsize=7.5 if clipped else None)
     ax.set_ylabel("share of shell volume (density)")
     ax.set_title(title.replace(", h =", "\nh =", 1), fontsize=8)  # the mesh name on a line of its own
     # Below the axes, clear of the curves whatever their shape.
