@@ -5,7 +5,8 @@
 //   cells VTK_TETRA, tet 3*(l*F + f) + j is tet j (spec §2) of prism (f, l);
 //   cell arrays  TextureCorners (12 doubles: (u,v,w) of the 4 corners in point order),
 //                TextureOrientation (+1, or -1 on a mirrored UV chart), PrismId, Layer;
-//   point arrays BaseVertexId, Layer;
+//   point arrays BaseVertexId (the base vertex, numbered as in the input file: the
+//                input's InputVertexId when the reader dropped vertices), Layer;
 //   field data   Method, Height, Layers, TextureSpace, BaseVertices, BaseFaces.
 namespace shellmaps::arrays {
 inline constexpr const char* TextureCorners = "TextureCorners";

@@ -111,9 +111,11 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
     return fail("height must be > 0, got " + std::to_string(this->Height));
   shellmaps::TriMesh mesh;
   std::vector<std::string> warnings;
-  shellmaps::Status st = shellmaps::polydata_to_trimesh(input, mesh, &warnings);
+  shellmaps::InputNumbering numbering;  // messages and BaseVertexId name the input's ids
+  shellmaps::Status st = shellmaps::polydata_to_trimesh(input, mesh, &warnings, &numbering);
   for (const auto& w : warnings) vtkWarningMacro(<< w);
   if (!st.ok()) return fail(st.message);
+  auto fail_at = [&](const shellmaps::Status& s) { return fail(shellmaps::in_input_numbering(s.message, numbering)); };
   if (mesh.num_faces() == 0) return fail("the input has no triangles");
   const bool gathered_for_distributed = this->Solver == SOLVER_DISTRIBUTED;  // methods other than poisson
   if (gathered_for_distributed && static_cast<double>(mesh.num_faces()) * this->Layers > this->MaxGatheredFaces)
@@ -124,13 +126,13 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   // 2. Faces against their neighbours flipped, closed components turned outward (refused only
   // when not orientable); then the preconditions of shell generation, naming what is wrong.
   const shellmaps::OrientationRepair orientation = shellmaps::orient_faces(mesh);
-  if (!orientation.status.ok()) return fail(orientation.status.message);
+  if (!orientation.status.ok()) return fail_at(orientation.status);
   if (orientation.flipped_faces > 0)
     vtkWarningMacro(<< "reoriented " << orientation.flipped_faces << " of " << mesh.num_faces() << " faces ("
                     << orientation.minority_faces << " against the majority of their component, "
                     << orientation.inverted_components << " closed component(s) turned outward)");
   st = shellmaps::validate_for_shell(mesh);
-  if (!st.ok()) return fail(st.message);
+  if (!st.ok()) return fail_at(st);
 
   shellmaps::ShellOptions options;
   options.method = static_cast<shellmaps::OffsetMethod>(this->Method);
@@ -153,7 +155,7 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
       const double v = a->GetTuple1(i);
       if (!std::isfinite(v) || v <= 0.0)
         return fail("height array '" + height_array + "' is " + std::to_string(v) + " at vertex " +
-                    std::to_string(i) + ", must be > 0");
+                    std::to_string(numbering.input_vertex(i)) + ", must be > 0");
       options.vertex_height[i] = v;
     }
   }
@@ -174,7 +176,7 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   progress.aborted = [this]() { return this->CheckAbort(); };
   const shellmaps::ShellResult result = shellmaps::generate_shell(mesh, options, progress);
   if (result.status.code == shellmaps::StatusCode::Aborted) return 1;
-  if (!result.status.ok()) return fail(result.status.message);
+  if (!result.status.ok()) return fail_at(result.status);
   this->UpdateProgress(0.9);
 
   // 4. Convert back: the tet grid of the contract and the offset surface (layer k).
@@ -182,7 +184,11 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   labels.method = shellmaps::to_string(options.method);
   labels.texture_space = shellmaps::to_string(options.texture);
   vtkSmartPointer<vtkUnstructuredGrid> grid = shellmaps::shell_to_grid(result.shell, labels);
-  vtkFieldData* fd = grid->GetFieldData();
+  if (vtkDataArray* base_id = numbering.vertex.size() == mesh.num_vertices()
+                                  ? grid->GetPointData()->GetArray(shellmaps::arrays::BaseVertexId)
+                                  : nullptr)
+    for (vtkIdType i = 0; i < base_id->GetNumberOfTuples(); ++i)
+      base_id->SetTuple1(i, numbering.vertex[static_cast<int>(base_id->GetTuple1(i))]);  vtkFieldData* fd = grid->GetFieldData();
   shellmaps::set_field_value(fd, "TimeAssemble", result.time.assemble);
   shellmaps::set_field_value(fd, "TimeFactor", result.time.factor);
   shellmaps::set_field_value(fd, "TimeSolve", result.time.solve);
@@ -226,7 +232,7 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   top.V = result.shell.X.middleRows(static_cast<Eigen::Index>(k) * n, n);
   top.F = mesh.F;
   top.UV = mesh.UV;
-  surface_out->ShallowCopy(shellmaps::trimesh_to_polydata(top));
+  surface_out->ShallowCopy(shellmaps::trimesh_to_polydata(top, &numbering));
   this->UpdateProgress(1.0);
   return 1;
 }

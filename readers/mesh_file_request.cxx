@@ -35,14 +35,15 @@ int read_mesh_file(vtkAlgorithm* reader, const char* file, MeshTextParser parse,
   reader->UpdateProgress(0.3);
   TriMesh mesh;
   std::vector<std::string> warnings;
-  const Status s = parse(text.str(), mesh, &warnings);
+  InputNumbering numbering;  // the file's faces, when polygons were split
+  const Status s = parse(text.str(), mesh, &warnings, &numbering);
   if (!s.ok()) {
     vtkErrorWithObjectMacro(reader, "'" << file << "': " << s.message);
     return 0;
   }
   for (const auto& w : warnings) vtkWarningWithObjectMacro(reader, "'" << file << "': " << w);
   reader->UpdateProgress(0.8);
-  output->ShallowCopy(trimesh_to_polydata(mesh));
+  output->ShallowCopy(trimesh_to_polydata(mesh, &numbering));
   reader->UpdateProgress(1.0);
   return 1;
 }

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/input_numbering.h"
 #include "core/status.h"
 #include "core/tri_mesh.h"
 
@@ -14,7 +15,8 @@ class vtkPolyData;
 
 namespace shellmaps {
 
-using MeshTextParser = Status (*)(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings);
+using MeshTextParser = Status (*)(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings,
+                                  InputNumbering* numbering);
 
 // 1 when `name` ends in `extension` (e.g. ".obj", any case) and is a regular file, else 0.
 int is_mesh_file(const char* name, const char* extension);

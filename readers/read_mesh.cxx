@@ -89,7 +89,7 @@ Status grid_surface(vtkUnstructuredGrid* grid, vtkPolyData* out) {
 Status read_text(const std::string& path, std::string& text);
 
 Status read_with_vtk(const std::string& path, const std::string& ext, TriMesh& mesh,
-                     std::vector<std::string>* warnings) {
+                     std::vector<std::string>* warnings, InputNumbering& numbering) {
   {
     std::string data;
     Status s = read_text(path, data);
@@ -160,22 +160,23 @@ Status read_with_vtk(const std::string& path, const std::string& ext, TriMesh& m
   if (error.empty() && !capture.window->first_error.empty()) error = clean_vtk_message(capture.window->first_error);
   if (!error.empty()) return file_error(path, StatusCode::InvalidMesh, error);
   if (!poly) return file_error(path, StatusCode::InvalidMesh, "the reader produced nothing");
-  Status s = polydata_to_trimesh(poly, mesh, warnings);
+  Status s = polydata_to_trimesh(poly, mesh, warnings, &numbering);
   if (!s.ok()) return file_error(path, s);
+  auto index_error = [&](const Status& e) { return file_error(path, in_input_numbering(e, numbering)); };
   // polydata_to_trimesh does not check indices: do it here, naming the face.
   const int nv = mesh.num_vertices();
   for (int f = 0; f < mesh.num_faces(); ++f) {
     for (int c = 0; c < 3; ++c) {
       const int v = mesh.F(f, c);
       if (v < 0 || v >= nv)
-        return file_error(path, Status::Error(StatusCode::InvalidMesh, "face " + std::to_string(f) + ": index " +
+        return index_error(Status::Error(StatusCode::InvalidMesh, "face " + std::to_string(f) + ": index " +
                                                                            std::to_string(v) + " out of range (" +
                                                                            std::to_string(nv) + " vertices)")
                                     .at_face(f));
     }
     for (int c = 0; c < 3; ++c)
       if (mesh.F(f, c) == mesh.F(f, (c + 1) % 3))
-        return file_error(path, Status::Error(StatusCode::InvalidMesh,
+        return index_error(Status::Error(StatusCode::InvalidMesh,
                                               "face " + std::to_string(f) + " repeats vertex " +
                                                   std::to_string(mesh.F(f, c)))
                                     .at_face(f)
@@ -201,8 +202,10 @@ Status read_mesh(const std::string& path, TriMesh& mesh, std::vector<std::string
 }
 
 Status read_mesh(const std::string& path, TriMesh& mesh, std::vector<std::string>* warnings,
-                 const ReadMeshOptions& options) {
+                 const ReadMeshOptions& options, InputNumbering* numbering) {
   mesh = TriMesh();
+  InputNumbering ids;
+  if (numbering) *numbering = InputNumbering();
   std::error_code ec;
   if (!fs::exists(path, ec)) return file_error(path, StatusCode::InvalidArgument, "no such file");
   if (!fs::is_regular_file(path, ec)) return file_error(path, StatusCode::InvalidArgument, "not a regular file");
@@ -216,13 +219,13 @@ Status read_mesh(const std::string& path, TriMesh& mesh, std::vector<std::string
     std::string text;
     s = read_text(path, text);
     if (!s.ok()) return s;
-    s = ext == ".off" ? parse_off(text, mesh, warnings) : parse_obj(text, mesh, warnings);
+    s = ext == ".off" ? parse_off(text, mesh, warnings, &ids) : parse_obj(text, mesh, warnings, &ids);
     if (!s.ok()) {
       mesh = TriMesh();
       return file_error(path, s);
     }
   } else if (ext == ".ply" || ext == ".stl" || ext == ".vtp" || ext == ".vtk") {
-    s = read_with_vtk(path, ext, mesh, warnings);
+    s = read_with_vtk(path, ext, mesh, warnings, ids);
     if (!s.ok()) {
       mesh = TriMesh();
       return s;
@@ -248,11 +251,12 @@ Status read_mesh(const std::string& path, TriMesh& mesh, std::vector<std::string
       }
   if (options.drop_unreferenced_vertices) {
     const int before = mesh.num_vertices();
-    remove_unreferenced_vertices(mesh);
+    ids = after_dropping_vertices(ids, remove_unreferenced_vertices(mesh));
     if (mesh.num_vertices() != before && warnings)
       warnings->push_back(std::to_string(before - mesh.num_vertices()) + " of " + std::to_string(before) +
                           " vertices are used by no face and were dropped");
   }
+  if (numbering) *numbering = std::move(ids);
   return Status::Success();
 }
 

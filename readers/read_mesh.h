@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/input_numbering.h"
 #include "core/status.h"
 #include "core/tri_mesh.h"
 #include "shellmapsReadersModule.h"
@@ -25,11 +26,12 @@ struct ReadMeshOptions {
 // fan-triangulated, unreferenced vertices dropped with a warning. Fails with a message
 // naming the file and the problem (missing or empty file, unknown extension, parse error
 // with its line, non-finite coordinate, face index out of range or repeated, no faces);
-// `mesh` is then empty.
+// `mesh` is then empty. `numbering`, when given, gets the file's id of each vertex and face
+// of `mesh` (empty where they agree); messages already name the file's ids.
 SHELLMAPSREADERS_EXPORT Status read_mesh(const std::string& path, TriMesh& mesh,
                                          std::vector<std::string>* warnings = nullptr);
 SHELLMAPSREADERS_EXPORT Status read_mesh(const std::string& path, TriMesh& mesh, std::vector<std::string>* warnings,
-                                         const ReadMeshOptions& options);
+                                         const ReadMeshOptions& options, InputNumbering* numbering = nullptr);
 
 // Writes `mesh` to .obj (with per-corner UVs), .off, .vtp (CornerUV cell array) or .ply
 // (binary; positions as VTK's PLY writer stores them, faces, no UVs) through "<path>.tmp-<pid>" renamed into place, so that nothing

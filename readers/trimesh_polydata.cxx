@@ -21,12 +21,35 @@ namespace {
 struct Triangle {
   int v[3];
   double uv[6];
+  vtkIdType cell;  // the polydata cell it comes from
 };
+
+// The input ids of `tris`: InputVertexId / InputFaceId when present, else the point ids and
+// the polygon numbers (cell ids past the vertex and line cells); empty where the identity.
+void input_numbering_of(vtkPolyData* poly, const std::vector<Triangle>& tris, vtkIdType poly_offset,
+                        InputNumbering& numbering) {
+  vtkDataArray* vid = poly->GetPointData()->GetArray(arrays::InputVertexId);
+  if (vid && vid->GetNumberOfComponents() == 1 && vid->GetNumberOfTuples() == poly->GetNumberOfPoints()) {
+    numbering.vertex.resize(poly->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i) numbering.vertex[i] = static_cast<int>(vid->GetTuple1(i));
+  }
+  vtkDataArray* fid = poly->GetCellData()->GetArray(arrays::InputFaceId);
+  if (fid && (fid->GetNumberOfComponents() != 1 || fid->GetNumberOfTuples() != poly->GetNumberOfCells())) fid = nullptr;
+  bool identity = true;
+  Eigen::VectorXi face(static_cast<Eigen::Index>(tris.size()));
+  for (size_t f = 0; f < tris.size(); ++f) {
+    face[f] = static_cast<int>(fid ? fid->GetTuple1(tris[f].cell) : tris[f].cell - poly_offset);
+    identity = identity && face[f] == static_cast<int>(f);
+  }
+  if (!identity) numbering.face = face;
+}
 
 }  // namespace
 
-Status polydata_to_trimesh(vtkPolyData* poly, TriMesh& mesh, std::vector<std::string>* warnings) {
+Status polydata_to_trimesh(vtkPolyData* poly, TriMesh& mesh, std::vector<std::string>* warnings,
+                           InputNumbering* numbering) {
   mesh = TriMesh();
+  if (numbering) *numbering = InputNumbering();
   if (!poly) return Status::Error(StatusCode::InvalidArgument, "no polydata given");
   const vtkIdType np = poly->GetNumberOfPoints();
   mesh.V.resize(np, 3);
@@ -97,6 +120,7 @@ Status polydata_to_trimesh(vtkPolyData* poly, TriMesh& mesh, std::vector<std::st
         t.v[c] = poly_ids[static_cast<size_t>(local)];
         corner(cell, npts == 3 ? c : 3, pts[local], t.uv + 2 * c);
       }
+      t.cell = cell;
       tris.push_back(t);
     }
   }
@@ -114,6 +138,7 @@ Status polydata_to_trimesh(vtkPolyData* poly, TriMesh& mesh, std::vector<std::st
         t.v[c] = static_cast<int>(pts[ids[c]]);
         corner(cell, 3, pts[ids[c]], t.uv + 2 * c);
       }
+      t.cell = cell;
       tris.push_back(t);
     }
   }
@@ -125,10 +150,11 @@ Status polydata_to_trimesh(vtkPolyData* poly, TriMesh& mesh, std::vector<std::st
     if (with_uv)
       for (int c = 0; c < 6; ++c) mesh.UV(f, c) = tris[f].uv[c];
   }
+  if (numbering) input_numbering_of(poly, tris, poly_offset, *numbering);
   return Status::Success();
 }
 
-vtkSmartPointer<vtkPolyData> trimesh_to_polydata(const TriMesh& mesh) {
+vtkSmartPointer<vtkPolyData> trimesh_to_polydata(const TriMesh& mesh, const InputNumbering* numbering) {
   auto poly = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -154,6 +180,20 @@ vtkSmartPointer<vtkPolyData> trimesh_to_polydata(const TriMesh& mesh) {
     uv->SetNumberOfTuples(nf);
     std::copy(mesh.UV.data(), mesh.UV.data() + 6 * nf, uv->GetPointer(0));
     poly->GetCellData()->AddArray(uv);
+  }
+  if (numbering && numbering->vertex.size() == mesh.num_vertices()) {
+    vtkNew<vtkIdTypeArray> ids;
+    ids->SetName(arrays::InputVertexId);
+    ids->SetNumberOfTuples(mesh.num_vertices());
+    for (int i = 0; i < mesh.num_vertices(); ++i) ids->SetValue(i, numbering->vertex[i]);
+    poly->GetPointData()->AddArray(ids);
+  }
+  if (numbering && numbering->face.size() == nf) {
+    vtkNew<vtkIdTypeArray> ids;
+    ids->SetName(arrays::InputFaceId);
+    ids->SetNumberOfTuples(nf);
+    for (vtkIdType f = 0; f < nf; ++f) ids->SetValue(f, numbering->face[f]);
+    poly->GetCellData()->AddArray(ids);
   }
   return poly;
 }

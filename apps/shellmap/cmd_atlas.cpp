@@ -63,10 +63,11 @@ int run_atlas(const Args& args) {
 
   shellmaps::TriMesh mesh;
   std::vector<std::string> warnings;
-  shellmaps::Status st = shellmaps::read_mesh(path, mesh, &warnings);
+  shellmaps::InputNumbering ids;  // messages name the file's vertices and faces
+  shellmaps::Status st = shellmaps::read_mesh(path, mesh, &warnings, {}, &ids);
   if (!st.ok()) throw InputError(st.message);
   const shellmaps::TextureAtlas a = shellmaps::compute_texture_atlas(mesh, o);
-  if (!a.status.ok()) throw InputError(path + ": " + a.status.message);
+  if (!a.status.ok()) throw InputError(path + ": " + shellmaps::in_input_numbering(a.status.message, ids));
   mesh.UV = a.uv;
   files.write_mesh(out, mesh);
   files.commit();

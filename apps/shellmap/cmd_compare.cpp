@@ -40,7 +40,8 @@ int run_compare(const Args& args) {
   if (k < 1) throw UsageError("--layers must be >= 1");
   const std::string path = p.vm["mesh"].as<std::string>();
   shellmaps::TriMesh mesh;
-  const shellmaps::Status s = shellmaps::read_mesh(path, mesh);
+  shellmaps::InputNumbering ids;  // messages name the file's vertices and faces
+  const shellmaps::Status s = shellmaps::read_mesh(path, mesh, nullptr, {}, &ids);
   if (!s.ok()) throw InputError(s.message);
   const int levels = p.vm["subdivide"].as<int>();
   if (levels < 0 || levels > 6) throw UsageError("--subdivide must be in 0..6");
@@ -87,7 +88,9 @@ int run_compare(const Args& args) {
                                shellmaps::to_string(o.shell.texture) + " (the shell apart from any parameterization)",
                            rows);
   }
-  if (!any) throw InputError(path + ": no method produced a shell (" + (rows.empty() ? std::string("none ran") : rows[0].status.message) + ")");
+  if (!any) throw InputError(path + ": no method produced a shell (" + (rows.empty() ? std::string("none ran")
+                                                                  : levels > 0 ? rows[0].status.message
+                                                                               : shellmaps::in_input_numbering(rows[0].status.message, ids)) + ")");
   return 0;
 }
 

@@ -108,13 +108,13 @@ void add_validity(nlohmann::json& summary, vtkUnstructuredGrid* shell) {
 
 // A mesh the shell preconditions refuse (after the orientation the generator fixes itself) but
 // that `--repair` would fix: refused here with the precondition's message and that hint.
-void refuse_repairable(const shellmaps::TriMesh& mesh, const std::string& path) {
+void refuse_repairable(const shellmaps::TriMesh& mesh, const std::string& path, const shellmaps::InputNumbering& ids) {
   shellmaps::TriMesh probe = mesh;
   if (!shellmaps::orient_faces(probe).status.ok()) return;  // the generator names the Moebius edge
   const shellmaps::Status st = shellmaps::validate_for_shell(probe);
   if (st.ok()) return;
   if (shellmaps::repair_mesh(probe).status.ok())
-    throw InputError(path + ": " + st.message + "; --repair (or shellmap repair) fixes this");
+    throw InputError(path + ": " + shellmaps::in_input_numbering(st.message, ids) + "; --repair (or shellmap repair) fixes this");
 }
 
 // A default value as the help prints it: 0.003, not 0.0030000000000000001.
@@ -209,19 +209,22 @@ int run_generate(const Args& args) {
   if (!vm.count("height-array")) {
     shellmaps::TriMesh mesh;
     std::vector<std::string> warnings;
-    const shellmaps::Status st = shellmaps::read_mesh(mesh_path, mesh, &warnings);
+    shellmaps::InputNumbering ids;  // the file's vertex and face ids, for messages and BaseVertexId
+    const shellmaps::Status st = shellmaps::read_mesh(mesh_path, mesh, &warnings, {}, &ids);
     if (!st.ok()) throw InputError(st.message);
     if (!quiet)
       for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
     if (vm.count("repair")) {
       const shellmaps::MeshRepairReport report = shellmaps::repair_mesh(mesh);
-      if (!report.status.ok()) throw InputError(mesh_path + ": " + report.status.message);
+      if (!report.status.ok())
+        throw InputError(mesh_path + ": " + shellmaps::in_input_numbering(report.status.message, ids));
+      ids = shellmaps::InputNumbering();  // repair renumbers: later ids are the repaired mesh's
       repair = repair_json(report);
       if (!quiet && report.changes() > 0) std::cerr << "warning: repaired: " << shellmaps::describe(report) << "\n";
     } else {
-      refuse_repairable(mesh, mesh_path);
+      refuse_repairable(mesh, mesh_path, ids);
     }
-    input = shellmaps::trimesh_to_polydata(mesh);
+    input = shellmaps::trimesh_to_polydata(mesh, &ids);
   } else {
     // A per-vertex height lives in a point array: read the polydata as it is, so the array
     // keeps its vertex order (read_mesh would drop unreferenced vertices and renumber).

@@ -1,5 +1,6 @@
 // shellmap info MESH [--json]: the checks of core/mesh_checks.h on a mesh file, as
 // text or as one JSON object (counts; the lists of offending elements are cut short).
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include <iostream>
@@ -38,6 +39,12 @@ std::string id_list(const std::vector<int>& ids) {
   for (size_t i = 0; i < ids.size() && i < kListed; ++i) os << (i ? ", " : "") << ids[i];
   if (ids.size() > kListed) os << ", ...";
   return os.str();
+}
+
+// Triangle ids as the file's face ids (a split polygon listed once).
+void to_input_faces(std::vector<int>& faces, const shellmaps::InputNumbering& ids) {
+  for (int& f : faces) f = ids.input_face(f);
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
 }
 
 nlohmann::json to_json(const std::string& path, const shellmaps::MeshReport& r,
@@ -138,9 +145,13 @@ int run_info(const Args& args) {
   std::vector<std::string> warnings;
   shellmaps::ReadMeshOptions read_opts;
   read_opts.drop_unreferenced_vertices = false;  // report the file as it is
-  const shellmaps::Status s = shellmaps::read_mesh(path, mesh, &warnings, read_opts);
+  shellmaps::InputNumbering ids;  // faces listed by their number in the file
+  const shellmaps::Status s = shellmaps::read_mesh(path, mesh, &warnings, read_opts, &ids);
   if (!s.ok()) throw InputError(s.message);
-  const shellmaps::MeshReport report = shellmaps::check_mesh(mesh);
+  shellmaps::MeshReport report = shellmaps::check_mesh(mesh);
+  for (auto* faces : {&report.degenerate_faces, &report.duplicate_faces, &report.out_of_range_faces,
+                      &report.mirrored_uv_faces, &report.degenerate_uv_faces})
+    to_input_faces(*faces, ids);
   if (p.vm.count("json")) print_json(to_json(path, report, warnings));
   else print_text(std::cout, path, report, warnings);
   return 0;

@@ -27,8 +27,10 @@ int64_t resolve(int64_t idx, int64_t count) {
 
 }  // namespace
 
-Status parse_obj(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings) {
+Status parse_obj(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings,
+                 InputNumbering* numbering) {
   mesh = TriMesh();
+  if (numbering) *numbering = InputNumbering();
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte-order mark
   std::vector<double> pos;     // 3 per v
   std::vector<double> tex;     // 2 per vt
@@ -37,6 +39,7 @@ Status parse_obj(std::string_view text, TriMesh& mesh, std::vector<std::string>*
   int faces_without_vt = 0, faces_with_vt = 0, first_without_vt_line = 0;
   int64_t polygons = 0;
   std::vector<int> ids, tids, corners;
+  std::vector<int> tri_polygon;  // 1 per triangle: its face in the file
 
   LineReader in(text);
   std::string_view line, tok;
@@ -133,6 +136,7 @@ Status parse_obj(std::string_view text, TriMesh& mesh, std::vector<std::string>*
         tris.push_back(ids[static_cast<size_t>(c)]);
         tri_tex.push_back(tids[static_cast<size_t>(c)]);
       }
+      tri_polygon.resize(tris.size() / 3, static_cast<int>(polygons));
       ++polygons;
     }
     // vn, vp, o, g, s, usemtl, mtllib, l, p, ...: ignored
@@ -162,6 +166,7 @@ Status parse_obj(std::string_view text, TriMesh& mesh, std::vector<std::string>*
       mesh.UV(k / 3, 2 * (k % 3) + 1) = tex[2 * static_cast<size_t>(ti) + 1];
     }
   }
+  if (numbering && nf != polygons) numbering->face = Eigen::Map<const Eigen::VectorXi>(tri_polygon.data(), nf);
   if (warnings && nf != polygons)
     warnings->push_back(std::to_string(polygons) + " polygons triangulated into " + std::to_string(nf) + " triangles");
   return Status::Success();

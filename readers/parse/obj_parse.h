@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/input_numbering.h"
 #include "core/status.h"
 #include "core/tri_mesh.h"
 
@@ -17,6 +18,8 @@ namespace shellmaps {
 // warning). Fails, naming the line, on binary data, a non-finite coordinate (also naming
 // the vertex), an index out of range or repeated, a face mixing corners with and without
 // vt, or no faces; `mesh` is then empty.
-Status parse_obj(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings = nullptr);
+// `numbering`, when given, gets each triangle's polygon (face) of the file when polygons were split.
+Status parse_obj(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings = nullptr,
+                 InputNumbering* numbering = nullptr);
 
 }  // namespace shellmaps

@@ -28,8 +28,10 @@ bool next_content(LineReader& in, std::string_view& line) {
 
 }  // namespace
 
-Status parse_off(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings) {
+Status parse_off(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings,
+                 InputNumbering* numbering) {
   mesh = TriMesh();
+  if (numbering) *numbering = InputNumbering();
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte-order mark
   const size_t nul = text.find('\0');
   if (nul != std::string_view::npos) {
@@ -114,6 +116,7 @@ Status parse_off(std::string_view text, TriMesh& mesh, std::vector<std::string>*
   }
 
   std::vector<int> tris;
+  std::vector<int> tri_polygon;  // 1 per triangle: its face in the file
   tris.reserve(static_cast<size_t>(3 * nf));
   std::vector<int> ids, corners;
   for (int64_t f = 0; f < nf; ++f) {
@@ -172,6 +175,7 @@ Status parse_off(std::string_view text, TriMesh& mesh, std::vector<std::string>*
       return fail(ln, "face " + std::to_string(f) + ": " + tri.message).at_face(static_cast<int>(f));
     }
     for (int c : corners) tris.push_back(ids[static_cast<size_t>(c)]);
+    tri_polygon.resize(tris.size() / 3, static_cast<int>(f));
   }
   // Lines past the declared faces are a wrong header count (the shell would get a hole),
   // unless the header announces edges.
@@ -183,6 +187,8 @@ Status parse_off(std::string_view text, TriMesh& mesh, std::vector<std::string>*
   }
   mesh.F.resize(static_cast<Eigen::Index>(tris.size() / 3), 3);
   for (size_t k = 0; k < tris.size(); ++k) mesh.F(static_cast<Eigen::Index>(k / 3), static_cast<Eigen::Index>(k % 3)) = tris[k];
+  if (numbering && static_cast<int64_t>(tris.size() / 3) != nf)
+    numbering->face = Eigen::Map<const Eigen::VectorXi>(tri_polygon.data(), static_cast<Eigen::Index>(tri_polygon.size()));
   if (warnings && static_cast<int64_t>(tris.size() / 3) != nf)
     warnings->push_back(std::to_string(nf) + " polygons triangulated into " + std::to_string(tris.size() / 3) +
                         " triangles");

@@ -4,6 +4,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/input_numbering.h"
 #include "core/status.h"
 #include "core/tri_mesh.h"
 
@@ -15,6 +16,8 @@ namespace shellmaps {
 // a truncated file, binary data, a non-finite coordinate (also naming the vertex), a
 // face index out of range or repeated, or no faces; `mesh` is then empty. Header counts
 // larger than the buffer could hold are rejected before anything is allocated.
-Status parse_off(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings = nullptr);
+// `numbering`, when given, gets each triangle's polygon (face) of the file when polygons were split.
+Status parse_off(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings = nullptr,
+                 InputNumbering* numbering = nullptr);
 
 }  // namespace shellmaps

@@ -18,6 +18,11 @@
 #include "support/catalogue_files.h"
 #include "support/run_command.h"
 #include "support/test_paths.h"
+#include "vtkDataArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLUnstructuredGridReader.h"
 
 namespace {
 
@@ -40,6 +45,8 @@ struct Case {
   std::string expect;     // exit 2: a piece of the one-line message; exit 0: a piece of stdout
   std::string env;        // "VAR=value " put before the command
   std::string written;    // exit 0: the one existing file the command may replace
+  // exit 0: a check of what the command wrote ("" when right, else what is wrong)
+  std::function<std::string(const fs::path& dir)> verify = nullptr;
 };
 
 enum Outcome { kRefusedCleanly, kAccepted, kCrashed, kHung, kPartial, kWrong, kValidRefused, kDump, kUnclear };
@@ -91,6 +98,13 @@ Outcome judge(const Case& c, const fs::path& dir, std::string& why) {
       why += " | stdout: " + r.out.substr(0, 300);
       return kWrong;
     }
+    if (c.verify) {
+      const std::string wrong = c.verify(dir);
+      if (!wrong.empty()) {
+        why += " | " + wrong;
+        return kWrong;
+      }
+    }
     return kAccepted;
   }
   if (r.exit_code == 0) return kWrong;
@@ -98,6 +112,37 @@ Outcome judge(const Case& c, const fs::path& dir, std::string& why) {
   if (r.exit_code != 2 || std::count(r.err.begin(), r.err.end(), '\n') != 1) return kDump;
   if (r.err.find(replace_at(c.expect, dir.string())) == std::string::npos) return kUnclear;
   return kRefusedCleanly;
+}
+
+// An octahedron whose 6 vertices are OBJ vertices 1, 2, 4, 5, 6, 7 (0-based; 0 and 3 unused).
+std::string octahedron_with_unused_vertices() {
+  return "v 5 5 5\nv 1 0 0\nv -1 0 0\nv 7 7 7\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nv 0 0 -1\n"
+         "f 2 5 7\nf 5 3 7\nf 3 6 7\nf 6 2 7\nf 5 2 8\nf 3 5 8\nf 6 3 8\nf 2 6 8\n";
+}
+
+// The shell of octahedron_with_unused_vertices: every point's BaseVertexId is the OBJ vertex
+// its base point sits on (0-based), recomputed from the OBJ's own coordinates.
+std::string base_vertex_ids_are_input_ids(const fs::path& dir) {
+  vtkNew<vtkXMLUnstructuredGridReader> r;
+  r->SetFileName((dir / "s.vtu").c_str());
+  r->Update();
+  vtkUnstructuredGrid* g = r->GetOutput();
+  vtkDataArray* id = g->GetPointData()->GetArray("BaseVertexId");
+  vtkDataArray* layer = g->GetPointData()->GetArray("Layer");
+  if (!id || !layer || g->GetNumberOfPoints() != 12) return "no BaseVertexId / Layer or not 12 points";
+  const double obj[8][3] = {{5, 5, 5}, {1, 0, 0}, {-1, 0, 0}, {7, 7, 7}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  std::set<int> seen;
+  for (vtkIdType p = 0; p < g->GetNumberOfPoints(); ++p) {
+    const int v = static_cast<int>(id->GetTuple1(p));
+    if (v < 0 || v > 7 || v == 0 || v == 3) return "BaseVertexId " + std::to_string(v) + " is no used OBJ vertex";
+    if (layer->GetTuple1(p) != 0) continue;
+    seen.insert(v);
+    double x[3];
+    g->GetPoint(p, x);
+    for (int c = 0; c < 3; ++c)
+      if (x[c] != obj[v][c]) return "base point " + std::to_string(p) + " is not on OBJ vertex " + std::to_string(v);
+  }
+  return seen.size() == 6 ? "" : "the base points do not cover the 6 used OBJ vertices";
 }
 
 std::vector<Case> catalogue(const fs::path& base) {
@@ -194,6 +239,15 @@ std::vector<Case> catalogue(const fs::path& base) {
       {"optimize_intrinsic_names_the_texture_space", copy({"intrinsic.vtu"}), "optimize @/intrinsic.vtu -o @/o.vtu", 2,
        "texture space is 'intrinsic'"},
       {"mobius_strip_genus", text("mobius.obj", cat::mobius_obj()), "info @/mobius.obj", 0, "undefined (not orientable)"},
+      // Input numbering: ids in messages and in BaseVertexId are the file's, though unused vertices are dropped.
+      {"unused_vertices_then_a_non_manifold_vertex",  // v 4 (id 3) is the tip of two fans
+       text("bow.obj", "v 9 9 9\nv 8 8 8\nv 7 7 7\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv -1 0 0\nv -1 -1 0\nf 4 5 6\nf 4 7 8\n"),
+       "generate @/bow.obj -o @/s.vtu --method normal -q", 2, "vertex 3 joins more than one fan"},
+      {"a_quad_then_a_face_of_zero_area",  // triangle 2 of the cleaned mesh is face 1 of the file
+       text("flat.obj", "v 9 9 9\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 3 0 0\nf 2 3 4 5\nf 3 6 7\n"),
+       "generate @/flat.obj -o @/s.vtu --method normal -q", 2, "face 1 has zero area"},
+      {"unused_vertices_keep_input_ids_in_base_vertex_id", text("oct.obj", octahedron_with_unused_vertices()),
+       "generate @/oct.obj -o @/s.vtu --method normal -q", 0, "", "", "", base_vertex_ids_are_input_ids},
   };
   return cases;
 }

@@ -101,6 +101,38 @@ TEST(read_mesh, DropsUnreferencedVerticesWithAWarning) {
   EXPECT_EQ(m.num_vertices(), 5);
 }
 
+// The file's ids of every kept vertex and triangle, for OBJ (parser) and VTP (VTK's reader,
+// a vertex cell before the polygons): recomputed from the positions and the face lines.
+TEST(read_mesh, KeepsTheInputNumberingOfVerticesAndFaces) {
+  const fs::path dir = test::scratch_dir("read_mesh_numbering");
+  // OBJ vertices 0 and 3 unused; face 0 a quad (2 triangles), face 1 a triangle.
+  const std::string obj = (dir / "n.obj").string();
+  write_file(obj, "v 9 9 9\nv 0 0 0\nv 1 0 0\nv 8 8 8\nv 1 1 0\nv 0 1 0\nv 2 0 0\nf 2 3 5 6\nf 3 7 5\n");
+  TriMesh m;
+  InputNumbering ids;
+  ASSERT_TRUE(read_mesh(obj, m, nullptr, {}, &ids).ok());
+  ASSERT_EQ(m.num_vertices(), 5);
+  ASSERT_EQ(ids.vertex.size(), 5);
+  const double x_of_input[7] = {9, 0, 1, 8, 1, 0, 2};
+  for (int v = 0; v < 5; ++v) EXPECT_EQ(m.V(v, 0), x_of_input[ids.input_vertex(v)]) << v;
+  ASSERT_EQ(m.num_faces(), 3);
+  EXPECT_EQ(ids.input_face(0), 0);
+  EXPECT_EQ(ids.input_face(1), 0);
+  EXPECT_EQ(ids.input_face(2), 1);
+  // Nothing renumbered: the numbering stays empty (the identity).
+  ASSERT_TRUE(read_mesh(obj, m, nullptr, ReadMeshOptions{false}, &ids).ok());
+  EXPECT_TRUE(ids.vertex.size() == 0);
+  // Legacy VTK through VTK's reader: a quad after a vertex cell is polygon 0; point 0 unused.
+  const std::string vtk = (dir / "n.vtk").string();
+  write_file(vtk, "# vtk DataFile Version 3.0\nq\nASCII\nDATASET POLYDATA\nPOINTS 5 double\n"
+                  "7 7 7 0 0 0 1 0 0 1 1 0 0 1 0\nVERTICES 1 2\n1 0\nPOLYGONS 2 9\n4 1 2 3 4\n3 2 3 4\n");
+  ASSERT_TRUE(read_mesh(vtk, m, nullptr, {}, &ids).ok());
+  ASSERT_EQ(m.num_faces(), 3);
+  EXPECT_EQ(ids.input_face(1), 0);
+  EXPECT_EQ(ids.input_face(2), 1);
+  for (int v = 0; v < m.num_vertices(); ++v) EXPECT_EQ(ids.input_vertex(v), v + 1);
+}
+
 TEST(read_mesh, TriangulatesPolygonsOfLegacyVTK) {
   const fs::path dir = test::scratch_dir("read_mesh_vtk");
   const std::string path = (dir / "quad.vtk").string();
