@@ -174,7 +174,6 @@ class EveryMethod : public ::testing::TestWithParam<OffsetMethod> {};
 
 TEST_P(EveryMethod, BumpySphereAndBlobEndValid) {
   const OffsetMethod method = GetParam();
-  const bool energy = method == OffsetMethod::Poisson;
   struct Case {
     const char* name;
     TriMesh mesh;
@@ -185,17 +184,6 @@ TEST_P(EveryMethod, BumpySphereAndBlobEndValid) {
   for (const Case& c : cases) {
     const PreventionResult p = generate_valid_shell(c.mesh, opts(method, c.height, true));
     if (p.result.status.code == StatusCode::Unsupported) GTEST_SKIP() << p.result.status.message;
-    if (!p.result.status.ok() && std::string(c.name) == "blob" && !energy) {
-      // make_implicit_blob (marching tetrahedra) has sliver faces (edges ~1/250 of the mean):
-      // the vertex-normal and the least-squares Poisson offsets flip some of them at any
-      // height above that scale (measured: still invalid at 1/64 h). Then the failure
-      // must be reported quickly, naming a vertex, not looped on.
-      EXPECT_EQ(p.result.status.code, StatusCode::InvalidMesh) << p.result.status.message;
-      EXPECT_EQ(p.stop_reason, "cannot move");
-      EXPECT_LE(p.iterations, 12);
-      EXPECT_GE(p.result.status.vertex, 0);
-      continue;
-    }
     ASSERT_TRUE(p.result.status.ok()) << c.name << ": " << p.result.status.message;
     EXPECT_TRUE(p.final_check.valid()) << c.name;
     EXPECT_TRUE(detect_shell_intersections(p.result.shell).valid()) << c.name;
@@ -209,7 +197,7 @@ TEST_P(EveryMethod, BumpySphereAndBlobEndValid) {
 
 INSTANTIATE_TEST_SUITE_P(IntersectionPrevention, EveryMethod,
                          ::testing::Values(OffsetMethod::Poisson, OffsetMethod::PoissonLsq, OffsetMethod::Normal,
-                                           OffsetMethod::DistanceGradient),
+                                           OffsetMethod::DistanceGradient, OffsetMethod::Barrier),
                          [](const auto& info) {
                            std::string s = to_string(info.param);
                            std::replace(s.begin(), s.end(), '-', '_');
