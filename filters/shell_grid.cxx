@@ -117,7 +117,14 @@ Status grid_to_shell(vtkUnstructuredGrid* grid, Shell& shell, ShellGridLabels* l
     vtkIdType npts;
     const vtkIdType* pts;
     grid->GetCellPoints(t, npts, pts);
-    for (int j = 0; j < 4; ++j) shell.T(t, j) = static_cast<int>(pts[j]);
+    for (int j = 0; j < 4; ++j) {
+      if (pts[j] < 0 || pts[j] >= np)
+        return Status::Error(StatusCode::InvalidMesh, "tet " + std::to_string(t) + " has point index " +
+                                                          std::to_string(pts[j]) + " out of range [0, " +
+                                                          std::to_string(np) + ")")
+            .at_face(static_cast<int>(t));
+      shell.T(t, j) = static_cast<int>(pts[j]);
+    }
   }
   vtkDataArray* tc = grid->GetCellData()->GetArray(arrays::TextureCorners);
   if (!tc || tc->GetNumberOfComponents() != 12 || tc->GetNumberOfTuples() != nt)

@@ -74,7 +74,13 @@ int vtkTetStretch::RequestData(vtkInformation*, vtkInformationVector** inputVect
     vtkIdType npts;
     const vtkIdType* pts;
     input->GetCellPoints(t, npts, pts);
-    for (int j = 0; j < 4; ++j) T(t, j) = static_cast<int>(pts[j]);
+    for (int j = 0; j < 4; ++j) {
+      if (pts[j] < 0 || pts[j] >= np) {
+        vtkErrorMacro(<< "tet " << t << " has point index " << pts[j] << " out of range [0, " << np << ")");
+        return 0;
+      }
+      T(t, j) = static_cast<int>(pts[j]);
+    }
   }
   shellmaps::MatrixX12d TC(nt, 12);
   for (vtkIdType t = 0; t < nt; ++t) tc->GetTuple(t, &TC(t, 0));

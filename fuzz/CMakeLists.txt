@@ -1,9 +1,20 @@
-# libFuzzer targets (clang): fuzz_<name>.cpp each, over the VTK-free parsers and checks.
+# libFuzzer targets (clang): fuzz_<name>.cpp each, over the VTK-free parsers and checks, and
+# (when the VTK readers are built) fuzz_vtk_xml_files over whole .vtu / .vtp files through the
+# CLI's reader path. tests/CMakeLists.txt replays each corpus with fuzz/replay_main.cpp.
+set(shellmaps_vtk_fuzzers fuzz_vtk_xml_files)
 file(GLOB fuzz_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp")
 foreach(src IN LISTS fuzz_sources)
   get_filename_component(n "${src}" NAME_WE)
-  add_executable(${n} ${src})
+  if(n IN_LIST shellmaps_vtk_fuzzers)
+    if(NOT TARGET ShellMaps::Filters)
+      continue()
+    endif()
+    add_executable(${n} ${src} "${PROJECT_SOURCE_DIR}/apps/shellmap/shell_file.cpp")
+    target_link_libraries(${n} PRIVATE shellmaps_core ShellMaps::Readers ShellMaps::Filters VTK::IOXML)
+  else()
+    add_executable(${n} ${src})
+    target_link_libraries(${n} PRIVATE shellmaps_core shellmaps_parse)
+  endif()
   target_compile_options(${n} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(${n} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(${n} PRIVATE shellmaps_core shellmaps_parse)
 endforeach()

@@ -39,6 +39,14 @@ if(SHELLMAPS_HAVE_VTK)
     target_compile_definitions(cli_tests PRIVATE SHELLMAP_EXE="$<TARGET_FILE:shellmap>")
     add_dependencies(cli_tests shellmap)
   endif()
+  # The .vtu / .vtp fuzzer's seed corpus (valid shells, the catalogue's crash cases) replayed
+  # without libFuzzer, so every test run feeds them through the CLI's reader path.
+  add_executable(fuzz_vtk_xml_files_replay "${PROJECT_SOURCE_DIR}/fuzz/fuzz_vtk_xml_files.cpp"
+    "${PROJECT_SOURCE_DIR}/fuzz/replay_main.cpp" "${PROJECT_SOURCE_DIR}/apps/shellmap/shell_file.cpp")
+  target_link_libraries(fuzz_vtk_xml_files_replay PRIVATE shellmaps_core ShellMaps::Readers ShellMaps::Filters
+    VTK::IOXML shellmaps_build_flags)
+  add_test(NAME fuzz.vtk_xml_files_corpus
+    COMMAND fuzz_vtk_xml_files_replay "${PROJECT_SOURCE_DIR}/fuzz/corpus/fuzz_vtk_xml_files")
 endif()
 
 if(SHELLMAPS_HAVE_PARAVIEW)

@@ -37,6 +37,17 @@ vtkSmartPointer<vtkXMLUnstructuredGridReader> read_shell_file(const std::string&
     const vtkIdType p = first_non_finite(grid->GetPoints()->GetData());
     if (p >= 0) throw InputError("'" + path + "': point " + std::to_string(p) + " is not finite");
   }
+  // VTK's reader keeps any connectivity: an index past the points would be read out of bounds.
+  const vtkIdType np = grid->GetNumberOfPoints();
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c) {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    grid->GetCellPoints(c, npts, pts);
+    for (vtkIdType j = 0; j < npts; ++j)
+      if (pts[j] < 0 || pts[j] >= np)
+        throw InputError("'" + path + "': cell " + std::to_string(c) + " has point index " + std::to_string(pts[j]) +
+                         " out of range [0, " + std::to_string(np) + ")");
+  }
   const vtkIdType t = first_non_finite(grid->GetCellData()->GetArray(shellmaps::arrays::TextureCorners));
   if (t >= 0) throw InputError("'" + path + "': tet " + std::to_string(t) + " has a non-finite texture corner");
   return reader;
