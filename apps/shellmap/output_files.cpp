@@ -278,11 +278,51 @@ void OutputFiles::commit() {
     if (!o.written) throw std::logic_error("output '" + o.path + "' was declared but not written");
   // For the tests: a signal arriving once every temporary is written (the worst moment).
   if (const char* sig = std::getenv("SHELLMAP_TEST_SIGNAL_BEFORE_COMMIT")) ::raise(std::atoi(sig));
-  for (Output& o : outputs_) {
-    if (::rename(o.temp.c_str(), o.destination.c_str()) != 0) refuse(o.path, std::strerror(errno));
+  // All or nothing: each existing destination is kept under a hard link (a copy where links
+  // fail) until every rename has succeeded; a failed rename puts back what was replaced and
+  // removes what was new, so no part of the group appears.
+  std::vector<std::string> backups(outputs_.size());
+  auto drop_backups = [&] {
+    for (std::string& b : backups)
+      if (!b.empty()) {
+        ::unlink(b.c_str());
+        forget_temp(b);
+      }
+  };
+  for (size_t i = 0; i < outputs_.size(); ++i) {
+    const Output& o = outputs_[i];
+    struct stat st {};
+    if (::stat(o.destination.c_str(), &st) != 0) continue;  // nothing there to keep
+    const std::string b = o.temp + "-old";
+    register_temp(b);
+    std::error_code ec;
+    if (::link(o.destination.c_str(), b.c_str()) != 0 && !fs::copy_file(o.destination, b, ec)) {
+      forget_temp(b);
+      drop_backups();
+      refuse(o.path, "cannot keep the previous file while replacing it (" + ec.message() + "); nothing was replaced");
+    }
+    backups[i] = b;
+  }
+  const char* fail_at = std::getenv("SHELLMAP_TEST_FAIL_RENAME");  // for the tests: the n-th rename fails
+  for (size_t i = 0; i < outputs_.size(); ++i) {
+    Output& o = outputs_[i];
+    const bool injected = fail_at && std::atoi(fail_at) == static_cast<int>(i) + 1;
+    if (injected) errno = EIO;
+    if (injected || ::rename(o.temp.c_str(), o.destination.c_str()) != 0) {
+      const std::string why = std::strerror(errno);
+      for (size_t j = 0; j < i; ++j) {  // undo the renames done
+        if (backups[j].empty()) ::unlink(outputs_[j].destination.c_str());
+        else if (::rename(backups[j].c_str(), outputs_[j].destination.c_str()) != 0) forget_temp(backups[j]);  // kept
+        else forget_temp(backups[j]);
+        backups[j].clear();
+      }
+      drop_backups();
+      refuse(o.path, why + "; none of the " + std::to_string(outputs_.size()) + " outputs was written");
+    }
     forget_temp(o.temp);
     o.temp.clear();
   }
+  drop_backups();
 }
 
 }  // namespace shellmap

@@ -52,7 +52,9 @@ class OutputFiles {
   void set_compression(XmlCompression c) { compression_ = c; }
   void write_text(const std::string& path, const std::string& text);
   void write_mesh(const std::string& path, const shellmaps::TriMesh& mesh);
-  // Renames every written temporary into place (all outputs must have been written).
+  // Renames every written temporary into place (all outputs must have been written), as a
+  // group: when one rename fails, the ones done are undone (previous files put back, new
+  // ones removed) and InputError says none was written.
   void commit();
 
  private:

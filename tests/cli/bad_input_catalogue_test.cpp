@@ -114,6 +114,18 @@ Outcome judge(const Case& c, const fs::path& dir, std::string& why) {
   return kRefusedCleanly;
 }
 
+// A one-tet shell in ASCII with the given connectivity (VTK's reader keeps any index).
+std::string ascii_tet_vtu(const std::string& connectivity) {
+  return "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+         "<UnstructuredGrid>\n<Piece NumberOfPoints=\"4\" NumberOfCells=\"1\">\n<Points><DataArray type=\"Float64\" "
+         "NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1</DataArray></Points>\n<Cells>\n"
+         "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">" + connectivity + "</DataArray>\n"
+         "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">4</DataArray>\n"
+         "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">10</DataArray>\n</Cells>\n<CellData><DataArray "
+         "type=\"Float64\" Name=\"TextureCorners\" NumberOfComponents=\"12\" format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1"
+         "</DataArray></CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+}
+
 // An octahedron whose 6 vertices are OBJ vertices 1, 2, 4, 5, 6, 7 (0-based; 0 and 3 unused).
 std::string octahedron_with_unused_vertices() {
   return "v 5 5 5\nv 1 0 0\nv -1 0 0\nv 7 7 7\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nv 0 0 -1\n"
@@ -203,6 +215,16 @@ std::vector<Case> catalogue(const fs::path& base) {
       {"killed_while_writing_leaves_nothing", with({"ico.obj"}, [](const fs::path& d) { std::ofstream(d / "prev.vtu") << "previous"; }),
        "generate @/ico.obj -o @/prev.vtu --offset-surface @/off.vtp --method normal -q", -1, "",
        "SHELLMAP_TEST_SIGNAL_BEFORE_COMMIT=15 "},
+      {"second_rename_fails_previous_outputs_stay",  // all or nothing: the first output is put back
+       with({"ico.obj"}, [](const fs::path& d) { std::ofstream(d / "prev.vtu") << "previous"; std::ofstream(d / "prev.vtp") << "old"; }),
+       "generate @/ico.obj -o @/prev.vtu --offset-surface @/prev.vtp --method normal -q", 2,
+       "none of the 2 outputs was written", "SHELLMAP_TEST_FAIL_RENAME=2 "},
+      {"second_rename_fails_new_outputs_vanish", copy({"ico.obj"}),
+       "generate @/ico.obj -o @/new.vtu --offset-surface @/new.vtp --method normal -q", 2,
+       "none of the 2 outputs was written", "SHELLMAP_TEST_FAIL_RENAME=2 "},
+      {"grid_rename_fails_after_the_histogram", with({"shell.vtu"}, [](const fs::path& d) { std::ofstream(d / "h.csv") << "old"; }),
+       "stretch @/shell.vtu -o @/x.vtu --histogram @/h.csv", 2, "none of the 2 outputs was written",
+       "SHELLMAP_TEST_FAIL_RENAME=2 "},
       {"output_name_of_255_bytes", copy({}), "make-mesh icosphere -o @/" + std::string(251, 'n') + ".obj", 0, "642 vertices"},
       {"output_through_a_symlink_keeps_the_link",
        with({"ico.obj"}, [](const fs::path& d) { std::ofstream(d / "target.obj") << "old"; fs::create_symlink("target.obj", d / "link.obj"); }),
@@ -212,6 +234,10 @@ std::vector<Case> catalogue(const fs::path& base) {
       {"nan_point_check", text("nan.vtu", cat::one_tet_vtu(true, false)), "check @/nan.vtu", 2, "point 2 is not finite"},
       {"nan_texture_corner_check", text("nan.vtu", cat::one_tet_vtu(false, true)), "check @/nan.vtu", 2, "non-finite texture corner"},
       {"nan_texture_corner_optimize", text("nan.vtu", cat::one_tet_vtu(false, true)), "optimize @/nan.vtu -o @/o.vtu", 2, "non-finite texture corner"},
+      {"tet_point_index_past_the_points_stretch", text("far.vtu", ascii_tet_vtu("0 1 2 100000000")), "stretch @/far.vtu", 2,
+       "cell 0 has point index 100000000 out of range [0, 4)"},
+      {"tet_point_index_negative_check", text("neg.vtu", ascii_tet_vtu("0 1 2 -5")), "check @/neg.vtu", 2,
+       "cell 0 has point index -5 out of range"},
       {"one_finite_tet_is_measured", text("one.vtu", cat::one_tet_vtu(false, false)), "stretch @/one.vtu --json", 0, "\"tets\": 1"},
       {"off_declares_fewer_faces", text("short.off", cat::replace_once(ico_off, "642 1280 0", "642 1270 0")),
        "info @/short.off", 2, "data after the 1270 faces"},
