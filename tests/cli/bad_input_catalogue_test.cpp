@@ -18,6 +18,11 @@
 #include "support/catalogue_files.h"
 #include "support/run_command.h"
 #include "support/test_paths.h"
+#include "vtkDataArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLUnstructuredGridReader.h"
 
 namespace {
 
@@ -40,6 +45,8 @@ struct Case {
   std::string expect;     // exit 2: a piece of the one-line message; exit 0: a piece of stdout
   std::string env;        // "VAR=value " put before the command
   std::string written;    // exit 0: the one existing file the command may replace
+  // exit 0: a check of what the command wrote ("" when right, else what is wrong)
+  std::function<std::string(const fs::path& dir)> verify = nullptr;
 };
 
 enum Outcome { kRefusedCleanly, kAccepted, kCrashed, kHung, kPartial, kWrong, kValidRefused, kDump, kUnclear };
@@ -91,6 +98,13 @@ Outcome judge(const Case& c, const fs::path& dir, std::string& why) {
       why += " | stdout: " + r.out.substr(0, 300);
       return kWrong;
     }
+    if (c.verify) {
+      const std::string wrong = c.verify(dir);
+      if (!wrong.empty()) {
+        why += " | " + wrong;
+        return kWrong;
+      }
+    }
     return kAccepted;
   }
   if (r.exit_code == 0) return kWrong;
@@ -98,6 +112,49 @@ Outcome judge(const Case& c, const fs::path& dir, std::string& why) {
   if (r.exit_code != 2 || std::count(r.err.begin(), r.err.end(), '\n') != 1) return kDump;
   if (r.err.find(replace_at(c.expect, dir.string())) == std::string::npos) return kUnclear;
   return kRefusedCleanly;
+}
+
+// A one-tet shell in ASCII with the given connectivity (VTK's reader keeps any index).
+std::string ascii_tet_vtu(const std::string& connectivity) {
+  return "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+         "<UnstructuredGrid>\n<Piece NumberOfPoints=\"4\" NumberOfCells=\"1\">\n<Points><DataArray type=\"Float64\" "
+         "NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1</DataArray></Points>\n<Cells>\n"
+         "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">" + connectivity + "</DataArray>\n"
+         "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">4</DataArray>\n"
+         "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">10</DataArray>\n</Cells>\n<CellData><DataArray "
+         "type=\"Float64\" Name=\"TextureCorners\" NumberOfComponents=\"12\" format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1"
+         "</DataArray></CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+}
+
+// An octahedron whose 6 vertices are OBJ vertices 1, 2, 4, 5, 6, 7 (0-based; 0 and 3 unused).
+std::string octahedron_with_unused_vertices() {
+  return "v 5 5 5\nv 1 0 0\nv -1 0 0\nv 7 7 7\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nv 0 0 -1\n"
+         "f 2 5 7\nf 5 3 7\nf 3 6 7\nf 6 2 7\nf 5 2 8\nf 3 5 8\nf 6 3 8\nf 2 6 8\n";
+}
+
+// The shell of octahedron_with_unused_vertices: every point's BaseVertexId is the OBJ vertex
+// its base point sits on (0-based), recomputed from the OBJ's own coordinates.
+std::string base_vertex_ids_are_input_ids(const fs::path& dir) {
+  vtkNew<vtkXMLUnstructuredGridReader> r;
+  r->SetFileName((dir / "s.vtu").c_str());
+  r->Update();
+  vtkUnstructuredGrid* g = r->GetOutput();
+  vtkDataArray* id = g->GetPointData()->GetArray("BaseVertexId");
+  vtkDataArray* layer = g->GetPointData()->GetArray("Layer");
+  if (!id || !layer || g->GetNumberOfPoints() != 12) return "no BaseVertexId / Layer or not 12 points";
+  const double obj[8][3] = {{5, 5, 5}, {1, 0, 0}, {-1, 0, 0}, {7, 7, 7}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  std::set<int> seen;
+  for (vtkIdType p = 0; p < g->GetNumberOfPoints(); ++p) {
+    const int v = static_cast<int>(id->GetTuple1(p));
+    if (v < 0 || v > 7 || v == 0 || v == 3) return "BaseVertexId " + std::to_string(v) + " is no used OBJ vertex";
+    if (layer->GetTuple1(p) != 0) continue;
+    seen.insert(v);
+    double x[3];
+    g->GetPoint(p, x);
+    for (int c = 0; c < 3; ++c)
+      if (x[c] != obj[v][c]) return "base point " + std::to_string(p) + " is not on OBJ vertex " + std::to_string(v);
+  }
+  return seen.size() == 6 ? "" : "the base points do not cover the 6 used OBJ vertices";
 }
 
 std::vector<Case> catalogue(const fs::path& base) {
@@ -158,6 +215,16 @@ std::vector<Case> catalogue(const fs::path& base) {
       {"killed_while_writing_leaves_nothing", with({"ico.obj"}, [](const fs::path& d) { std::ofstream(d / "prev.vtu") << "previous"; }),
        "generate @/ico.obj -o @/prev.vtu --offset-surface @/off.vtp --method normal -q", -1, "",
        "SHELLMAP_TEST_SIGNAL_BEFORE_COMMIT=15 "},
+      {"second_rename_fails_previous_outputs_stay",  // all or nothing: the first output is put back
+       with({"ico.obj"}, [](const fs::path& d) { std::ofstream(d / "prev.vtu") << "previous"; std::ofstream(d / "prev.vtp") << "old"; }),
+       "generate @/ico.obj -o @/prev.vtu --offset-surface @/prev.vtp --method normal -q", 2,
+       "none of the 2 outputs was written", "SHELLMAP_TEST_FAIL_RENAME=2 "},
+      {"second_rename_fails_new_outputs_vanish", copy({"ico.obj"}),
+       "generate @/ico.obj -o @/new.vtu --offset-surface @/new.vtp --method normal -q", 2,
+       "none of the 2 outputs was written", "SHELLMAP_TEST_FAIL_RENAME=2 "},
+      {"grid_rename_fails_after_the_histogram", with({"shell.vtu"}, [](const fs::path& d) { std::ofstream(d / "h.csv") << "old"; }),
+       "stretch @/shell.vtu -o @/x.vtu --histogram @/h.csv", 2, "none of the 2 outputs was written",
+       "SHELLMAP_TEST_FAIL_RENAME=2 "},
       {"output_name_of_255_bytes", copy({}), "make-mesh icosphere -o @/" + std::string(251, 'n') + ".obj", 0, "642 vertices"},
       {"output_through_a_symlink_keeps_the_link",
        with({"ico.obj"}, [](const fs::path& d) { std::ofstream(d / "target.obj") << "old"; fs::create_symlink("target.obj", d / "link.obj"); }),
@@ -167,6 +234,10 @@ std::vector<Case> catalogue(const fs::path& base) {
       {"nan_point_check", text("nan.vtu", cat::one_tet_vtu(true, false)), "check @/nan.vtu", 2, "point 2 is not finite"},
       {"nan_texture_corner_check", text("nan.vtu", cat::one_tet_vtu(false, true)), "check @/nan.vtu", 2, "non-finite texture corner"},
       {"nan_texture_corner_optimize", text("nan.vtu", cat::one_tet_vtu(false, true)), "optimize @/nan.vtu -o @/o.vtu", 2, "non-finite texture corner"},
+      {"tet_point_index_past_the_points_stretch", text("far.vtu", ascii_tet_vtu("0 1 2 100000000")), "stretch @/far.vtu", 2,
+       "cell 0 has point index 100000000 out of range [0, 4)"},
+      {"tet_point_index_negative_check", text("neg.vtu", ascii_tet_vtu("0 1 2 -5")), "check @/neg.vtu", 2,
+       "cell 0 has point index -5 out of range"},
       {"one_finite_tet_is_measured", text("one.vtu", cat::one_tet_vtu(false, false)), "stretch @/one.vtu --json", 0, "\"tets\": 1"},
       {"off_declares_fewer_faces", text("short.off", cat::replace_once(ico_off, "642 1280 0", "642 1270 0")),
        "info @/short.off", 2, "data after the 1270 faces"},
@@ -194,6 +265,15 @@ std::vector<Case> catalogue(const fs::path& base) {
       {"optimize_intrinsic_names_the_texture_space", copy({"intrinsic.vtu"}), "optimize @/intrinsic.vtu -o @/o.vtu", 2,
        "texture space is 'intrinsic'"},
       {"mobius_strip_genus", text("mobius.obj", cat::mobius_obj()), "info @/mobius.obj", 0, "undefined (not orientable)"},
+      // Input numbering: ids in messages and in BaseVertexId are the file's, though unused vertices are dropped.
+      {"unused_vertices_then_a_non_manifold_vertex",  // v 4 (id 3) is the tip of two fans
+       text("bow.obj", "v 9 9 9\nv 8 8 8\nv 7 7 7\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv -1 0 0\nv -1 -1 0\nf 4 5 6\nf 4 7 8\n"),
+       "generate @/bow.obj -o @/s.vtu --method normal -q", 2, "vertex 3 joins more than one fan"},
+      {"a_quad_then_a_face_of_zero_area",  // triangle 2 of the cleaned mesh is face 1 of the file
+       text("flat.obj", "v 9 9 9\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 3 0 0\nf 2 3 4 5\nf 3 6 7\n"),
+       "generate @/flat.obj -o @/s.vtu --method normal -q", 2, "face 1 has zero area"},
+      {"unused_vertices_keep_input_ids_in_base_vertex_id", text("oct.obj", octahedron_with_unused_vertices()),
+       "generate @/oct.obj -o @/s.vtu --method normal -q", 0, "", "", "", base_vertex_ids_are_input_ids},
   };
   return cases;
 }
