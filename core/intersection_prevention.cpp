@@ -3,6 +3,7 @@
 
 #include "core/extrusion_directions.h"
 #include "core/height_ceiling.h"
+#include "core/pinned_corners.h"
 #include "core/vertex_normals.h"
 
 #include <algorithm>
@@ -90,6 +91,7 @@ class OffsetResolver {
     if (!X.allFinite()) return Status::Error(StatusCode::NumericalFailure, "the Poisson re-solve produced non-finite positions");
     layer_points = X;
     clamp_to_ceiling(mesh_.V, layer_points, radii_);
+    pin_layer_points(mesh_.V, options_.pinned, options_.layers, layer_points);  // spec §10
     return Status::Success();
   }
 
@@ -176,7 +178,9 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
   // Vertices no height can fix are redirected along valid directions first (see above).
   const MatrixX3d unit_normals = face_normals(mesh);
   const ExtrusionDirections directions = extrusion_directions(mesh);
-  if (!directions.infeasible.empty()) {  // reported, not looped on (spec §5)
+  bool unpinned = false;  // spec §10: pinned vertices (options.pinned) have no direction by definition
+  for (int i : directions.infeasible) unpinned = unpinned || !(i < static_cast<int>(options.pinned.size()) && options.pinned[i]);
+  if (unpinned) {  // reported, not looped on (spec §5)
     out.result.status = directions.status;
     out.result.shell = Shell{};
     out.seconds = seconds_since(t0);
@@ -266,7 +270,8 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
       } else if (hi[i] <= 1) {  // still descending: halve below the lowest invalid level,
         // then quarter below 1/16 (sliver faces need ~1e-4; 11 solves reach 1/65536)
         next = std::min(phi[i], (hi[i] > 1.0 / 16 ? 0.5 : 0.25) * hi[i]);
-        if (next < prevention.min_fraction) {
+        const bool pinned = i < static_cast<int>(base_options.pinned.size()) && base_options.pinned[i];
+        if (next < prevention.min_fraction && !pinned) {  // a pinned vertex is at 0 anyway (spec §10)
           stuck = true;
           stuck_vertex = i;
         }

@@ -10,6 +10,8 @@
 #include "core/intersection_prevention.h"
 #include "core/mesh_checks.h"
 #include "core/normal_offset.h"
+#include "core/pinned_corners.h"
+#include "core/pinned_shell.h"
 #include "core/poisson_offset.h"
 #include "core/prism_split.h"
 #include "core/tet_stretch.h"
@@ -105,6 +107,11 @@ Status resolve_heights(const TriMesh& mesh, const ShellOptions& o, Eigen::Vector
 }  // namespace
 
 ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, const Progress& progress) {
+  if (options.pinned.empty() && (options.method == OffsetMethod::Barrier || options.prevent_intersections)) {
+    ShellOptions o = options;  // spec §10: pinned vertices first (core/pinned_shell.h)
+    ShellResult r;
+    return generate_pinned_shell(mesh, o, progress, r) ? r : generate_shell(mesh, o, progress);
+  }
   if (options.method == OffsetMethod::Barrier && options.barrier_poisson_guard) {
     // Never worse than the paper's method: the valid Poisson shell too, the lower L2n kept.
     ShellOptions b = options;
@@ -222,6 +229,7 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
     }
   }
   if (!res.status.ok()) return res;
+  pin_layer_points(mesh.V, options.pinned, k, layer_points);  // spec §10
   if (!(options.max_height_ratio >= 1)) {
     res.status = Status::Error(StatusCode::InvalidArgument, "the maximum height ratio must be >= 1 (got " +
                                                                 std::to_string(options.max_height_ratio) + ")");
@@ -249,7 +257,11 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
   s.X.bottomRows(static_cast<Eigen::Index>(k) * n) = layer_points;
   s.T = split_prisms(mesh.F, n, k, &s.prism_id, &s.layer);
   TextureCorners tc;
-  res.status = texture_corners(mesh, h, height, k, options.texture, s.T, s.prism_id, tc);
+  Eigen::VectorXd texture_h = h;  // spec §10: pinned texture corners collapse too
+  for (size_t i = 0; i < options.pinned.size() && i < static_cast<size_t>(n); ++i)
+    if (options.pinned[i]) texture_h[static_cast<Eigen::Index>(i)] = 0;
+  res.status = texture_corners(mesh, texture_h, height, k, options.texture, s.T, s.prism_id, tc);
+  if (options.texture != TextureSpaceKind::Intrinsic) collapse_pinned_texture(options.pinned, n, s.T, tc.corners);
   if (!res.status.ok()) {
     res.shell = Shell{};
     return res;

@@ -2,6 +2,7 @@
 // Shell generation (spec §2-§5): the offset surface S' of a base mesh by one of the
 // methods, k stacked layers, and the tet shell with texture corners.
 #include <string>
+#include <vector>
 
 #include "core/barrier_offset.h"
 #include "core/progress.h"
@@ -57,6 +58,10 @@ struct ShellOptions {
   // §5 prevention, under the same ceiling) is generated too, and returned instead when its L2n
   // (spec §6, each shell against its own texture corners) is lower. Costs the prevention loop.
   bool barrier_poisson_guard = true;
+  // Spec §10, per base vertex: pinned (height 0 in shell and texture space). Filled by
+  // generate_shell itself (core/pinned_shell.h) for the methods that prevent intersections;
+  // empty: not looked for yet.
+  std::vector<char> pinned;
 };
 
 struct ShellTimings {  // seconds
@@ -89,6 +94,11 @@ struct ShellResult {
   // Poisson shell was returned (its prevention fields then describe it).
   double guard_barrier_l2n = 0, guard_poisson_l2n = 0;
   bool guard_kept_poisson = false;
+  // Spec §10: vertices pinned (ids of the input mesh, which the refined base keeps), input
+  // faces split around them, and the refined base mesh the shell is built on (empty when none).
+  std::vector<int> pinned_vertices;
+  int refined_faces = 0;
+  TriMesh refined_base;
 };
 
 // Builds the shell of `mesh` (which must pass validate_for_shell). On failure the

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "core/exact_predicates.h"
+#include "core/pinned_corners.h"
 #include "core/triangle_box_pairs.h"
 
 namespace shellmaps {
@@ -40,7 +41,10 @@ MatrixX3i offset_triangles(const Shell& s, const MatrixX3i& base) {
   MatrixX3i tri(static_cast<Eigen::Index>(s.layers) * F, 3);
   for (int l = 1; l <= s.layers; ++l)
     for (int f = 0; f < F; ++f)
-      for (int c = 0; c < 3; ++c) tri((l - 1) * F + f, c) = base(f, c) + l * n;
+      for (int c = 0; c < 3; ++c) {
+        const int g = base(f, c) + l * n;  // a pinned point (spec §10) is the base point: same id
+        tri((l - 1) * F + f, c) = s.X.row(g) == s.X.row(base(f, c)) ? base(f, c) : g;
+      }
   return tri;
 }
 
@@ -115,8 +119,11 @@ void detect_faces_and_tets(const Shell& s, const MatrixX3i& off, int threads, Sh
   for (int i = 0; i < off.rows(); ++i)
     if (degenerate[i]) r.degenerate_faces.push_back(i + F);  // row (l-1)F+f -> l F + f
   std::vector<char> inverted(static_cast<size_t>(s.T.rows()), 0);
+  const std::vector<char> pinned = pinned_tet_mask(s);  // spec §10: left out, counted apart
+  for (int t = 0; t < s.T.rows(); ++t)
+    if (pinned[t]) r.pinned_tets.push_back(t);
   parallel_for(static_cast<int>(s.T.rows()), threads, [&](int t, int) {
-    inverted[t] = orient3d(s.X.row(s.T(t, 0)).transpose(), s.X.row(s.T(t, 1)).transpose(),
+    inverted[t] = !pinned[t] && orient3d(s.X.row(s.T(t, 0)).transpose(), s.X.row(s.T(t, 1)).transpose(),
                            s.X.row(s.T(t, 2)).transpose(), s.X.row(s.T(t, 3)).transpose()) <= 0;
   });
   for (int t = 0; t < s.T.rows(); ++t)

@@ -32,6 +32,7 @@ struct ShellIntersections {
   std::vector<FacePair> base_pairs;       // an offset face (layer_a >= 1) against the base (layer_b = 0)
   std::vector<int> degenerate_faces;      // zero-area offset faces, as l * F + f (l >= 1)
   std::vector<int> inverted_tets;         // tets with orient3d <= 0, ascending
+  std::vector<int> pinned_tets;           // tets of pinned prism corners (spec §10), not tested, ascending
   // Per layer 0..k: the faces involved in any finding above, ascending. For an inverted
   // tet of prism (f, l), face f of layer l + 1 (the layer that moved) is listed.
   std::vector<std::vector<int>> offending_faces;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/parallel_for.h"
+#include "core/pinned_corners.h"
 #include "core/shell.h"
 
 namespace shellmaps {
@@ -326,8 +327,17 @@ TetStretch compute_tet_stretch(const MatrixX3d& X, const MatrixX4i& T, const Mat
 }
 
 TetStretch compute_tet_stretch(const Shell& shell, const Progress& progress, int threads) {
-  return compute_tet_stretch(shell.X, shell.T, shell.texture_corners, shell.texture_orientation,
-                             progress, threads);
+  TetStretch s = compute_tet_stretch(shell.X, shell.T, shell.texture_corners, shell.texture_orientation,
+                                     progress, threads);
+  std::vector<char> pinned = pinned_tet_mask(shell, true);  // spec §10: collapsed in both spaces
+  if (std::find(pinned.begin(), pinned.end(), 1) == pinned.end()) return s;
+  for (Eigen::Index t = 0; t < shell.T.rows(); ++t)
+    if (pinned[static_cast<size_t>(t)]) {
+      s.l2[t] = s.linf[t] = s.min_singular[t] = s.shell_volume[t] = s.texture_volume[t] = 0.0;
+      s.det_j[t] = std::numeric_limits<double>::quiet_NaN();
+    }
+  s.pinned = std::move(pinned);
+  return s;
 }
 
 StretchSums combine_stretch_sums(const StretchSums& a, const StretchSums& b) {
@@ -348,6 +358,7 @@ StretchSums stretch_sums(const TetStretch& s, int threads) {
   parallel_for_blocks(t, kBlock, threads, [&](long long b, long long begin, long long end) {
     StretchSums p;
     for (long long i = begin; i < end; ++i) {
+      if (!s.pinned.empty() && s.pinned[static_cast<size_t>(i)]) continue;  // spec §10
       const double l2 = s.l2[i], v = s.shell_volume[i];
       p.l2sq_v += l2 * l2 * v;
       p.v += v;

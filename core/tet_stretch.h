@@ -2,6 +2,8 @@
 // Tetrahedron stretch (spec §6; Zhou et al. 2006): the affine map of each tet from its
 // texture corners to its shell corners, J = Q P^-1, its singular values and the
 // global raw and normalized L2 and Linf stretch.
+#include <vector>
+
 #include "core/eigen_types.h"
 #include "core/progress.h"
 
@@ -14,6 +16,8 @@ struct TetStretch {      // per tet
   Eigen::VectorXd det_j;         // det J, times the tet's texture orientation
   Eigen::VectorXd shell_volume;    // V(T) >= 0 (absolute)
   Eigen::VectorXd texture_volume;  // V'(T) >= 0 (absolute)
+  std::vector<char> pinned;  // per tet (Shell overload; empty when none): a pinned tet (spec §10),
+                             // zero in both spaces, its values 0 (det J NaN), left out of the sums
   bool aborted = false;  // progress.aborted() returned true; the arrays are incomplete
 };
 

@@ -19,6 +19,8 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
@@ -219,13 +221,28 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
     shellmaps::set_field_value(fd, "PreventionIterations", result.prevention_iterations);
     shellmaps::set_field_value(fd, "RedirectedVertices", result.redirected_vertices);
   }
+  // Spec §10: the pinned vertices (input ids), the faces refined around them, and per point Pinned.
+  const shellmaps::TriMesh& base = result.refined_faces > 0 ? result.refined_base : mesh;
+  shellmaps::set_field_count(fd, "PinnedVertexCount", static_cast<long long>(result.pinned_vertices.size()));
+  shellmaps::set_field_count(fd, "RefinedFaces", result.refined_faces);
+  vtkNew<vtkIdTypeArray> pinned_ids;
+  pinned_ids->SetName("PinnedVertices");
+  for (int v : result.pinned_vertices) pinned_ids->InsertNextValue(v);
+  fd->AddArray(pinned_ids);
+  vtkNew<vtkUnsignedCharArray> pinned;
+  pinned->SetName("Pinned");
+  pinned->SetNumberOfTuples(grid->GetNumberOfPoints());
+  pinned->FillValue(0);
+  for (int v : result.pinned_vertices)
+    for (int l = 0; l <= result.shell.layers; ++l) pinned->SetValue(result.shell.point_id(l, v), 1);
+  grid->GetPointData()->AddArray(pinned);
   grid_out->ShallowCopy(grid);
 
-  const int n = mesh.num_vertices(), k = result.shell.layers;
+  const int n = base.num_vertices(), k = result.shell.layers;
   shellmaps::TriMesh top;
   top.V = result.shell.X.middleRows(static_cast<Eigen::Index>(k) * n, n);
-  top.F = mesh.F;
-  top.UV = mesh.UV;
+  top.F = base.F;
+  top.UV = base.UV;
   surface_out->ShallowCopy(shellmaps::trimesh_to_polydata(top));
   this->UpdateProgress(1.0);
   return 1;

@@ -104,6 +104,7 @@ int vtkShellValidity::RequestData(vtkInformation*, vtkInformationVector** inputV
   shellmaps::set_field_count(fd, "OffsetBaseIntersections", static_cast<vtkIdType>(r.offset_base_intersections()));
   shellmaps::set_field_count(fd, "InvertedTets", static_cast<vtkIdType>(r.num_inverted_tets()));
   shellmaps::set_field_count(fd, "DegenerateFaces", static_cast<vtkIdType>(r.degenerate_faces.size()));
+  shellmaps::set_field_count(fd, "PinnedTets", static_cast<vtkIdType>(r.pinned_tets.size()));  // spec §10
   shellmaps::set_field_flag(fd, "Valid", r.valid());
   shellmaps::set_field_value(fd, "DetectionSeconds", r.seconds);
   output->SetFieldData(fd);

@@ -67,7 +67,8 @@ int run_check(const Args& args) {
     throw InputError(path + ": not a tet shell of the shellmaps contract (needs TextureCorners and tets only)");
 
   const long long self = field_count(out, "OffsetSelfIntersections"), base = field_count(out, "OffsetBaseIntersections"),
-                  inverted = field_count(out, "InvertedTets"), degenerate = field_count(out, "DegenerateFaces");
+                  inverted = field_count(out, "InvertedTets"), degenerate = field_count(out, "DegenerateFaces"),
+                  pinned = field_count(out, "PinnedTets");
   const bool valid = field_count(out, "Valid") == 1;
   vtkDataArray* secs = out->GetFieldData()->GetArray("DetectionSeconds");
   const double seconds = secs ? secs->GetTuple1(0) : 0.0;
@@ -82,16 +83,18 @@ int run_check(const Args& args) {
     j["offset_base_intersections"] = base;
     j["inverted_tets"] = inverted;
     j["degenerate_faces"] = degenerate;
+    j["pinned_tets"] = pinned;  // spec §10: zero in shell and texture space, not counted as inverted
     j["valid"] = valid;
     j["seconds"] = seconds;
     print_json(j);
   } else {
-    char line[200];
+    char line[320];
     std::cout << path << "\n";
     std::snprintf(line, sizeof line,
                   "  offset self-intersections  %lld\n  offset-base intersections  %lld\n"
-                  "  inverted tets              %lld\n  degenerate offset faces    %lld\n",
-                  self, base, inverted, degenerate);
+                  "  inverted tets              %lld\n  degenerate offset faces    %lld\n"
+                  "  pinned tets (left out)     %lld\n",
+                  self, base, inverted, degenerate, pinned);
     std::cout << line << "  valid                      " << (valid ? "yes" : "no") << "\n";
   }
   return 0;

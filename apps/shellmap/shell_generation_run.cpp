@@ -135,6 +135,12 @@ nlohmann::json shell_summary(vtkShellGenerator* generator) {
   j["max_offset_over_h"] = field(fd, "MaxOffsetOverH");
   j["mean_offset_over_h"] = field(fd, "MeanOffsetOverH");
   j["inverted_tets"] = inverted;
+  if (fd && fd->GetArray("PinnedVertexCount")) {  // spec §10 (input numbering)
+    j["pinned_vertices"] = nlohmann::json::array();
+    if (vtkDataArray* ids = fd->GetArray("PinnedVertices"))
+      for (vtkIdType q = 0; q < ids->GetNumberOfTuples(); ++q) j["pinned_vertices"].push_back(static_cast<long long>(ids->GetTuple1(q)));
+    j["refined_faces"] = static_cast<long long>(field(fd, "RefinedFaces"));
+  }
   if (fd && fd->GetArray("ReorientedFaces")) j["reoriented_faces"] = static_cast<long long>(field(fd, "ReorientedFaces"));
   if (fd && fd->GetArray("BarrierIterations")) {  // issue 9
     j["iterations"] = static_cast<long long>(field(fd, "BarrierIterations"));

@@ -96,9 +96,10 @@ TEST(ShellIntersections, OffsetVertexPushedBelowTheBaseIsFound) {
   EXPECT_EQ(r.offending_faces[1].empty(), false);
 }
 
-TEST(ShellIntersections, ZeroVolumeTetIsInverted) {
-  // A flat patch whose offset vertex (0, 0) is lowered onto the base plane exactly: the
-  // tets with that corner over the corner's own base vertex's faces have zero volume.
+TEST(ShellIntersections, VertexAtItsBasePointIsPinned) {
+  // A flat patch whose offset vertex (0, 0) is lowered exactly onto its base point: a pinned
+  // vertex (spec §10). The tets with the zero edge have volume 0 and are counted apart, every
+  // other tet stays positive, and the offset faces touching the base there are no intersection.
   const TriMesh m = make_planar_patch(3, 3);
   MatrixX3d top = m.V;
   top.col(2).array() += 0.5;
@@ -106,19 +107,15 @@ TEST(ShellIntersections, ZeroVolumeTetIsInverted) {
   const Shell s = hand_shell(m, {top});
   const ShellIntersections r = detect_shell_intersections(s);
   ASSERT_TRUE(r.status.ok());
-  ASSERT_FALSE(r.inverted_tets.empty());
-  for (int t : r.inverted_tets) {
-    const int sign = orient3d(s.X.row(s.T(t, 0)), s.X.row(s.T(t, 1)), s.X.row(s.T(t, 2)), s.X.row(s.T(t, 3)));
-    EXPECT_LE(sign, 0);
-  }
-  // Some tet is exactly flat (volume 0), not merely negative.
-  bool some_zero = false;
-  for (int t : r.inverted_tets)
-    some_zero = some_zero || orient3d(s.X.row(s.T(t, 0)), s.X.row(s.T(t, 1)), s.X.row(s.T(t, 2)),
-                                      s.X.row(s.T(t, 3))) == 0;
-  EXPECT_TRUE(some_zero);
-  // The offset vertex now sits on base vertex 0: the offset face touches the base.
-  EXPECT_GT(r.offset_base_intersections(), 0);
+  EXPECT_TRUE(r.valid());
+  ASSERT_FALSE(r.pinned_tets.empty());
+  for (int t : r.pinned_tets)
+    EXPECT_EQ(orient3d(s.X.row(s.T(t, 0)), s.X.row(s.T(t, 1)), s.X.row(s.T(t, 2)), s.X.row(s.T(t, 3))), 0);
+  // Lowered onto the plane beside its base point instead, the same tets are flat and inverted.
+  top(0, 0) = 0.25;
+  const ShellIntersections moved = detect_shell_intersections(hand_shell(m, {top}));
+  EXPECT_TRUE(moved.pinned_tets.empty());
+  EXPECT_FALSE(moved.valid());
 }
 
 TEST(ShellIntersections, FoldedOffsetOverlapsItsNeighbours) {

@@ -1,0 +1,28 @@
+#pragma once
+// Refinement around pinned vertices (spec §10): every edge with a pinned end is split at its
+// midpoint, so that no face keeps more than one pinned corner and the old 1-ring is one edge
+// away from the pinned vertex (its thickness is then not tied to the pinch).
+#include <vector>
+
+#include "core/eigen_types.h"
+#include "core/tri_mesh.h"
+
+namespace shellmaps {
+
+struct PinnedRefinement {
+  TriMesh mesh;                   // input vertices keep their ids; edge midpoints are appended
+  int refined_faces = 0;          // input faces that were split (those with a pinned corner)
+  Eigen::VectorXi face_parent;    // per refined face: the input face it lies in
+  RowMatrix<int, 2> midpoint_edge;  // per appended vertex (id n + r): the input edge (a, b) it halves
+};
+
+// Splits the faces of `mesh` around `pinned` (vertex ids): a face with one pinned corner p
+// becomes the corner triangle at p plus the remaining quad cut along its shorter diagonal; a
+// face with two or three becomes four (red split). Per-corner UVs are interpolated per face,
+// so seams are kept. Faces without a pinned corner are copied unchanged (same winding).
+PinnedRefinement refine_around_pinned(const TriMesh& mesh, const std::vector<int>& pinned);
+
+// A per-vertex field of the input carried to the refined mesh (midpoints: mean of their edge).
+Eigen::VectorXd refine_vertex_field(const PinnedRefinement& r, const Eigen::VectorXd& field);
+
+}  // namespace shellmaps

@@ -1,0 +1,19 @@
+#pragma once
+// Shells of meshes with pinned vertices (spec §10): where a base vertex has no valid
+// extrusion direction, the faces around it are refined (core/pinned_refinement.h) and the
+// shell is built on the refined mesh with that vertex at height 0 (core/pinned_corners.h).
+#include "core/progress.h"
+#include "core/shell_generation.h"
+#include "core/tri_mesh.h"
+
+namespace shellmaps {
+
+// Looks for vertices without a valid extrusion direction (core/extrusion_directions.h) and
+// records the answer in options.pinned (n flags; all 0 when there is none). When there are
+// some, builds the shell on the refined mesh into `out` (fields pinned_vertices, refined_faces
+// and refined_base say so) and returns true; method Barrier then returns the valid Poisson
+// shell (its descent has no pinned corners). Fails (out.status) when the refined mesh still
+// has a vertex without a direction besides the pinned ones (two faces exactly opposite).
+bool generate_pinned_shell(const TriMesh& mesh, ShellOptions& options, const Progress& progress, ShellResult& out);
+
+}  // namespace shellmaps

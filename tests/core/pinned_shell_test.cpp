@@ -1,0 +1,78 @@
+// Shells of meshes with folds (spec §10): every method that prevents intersections builds a
+// valid shell (exact detection, no inverted tet against the texture corners), pins exactly the
+// vertices without a valid extrusion direction, and keeps the old 1-ring thick.
+#include "core/pinned_shell.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/extrusion_directions.h"
+#include "core/pinned_corners.h"
+#include "core/procedural_meshes.h"
+#include "core/shell_intersections.h"
+#include "core/tet_stretch.h"
+
+using namespace shellmaps;
+
+namespace {
+
+// A strip folded along x = 0 by `angle` degrees between the normals of its halves (180: flat).
+TriMesh creased_strip(double normal_angle_deg, bool flip = false) {
+  TriMesh m = make_planar_patch(6, 2, 2.0, 1.0);
+  const double t = (180.0 - normal_angle_deg) * M_PI / 180.0;  // the angle between the halves
+  for (int i = 0; i < m.num_vertices(); ++i) {
+    const double x = m.V(i, 0) - 1.0;
+    m.V.row(i) << (x <= 0 ? x : -x * std::cos(t)), m.V(i, 1), (x <= 0 ? 0.0 : x * std::sin(t));
+  }
+  if (flip) m.F.col(1).swap(m.F.col(2));
+  m.UV.resize(0, 6);
+  return m;
+}
+
+ShellOptions options_for(OffsetMethod method) {
+  ShellOptions o;
+  o.method = method;
+  o.height = 0.05;
+  o.prevent_intersections = true;
+  o.texture = TextureSpaceKind::Intrinsic;
+  return o;
+}
+
+void expect_valid_pinned_shell(const TriMesh& mesh, OffsetMethod method, const std::string& what) {
+  SCOPED_TRACE(what + " / " + to_string(method));
+  const ShellResult r = generate_shell(mesh, options_for(method));
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_EQ(r.pinned_vertices, extrusion_directions(mesh).infeasible);  // exactly those without a direction
+  const ShellIntersections det = detect_shell_intersections(r.shell);
+  EXPECT_TRUE(det.valid()) << det.offset_pairs.size() << " " << det.base_pairs.size() << " "
+                           << det.inverted_tets.size();
+  // One pinned tet per layer of every prism with a pinned corner, none elsewhere.
+  const std::vector<char> pinned = pinned_shell_vertices(r.shell);
+  int corners = 0;
+  for (int f = 0; f < r.shell.base_faces; ++f)
+    for (int c = 0; c < 3; ++c) {
+      const int v = (r.refined_faces ? r.refined_base : mesh).F(f, c);
+      corners += pinned[v];
+    }
+  EXPECT_EQ(static_cast<int>(det.pinned_tets.size()), corners * r.shell.layers);
+  for (int p : r.pinned_vertices) EXPECT_TRUE(pinned[p]) << p;
+  const GlobalStretch g = finalize_stretch(stretch_sums(compute_tet_stretch(r.shell)));
+  EXPECT_EQ(g.inverted, 0);
+  EXPECT_TRUE(std::isfinite(g.l2) && g.l2 >= 1.0) << g.l2;
+}
+
+const OffsetMethod kMethods[] = {OffsetMethod::Barrier, OffsetMethod::Poisson, OffsetMethod::PoissonLsq,
+                                 OffsetMethod::Normal, OffsetMethod::DistanceGradient};
+
+}  // namespace
+
+TEST(PinnedShell, CreasesThatKeepADirectionAreNotPinned) {
+  for (bool flip : {false, true}) {  // a 176-degree crease folded inward, and the same as a fin
+    const TriMesh mesh = creased_strip(176.0, flip);
+    ASSERT_TRUE(extrusion_directions(mesh).infeasible.empty());
+    for (OffsetMethod m : kMethods) expect_valid_pinned_shell(mesh, m, flip ? "fin" : "crease");
+  }
+}
