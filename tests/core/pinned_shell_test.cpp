@@ -19,6 +19,20 @@ using namespace shellmaps;
 
 namespace {
 
+// A fan around apex 0 at the origin whose rim (unit radius, angles in degrees, heights z) folds
+// back at 150 degrees over the faces before it, stacked above them (embedded: no two faces
+// cross); with the rim point at 225 degrees instead the fold is flattened (a star fan).
+TriMesh folded_fan(double back_angle) {
+  const double a[6] = {0, 100, 200, back_angle, 250, 330}, z[6] = {0, 0, 0, 0.03, 0.05, -0.3};
+  TriMesh m;
+  m.V.resize(7, 3);
+  m.V.row(0) << 0, 0, 0;
+  for (int j = 0; j < 6; ++j) m.V.row(j + 1) << std::cos(a[j] * M_PI / 180), std::sin(a[j] * M_PI / 180), z[j];
+  m.F.resize(6, 3);
+  for (int j = 0; j < 6; ++j) m.F.row(j) << 0, 1 + j, 1 + (j + 1) % 6;
+  return m;
+}
+
 // A strip folded along x = 0 by `angle` degrees between the normals of its halves (180: flat).
 TriMesh creased_strip(double normal_angle_deg, bool flip = false) {
   TriMesh m = make_planar_patch(6, 2, 2.0, 1.0);
@@ -68,6 +82,42 @@ const OffsetMethod kMethods[] = {OffsetMethod::Barrier, OffsetMethod::Poisson, O
                                  OffsetMethod::Normal, OffsetMethod::DistanceGradient};
 
 }  // namespace
+
+TEST(PinnedShell, EveryMethodPinsAFoldedFan) {
+  const TriMesh mesh = folded_fan(150);
+  ASSERT_EQ(extrusion_directions(mesh).infeasible, std::vector<int>{0});
+  for (OffsetMethod m : kMethods) expect_valid_pinned_shell(mesh, m, "folded fan");
+  // The flattened fan has a direction everywhere and is not refined.
+  const TriMesh flat = folded_fan(225);
+  ASSERT_TRUE(extrusion_directions(flat).infeasible.empty());
+  const ShellResult r = generate_shell(flat, options_for(OffsetMethod::Poisson));
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_EQ(r.refined_faces, 0);
+  EXPECT_EQ(r.shell.base_vertices, flat.num_vertices());
+}
+
+TEST(PinnedShell, LayersAndUVTextureCollapseAtThePin) {
+  ShellOptions o = options_for(OffsetMethod::Poisson);
+  o.layers = 2;
+  o.texture = TextureSpaceKind::LSCM;  // a UV texture space: w = 0 at the pinned corners
+  const TriMesh mesh = folded_fan(150);
+  const ShellResult r = generate_shell(mesh, o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  ASSERT_EQ(r.pinned_vertices, std::vector<int>{0});
+  EXPECT_EQ(r.refined_faces, 6);
+  EXPECT_EQ(r.refined_base.num_faces(), 6 * 3);  // one pinned corner each: the corner triangle and a quad
+  const int n = r.shell.base_vertices;
+  for (int t = 0; t < r.shell.num_tets(); ++t)
+    for (int q = 0; q < 4; ++q)
+      if (r.shell.T(t, q) % n == 0) EXPECT_EQ(r.shell.texture_corners(t, 3 * q + 2), 0.0);
+  for (int l = 1; l <= 2; ++l) EXPECT_EQ(r.shell.X.row(l * n), r.shell.X.row(0));
+  const ShellIntersections det = detect_shell_intersections(r.shell);
+  EXPECT_TRUE(det.valid());
+  EXPECT_EQ(det.pinned_tets.size(), 6u * 2);
+  const GlobalStretch g = finalize_stretch(stretch_sums(compute_tet_stretch(r.shell)));
+  EXPECT_EQ(g.inverted, 0);
+  EXPECT_TRUE(std::isfinite(g.l2)) << g.l2;
+}
 
 TEST(PinnedShell, CreasesThatKeepADirectionAreNotPinned) {
   for (bool flip : {false, true}) {  // a 176-degree crease folded inward, and the same as a fin
