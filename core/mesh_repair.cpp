@@ -20,6 +20,7 @@
 #include "core/mesh_checks.h"
 #include "core/mesh_cleanup.h"
 #include "core/mesh_orientation.h"
+#include "core/self_intersection_repair.h"
 
 namespace shellmaps {
 namespace {
@@ -232,6 +233,17 @@ MeshRepairReport repair_mesh(TriMesh& mesh, const MeshRepairOptions& options) {
       return r;
     }
   }
+  // 7b. Self-intersections (a surface crossing itself has no valid shell).
+  if (options.remove_self_intersections) {
+    const bool had_uv = m.has_uv();
+    const SelfIntersectionRepair crossing = remove_self_intersections(m);
+    if (!crossing.status.ok()) {
+      r.status = cannot(crossing.status.message);
+      return r;
+    }
+    r.self_intersecting_faces = crossing.intersecting_faces;
+    r.dropped_uv = r.dropped_uv || (crossing.changed && had_uv);
+  }
   // 8. Unreferenced vertices.
   const int referenced_before = m.num_vertices();
   remove_unreferenced_vertices(m);
@@ -257,6 +269,7 @@ std::string describe(const MeshRepairReport& r) {
   add(r.non_manifold_vertices, "non-manifold vertices split");
   add(r.reoriented_faces, "faces reoriented");
   add(r.zero_area_faces, "zero-area faces removed");
+  add(r.self_intersecting_faces, "self-intersecting faces remeshed");
   add(r.unreferenced_vertices, "unreferenced vertices dropped");
   if (r.dropped_uv) s += ", texture coordinates dropped";
   return s.empty() ? "nothing to repair" : s;

@@ -11,6 +11,9 @@ namespace shellmaps {
 
 struct MeshRepairOptions {
   double merge_tolerance = 1e-9;  // vertices closer than this times the bounding-box diagonal are one
+  // Remesh faces that cross others (core/self_intersection_repair.h). Off by default: the parts
+  // split apart at non-manifold simplices touch, which CGAL counts as crossing.
+  bool remove_self_intersections = false;
 };
 
 struct MeshRepairReport {
@@ -23,11 +26,12 @@ struct MeshRepairReport {
   int split_vertices = 0;         // vertex copies added by those splits
   int reoriented_faces = 0;       // faces turned to agree with their component / outward
   int zero_area_faces = 0;        // faces of zero area, removed by edge collapse or flip (CGAL PMP)
+  int self_intersecting_faces = 0;  // faces crossing others, remeshed away (core/self_intersection_repair.h)
   int unreferenced_vertices = 0;  // vertices used by no face, dropped
   bool dropped_uv = false;        // per-corner UVs dropped (zero-area removal rebuilds faces)
   int changes() const {
     return merged_vertices + collapsed_faces + duplicate_faces + split_vertices + reoriented_faces + zero_area_faces +
-           unreferenced_vertices;
+           self_intersecting_faces + unreferenced_vertices;
   }
 };
 

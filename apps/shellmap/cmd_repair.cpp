@@ -1,4 +1,4 @@
-// shellmap repair MESH -o OUT [--merge-tolerance T] [--json] [--quiet]: core/mesh_repair.h on a
+// shellmap repair MESH -o OUT [--merge-tolerance T] [--self-intersections] [--json] [--quiet]: core/mesh_repair.h on a
 // mesh file (coincident vertices, collapsed, duplicate and zero-area faces, non-manifold edges
 // and vertices, orientation, unreferenced vertices), each count reported; what cannot be
 // repaired is named (exit 2, nothing written).
@@ -24,6 +24,7 @@ int run_repair(const Args& args) {
   opts.add_options()("output,o", po::value<std::string>(), "repaired mesh (.obj .off .vtp .ply)")(
       "merge-tolerance", po::value<double>()->default_value(shellmaps::MeshRepairOptions{}.merge_tolerance, "1e-09"),
       "merge vertices closer than this fraction of the bounding-box diagonal (0: none)")(
+      "self-intersections", "also remesh faces that cross others (CGAL PMP remove_self_intersections)")(
       "json", "print the counts as JSON on stdout")("quiet,q", "no messages");
   po::options_description hidden;
   hidden.add_options()("mesh", po::value<std::string>(), "input mesh");
@@ -41,6 +42,7 @@ int run_repair(const Args& args) {
   if (!vm.count("output")) throw UsageError("no output file given (-o OUT)");
   shellmaps::MeshRepairOptions options;
   options.merge_tolerance = vm["merge-tolerance"].as<double>();
+  options.remove_self_intersections = vm.count("self-intersections") > 0;
   if (!(options.merge_tolerance >= 0 && options.merge_tolerance < 1))
     throw UsageError("--merge-tolerance must be in [0, 1)");
   const std::string path = vm["mesh"].as<std::string>(), out = vm["output"].as<std::string>();

@@ -16,6 +16,7 @@ inline nlohmann::json repair_json(const shellmaps::MeshRepairReport& r) {
           {"split_vertices", r.split_vertices},
           {"reoriented_faces", r.reoriented_faces},
           {"zero_area_faces", r.zero_area_faces},
+          {"self_intersecting_faces", r.self_intersecting_faces},
           {"unreferenced_vertices", r.unreferenced_vertices},
           {"dropped_uv", r.dropped_uv}};
 }

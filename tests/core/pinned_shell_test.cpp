@@ -126,3 +126,19 @@ TEST(PinnedShell, CreasesThatKeepADirectionAreNotPinned) {
     for (OffsetMethod m : kMethods) expect_valid_pinned_shell(mesh, m, flip ? "fin" : "crease");
   }
 }
+
+TEST(PinnedShell, ABaseThatCrossesItselfAtTheFoldIsNamed) {
+  // Apex 0 with rim (0.3, +-0.3, +-1): no direction at 0, and faces 1 and 3 cross each other
+  // along the segment from the apex to (0.3, 0, 0), so no shell is valid at any height.
+  TriMesh m;
+  m.V.resize(5, 3);
+  m.V << 0, 0, 0, 0.3, 0.3, 1, 0.3, -0.3, 1, 0.3, 0.3, -1, 0.3, -0.3, -1;
+  m.F.resize(4, 3);
+  m.F << 0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 1;
+  const ShellResult r = generate_shell(m, options_for(OffsetMethod::Normal));
+  ASSERT_FALSE(r.status.ok());
+  EXPECT_EQ(r.status.vertex, 0);
+  EXPECT_NE(r.status.message.find("no valid shell exists at base vertex 0"), std::string::npos) << r.status.message;
+  EXPECT_NE(r.status.message.find("the base surface crosses itself there (faces 1 and 3)"), std::string::npos)
+      << r.status.message;
+}
