@@ -17,6 +17,7 @@
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Surface_mesh.h>
 
+#include "core/cgal_surface_mesh.h"
 #include "core/mesh_checks.h"
 #include "core/mesh_cleanup.h"
 #include "core/mesh_orientation.h"
@@ -114,35 +115,11 @@ void split_non_manifold(TriMesh& m, MeshRepairReport& r) {
 
 // Removes zero-area faces by CGAL's edge collapses and flips; false when some remain.
 bool remove_zero_area_faces(TriMesh& m) {
-  using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
-  std::vector<Kernel::Point_3> points;
-  for (int i = 0; i < m.num_vertices(); ++i) points.emplace_back(m.V(i, 0), m.V(i, 1), m.V(i, 2));
-  std::vector<std::array<std::size_t, 3>> polygons(m.num_faces());
-  for (int f = 0; f < m.num_faces(); ++f)
-    polygons[f] = {static_cast<std::size_t>(m.F(f, 0)), static_cast<std::size_t>(m.F(f, 1)),
-                   static_cast<std::size_t>(m.F(f, 2))};
-  if (!PMP::is_polygon_soup_a_polygon_mesh(polygons)) return false;
-  Mesh sm;
-  PMP::polygon_soup_to_polygon_mesh(points, polygons, sm);
+  CgalSurfaceMesh sm;
+  if (!to_surface_mesh(m, sm)) return false;
   const bool ok = PMP::remove_degenerate_faces(sm);
-  sm.collect_garbage();
   TriMesh out;
-  out.V.resize(static_cast<Eigen::Index>(sm.number_of_vertices()), 3);
-  for (auto v : sm.vertices()) {
-    const auto& p = sm.point(v);
-    out.V.row(static_cast<Eigen::Index>(v.idx())) << p.x(), p.y(), p.z();
-  }
-  out.F.resize(static_cast<Eigen::Index>(sm.number_of_faces()), 3);
-  int f = 0;
-  for (auto face : sm.faces()) {
-    int j = 0;
-    for (auto v : CGAL::vertices_around_face(sm.halfedge(face), sm)) {
-      if (j < 3) out.F(f, j) = static_cast<int>(v.idx());
-      ++j;
-    }
-    if (j != 3) return false;
-    ++f;
-  }
+  if (!from_surface_mesh(sm, out)) return false;
   m = out;
   return ok;
 }

@@ -3,7 +3,8 @@
 // validity on its own: zero inverted tets, zero self-intersections of the offset, zero
 // offset-base intersections. A mesh that folds back onto itself (camelhead: two faces at one
 // vertex whose normals are 176 degrees apart) has no valid extrusion direction there: it is
-// refused with exit 2, the vertex named, and nothing written. Skipped without the meshes.
+// refused with exit 2, the vertex named (and the faces where its base crosses itself), and
+// nothing written; repair --self-intersections remeshes those faces. Skipped without the meshes.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -63,7 +64,14 @@ TEST(BarrierSharedMesh, AFoldIsRefusedByVertexAndNothingIsWritten) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("vertex 901"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("faces 1689 and 1690"), std::string::npos) << r.err;
+  // Pinning cannot help there: the base crosses itself at the fold (spec §10), and says how to fix it.
+  EXPECT_NE(r.err.find("the base surface crosses itself there (faces 1690 and 10752)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("shellmap repair --self-intersections"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+  const std::string fixed = (dir / "camelhead_repaired.off").string();
+  const auto rep = run_command(kExe + " repair " + quoted(mesh) + " -o " + quoted(fixed) + " --self-intersections --json", dir);
+  ASSERT_EQ(rep.exit_code, 0) << rep.err;
+  EXPECT_EQ(nlohmann::json::parse(rep.out)["self_intersecting_faces"], 6);
 }
 
 }  // namespace
