@@ -17,9 +17,11 @@
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Surface_mesh.h>
 
+#include "core/cgal_surface_mesh.h"
 #include "core/mesh_checks.h"
 #include "core/mesh_cleanup.h"
 #include "core/mesh_orientation.h"
+#include "core/self_intersection_repair.h"
 
 namespace shellmaps {
 namespace {
@@ -113,35 +115,11 @@ void split_non_manifold(TriMesh& m, MeshRepairReport& r) {
 
 // Removes zero-area faces by CGAL's edge collapses and flips; false when some remain.
 bool remove_zero_area_faces(TriMesh& m) {
-  using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
-  std::vector<Kernel::Point_3> points;
-  for (int i = 0; i < m.num_vertices(); ++i) points.emplace_back(m.V(i, 0), m.V(i, 1), m.V(i, 2));
-  std::vector<std::array<std::size_t, 3>> polygons(m.num_faces());
-  for (int f = 0; f < m.num_faces(); ++f)
-    polygons[f] = {static_cast<std::size_t>(m.F(f, 0)), static_cast<std::size_t>(m.F(f, 1)),
-                   static_cast<std::size_t>(m.F(f, 2))};
-  if (!PMP::is_polygon_soup_a_polygon_mesh(polygons)) return false;
-  Mesh sm;
-  PMP::polygon_soup_to_polygon_mesh(points, polygons, sm);
+  CgalSurfaceMesh sm;
+  if (!to_surface_mesh(m, sm)) return false;
   const bool ok = PMP::remove_degenerate_faces(sm);
-  sm.collect_garbage();
   TriMesh out;
-  out.V.resize(static_cast<Eigen::Index>(sm.number_of_vertices()), 3);
-  for (auto v : sm.vertices()) {
-    const auto& p = sm.point(v);
-    out.V.row(static_cast<Eigen::Index>(v.idx())) << p.x(), p.y(), p.z();
-  }
-  out.F.resize(static_cast<Eigen::Index>(sm.number_of_faces()), 3);
-  int f = 0;
-  for (auto face : sm.faces()) {
-    int j = 0;
-    for (auto v : CGAL::vertices_around_face(sm.halfedge(face), sm)) {
-      if (j < 3) out.F(f, j) = static_cast<int>(v.idx());
-      ++j;
-    }
-    if (j != 3) return false;
-    ++f;
-  }
+  if (!from_surface_mesh(sm, out)) return false;
   m = out;
   return ok;
 }
@@ -232,6 +210,17 @@ MeshRepairReport repair_mesh(TriMesh& mesh, const MeshRepairOptions& options) {
       return r;
     }
   }
+  // 7b. Self-intersections (a surface crossing itself has no valid shell).
+  if (options.remove_self_intersections) {
+    const bool had_uv = m.has_uv();
+    const SelfIntersectionRepair crossing = remove_self_intersections(m);
+    if (!crossing.status.ok()) {
+      r.status = cannot(crossing.status.message);
+      return r;
+    }
+    r.self_intersecting_faces = crossing.intersecting_faces;
+    r.dropped_uv = r.dropped_uv || (crossing.changed && had_uv);
+  }
   // 8. Unreferenced vertices.
   const int referenced_before = m.num_vertices();
   remove_unreferenced_vertices(m);
@@ -257,6 +246,7 @@ std::string describe(const MeshRepairReport& r) {
   add(r.non_manifold_vertices, "non-manifold vertices split");
   add(r.reoriented_faces, "faces reoriented");
   add(r.zero_area_faces, "zero-area faces removed");
+  add(r.self_intersecting_faces, "self-intersecting faces remeshed");
   add(r.unreferenced_vertices, "unreferenced vertices dropped");
   if (r.dropped_uv) s += ", texture coordinates dropped";
   return s.empty() ? "nothing to repair" : s;
