@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/closest_point.h"
+#include "core/geometry/closest_point.h"
 
 namespace shellmaps {
 

@@ -1,9 +1,9 @@
 #pragma once
 // Average distance between the base surface S and the offset surface S' (spec §9): for
 // every vertex of S' its distance to S, and for every vertex of S its distance to S'; the
-// mean of all 2n values. Exact point-triangle distances through core/closest_point.h.
-#include "core/eigen_types.h"
-#include "core/shell.h"
+// mean of all 2n values. Exact point-triangle distances through core/geometry/closest_point.h.
+#include "core/base/eigen_types.h"
+#include "core/shell/shell.h"
 
 namespace shellmaps {
 

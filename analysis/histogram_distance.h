@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "analysis/stretch_histogram.h"
-#include "core/status.h"
+#include "core/base/status.h"
 
 namespace shellmaps {
 

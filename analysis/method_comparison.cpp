@@ -3,9 +3,9 @@
 #include <chrono>
 #include <cmath>
 
-#include "core/height_ceiling.h"
-#include "core/intersection_prevention.h"
-#include "core/shell_intersections.h"
+#include "core/shell/height_ceiling.h"
+#include "core/generation/intersection_prevention.h"
+#include "core/validity/shell_intersections.h"
 
 namespace shellmaps {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Side-by-side comparison of the offset methods on one mesh (the paper's Figure 5 table):
-// for every method of core/shell_generation.h, generate the shell and measure the
+// for every method of core/generation/shell_generation.h, generate the shell and measure the
 // normalized and raw L2 stretch, Linf, inverted tets (spec §6), the average distance
 // between S and S' (spec §9), the exact self-intersection counts (spec §5), the mean
 // offset / h, the share of faces at full height, the prevention iterations and the
@@ -10,8 +10,8 @@
 
 #include "analysis/average_distance.h"
 #include "analysis/stretch_histogram.h"
-#include "core/shell_generation.h"
-#include "core/tet_stretch.h"
+#include "core/generation/shell_generation.h"
+#include "core/stretch/tet_stretch.h"
 
 namespace shellmaps {
 

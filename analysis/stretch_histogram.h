@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "core/status.h"
-#include "core/tet_stretch.h"
+#include "core/base/status.h"
+#include "core/stretch/tet_stretch.h"
 
 namespace shellmaps {
 

@@ -19,13 +19,13 @@
 #include <string>
 #include <vector>
 
-#include "core/height_ceiling.h"
-#include "core/loop_subdivision.h"
-#include "core/prism_split.h"
-#include "core/shell_generation.h"
-#include "core/shell_intersections.h"
-#include "core/tet_stretch.h"
-#include "core/texture_space.h"
+#include "core/shell/height_ceiling.h"
+#include "core/mesh/loop_subdivision.h"
+#include "core/shell/prism_split.h"
+#include "core/generation/shell_generation.h"
+#include "core/validity/shell_intersections.h"
+#include "core/stretch/tet_stretch.h"
+#include "core/texture/texture_space.h"
 #include "readers/read_mesh.h"
 
 using namespace shellmaps;

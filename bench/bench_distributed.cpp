@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "core/loop_subdivision.h"
-#include "core/poisson_offset.h"
-#include "core/procedural_meshes.h"
+#include "core/mesh/loop_subdivision.h"
+#include "core/offset/poisson_offset.h"
+#include "core/mesh/procedural_meshes.h"
 #include "distributed/distributed_poisson.h"
 #include "distributed/mesh_partition.h"
 #include "distributed/petsc_session.h"

@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
-#include "core/loop_subdivision.h"
-#include "core/poisson_offset.h"
-#include "core/shell_generation.h"
-#include "core/sparse_cholesky.h"
-#include "core/tet_laplacian.h"
+#include "core/mesh/loop_subdivision.h"
+#include "core/offset/poisson_offset.h"
+#include "core/generation/shell_generation.h"
+#include "core/solve/sparse_cholesky.h"
+#include "core/shell/tet_laplacian.h"
 #include "readers/read_mesh.h"
 #include "peak_memory.h"
 

@@ -12,9 +12,9 @@
 #include <random>
 #include <string>
 
-#include "core/point_location.h"
-#include "core/shell_generation.h"
-#include "core/shell_map.h"
+#include "core/geometry/point_location.h"
+#include "core/generation/shell_generation.h"
+#include "core/mapping/shell_map.h"
 #include "readers/read_mesh.h"
 
 using namespace shellmaps;

@@ -12,9 +12,9 @@
 #include <cstring>
 #include <string>
 
-#include "core/loop_subdivision.h"
-#include "core/shell_generation.h"
-#include "core/tet_stretch.h"
+#include "core/mesh/loop_subdivision.h"
+#include "core/generation/shell_generation.h"
+#include "core/stretch/tet_stretch.h"
 #include "readers/read_mesh.h"
 
 using namespace shellmaps;

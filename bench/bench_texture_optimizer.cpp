@@ -1,6 +1,6 @@
 // Benchmark of the texture-space optimization (issue 6, spec §7): L2n before and after, and the
 // time per iteration, for every offset method on spot (its own UVs, mirrored charts) and on
-// camelhead_11k (an LSCM chart, core/lscm.h), beside the paper's Figures 8/9 (one model):
+// camelhead_11k (an LSCM chart, core/texture/lscm.h), beside the paper's Figures 8/9 (one model):
 // normal 3.0978 -> 1.5462, distance gradient 1.9479 -> 1.2435, Poisson 1.3142 -> 1.2084.
 // Baseline in the same process: one full compute_tet_stretch pass over the same shell (the
 // ratio says how many full stretch evaluations one optimizer iteration costs). Not a test.
@@ -12,10 +12,10 @@
 #include <cstring>
 #include <string>
 
-#include "core/lscm.h"
-#include "core/shell_generation.h"
-#include "core/tet_stretch.h"
-#include "core/texture_optimizer.h"
+#include "core/texture/lscm.h"
+#include "core/generation/shell_generation.h"
+#include "core/stretch/tet_stretch.h"
+#include "core/texture/texture_optimizer.h"
 #include "readers/read_mesh.h"
 
 using namespace shellmaps;

@@ -2,7 +2,7 @@
 // < 0.5 s on 2 cores; ratio against 1 thread and against the offset solve measured here),
 // and prevention per method for bunny 10k, bunny 30k, gargoyle 10k at 10% and 2% of the
 // bounding-box diagonal: iterations, time, mean offset / h, share of faces at full height,
-// L2n after prevention (core/tet_stretch.h), valid. Needs ../shared/data/meshes.
+// L2n after prevention (core/stretch/tet_stretch.h), valid. Needs ../shared/data/meshes.
 // Usage: bench_validity [--quick]   (--quick: bunny 10k only)
 #include <chrono>
 #include <cstdio>
@@ -10,8 +10,8 @@
 #include <filesystem>
 #include <string>
 
-#include "core/intersection_prevention.h"
-#include "core/tet_stretch.h"
+#include "core/generation/intersection_prevention.h"
+#include "core/stretch/tet_stretch.h"
 #include "readers/read_mesh.h"
 
 using namespace shellmaps;

@@ -1,7 +1,7 @@
 // Benchmark of volume-texture sampling (spec §10): on the shell of a generated shape (the
 // built-in torus, or a mesh given; Poisson offset, h = 10% of the diagonal, atlas texture
 // space) it samples the procedural noise texture on an N^3 world grid over the shell's bounds
-// (core/volume_sampling.h, one thread: each tet scans its box of grid points), and prints
+// (core/mapping/volume_sampling.h, one thread: each tet scans its box of grid points), and prints
 // voxels/s and the ratio against point location alone (the same grid through
 // ShellMap::to_texture on 1 and 2 threads) in the same process. Target:
 // >= 5 M voxels/s on 2 cores. Not a test: prints figures only.
@@ -13,11 +13,11 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/geometric_texture.h"
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
-#include "core/shell_map.h"
-#include "core/volume_sampling.h"
+#include "core/mapping/geometric_texture.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/generation/shell_generation.h"
+#include "core/mapping/shell_map.h"
+#include "core/mapping/volume_sampling.h"
 #include "readers/read_mesh.h"
 
 using namespace shellmaps;

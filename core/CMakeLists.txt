@@ -1,8 +1,9 @@
 # shellmaps_core: the VTK-free library (plain Eigen arrays in, small result structs out).
-# One concept per file pair core/<name>.h + core/<name>.cpp; the glob keeps this list
-# from being a merge point. tests/core/no_vtk_in_core checks that nothing here includes VTK.
-file(GLOB SHELLMAPS_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
-file(GLOB SHELLMAPS_CORE_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
+# One concept per file pair core/<folder>/<name>.h + .cpp, one folder per concept layer; the
+# glob keeps this list from being a merge point. The test core.no_vtk_include checks that
+# nothing here includes VTK.
+file(GLOB_RECURSE SHELLMAPS_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+file(GLOB_RECURSE SHELLMAPS_CORE_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
 add_library(shellmaps_core ${SHELLMAPS_CORE_SOURCES} ${SHELLMAPS_CORE_HEADERS})
 add_library(ShellMaps::core ALIAS shellmaps_core)
 set_target_properties(shellmaps_core PROPERTIES EXPORT_NAME core OUTPUT_NAME shellmaps_core
@@ -17,14 +18,15 @@ target_link_libraries(shellmaps_core
 install(TARGETS shellmaps_core EXPORT ShellMapsTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES ${SHELLMAPS_CORE_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/shellmaps/core)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/shellmaps/core
+  FILES_MATCHING PATTERN "*.h")
 
 # The build fails when core/ includes a VTK header (the same check runs as a test).
 add_custom_target(shellmaps_core_no_vtk ALL
   COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/CheckNoVTK.cmake
   COMMENT "Checking that core/ includes no VTK header")
-set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS SHELLMAPS_VERSION="${PROJECT_VERSION}")
+set_source_files_properties(base/version.cpp PROPERTIES COMPILE_DEFINITIONS SHELLMAPS_VERSION="${PROJECT_VERSION}")
 # The stretch kernel's lanes vectorize only when sqrt need not set errno and comparisons may
 # be evaluated unconditionally (no floating-point traps; neither is used here), and without
 # CGAL's -frounding-math (this file does no interval arithmetic).
-set_source_files_properties(tet_stretch.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fno-rounding-math")
+set_source_files_properties(stretch/tet_stretch.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fno-rounding-math")

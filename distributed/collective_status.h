@@ -3,7 +3,7 @@
 // every rank must enter together, so no rank waits forever on one that gave up.
 #include <mpi.h>
 
-#include "core/status.h"
+#include "core/base/status.h"
 
 namespace shellmaps {
 

@@ -6,10 +6,10 @@
 
 #include <petscksp.h>
 
-#include "core/detached_prisms.h"
-#include "core/prism_split.h"
-#include "core/tet_laplacian.h"
-#include "core/vertex_normals.h"
+#include "core/shell/detached_prisms.h"
+#include "core/shell/prism_split.h"
+#include "core/shell/tet_laplacian.h"
+#include "core/mesh/vertex_normals.h"
 #include "distributed/collective_status.h"
 #include "distributed/petsc_session.h"
 #include "distributed/vertex_numbering.h"

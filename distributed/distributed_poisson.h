@@ -9,9 +9,9 @@
 
 #include <mpi.h>
 
-#include "core/eigen_types.h"
-#include "core/status.h"
-#include "core/tri_mesh.h"
+#include "core/base/eigen_types.h"
+#include "core/base/status.h"
+#include "core/mesh/tri_mesh.h"
 
 namespace shellmaps {
 

@@ -6,7 +6,7 @@
 #include <numeric>
 #include <string>
 
-#include "core/prism_split.h"
+#include "core/shell/prism_split.h"
 #include "distributed/collective_status.h"
 
 namespace shellmaps {

@@ -1,7 +1,7 @@
 #pragma once
 // Validity of a shell spread over MPI ranks (spec §5 across pieces): each rank holds the
 // prisms of its own faces; the prisms whose bounding boxes reach another rank's piece are sent
-// there, and each rank runs the exact detection of core/shell_intersections.h on its prisms
+// there, and each rank runs the exact detection of core/validity/shell_intersections.h on its prisms
 // plus those it received (vertices merged by global id, so faces that share a vertex across
 // ranks are judged as neighbours, as in the serial shell). A pair is counted by one rank: the
 // owner of both faces, or the lower of the two owners; inverted tets and degenerate faces by
@@ -10,9 +10,9 @@
 
 #include <mpi.h>
 
-#include "core/shell.h"
-#include "core/shell_intersections.h"
-#include "core/status.h"
+#include "core/shell/shell.h"
+#include "core/validity/shell_intersections.h"
+#include "core/base/status.h"
 
 namespace shellmaps {
 
@@ -41,7 +41,7 @@ struct DistributedValidity {
   }
 };
 
-// Collective. local: this rank's shell over its own faces (core/shell.h layout, vertices in
+// Collective. local: this rank's shell over its own faces (core/shell/shell.h layout, vertices in
 // ascending global id so that its tets are the serial ones), faces: those faces (local
 // vertex ids, in their winding); point_gid: per base vertex of `local`, its id in the whole
 // mesh; face_gid: per face, its id in the whole mesh (global_faces in all). Fails on every

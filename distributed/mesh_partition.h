@@ -3,7 +3,7 @@
 // (tests, benchmarks): a slab partition of the faces and the piece one rank holds.
 #include <vector>
 
-#include "core/tri_mesh.h"
+#include "core/mesh/tri_mesh.h"
 
 namespace shellmaps {
 

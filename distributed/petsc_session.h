@@ -2,7 +2,7 @@
 // PETSc inside a host program: started once, on first use, over the MPI the host initialized
 // (pvbatch, pvserver, the tests; the host finalizes it), or, in a program without MPI, over
 // an MPI that PETSc starts itself and finalizes at exit (one rank).
-#include "core/status.h"
+#include "core/base/status.h"
 
 namespace shellmaps {
 

@@ -9,7 +9,7 @@
 
 #include <mpi.h>
 
-#include "core/status.h"
+#include "core/base/status.h"
 
 namespace shellmaps {
 

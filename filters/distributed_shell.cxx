@@ -27,10 +27,10 @@ Status distributed_shell(vtkPolyData*, vtkMultiProcessController*, const Distrib
 #include <numeric>
 #include <vector>
 
-#include "core/mesh_checks.h"
-#include "core/prism_split.h"
-#include "core/shell.h"
-#include "core/texture_space.h"
+#include "core/mesh/mesh_checks.h"
+#include "core/shell/prism_split.h"
+#include "core/shell/shell.h"
+#include "core/texture/texture_space.h"
 #include "distributed/collective_status.h"
 #include "distributed/distributed_poisson.h"
 #include "distributed/distributed_validity.h"

@@ -7,7 +7,7 @@
 #include <array>
 #include <string>
 
-#include "core/status.h"
+#include "core/base/status.h"
 
 class vtkMultiProcessController;
 class vtkPolyData;

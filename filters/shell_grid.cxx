@@ -1,6 +1,6 @@
 #include "shell_grid.h"
 
-#include "core/finite_values.h"
+#include "core/validity/finite_values.h"
 
 #include "shell_array_names.h"
 #include "field_data.h"

@@ -3,8 +3,8 @@
 // contract (filters/shell_array_names.h). Used by every filter that reads or writes shells.
 #include <string>
 
-#include "core/shell.h"
-#include "core/status.h"
+#include "core/shell/shell.h"
+#include "core/base/status.h"
 #include "shellmapsFiltersModule.h"
 #include "vtkSmartPointer.h"
 

@@ -1,12 +1,12 @@
-// vtkShellCheckerboard: a thin adapter from VTK data to core/shell_map.h and core/checkerboard.h.
+// vtkShellCheckerboard: a thin adapter from VTK data to core/mapping/shell_map.h and core/mapping/checkerboard.h.
 #include "vtkShellCheckerboard.h"
 
 #include <algorithm>
 #include <string>
 
-#include "core/checkerboard.h"
-#include "core/geometric_texture.h"
-#include "core/shell_map.h"
+#include "core/mapping/checkerboard.h"
+#include "core/mapping/geometric_texture.h"
+#include "core/mapping/shell_map.h"
 #include "shell_grid.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"

@@ -4,7 +4,7 @@
 // lying in a shell (the offset surface, a cut through the shell, the shell grid itself).
 // Input 0: any vtkDataSet in shell space; input 1: the shell grid of the contract
 // (filters/shell_array_names.h). Each point of input 0 is mapped to texture space by the
-// inverse shell map (core/shell_map.h) and coloured by core/checkerboard.h with cubes of side
+// inverse shell map (core/mapping/shell_map.h) and coloured by core/mapping/checkerboard.h with cubes of side
 // CellSize (texture units; 0 = half the texture height, or a tenth of the smallest UV side
 // when the height is 0), anchored at the texture domain's lower corner shifted down by half a
 // cube in w so that the base (w = 0) and the offset surface (w = H) lie inside cubes.

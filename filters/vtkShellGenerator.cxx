@@ -1,5 +1,5 @@
 // vtkShellGenerator: converts vtkPolyData to the core TriMesh, runs generate_shell
-// (core/shell_generation.h) and converts the shell back (filters/shell_grid.h). RequestData
+// (core/generation/shell_generation.h) and converts the shell back (filters/shell_grid.h). RequestData
 // follows vtkPolyDataNormals: validate, convert, run, convert back.
 #include "vtkShellGenerator.h"
 
@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh_checks.h"
-#include "core/mesh_orientation.h"
-#include "core/shell_generation.h"
+#include "core/mesh/mesh_checks.h"
+#include "core/mesh/mesh_orientation.h"
+#include "core/generation/shell_generation.h"
 #include "distributed_shell.h"
 #include "field_data.h"
 #include "gather_pieces.h"

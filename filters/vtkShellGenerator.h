@@ -1,7 +1,7 @@
 #ifndef vtkShellGenerator_h
 #define vtkShellGenerator_h
 // vtkShellGenerator: the shell of a triangle mesh (spec §1-§4), a thin adapter over
-// core/shell_generation.h (generate_shell).
+// core/generation/shell_generation.h (generate_shell).
 // Input: vtkPolyData triangles (polygons fan-triangulated), optional per-corner UVs in the
 // 6-component cell array "CornerUV" (or point texture coordinates), optional point array
 // HeightArrayName as the per-vertex height.
@@ -61,13 +61,13 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
 
   // Texture space: -1 auto (uv when the input has UVs, else atlas; default),
   // 0 intrinsic (detached right prisms), 1 uv (fails when the input has none), 2 lscm (a
-  // least-squares conformal chart computed from the geometry, core/lscm.h; disk-shaped inputs only),
-  // 3 atlas (a multi-chart texture atlas computed from the geometry, core/texture_atlas.h; any mesh).
+  // least-squares conformal chart computed from the geometry, core/texture/lscm.h; disk-shaped inputs only),
+  // 3 atlas (a multi-chart texture atlas computed from the geometry, core/texture/texture_atlas.h; any mesh).
   vtkSetClampMacro(TextureSpace, int, -1, 3);
   vtkGetMacro(TextureSpace, int);
 
   // Spec §5: detect self-intersections and inverted tets exactly and lower the height only
-  // where needed (core/intersection_prevention.h); default on. The output then carries the
+  // where needed (core/generation/intersection_prevention.h); default on. The output then carries the
   // point array AchievedHeight (absolute, of each point's base vertex), the cell array
   // AchievedHeight (its prism's base face: mean of the vertices'), and field data
   // MinAchievedHeightFraction, PreventionIterations and RedirectedVertices (vertices whose
@@ -75,7 +75,7 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   // Method barrier certifies its shell by the same detection whatever this flag; its
   // AchievedHeight arrays hold the heights its energy was certified at, PreventionIterations
   // its detection rounds.
-  // Method barrier (4, core/barrier_offset.h): descent iterations in all (>= 1) and the
+  // Method barrier (4, core/offset/barrier/barrier_offset.h): descent iterations in all (>= 1) and the
   // relative energy drop per step below which the descent stops.
   vtkSetClampMacro(BarrierIterations, int, 1, 100000);
   vtkGetMacro(BarrierIterations, int);

@@ -1,4 +1,4 @@
-// vtkShellMapper: a thin adapter from VTK data to core/shell_map.h and core/geometric_texture.h.
+// vtkShellMapper: a thin adapter from VTK data to core/mapping/shell_map.h and core/mapping/geometric_texture.h.
 #include "vtkShellMapper.h"
 
 #include <Eigen/LU>
@@ -7,12 +7,12 @@
 #include <vector>
 
 #include "field_data.h"
-#include "core/geometric_texture.h"
-#include "core/seam_mapping.h"
-#include "core/seam_transitions.h"
-#include "core/shell_map.h"
-#include "core/texture_charts.h"
-#include "core/tile_fit.h"
+#include "core/mapping/geometric_texture.h"
+#include "core/mapping/seam_mapping.h"
+#include "core/mapping/seam_transitions.h"
+#include "core/mapping/shell_map.h"
+#include "core/texture/texture_charts.h"
+#include "core/mapping/tile_fit.h"
 #include "shell_grid.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"

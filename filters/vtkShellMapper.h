@@ -1,6 +1,6 @@
 #ifndef vtkShellMapper_h
 #define vtkShellMapper_h
-// vtkShellMapper: the shell map at work (spec §8; core/shell_map.h, core/geometric_texture.h).
+// vtkShellMapper: the shell map at work (spec §8; core/mapping/shell_map.h, core/mapping/geometric_texture.h).
 // Input 0: the shell grid of the contract (filters/shell_array_names.h, TextureCorners needed).
 // Input 1: geometry, a vtkPolyData or vtkUnstructuredGrid; the output is of the same type.
 //   Forward (default): input 1 is a tile, fitted into [0,1]^2 x [0,1] as Fit says. It is laid out
@@ -17,7 +17,7 @@
 // Output point arrays: Outside (unsigned char, 1 where the point lies in no tet; it keeps its
 // texture-space or shell-space position), TetId (the tet used, -1 outside), TileCopy (forward);
 // forward, triangles: cell array SpansCharts (1 where the image is torn: a corner outside, or
-// corners in different texture charts, core/texture_charts.h; with CrossSeams only where the
+// corners in different texture charts, core/texture/texture_charts.h; with CrossSeams only where the
 // seam transitions could not make it whole); field data MappedPoints, OutsidePoints, TileCopies,
 // and for triangles TornTrianglesBefore / TornTriangles (partly mapped and torn, without / with
 // the seams), SeamCrossings, OutsideTriangles (no corner in the shell). Fails (vtkErrorMacro,
@@ -52,13 +52,13 @@ class SHELLMAPSFILTERS_EXPORT vtkShellMapper : public vtkPointSetAlgorithm {
   vtkGetMacro(SubdivideEdges, bool);
   vtkBooleanMacro(SubdivideEdges, bool);
 
-  // Fitting the tile into the unit tile before it is laid out (core/tile_fit.h): 0 none (the
+  // Fitting the tile into the unit tile before it is laid out (core/mapping/tile_fit.h): 0 none (the
   // tile is already in [0,1]^3), 1 box (each axis of its bounding box onto [0,1]; default),
   // 2 uniform (proportions kept, largest extent 1, centred).
   vtkSetClampMacro(Fit, int, 0, 2);
   vtkGetMacro(Fit, int);
 
-  // Carry triangles whole across chart seams (spec §10, core/seam_mapping.h; default on): a
+  // Carry triangles whole across chart seams (spec §10, core/mapping/seam_mapping.h; default on): a
   // triangle with corners in different charts, or partly outside its chart, is mapped through
   // the neighbouring chart by the seam's transition instead of being torn.
   vtkSetMacro(CrossSeams, bool);

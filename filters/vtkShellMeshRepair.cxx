@@ -1,11 +1,11 @@
-// vtkShellMeshRepair: validate, convert, repair (core/mesh_repair.h), convert back with counts.
+// vtkShellMeshRepair: validate, convert, repair (core/mesh/mesh_repair.h), convert back with counts.
 #include "vtkShellMeshRepair.h"
 
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "core/mesh_repair.h"
+#include "core/mesh/mesh_repair.h"
 #include "field_data.h"
 #include "readers/trimesh_polydata.h"
 #include "vtkInformation.h"

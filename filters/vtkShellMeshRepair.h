@@ -1,6 +1,6 @@
 #ifndef vtkShellMeshRepair_h
 #define vtkShellMeshRepair_h
-// vtkShellMeshRepair: a dirty triangle mesh made fit for vtkShellGenerator (core/mesh_repair.h):
+// vtkShellMeshRepair: a dirty triangle mesh made fit for vtkShellGenerator (core/mesh/mesh_repair.h):
 // coincident vertices merged (MergeTolerance, a fraction of the bounding-box diagonal),
 // collapsed, duplicate and zero-area faces removed, non-manifold edges and vertices split,
 // faces reoriented (majority of their component, closed components outward), unreferenced

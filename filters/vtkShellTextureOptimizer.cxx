@@ -1,10 +1,10 @@
-// vtkShellTextureOptimizer: a thin adapter from the shell grid to core/texture_optimizer.h (spec §7).
+// vtkShellTextureOptimizer: a thin adapter from the shell grid to core/texture/texture_optimizer.h (spec §7).
 #include "vtkShellTextureOptimizer.h"
 
 #include <string>
 
 #include "field_data.h"
-#include "core/texture_optimizer.h"
+#include "core/texture/texture_optimizer.h"
 #include "shell_array_names.h"
 #include "shell_grid.h"
 #include "vtkCellData.h"

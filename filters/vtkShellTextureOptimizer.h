@@ -1,6 +1,6 @@
 #ifndef vtkShellTextureOptimizer_h
 #define vtkShellTextureOptimizer_h
-// vtkShellTextureOptimizer: texture-space optimization of a shell map (spec §7; core/texture_optimizer.h).
+// vtkShellTextureOptimizer: texture-space optimization of a shell map (spec §7; core/texture/texture_optimizer.h).
 // Input and output: a vtkUnstructuredGrid of the shell contract (filters/shell_array_names.h) in a
 // layered texture space ('uv' or 'lscm'). The output is the input with the cell array TextureCorners
 // replaced by the optimized corners (only upper-layer, non-chart-boundary texture vertices move, within

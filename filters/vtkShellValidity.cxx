@@ -1,9 +1,9 @@
-// vtkShellValidity: a thin adapter from the shell grid to core/shell_intersections.h (spec §5).
+// vtkShellValidity: a thin adapter from the shell grid to core/validity/shell_intersections.h (spec §5).
 #include "vtkShellValidity.h"
 
 #include <string>
 
-#include "core/shell_intersections.h"
+#include "core/validity/shell_intersections.h"
 #include "field_data.h"
 #include "shell_grid.h"
 #include "vtkCellData.h"

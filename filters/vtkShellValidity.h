@@ -1,6 +1,6 @@
 #ifndef vtkShellValidity_h
 #define vtkShellValidity_h
-// vtkShellValidity: exact validity check of a shell (spec §5, core/shell_intersections.h).
+// vtkShellValidity: exact validity check of a shell (spec §5, core/validity/shell_intersections.h).
 // Input: a vtkUnstructuredGrid of the shell contract (filters/shell_array_names.h). Output:
 // the same grid plus cell arrays (unsigned char 0/1 per tet)
 //   InvertedTet           the tet's volume is not positive (exact orient3d),

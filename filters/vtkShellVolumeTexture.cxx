@@ -1,12 +1,12 @@
-// vtkShellVolumeTexture: a thin adapter from VTK data to core/volume_sampling.h.
+// vtkShellVolumeTexture: a thin adapter from VTK data to core/mapping/volume_sampling.h.
 #include "vtkShellVolumeTexture.h"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "core/geometric_texture.h"
-#include "core/volume_sampling.h"
+#include "core/mapping/geometric_texture.h"
+#include "core/mapping/volume_sampling.h"
 #include "field_data.h"
 #include "shell_grid.h"
 #include "vtkDataArray.h"

@@ -1,7 +1,7 @@
 #ifndef vtkShellVolumeTexture_h
 #define vtkShellVolumeTexture_h
 // vtkShellVolumeTexture: a volume texture sampled in world space through the inverse shell map
-// (spec §10; core/volume_sampling.h, core/volume_texture.h).
+// (spec §10; core/mapping/volume_sampling.h, core/mapping/volume_texture.h).
 // Input 0: the shell grid of the contract (TextureCorners needed). Input 1 (optional): a
 //   vtkImageData over the unit tile (its extent is stretched onto [0,1]^3 whatever its spacing;
 //   component 0 of its active point scalars, or of its first point array); without it, the

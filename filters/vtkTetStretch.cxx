@@ -1,13 +1,13 @@
-// vtkTetStretch: a thin adapter from the shell grid to core/tet_stretch.h (spec §6).
+// vtkTetStretch: a thin adapter from the shell grid to core/stretch/tet_stretch.h (spec §6).
 #include "vtkTetStretch.h"
 
-#include "core/finite_values.h"
+#include "core/validity/finite_values.h"
 
 #include <algorithm>
 #include <string>
 
 #include "field_data.h"
-#include "core/tet_stretch.h"
+#include "core/stretch/tet_stretch.h"
 #include "shell_array_names.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"

@@ -1,12 +1,12 @@
-// vtkTextureAtlas: a thin adapter from vtkPolyData to core/texture_atlas.h and back.
+// vtkTextureAtlas: a thin adapter from vtkPolyData to core/texture/texture_atlas.h and back.
 #include "vtkTextureAtlas.h"
 
 #include <string>
 #include <vector>
 
 #include "field_data.h"
-#include "core/texture_atlas.h"
-#include "core/chart_stretch.h"
+#include "core/texture/texture_atlas.h"
+#include "core/stretch/chart_stretch.h"
 #include "readers/trimesh_polydata.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"

@@ -1,16 +1,16 @@
 // libFuzzer target: builds a TriMesh from the bytes (positions, indices out of range,
 // NaN/Inf coordinates, repeated vertices, per-corner UVs) and runs every mesh check
-// (core/mesh_checks.h, core/uv_charts.h, core/mesh_cleanup.h, core/loop_subdivision.h).
+// (core/mesh/mesh_checks.h, core/mesh/uv_charts.h, core/mesh/mesh_cleanup.h, core/mesh/loop_subdivision.h).
 // It must never crash; it also traps when two checks contradict each other.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 
-#include "core/loop_subdivision.h"
-#include "core/mesh_checks.h"
-#include "core/mesh_cleanup.h"
-#include "core/uv_charts.h"
+#include "core/mesh/loop_subdivision.h"
+#include "core/mesh/mesh_checks.h"
+#include "core/mesh/mesh_cleanup.h"
+#include "core/mesh/uv_charts.h"
 
 namespace {
 

@@ -6,8 +6,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/status.h"
-#include "core/tri_mesh.h"
+#include "core/base/status.h"
+#include "core/mesh/tri_mesh.h"
 
 class vtkAlgorithm;
 class vtkPolyData;

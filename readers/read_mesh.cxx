@@ -15,7 +15,7 @@
 #include <string_view>
 #include <system_error>
 
-#include "core/mesh_cleanup.h"
+#include "core/mesh/mesh_cleanup.h"
 #include "readers/parse/header_counts.h"
 #include "readers/parse/mesh_writers.h"
 #include "readers/parse/obj_parse.h"

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/status.h"
-#include "core/tri_mesh.h"
+#include "core/base/status.h"
+#include "core/mesh/tri_mesh.h"
 #include "shellmapsReadersModule.h"
 
 namespace shellmaps {

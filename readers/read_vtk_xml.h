@@ -4,7 +4,7 @@
 // reader sees it, and VTK's own messages are captured instead of printed.
 #include <string>
 
-#include "core/status.h"
+#include "core/base/status.h"
 #include "shellmapsReadersModule.h"
 
 class vtkXMLReader;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/polygon_triangulation.h"
+#include "core/geometry/polygon_triangulation.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"

@@ -1,5 +1,5 @@
 # One test executable per layer; test files are named after the concept they test
-# (tests/core/tet_stretch_test.cpp tests core/tet_stretch.h). Shared helpers in tests/support.
+# (tests/core/tet_stretch_test.cpp tests core/stretch/tet_stretch.h). Shared helpers in tests/support.
 set(shellmaps_test_defs
   SHELLMAPS_SHARED_MESHES="${SHELLMAPS_SHARED_MESHES}"
   SHELLMAPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

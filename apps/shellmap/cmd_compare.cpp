@@ -8,7 +8,7 @@
 #include "cli_options.h"
 #include "command.h"
 #include "comparison_table.h"
-#include "core/loop_subdivision.h"
+#include "core/mesh/loop_subdivision.h"
 #include "readers/read_mesh.h"
 
 namespace shellmap {

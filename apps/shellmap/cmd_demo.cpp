@@ -1,5 +1,5 @@
 // shellmap demo [--out DIR] [--quiet]: the shells of a built-in mesh (bumpy-sphere, 5120
-// faces, core/procedural_meshes.h) by every method, written into DIR with the base mesh
+// faces, core/mesh/procedural_meshes.h) by every method, written into DIR with the base mesh
 // and the offset surfaces, then the comparison table (paper Figure 5) measured on the
 // shells as written: each .vtu is read back from DIR and measured, so the table describes
 // the files (one computation, one truth), under the settings it prints.
@@ -12,7 +12,7 @@
 #include "cli_options.h"
 #include "command.h"
 #include "comparison_table.h"
-#include "core/procedural_meshes.h"
+#include "core/mesh/procedural_meshes.h"
 #include "filters/shell_grid.h"
 #include "filters/vtkShellGenerator.h"
 #include "readers/read_mesh.h"

@@ -1,4 +1,4 @@
-// shellmap info MESH [--json]: the checks of core/mesh_checks.h on a mesh file, as
+// shellmap info MESH [--json]: the checks of core/mesh/mesh_checks.h on a mesh file, as
 // text or as one JSON object (counts; the lists of offending elements are cut short).
 #include <nlohmann/json.hpp>
 
@@ -9,7 +9,7 @@
 
 #include "cli_options.h"
 #include "command.h"
-#include "core/mesh_checks.h"
+#include "core/mesh/mesh_checks.h"
 #include "readers/read_mesh.h"
 
 namespace shellmap {

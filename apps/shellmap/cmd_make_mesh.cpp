@@ -1,14 +1,14 @@
 // shellmap make-mesh NAME -o FILE [--subdivide N]: writes one of the project's own
-// procedural meshes (core/procedural_meshes.h) or tile meshes in the unit box
-// (core/tile_meshes.h), optionally Loop-subdivided.
+// procedural meshes (core/mesh/procedural_meshes.h) or tile meshes in the unit box
+// (core/mesh/tile_meshes.h), optionally Loop-subdivided.
 #include <iostream>
 #include <string>
 
 #include "cli_options.h"
 #include "command.h"
-#include "core/loop_subdivision.h"
-#include "core/procedural_meshes.h"
-#include "core/tile_meshes.h"
+#include "core/mesh/loop_subdivision.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/mesh/tile_meshes.h"
 #include "output_files.h"
 #include "readers/read_mesh.h"
 

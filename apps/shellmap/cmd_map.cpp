@@ -20,7 +20,7 @@
 #include "output_files.h"
 #include "cli_options.h"
 #include "command.h"
-#include "core/tile_fit.h"
+#include "core/mapping/tile_fit.h"
 #include "filters/vtkShellMapper.h"
 #include "progress_bar.h"
 #include "shell_file.h"

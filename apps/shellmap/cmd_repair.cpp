@@ -1,4 +1,4 @@
-// shellmap repair MESH -o OUT [--merge-tolerance T] [--json] [--quiet]: core/mesh_repair.h on a
+// shellmap repair MESH -o OUT [--merge-tolerance T] [--json] [--quiet]: core/mesh/mesh_repair.h on a
 // mesh file (coincident vertices, collapsed, duplicate and zero-area faces, non-manifold edges
 // and vertices, orientation, unreferenced vertices), each count reported; what cannot be
 // repaired is named (exit 2, nothing written).
@@ -10,7 +10,7 @@
 
 #include "cli_options.h"
 #include "command.h"
-#include "core/mesh_repair.h"
+#include "core/mesh/mesh_repair.h"
 #include "mesh_repair_json.h"
 #include "output_files.h"
 #include "readers/read_mesh.h"

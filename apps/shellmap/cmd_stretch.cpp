@@ -12,7 +12,7 @@
 #include "output_files.h"
 #include "cli_options.h"
 #include "command.h"
-#include "core/tet_stretch.h"
+#include "core/stretch/tet_stretch.h"
 #include "filters/vtkTetStretch.h"
 #include "progress_bar.h"
 #include "shell_file.h"

@@ -16,7 +16,7 @@
 #include "output_files.h"
 #include "cli_options.h"
 #include "command.h"
-#include "core/volume_texture.h"
+#include "core/mapping/volume_texture.h"
 #include "filters/vtkShellVolumeTexture.h"
 #include "progress_bar.h"
 #include "shell_file.h"

@@ -7,7 +7,7 @@
 #include <iostream>
 
 #include "command.h"
-#include "core/version.h"
+#include "core/base/version.h"
 
 namespace shellmap {
 std::vector<Command>& commands() {

@@ -1,9 +1,9 @@
 #pragma once
-// The counts of a mesh repair (core/mesh_repair.h) as JSON, for `repair --json` and
+// The counts of a mesh repair (core/mesh/mesh_repair.h) as JSON, for `repair --json` and
 // `generate --repair --json`.
 #include <nlohmann/json.hpp>
 
-#include "core/mesh_repair.h"
+#include "core/mesh/mesh_repair.h"
 
 namespace shellmap {
 

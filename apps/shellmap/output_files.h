@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/tri_mesh.h"
+#include "core/mesh/tri_mesh.h"
 
 class vtkDataObject;
 

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "command.h"
-#include "core/tet_stretch.h"
+#include "core/stretch/tet_stretch.h"
 #include "filters/shell_array_names.h"
 #include "filters/shell_grid.h"
 #include "filters/vtkShellGenerator.h"

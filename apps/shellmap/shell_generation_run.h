@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "core/shell_generation.h"
-#include "core/tri_mesh.h"
+#include "core/generation/shell_generation.h"
+#include "core/mesh/tri_mesh.h"
 #include "vtkSmartPointer.h"
 
 class vtkPolyData;

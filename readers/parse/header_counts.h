@@ -6,7 +6,7 @@
 // counted item, so no valid file is refused. Messages name no file: callers add it.
 #include <string>
 
-#include "core/status.h"
+#include "core/base/status.h"
 
 namespace shellmaps {
 

@@ -3,7 +3,7 @@
 // parse(write(mesh)) gives the same arrays back.
 #include <string>
 
-#include "core/tri_mesh.h"
+#include "core/mesh/tri_mesh.h"
 
 namespace shellmaps {
 

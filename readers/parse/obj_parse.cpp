@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "core/polygon_triangulation.h"
+#include "core/geometry/polygon_triangulation.h"
 #include "readers/parse/text_cursor.h"
 
 namespace shellmaps {

@@ -8,10 +8,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/chart_stretch.h"
-#include "core/procedural_meshes.h"
-#include "core/uv_charts.h"
-#include "core/uv_overlaps.h"
+#include "core/stretch/chart_stretch.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/mesh/uv_charts.h"
+#include "core/mesh/uv_overlaps.h"
 #include "support/run_command.h"
 #include "support/test_paths.h"
 

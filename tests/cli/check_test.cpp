@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/procedural_meshes.h"
+#include "core/mesh/procedural_meshes.h"
 #include "hand_shell.h"
 #include "support/run_command.h"
 #include "support/test_paths.h"

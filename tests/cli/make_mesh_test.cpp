@@ -30,7 +30,7 @@ TEST(make_mesh, WritesEveryNamedMeshInEveryFormat) {
     int genus;
     bool has_uv;
   };
-  // As documented in core/procedural_meshes.h: closed spheres/torus/blob, an open plane
+  // As documented in core/mesh/procedural_meshes.h: closed spheres/torus/blob, an open plane
   // (one boundary loop, a disk) with UVs, an open U channel (one loop).
   const Expect all[] = {{"icosphere", 0, 0, false}, {"torus", 0, 1, false}, {"bumpy-sphere", 0, 0, false},
                         {"blob", 0, 0, false},      {"plane", 1, 0, true},  {"u-channel", 1, 0, false}};
@@ -47,7 +47,7 @@ TEST(make_mesh, WritesEveryNamedMeshInEveryFormat) {
     EXPECT_EQ(j["has_uv"], e.has_uv);
     EXPECT_EQ(j["vertices"], j["referenced_vertices"]);
   }
-  // Tile meshes (core/tile_meshes.h): components and boundaries as documented.
+  // Tile meshes (core/mesh/tile_meshes.h): components and boundaries as documented.
   const std::tuple<const char*, int, int> tiles[] = {
       {"tile-spikes", 4, 0}, {"tile-rings", 1, 0}, {"tile-scales", 4, 0}, {"tile-weave", 4, 8}};
   for (const auto& [name, components, loops] : tiles) {

@@ -9,8 +9,8 @@
 #include <random>
 #include <sstream>
 
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/generation/shell_generation.h"
 #include "support/run_command.h"
 #include "support/test_paths.h"
 

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-#include "core/procedural_meshes.h"
+#include "core/mesh/procedural_meshes.h"
 #include "moebius_strip.h"
 #include "support/run_command.h"
 #include "support/test_paths.h"

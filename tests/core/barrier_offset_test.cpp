@@ -2,7 +2,7 @@
 // the exact detection (spec §5) with zero findings; the energy never increases; no tet is
 // inverted at any accepted iterate (recomputed by exact orient3d); a planar patch gives the
 // exact offset v + h n; rigid motions commute with the method.
-#include "core/barrier_offset.h"
+#include "core/offset/barrier/barrier_offset.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,14 +14,14 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include "core/detached_prisms.h"
-#include "core/extrusion_directions.h"
-#include "core/procedural_meshes.h"
-#include "core/prism_split.h"
-#include "core/shell_generation.h"
-#include "core/shell_intersections.h"
-#include "core/tet_stretch.h"
-#include "core/vertex_normals.h"
+#include "core/shell/detached_prisms.h"
+#include "core/offset/extrusion_directions.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/shell/prism_split.h"
+#include "core/generation/shell_generation.h"
+#include "core/validity/shell_intersections.h"
+#include "core/stretch/tet_stretch.h"
+#include "core/mesh/vertex_normals.h"
 
 using namespace shellmaps;
 

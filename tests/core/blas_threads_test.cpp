@@ -1,5 +1,5 @@
-// Tests for core/blas_threads.h: the count is set, read back and restored.
-#include "core/blas_threads.h"
+// Tests for core/base/blas_threads.h: the count is set, read back and restored.
+#include "core/base/blas_threads.h"
 
 #include <gtest/gtest.h>
 

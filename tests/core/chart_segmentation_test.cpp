@@ -1,7 +1,7 @@
-// Tests of core/chart_segmentation.h: charts cover the mesh, are edge-connected
+// Tests of core/texture/chart_segmentation.h: charts cover the mesh, are edge-connected
 // topological disks (recounted here: V - E + F = 1 and one boundary cycle), a cube's
 // charts are its planar sides, and bad input is refused naming the problem.
-#include "core/chart_segmentation.h"
+#include "core/texture/chart_segmentation.h"
 
 #include <Eigen/Geometry>
 
@@ -12,7 +12,7 @@
 #include <set>
 #include <tuple>
 
-#include "core/procedural_meshes.h"
+#include "core/mesh/procedural_meshes.h"
 
 namespace shellmaps {
 namespace {

@@ -1,7 +1,7 @@
-// Tests of core/chart_stretch.h (Sander et al. 2001 2D stretch): closed forms for scaled
+// Tests of core/stretch/chart_stretch.h (Sander et al. 2001 2D stretch): closed forms for scaled
 // isometries and anisotropic scalings, invariance under rigid motions, an independent
 // recomputation by the SVD of the Jacobian, and +inf for flipped UV triangles.
-#include "core/chart_stretch.h"
+#include "core/stretch/chart_stretch.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <cmath>
 #include <random>
 
-#include "core/procedural_meshes.h"
+#include "core/mesh/procedural_meshes.h"
 
 namespace shellmaps {
 namespace {

@@ -1,6 +1,6 @@
-// Tests of core/checkerboard.h: the parity of cube (i, j, k) is (i + j + k) mod 2 in closed
+// Tests of core/mapping/checkerboard.h: the parity of cube (i, j, k) is (i + j + k) mod 2 in closed
 // form, one cell step along any axis flips it, two steps keep it, and bad input is refused.
-#include "core/checkerboard.h"
+#include "core/mapping/checkerboard.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-// Tests of core/closest_point.h against brute force (every face, an independent
+// Tests of core/geometry/closest_point.h against brute force (every face, an independent
 // point-triangle distance) on random points, plus threading and edge cases.
-#include "core/closest_point.h"
+#include "core/geometry/closest_point.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <limits>
 #include <random>
 
-#include "core/procedural_meshes.h"
+#include "core/mesh/procedural_meshes.h"
 
 namespace shellmaps {
 namespace {

@@ -1,11 +1,11 @@
-// Tests of core/detached_prisms.h (spec §3.1).
-#include "core/detached_prisms.h"
+// Tests of core/shell/detached_prisms.h (spec §3.1).
+#include "core/shell/detached_prisms.h"
 
 #include <gtest/gtest.h>
 
-#include "core/prism_split.h"
-#include "core/procedural_meshes.h"
-#include "core/vertex_normals.h"
+#include "core/shell/prism_split.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/mesh/vertex_normals.h"
 
 namespace shellmaps {
 namespace {

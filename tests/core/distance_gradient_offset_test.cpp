@@ -1,8 +1,8 @@
-// Tests of core/distance_gradient_offset.h: the planar closed form (the regularized
+// Tests of core/offset/distance_gradient_offset.h: the planar closed form (the regularized
 // distance of a plane is the plane's own), the exact distance h on an icosphere (checked by
 // the closest-point query), nearly radial flow on a sphere, covariance, determinism over
 // threads, progress/abort, and in concavities neither folds nor faces squeezed together.
-#include "core/distance_gradient_offset.h"
+#include "core/offset/distance_gradient_offset.h"
 
 #include <gtest/gtest.h>
 
@@ -11,10 +11,10 @@
 #include <random>
 #include <vector>
 
-#include "core/closest_point.h"
-#include "core/normal_offset.h"
-#include "core/procedural_meshes.h"
-#include "core/vertex_normals.h"
+#include "core/geometry/closest_point.h"
+#include "core/offset/normal_offset.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/mesh/vertex_normals.h"
 
 namespace shellmaps {
 namespace {

@@ -1,7 +1,7 @@
 // Exact predicates: orient3d signs (including exactly coplanar points far from the
 // origin), triangle-triangle intersection in every contact case, and a randomized
 // cross-check against an independent integer separating-axis test.
-#include "core/exact_predicates.h"
+#include "core/geometry/exact_predicates.h"
 
 #include <cmath>
 #include <random>

@@ -2,15 +2,15 @@
 // checked against a dense brute-force search over unit directions, closed forms on a cone
 // vertex, infeasible vertices reported, cubic roots against direct evaluation, and the
 // thickness certified by exact orient3d and tight (slightly thicker inverts a tet).
-#include "core/extrusion_directions.h"
+#include "core/offset/extrusion_directions.h"
 
 #include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
 
-#include "core/procedural_meshes.h"
-#include "core/vertex_normals.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/mesh/vertex_normals.h"
 
 using namespace shellmaps;
 

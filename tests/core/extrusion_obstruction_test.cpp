@@ -1,14 +1,14 @@
 // The refusal message at a vertex without an extrusion direction: the fan winding number on
 // flat fans wound once and twice, and each kind of obstruction named with the vertex position.
-#include "core/extrusion_obstruction.h"
+#include "core/offset/extrusion_obstruction.h"
 
 #include <cmath>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include "core/extrusion_directions.h"
-#include "core/vertex_normals.h"
+#include "core/offset/extrusion_directions.h"
+#include "core/mesh/vertex_normals.h"
 
 using namespace shellmaps;
 

@@ -1,5 +1,5 @@
 // check_shell_finite names the first NaN / infinite point or texture corner row.
-#include "core/finite_values.h"
+#include "core/validity/finite_values.h"
 
 #include <gtest/gtest.h>
 

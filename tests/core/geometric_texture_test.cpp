@@ -1,17 +1,17 @@
-// Tests of core/geometric_texture.h: a flat tile on a planar patch maps onto the closed-form
+// Tests of core/mapping/geometric_texture.h: a flat tile on a planar patch maps onto the closed-form
 // offset plane, tiling makes the stated number of copies (points beyond the domain counted
 // as outside), placing once stretches the tile over the domain, subdivision bounds edges,
 // origins name the tile vertices, bad input is refused.
-#include "core/geometric_texture.h"
+#include "core/mapping/geometric_texture.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
-#include "core/shell_map.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/generation/shell_generation.h"
+#include "core/mapping/shell_map.h"
 
 namespace shellmaps {
 namespace {

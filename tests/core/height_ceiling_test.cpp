@@ -1,5 +1,5 @@
-// Tests for core/height_ceiling.h (spec §10): radii, the projection, the active set, the figures.
-#include "core/height_ceiling.h"
+// Tests for core/shell/height_ceiling.h (spec §10): radii, the projection, the active set, the figures.
+#include "core/shell/height_ceiling.h"
 
 #include <cmath>
 #include <limits>

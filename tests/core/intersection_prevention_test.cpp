@@ -2,14 +2,14 @@
 // narrower than 2h ends valid with only the trench lowered, every method ends valid on
 // the bumpy sphere and the concave blob, the Poisson re-solve (symbolic analysis reused)
 // matches an independent solve, and a surface touching itself is reported, not looped on.
-#include "core/intersection_prevention.h"
+#include "core/generation/intersection_prevention.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "core/procedural_meshes.h"
-#include "core/vertex_normals.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/mesh/vertex_normals.h"
 
 using namespace shellmaps;
 

@@ -1,7 +1,7 @@
-// Tests of core/long_edge_subdivision.h: no edge longer than the tolerance afterwards, a
+// Tests of core/mesh/long_edge_subdivision.h: no edge longer than the tolerance afterwards, a
 // closed mesh stays closed and conforming, area vectors are kept, the vertex origins reproduce
 // the new points, and bad input is refused.
-#include "core/long_edge_subdivision.h"
+#include "core/mesh/long_edge_subdivision.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 #include <Eigen/Geometry>
 
-#include "core/procedural_meshes.h"
+#include "core/mesh/procedural_meshes.h"
 
 namespace shellmaps {
 namespace {

@@ -1,14 +1,14 @@
-// Tests of core/loop_subdivision.h: counts, topology, Loop's weights in closed form,
+// Tests of core/mesh/loop_subdivision.h: counts, topology, Loop's weights in closed form,
 // affine invariance, boundary rules and UV interpolation.
-#include "core/loop_subdivision.h"
+#include "core/mesh/loop_subdivision.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/mesh_checks.h"
-#include "core/procedural_meshes.h"
-#include "core/uv_charts.h"
+#include "core/mesh/mesh_checks.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/mesh/uv_charts.h"
 
 namespace shellmaps {
 namespace {

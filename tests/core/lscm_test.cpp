@@ -1,6 +1,6 @@
-// Tests of core/lscm.h: a planar patch comes back as a similarity of itself; a hemisphere
+// Tests of core/texture/lscm.h: a planar patch comes back as a similarity of itself; a hemisphere
 // (curved disk) maps with low angle distortion and no flipped face; non-disks are refused.
-#include "core/lscm.h"
+#include "core/texture/lscm.h"
 
 #include <gtest/gtest.h>
 
@@ -10,9 +10,9 @@
 #include <complex>
 #include <vector>
 
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
-#include "core/uv_charts.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/generation/shell_generation.h"
+#include "core/mesh/uv_charts.h"
 
 namespace shellmaps {
 namespace {

@@ -1,7 +1,7 @@
-// Tests of core/mesh_checks.h on small hand-made meshes whose answers are known, a
+// Tests of core/mesh/mesh_checks.h on small hand-made meshes whose answers are known, a
 // brute-force recomputation on random triangle soups, and (when present) the shared
 // real meshes against the counts of their README.
-#include "core/mesh_checks.h"
+#include "core/mesh/mesh_checks.h"
 
 #include <gtest/gtest.h>
 
@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh_cleanup.h"
-#include "core/procedural_meshes.h"
+#include "core/mesh/mesh_cleanup.h"
+#include "core/mesh/procedural_meshes.h"
 #include "moebius_strip.h"
 #include "test_paths.h"
 

@@ -1,10 +1,10 @@
-// Tests of core/mesh_cleanup.h.
-#include "core/mesh_cleanup.h"
+// Tests of core/mesh/mesh_cleanup.h.
+#include "core/mesh/mesh_cleanup.h"
 
 #include <gtest/gtest.h>
 
-#include "core/mesh_checks.h"
-#include "core/procedural_meshes.h"
+#include "core/mesh/mesh_checks.h"
+#include "core/mesh/procedural_meshes.h"
 
 namespace shellmaps {
 namespace {

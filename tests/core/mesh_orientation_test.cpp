@@ -1,15 +1,15 @@
 // Orientation repair: k flipped faces give back the corrected mesh exactly (closed and open,
 // with per-corner UVs following their corners), an inside-out closed mesh is turned outward,
 // each closed component on its own, and a Moebius strip is refused by an edge, unchanged.
-#include "core/mesh_orientation.h"
+#include "core/mesh/mesh_orientation.h"
 
 #include <random>
 #include <set>
 
 #include <gtest/gtest.h>
 
-#include "core/mesh_checks.h"
-#include "core/procedural_meshes.h"
+#include "core/mesh/mesh_checks.h"
+#include "core/mesh/procedural_meshes.h"
 #include "moebius_strip.h"
 
 using namespace shellmaps;

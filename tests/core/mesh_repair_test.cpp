@@ -2,12 +2,12 @@
 // edge of 3 faces, two cones touching at a vertex, a triangle soup of coincident vertices, a
 // zero-area sliver, flipped faces) is counted exactly and the result passes the shell
 // preconditions; a clean mesh is left as it is; a Moebius strip is named as not repairable.
-#include "core/mesh_repair.h"
+#include "core/mesh/mesh_repair.h"
 
 #include <gtest/gtest.h>
 
-#include "core/mesh_checks.h"
-#include "core/procedural_meshes.h"
+#include "core/mesh/mesh_checks.h"
+#include "core/mesh/procedural_meshes.h"
 #include "moebius_strip.h"
 
 using namespace shellmaps;

@@ -1,7 +1,7 @@
 // Wolfe's min-norm point: certified by its own KKT conditions (x a convex combination of the
 // points, and no point beyond the plane through x normal to x), on random clouds, on nearly
 // parallel unit normals (where it must beat the mean) and with the origin inside the hull.
-#include "core/min_norm_point.h"
+#include "core/geometry/min_norm_point.h"
 
 #include <cmath>
 #include <random>

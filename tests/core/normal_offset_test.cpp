@@ -1,13 +1,13 @@
-// Tests of core/normal_offset.h: the planar closed form v + (l/k) h n, covariance under
+// Tests of core/offset/normal_offset.h: the planar closed form v + (l/k) h n, covariance under
 // rigid motion and uniform scaling, the per-vertex height, and the named errors.
-#include "core/normal_offset.h"
+#include "core/offset/normal_offset.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 
-#include "core/procedural_meshes.h"
-#include "core/vertex_normals.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/mesh/vertex_normals.h"
 
 namespace shellmaps {
 namespace {

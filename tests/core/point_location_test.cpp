@@ -1,7 +1,7 @@
-// Tests of core/point_location.h: barycentrics reproduce the point, the index finds the
+// Tests of core/geometry/point_location.h: barycentrics reproduce the point, the index finds the
 // tet of a brute-force search, points outside are reported, shared faces resolve by the
 // stated rule, mirrored tets work, results do not depend on threads, bad input is named.
-#include "core/point_location.h"
+#include "core/geometry/point_location.h"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +13,8 @@
 
 #include <Eigen/Dense>
 
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/generation/shell_generation.h"
 
 namespace shellmaps {
 namespace {

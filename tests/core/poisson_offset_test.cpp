@@ -1,6 +1,6 @@
-// Tests of core/poisson_offset.h (spec §3.4-§3.5): closed forms, invariances, an
+// Tests of core/offset/poisson_offset.h (spec §3.4-§3.5): closed forms, invariances, an
 // independent recomputation, and the icosphere cross-check.
-#include "core/poisson_offset.h"
+#include "core/offset/poisson_offset.h"
 
 #include <gtest/gtest.h>
 
@@ -10,11 +10,11 @@
 #include <Eigen/Geometry>
 #include <Eigen/SparseCholesky>
 
-#include "core/detached_prisms.h"
-#include "core/prism_split.h"
-#include "core/procedural_meshes.h"
-#include "core/tet_laplacian.h"
-#include "core/vertex_normals.h"
+#include "core/shell/detached_prisms.h"
+#include "core/shell/prism_split.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/shell/tet_laplacian.h"
+#include "core/mesh/vertex_normals.h"
 
 namespace shellmaps {
 namespace {

@@ -1,7 +1,7 @@
 // triangulate_polygon: the triangles cover the polygon once (their areas sum to the
 // shoelace area, each turns the polygon's way), convex polygons keep the fan, crossing
 // polygons are refused.
-#include "core/polygon_triangulation.h"
+#include "core/geometry/polygon_triangulation.h"
 
 #include <gtest/gtest.h>
 

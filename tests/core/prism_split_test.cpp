@@ -1,5 +1,5 @@
-// Tests of core/prism_split.h (spec §2): orientation, consistent diagonals, conformity.
-#include "core/prism_split.h"
+// Tests of core/shell/prism_split.h (spec §2): orientation, consistent diagonals, conformity.
+#include "core/shell/prism_split.h"
 
 #include <gtest/gtest.h>
 
@@ -8,9 +8,9 @@
 #include <map>
 #include <set>
 
-#include "core/detached_prisms.h"
-#include "core/procedural_meshes.h"
-#include "core/vertex_normals.h"
+#include "core/shell/detached_prisms.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/mesh/vertex_normals.h"
 
 namespace shellmaps {
 namespace {

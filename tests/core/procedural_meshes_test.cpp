@@ -1,6 +1,6 @@
-// Tests of core/procedural_meshes.h: every generated mesh is what its comment says
+// Tests of core/mesh/procedural_meshes.h: every generated mesh is what its comment says
 // (closed, manifold, consistently oriented, outward) and the documented counts hold.
-#include "core/procedural_meshes.h"
+#include "core/mesh/procedural_meshes.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include <Eigen/Geometry>
 
-#include "core/mesh_checks.h"
+#include "core/mesh/mesh_checks.h"
 
 namespace shellmaps {
 namespace {

@@ -1,6 +1,6 @@
-// Tests of core/radix_sort.h: the order of std::stable_sort by the high 32 bits, on random keys
+// Tests of core/base/radix_sort.h: the order of std::stable_sort by the high 32 bits, on random keys
 // (many ties, full 32-bit range, one key for all), empty and one-element arrays, on 1-3 threads.
-#include "core/radix_sort.h"
+#include "core/base/radix_sort.h"
 
 #include <gtest/gtest.h>
 

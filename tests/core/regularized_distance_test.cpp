@@ -1,15 +1,15 @@
-// Tests of core/regularized_distance.h: over a plane phi = z^2 + const, so grad phi = 2 z e_z
+// Tests of core/geometry/regularized_distance.h: over a plane phi = z^2 + const, so grad phi = 2 z e_z
 // exactly (a quadratic's central differences and a linear field's trilinear interpolation
 // are exact); around a sphere grad phi is radial and outward; across the medial plane
 // between two parallel planes it turns continuously (no jump of the direction); outside the
 // grid it is zero.
-#include "core/regularized_distance.h"
+#include "core/geometry/regularized_distance.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/procedural_meshes.h"
+#include "core/mesh/procedural_meshes.h"
 
 namespace shellmaps {
 namespace {

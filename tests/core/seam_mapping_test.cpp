@@ -1,14 +1,14 @@
-// Tests of core/seam_mapping.h (spec §10): on a patch whose right half's UVs were moved away by
+// Tests of core/mapping/seam_mapping.h (spec §10): on a patch whose right half's UVs were moved away by
 // a rigid motion (two charts, the shell map an isometry of each), a triangle strip laid across
 // the seam in either chart's frame is torn (or, in the gap between the charts, lost) by the
 // plain map, and mapped whole across the seam:
 // no torn triangle, every corner lands exactly where the surface continues (the isometric
 // image), so edge lengths do not jump at the seam; also for a mirrored chart.
-#include "core/seam_mapping.h"
+#include "core/mapping/seam_mapping.h"
 
 #include <gtest/gtest.h>
 
-#include "core/shell_generation.h"
+#include "core/generation/shell_generation.h"
 #include "support/two_chart_patch.h"
 
 namespace shellmaps {

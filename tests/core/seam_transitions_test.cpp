@@ -1,16 +1,16 @@
-// Tests of core/seam_transitions.h (spec §10): on a patch whose right half's UVs were moved by
+// Tests of core/mapping/seam_transitions.h (spec §10): on a patch whose right half's UVs were moved by
 // a rigid motion (optionally mirrored), every seam edge of the left chart carries any point by
 // exactly that motion and the right chart's edges by its inverse; the outer boundary has no
 // transition; a cylinder cut once is one chart meeting itself, its transitions translations
 // by the whole period.
-#include "core/seam_transitions.h"
+#include "core/mapping/seam_transitions.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/generation/shell_generation.h"
 #include "support/cut_cylinder.h"
 #include "support/two_chart_patch.h"
 

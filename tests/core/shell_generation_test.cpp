@@ -1,5 +1,5 @@
-// Tests of core/shell_generation.h: names, heights, layout of the Shell, errors.
-#include "core/shell_generation.h"
+// Tests of core/generation/shell_generation.h: names, heights, layout of the Shell, errors.
+#include "core/generation/shell_generation.h"
 
 #include <gtest/gtest.h>
 
@@ -7,11 +7,11 @@
 
 #include <Eigen/Geometry>
 
-#include "core/closest_point.h"
-#include "core/detached_prisms.h"
-#include "core/prism_split.h"
-#include "core/procedural_meshes.h"
-#include "core/tet_stretch.h"
+#include "core/geometry/closest_point.h"
+#include "core/shell/detached_prisms.h"
+#include "core/shell/prism_split.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/stretch/tet_stretch.h"
 
 namespace shellmaps {
 namespace {
@@ -60,7 +60,7 @@ TEST(ShellGeneration, PlanarPatchShellHasTheContractLayout) {
     ASSERT_EQ(s.num_tets(), 3 * k * nf);
     EXPECT_EQ(s.X.topRows(n), mesh.V);
     // Layer l lies at h l / k above the plane; the distance-gradient flow bends outward within
-    // a few sigma of the rim of so small a patch (core/regularized_distance.h), so for it the
+    // a few sigma of the rim of so small a patch (core/geometry/regularized_distance.h), so for it the
     // layer lies at distance h l / k from the patch instead.
     const ClosestPointQuery patch(mesh.V, mesh.F);
     for (int l = 0; l <= k; ++l)

@@ -1,13 +1,13 @@
 // Shell validity detection: valid shells give no findings, hand-made defects are found
 // exactly where they are, and the box-pair detector agrees with brute force O(F^2).
-#include "core/shell_intersections.h"
+#include "core/validity/shell_intersections.h"
 
 #include <random>
 
 #include <gtest/gtest.h>
 
-#include "core/exact_predicates.h"
-#include "core/procedural_meshes.h"
+#include "core/geometry/exact_predicates.h"
+#include "core/mesh/procedural_meshes.h"
 #include "hand_shell.h"
 
 using namespace shellmaps;

@@ -1,14 +1,14 @@
-// Tests of core/shell_map.h (spec §8): texture -> shell -> texture returns the points, on a
+// Tests of core/mapping/shell_map.h (spec §8): texture -> shell -> texture returns the points, on a
 // planar patch the map is a closed-form similarity (identity for unit UVs), points of the
 // texture tets of a shell by any method map inside the shell, outside points are reported.
-#include "core/shell_map.h"
+#include "core/mapping/shell_map.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/generation/shell_generation.h"
 
 namespace shellmaps {
 namespace {

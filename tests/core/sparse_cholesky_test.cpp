@@ -1,6 +1,6 @@
-// Tests of core/sparse_cholesky.h: solves against a dense reference, refactorization with
+// Tests of core/solve/sparse_cholesky.h: solves against a dense reference, refactorization with
 // new values of the same pattern, several right-hand sides, errors as Status.
-#include "core/sparse_cholesky.h"
+#include "core/solve/sparse_cholesky.h"
 
 #include <gtest/gtest.h>
 

@@ -1,14 +1,14 @@
-// Tests of core/tet_laplacian.h (spec §3.2-§3.3).
-#include "core/tet_laplacian.h"
+// Tests of core/shell/tet_laplacian.h (spec §3.2-§3.3).
+#include "core/shell/tet_laplacian.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 
-#include "core/detached_prisms.h"
-#include "core/prism_split.h"
-#include "core/procedural_meshes.h"
-#include "core/vertex_normals.h"
+#include "core/shell/detached_prisms.h"
+#include "core/shell/prism_split.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/mesh/vertex_normals.h"
 
 namespace shellmaps {
 namespace {

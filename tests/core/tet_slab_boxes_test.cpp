@@ -1,7 +1,7 @@
-// Tests of core/tet_slab_boxes.h: every point of a tet (and of its eps-widened region) lies in
+// Tests of core/geometry/tet_slab_boxes.h: every point of a tet (and of its eps-widened region) lies in
 // one of its slab boxes, long thin tets get several boxes that stay inside the tet's padded
 // bounding box, and a compact tet gets one.
-#include "core/tet_slab_boxes.h"
+#include "core/geometry/tet_slab_boxes.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-// Tests for core/tet_stretch.h (spec §6): closed forms, an independent SVD, the lower
+// Tests for core/stretch/tet_stretch.h (spec §6): closed forms, an independent SVD, the lower
 // bound of L2n, invariances, and thread-count invariance.
-#include "core/tet_stretch.h"
+#include "core/stretch/tet_stretch.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <cstring>
 #include <random>
 
-#include "core/shell.h"
+#include "core/shell/shell.h"
 
 namespace shellmaps {
 namespace {

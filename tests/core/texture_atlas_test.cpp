@@ -1,20 +1,20 @@
-// Tests of core/texture_atlas.h: packed atlases checked independently of the code that
+// Tests of core/texture/texture_atlas.h: packed atlases checked independently of the code that
 // built them: no two UV triangles overlap (exact predicates), every face positively
 // oriented, UVs in [0, 1]^2, charts separated by the gutter, one texel density, chart
 // stretch under the bound (recomputed per chart), and the reported figures recomputed.
-#include "core/texture_atlas.h"
+#include "core/texture/texture_atlas.h"
 
 #include <gtest/gtest.h>
 
 #include <map>
 #include <set>
 
-#include "core/chart_stretch.h"
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
-#include "core/tet_stretch.h"
-#include "core/uv_charts.h"
-#include "core/uv_overlaps.h"
+#include "core/stretch/chart_stretch.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/generation/shell_generation.h"
+#include "core/stretch/tet_stretch.h"
+#include "core/mesh/uv_charts.h"
+#include "core/mesh/uv_overlaps.h"
 
 namespace shellmaps {
 namespace {

@@ -1,14 +1,14 @@
-// Tests of core/texture_charts.h: the charts recovered from a shell's texture corners are
-// the mesh's UV charts (core/uv_charts.h) for every layer count.
-#include "core/texture_charts.h"
+// Tests of core/texture/texture_charts.h: the charts recovered from a shell's texture corners are
+// the mesh's UV charts (core/mesh/uv_charts.h) for every layer count.
+#include "core/texture/texture_charts.h"
 
 #include <gtest/gtest.h>
 
 #include <map>
 
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
-#include "core/uv_charts.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/generation/shell_generation.h"
+#include "core/mesh/uv_charts.h"
 
 namespace shellmaps {
 namespace {

@@ -1,6 +1,6 @@
-// Tests of core/texture_optimizer.h (spec §7): a planar shell whose interior top-layer texture
+// Tests of core/texture/texture_optimizer.h (spec §7): a planar shell whose interior top-layer texture
 // vertices were randomly perturbed, with one chart and with a mirrored second chart.
-#include "core/texture_optimizer.h"
+#include "core/texture/texture_optimizer.h"
 
 #include <gtest/gtest.h>
 
@@ -10,9 +10,9 @@
 #include <random>
 #include <set>
 
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
-#include "core/tet_stretch.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/generation/shell_generation.h"
+#include "core/stretch/tet_stretch.h"
 #include "support/cut_cylinder.h"
 
 namespace shellmaps {

@@ -1,14 +1,14 @@
-// Tests of core/texture_space.h (spec §1).
-#include "core/texture_space.h"
+// Tests of core/texture/texture_space.h (spec §1).
+#include "core/texture/texture_space.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/detached_prisms.h"
-#include "core/prism_split.h"
-#include "core/procedural_meshes.h"
-#include "core/vertex_normals.h"
+#include "core/shell/detached_prisms.h"
+#include "core/shell/prism_split.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/mesh/vertex_normals.h"
 
 namespace shellmaps {
 namespace {

@@ -1,7 +1,7 @@
-// Tests of core/tile_fit.h: box sends the bounding box onto the unit box exactly (an affine map
+// Tests of core/mapping/tile_fit.h: box sends the bounding box onto the unit box exactly (an affine map
 // per axis, so ratios along each axis are kept), uniform scales by one factor and centres, a
 // flat axis keeps an in-range value, none changes nothing, names round-trip.
-#include "core/tile_fit.h"
+#include "core/mapping/tile_fit.h"
 
 #include <gtest/gtest.h>
 

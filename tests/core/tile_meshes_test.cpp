@@ -1,7 +1,7 @@
-// Tests of core/tile_meshes.h: every tile lies in the unit box and spans it in (u, v), is
+// Tests of core/mesh/tile_meshes.h: every tile lies in the unit box and spans it in (u, v), is
 // manifold and consistently oriented with outward normals, its parts keep clear of each
 // other, and the weave is periodic (what leaves the box at u = 1 enters it at u = 0).
-#include "core/tile_meshes.h"
+#include "core/mesh/tile_meshes.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <set>
 #include <utility>
 
-#include "core/mesh_checks.h"
+#include "core/mesh/mesh_checks.h"
 
 namespace shellmaps {
 namespace {

@@ -1,14 +1,14 @@
-// Tests of core/uv_charts.h: charts join faces across edges whose corner UVs agree
+// Tests of core/mesh/uv_charts.h: charts join faces across edges whose corner UVs agree
 // exactly on both sides; a chart's sign is that of its summed signed UV area.
-#include "core/uv_charts.h"
+#include "core/mesh/uv_charts.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
 
-#include "core/mesh_checks.h"
-#include "core/procedural_meshes.h"
+#include "core/mesh/mesh_checks.h"
+#include "core/mesh/procedural_meshes.h"
 
 namespace shellmaps {
 namespace {

@@ -1,13 +1,13 @@
-// Tests of core/uv_overlaps.h: exact interior-overlap of UV triangles (touching is not an
+// Tests of core/mesh/uv_overlaps.h: exact interior-overlap of UV triangles (touching is not an
 // overlap, one shared interior point is), and the grid search against all pairs.
-#include "core/uv_overlaps.h"
+#include "core/mesh/uv_overlaps.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 #include <set>
 
-#include "core/procedural_meshes.h"
+#include "core/mesh/procedural_meshes.h"
 
 namespace shellmaps {
 namespace {

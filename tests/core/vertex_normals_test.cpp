@@ -1,6 +1,6 @@
-// Tests of core/vertex_normals.h: closed forms (plane, cube corner, sphere), the
+// Tests of core/mesh/vertex_normals.h: closed forms (plane, cube corner, sphere), the
 // tessellation independence of angle weights, and covariance under rigid motion.
-#include "core/vertex_normals.h"
+#include "core/mesh/vertex_normals.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "core/procedural_meshes.h"
+#include "core/mesh/procedural_meshes.h"
 
 namespace shellmaps {
 namespace {

@@ -1,12 +1,12 @@
-// Tests of core/volume_sampling.h (spec §10): on the shell of a planar unit patch (normal
+// Tests of core/mapping/volume_sampling.h (spec §10): on the shell of a planar unit patch (normal
 // offset, UVs = x, y, so the inverse map is (x, y, z) -> (x, y, z H / h) with H = h) a texture
 // linear in the tile coordinates is reproduced at every inside voxel, the voxels outside the
 // slab [0,1]^2 x [0, h] are blank, and the count of inside voxels is the closed form.
-#include "core/volume_sampling.h"
+#include "core/mapping/volume_sampling.h"
 
 #include <gtest/gtest.h>
 
-#include "core/geometric_texture.h"
+#include "core/mapping/geometric_texture.h"
 #include "support/planar_uv_shell.h"
 
 namespace shellmaps {

@@ -1,7 +1,7 @@
-// Tests of core/volume_texture.h: an image of a linear function is reproduced exactly by the
+// Tests of core/mapping/volume_texture.h: an image of a linear function is reproduced exactly by the
 // trilinear reading; the procedural textures stay in [0, 1] and noise repeats across the tile
 // in u and v; the tile frame wraps u, v by the tile size and scales w by H.
-#include "core/volume_texture.h"
+#include "core/mapping/volume_texture.h"
 
 #include <gtest/gtest.h>
 

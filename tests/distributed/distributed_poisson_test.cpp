@@ -9,10 +9,10 @@
 
 #include "mpi_ranks.h"
 
-#include "core/mesh_checks.h"
-#include "core/poisson_offset.h"
-#include "core/procedural_meshes.h"
-#include "core/vertex_normals.h"
+#include "core/mesh/mesh_checks.h"
+#include "core/offset/poisson_offset.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/mesh/vertex_normals.h"
 #include "distributed/mesh_partition.h"
 #include "readers/parse/obj_parse.h"
 #include "test_paths.h"

@@ -7,10 +7,10 @@
 
 #include "mpi_ranks.h"
 
-#include "core/prism_split.h"
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
-#include "core/shell_intersections.h"
+#include "core/shell/prism_split.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/generation/shell_generation.h"
+#include "core/validity/shell_intersections.h"
 #include "distributed/mesh_partition.h"
 
 namespace shellmaps {

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <string>
 
-#include "core/procedural_meshes.h"
+#include "core/mesh/procedural_meshes.h"
 #include "readers/trimesh_polydata.h"
 #include "support/algorithm_recorder.h"
 #include "vtkCellData.h"

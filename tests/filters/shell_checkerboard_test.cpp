@@ -11,8 +11,8 @@
 #include <random>
 #include <vector>
 
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/generation/shell_generation.h"
 #include "filters/shell_grid.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/generation/shell_generation.h"
 #include "filters/shell_array_names.h"
 #include "readers/trimesh_polydata.h"
 #include "vtkCellData.h"

@@ -12,8 +12,8 @@
 
 #include <Eigen/Geometry>
 
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/generation/shell_generation.h"
 #include "filters/shell_grid.h"
 #include "readers/trimesh_polydata.h"
 #include "support/two_chart_patch.h"

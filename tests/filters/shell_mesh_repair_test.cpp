@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/mesh_checks.h"
-#include "core/procedural_meshes.h"
+#include "core/mesh/mesh_checks.h"
+#include "core/mesh/procedural_meshes.h"
 #include "filters/vtkShellGenerator.h"
 #include "moebius_strip.h"
 #include "readers/trimesh_polydata.h"

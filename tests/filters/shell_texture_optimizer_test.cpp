@@ -1,4 +1,4 @@
-// Tests for filters/vtkShellTextureOptimizer: agreement with core/texture_optimizer.h, the
+// Tests for filters/vtkShellTextureOptimizer: agreement with core/texture/texture_optimizer.h, the
 // TextureCorners it writes, its field data, progress, clear failures; spot (when present):
 // a mirrored-chart UV shell reports no inverted tet and the optimizer lowers its L2n.
 #include "filters/vtkShellTextureOptimizer.h"
@@ -8,11 +8,11 @@
 #include <cmath>
 #include <random>
 
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
-#include "core/uv_charts.h"
-#include "core/tet_stretch.h"
-#include "core/texture_optimizer.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/generation/shell_generation.h"
+#include "core/mesh/uv_charts.h"
+#include "core/stretch/tet_stretch.h"
+#include "core/texture/texture_optimizer.h"
 #include "filters/shell_array_names.h"
 #include "filters/shell_grid.h"
 #include "readers/read_mesh.h"

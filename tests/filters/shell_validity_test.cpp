@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/procedural_meshes.h"
-#include "core/shell_intersections.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/validity/shell_intersections.h"
 #include "filters/shell_grid.h"
 #include "hand_shell.h"
 #include "vtkCellData.h"

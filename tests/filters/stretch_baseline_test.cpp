@@ -18,9 +18,9 @@
 
 #include "analysis/histogram_distance.h"
 #include "analysis/stretch_histogram.h"
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
-#include "core/tet_stretch.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/generation/shell_generation.h"
+#include "core/stretch/tet_stretch.h"
 #include "readers/read_mesh.h"
 #include "support/test_paths.h"
 

@@ -1,4 +1,4 @@
-// Tests for filters/vtkTetStretch: agreement with core/tet_stretch.h on a generated shell,
+// Tests for filters/vtkTetStretch: agreement with core/stretch/tet_stretch.h on a generated shell,
 // the contract's arrays and field data, closed forms through the filter, clear failures.
 #include "filters/vtkTetStretch.h"
 
@@ -6,9 +6,9 @@
 
 #include <cmath>
 
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
-#include "core/tet_stretch.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/generation/shell_generation.h"
+#include "core/stretch/tet_stretch.h"
 #include "filters/shell_array_names.h"
 #include "filters/shell_grid.h"
 #include "vtkCellArray.h"

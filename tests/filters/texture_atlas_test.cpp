@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "core/procedural_meshes.h"
-#include "core/texture_atlas.h"
-#include "core/uv_charts.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/texture/texture_atlas.h"
+#include "core/mesh/uv_charts.h"
 #include "readers/read_mesh.h"
 #include "readers/trimesh_polydata.h"
 #include "support/test_paths.h"

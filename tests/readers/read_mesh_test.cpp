@@ -8,7 +8,7 @@
 #include <limits>
 #include <set>
 
-#include "core/procedural_meshes.h"
+#include "core/mesh/procedural_meshes.h"
 #include "support/test_paths.h"
 
 namespace shellmaps {

@@ -5,7 +5,7 @@
 // translation by 1 in u.
 #include <cmath>
 
-#include "core/tri_mesh.h"
+#include "core/mesh/tri_mesh.h"
 
 namespace shellmaps::test {
 

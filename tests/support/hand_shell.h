@@ -10,8 +10,8 @@
 
 #include <Eigen/Geometry>
 
-#include "core/shell.h"
-#include "core/tri_mesh.h"
+#include "core/shell/shell.h"
+#include "core/mesh/tri_mesh.h"
 
 namespace shellmaps::test {
 

@@ -2,7 +2,7 @@
 // A Moebius strip (not orientable) for the tests of mesh checks, orientation and repair.
 #include <cmath>
 
-#include "core/tri_mesh.h"
+#include "core/mesh/tri_mesh.h"
 
 namespace shellmaps::test {
 

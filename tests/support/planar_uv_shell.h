@@ -1,8 +1,8 @@
 #pragma once
 // The normal-offset shell of the planar unit patch of nx x nx squares in its UV texture space
 // (UVs = x, y): a perfect shell map, (x, y, z) <-> (u, v, w) with w = z H / h and H = h.
-#include "core/procedural_meshes.h"
-#include "core/shell_generation.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/generation/shell_generation.h"
 
 namespace shellmaps::test {
 

@@ -5,8 +5,8 @@
 // that motion. With normal offset and h = H the shell map is an isometry of each chart.
 #include <cmath>
 
-#include "core/procedural_meshes.h"
-#include "core/tri_mesh.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/mesh/tri_mesh.h"
 
 namespace shellmaps::test {
 

@@ -1,0 +1,22 @@
+// BLAS thread count through OpenBLAS's entry points, found at run time.
+#include "core/base/blas_threads.h"
+
+#include <dlfcn.h>
+
+namespace shellmaps {
+
+int blas_threads() {
+  using Get = int (*)();
+  auto get = reinterpret_cast<Get>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+  return get ? get() : 0;
+}
+
+bool set_blas_threads(int threads) {
+  using Set = void (*)(int);
+  auto set = reinterpret_cast<Set>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+  if (!set || threads < 1) return false;
+  set(threads);
+  return true;
+}
+
+}  // namespace shellmaps

@@ -1,0 +1,372 @@
+// Adaptive stepping against self-intersection (spec §5).
+#include "core/generation/intersection_prevention.h"
+
+#include "core/offset/extrusion_directions.h"
+#include "core/shell/height_ceiling.h"
+#include "core/mesh/vertex_normals.h"
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/solve/sparse_cholesky.h"
+#include "core/shell/tet_laplacian.h"
+
+namespace shellmaps {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Re-solves the offset layers for new absolute heights. The Poisson energy reading keeps
+// one CHOLMOD symbolic analysis (the pattern of L_UU does not depend on h, spec §3.3) and
+// refactorizes numerically; the other methods go through generate_shell.
+// Redirects the vertices whose displacement is invalid at every height: where the lifted
+// vertex's corner tet over an incident face t (base triangle plus the vertex moved by u_i) has
+// u_i . n_t <= 0, no lowering of h_i can make it positive. Those vertices keep the length of
+// their displacement in every layer but move along a valid extrusion direction d_i
+// (d_i . n_t > 0 for every incident face, core/offset/extrusion_directions.h). Returns how many.
+int redirect_invalid_displacements(const TriMesh& mesh, const MatrixX3d& unit_face_normals,
+                                   const ExtrusionDirections& directions, int layers, MatrixX3d& layer_points) {
+  const int n = mesh.num_vertices();
+  std::vector<char> bad(static_cast<size_t>(n), 0);
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      const int i = mesh.F(f, c);
+      const Eigen::RowVector3d u = layer_points.row(static_cast<Eigen::Index>(layers - 1) * n + i) - mesh.V.row(i);
+      if (u.dot(unit_face_normals.row(f)) <= 0) bad[i] = 1;
+    }
+  int count = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!bad[i] || !(directions.min_dot.size() == n && directions.min_dot[i] > 0)) continue;
+    ++count;
+    for (int l = 1; l <= layers; ++l) {
+      const Eigen::Index row = static_cast<Eigen::Index>(l - 1) * n + i;
+      const double length = (layer_points.row(row) - mesh.V.row(i)).norm();
+      layer_points.row(row) = mesh.V.row(i) + length * directions.d.row(i);
+    }
+  }
+  return count;
+}
+
+class OffsetResolver {
+ public:
+  // radii: the height ceiling of the requested heights (spec §10, core/shell/height_ceiling.h).
+  OffsetResolver(const TriMesh& mesh, const ShellOptions& options, int threads, Eigen::VectorXd radii)
+      : mesh_(mesh), options_(options), threads_(threads), radii_(std::move(radii)) {}
+
+  // Layer points (k n x 3, row (l - 1) n + i) for absolute heights h.
+  Status solve(const Eigen::VectorXd& h, MatrixX3d& layer_points) {
+    if (options_.method == OffsetMethod::Poisson) return solve_poisson(h, layer_points);
+    ShellOptions o = options_;
+    o.prevent_intersections = false;
+    o.vertex_height = h;
+    o.height_is_fraction = false;
+    ShellResult r = generate_shell(mesh_, o);
+    if (!r.status.ok()) return r.status;
+    const Eigen::Index n = mesh_.num_vertices();
+    layer_points = r.shell.X.bottomRows(r.shell.X.rows() - n);
+    return Status::Success();
+  }
+
+ private:
+  Status solve_poisson(const Eigen::VectorXd& h, MatrixX3d& layer_points) {
+    ShellSystem sys;
+    Status st = assemble_shell_laplacian(mesh_, h, options_.layers, ShellLaplacianPart::EnergyUnknowns, sys,
+                                         threads_);
+    if (!st.ok()) return st;
+    if (!chol_.analyzed()) {
+      st = chol_.analyze(sys.M, SparseCholesky::Triangle::Upper);
+      if (!st.ok()) return st;
+    }
+    st = chol_.factorize(sys.M, SparseCholesky::Triangle::Upper);
+    if (!st.ok()) return st;
+    Eigen::MatrixXd X;
+    st = chol_.solve(Eigen::MatrixXd(sys.rhs), X);
+    if (!st.ok()) return st;
+    if (!X.allFinite()) return Status::Error(StatusCode::NumericalFailure, "the Poisson re-solve produced non-finite positions");
+    layer_points = X;
+    clamp_to_ceiling(mesh_.V, layer_points, radii_);
+    return Status::Success();
+  }
+
+  const TriMesh& mesh_;
+  ShellOptions options_;
+  int threads_;
+  SparseCholesky chol_;
+  Eigen::VectorXd radii_;
+};
+
+// Base vertices of the offending offset faces, grown by `ring` rings.
+std::vector<char> offending_vertices(const TriMesh& mesh, const ShellIntersections& det,
+                                     const std::vector<std::vector<int>>& adjacency, int ring) {
+  const int n = mesh.num_vertices();
+  std::vector<char> mark(static_cast<size_t>(n), 0);
+  for (size_t l = 1; l < det.offending_faces.size(); ++l)
+    for (int f : det.offending_faces[l])
+      for (int c = 0; c < 3; ++c) mark[mesh.F(f, c)] = 1;
+  for (int r = 0; r < ring; ++r) {
+    std::vector<char> grown = mark;
+    for (int i = 0; i < n; ++i)
+      if (mark[i])
+        for (int j : adjacency[i]) grown[j] = 1;
+    mark.swap(grown);
+  }
+  return mark;
+}
+
+int first_offending_face(const ShellIntersections& det) {
+  for (size_t l = 1; l < det.offending_faces.size(); ++l)
+    if (!det.offending_faces[l].empty()) return det.offending_faces[l].front();
+  return -1;
+}
+
+}  // namespace
+
+AchievedHeight summarize_achieved_height(const TriMesh& mesh, const Eigen::VectorXd& requested,
+                                         const Eigen::VectorXd& fraction) {
+  AchievedHeight a;
+  a.vertex_fraction = fraction;
+  a.vertex = requested.cwiseProduct(fraction);
+  const int F = mesh.num_faces();
+  a.face.resize(F);
+  a.face_fraction.resize(F);
+  int full = 0;
+  for (int f = 0; f < F; ++f) {
+    double hs = 0, fs = 0;
+    bool all_full = true;
+    for (int c = 0; c < 3; ++c) {
+      hs += a.vertex[mesh.F(f, c)];
+      fs += fraction[mesh.F(f, c)];
+      all_full = all_full && fraction[mesh.F(f, c)] >= 1.0;
+    }
+    a.face[f] = hs / 3;
+    a.face_fraction[f] = fs / 3;
+    full += all_full;
+  }
+  a.min_fraction = fraction.size() ? fraction.minCoeff() : 1.0;
+  a.mean_fraction = fraction.size() ? fraction.mean() : 1.0;
+  a.full_height_face_share = F ? double(full) / F : 1.0;
+  return a;
+}
+
+PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& options,
+                                      const PreventionOptions& prevention, const Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PreventionResult out;
+  ShellOptions base_options = options;
+  base_options.prevent_intersections = false;
+
+  // Iteration 0: the full height, through the ordinary path (resolves the heights, checks the mesh).
+  out.result = generate_shell(mesh, base_options, progress.sub(0.0, 0.2));
+  out.iterations = 1;
+  if (!out.result.status.ok()) {
+    out.seconds = seconds_since(t0);
+    out.stop_reason = "offset failed";
+    return out;
+  }
+  const int detect_threads = prevention.threads > 0 ? prevention.threads : 2;
+  const int n = mesh.num_vertices();
+  const Eigen::VectorXd requested = out.result.vertex_height;
+  const double requested_global = out.result.height;
+  Shell probe = out.result.shell;  // the shell tested; its X changes per iteration
+  // Vertices no height can fix are redirected along valid directions first (see above).
+  const MatrixX3d unit_normals = face_normals(mesh);
+  const ExtrusionDirections directions = extrusion_directions(mesh);
+  if (!directions.infeasible.empty()) {  // reported, not looped on (spec §5)
+    out.result.status = directions.status;
+    out.result.shell = Shell{};
+    out.seconds = seconds_since(t0);
+    out.stop_reason = "no valid direction";
+    return out;
+  }
+  const int k = base_options.layers;
+  {
+    MatrixX3d layer_points = probe.X.bottomRows(probe.X.rows() - n);
+    out.redirected_vertices = redirect_invalid_displacements(mesh, unit_normals, directions, k, layer_points);
+    probe.X.bottomRows(probe.X.rows() - n) = layer_points;
+  }
+  out.initial = detect_shell_intersections(probe, detect_threads);
+  if (!out.initial.status.ok()) {
+    out.result.status = out.initial.status;
+    out.seconds = seconds_since(t0);
+    out.stop_reason = "detection failed";
+    return out;
+  }
+  Eigen::VectorXd phi = Eigen::VectorXd::Ones(n);
+  if (out.initial.valid()) {
+    out.result.shell.X = probe.X;  // with any redirected vertex
+    out.final_check = out.initial;
+    out.achieved = summarize_achieved_height(mesh, requested, phi);
+    out.seconds = seconds_since(t0);
+    out.stop_reason = "valid at full height";
+    return out;
+  }
+
+  std::vector<std::vector<int>> adjacency(static_cast<size_t>(n));
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      adjacency[mesh.F(f, c)].push_back(mesh.F(f, (c + 1) % 3));
+      adjacency[mesh.F(f, c)].push_back(mesh.F(f, (c + 2) % 3));
+    }
+
+  // Per-vertex bracket: lo = highest fraction known valid (0 = none yet), hi = lowest seen
+  // invalid (2 = never seen invalid).
+  Eigen::VectorXd lo = Eigen::VectorXd::Zero(n), hi = Eigen::VectorXd::Constant(n, 2.0);
+  bool have_valid = false;
+  Eigen::VectorXd valid_phi;
+  MatrixX3d valid_points;
+  OffsetResolver resolver(mesh, base_options, prevention.threads,
+                          ceiling_radii(requested, k, base_options.max_height_ratio));
+  ShellIntersections det = out.initial;
+  out.stop_reason = "converged";
+
+  for (;;) {
+    // Update the brackets from the last solve (phi, det) and choose the next phi.
+    if (det.valid()) {
+      have_valid = true;
+      valid_phi = phi;
+      valid_points = probe.X.bottomRows(probe.X.rows() - n);
+      for (int i = 0; i < n; ++i) lo[i] = std::max(lo[i], phi[i]);
+    } else {
+      const std::vector<char> bad = offending_vertices(mesh, det, adjacency, prevention.ring);
+      bool any = false;
+      for (int i = 0; i < n; ++i)
+        if (bad[i] && phi[i] > lo[i]) {
+          hi[i] = std::min(hi[i], phi[i]);
+          any = true;
+        }
+      if (!any) {
+        // Findings away from any vertex still above its valid level (the solve couples
+        // vertices): every vertex that was raised in this step takes the blame.
+        for (int i = 0; i < n; ++i)
+          if (phi[i] > lo[i]) hi[i] = std::min(hi[i], phi[i]), any = true;
+      }
+      if (!any) {
+        const int f = first_offending_face(det);
+        out.result.status = Status::Error(StatusCode::InvalidMesh,
+                                          "the shell stays invalid where no vertex can be lowered further (face " +
+                                              std::to_string(f) + ")")
+                                .at_face(f);
+        out.stop_reason = "cannot move";
+        break;
+      }
+    }
+    // Next proposal: bisect every open bracket; where nothing valid is known yet, halve.
+    bool moved = false, stuck = false;
+    int stuck_vertex = -1;
+    for (int i = 0; i < n; ++i) {
+      double next = phi[i];
+      if (lo[i] > 0) {  // a valid level is known: bisect [lo, min(hi, 1)] until it is narrow
+        const double top = std::min(hi[i], 1.0);
+        next = top - lo[i] > prevention.tolerance ? 0.5 * (lo[i] + top) : lo[i];
+      } else if (hi[i] <= 1) {  // still descending: halve below the lowest invalid level,
+        // then quarter below 1/16 (sliver faces need ~1e-4; 11 solves reach 1/65536)
+        next = std::min(phi[i], (hi[i] > 1.0 / 16 ? 0.5 : 0.25) * hi[i]);
+        if (next < prevention.min_fraction) {
+          stuck = true;
+          stuck_vertex = i;
+        }
+      }
+      if (next != phi[i]) moved = true;
+      phi[i] = next;
+    }
+    if (stuck) {
+      out.result.status = Status::Error(StatusCode::InvalidMesh,
+                                        "the shell is still invalid at " + std::to_string(prevention.min_fraction) +
+                                            " of the height around base vertex " + std::to_string(stuck_vertex) +
+                                            " (the base surface may touch itself there)")
+                              .at_vertex(stuck_vertex);
+      out.stop_reason = "cannot move";
+      break;
+    }
+    if (!moved && det.valid()) break;  // every bracket closed: converged
+    if (!moved) {
+      // Invalid and nothing to change: fall back to the last valid state.
+      out.stop_reason = "cannot move";
+      if (!have_valid)
+        out.result.status = Status::Error(StatusCode::InvalidMesh, "no valid shell could be reached");
+      break;
+    }
+    if (out.iterations >= prevention.max_iterations) {
+      out.stop_reason = "iteration limit";
+      break;
+    }
+    if (seconds_since(t0) > prevention.max_seconds) {
+      out.stop_reason = "time limit";
+      break;
+    }
+    if (progress.should_abort()) {
+      out.result.status = Status::Error(StatusCode::Aborted, "aborted");
+      out.stop_reason = "aborted";
+      break;
+    }
+    progress(0.2 + 0.7 * std::min(1.0, double(out.iterations) / prevention.max_iterations),
+             "preventing intersections");
+    MatrixX3d layer_points;
+    Status st = resolver.solve(requested.cwiseProduct(phi), layer_points);
+    ++out.iterations;
+    if (!st.ok()) {
+      out.result.status = st;
+      out.stop_reason = "offset failed";
+      break;
+    }
+    out.redirected_vertices =
+        std::max(out.redirected_vertices, redirect_invalid_displacements(mesh, unit_normals, directions, k, layer_points));
+    probe.X.bottomRows(probe.X.rows() - n) = layer_points;
+    det = detect_shell_intersections(probe, detect_threads);
+    if (!det.status.ok()) {
+      out.result.status = det.status;
+      out.stop_reason = "detection failed";
+      break;
+    }
+  }
+
+  if (!out.result.status.ok() && out.result.status.code == StatusCode::Aborted) {
+    out.seconds = seconds_since(t0);
+    return out;
+  }
+  if (!have_valid) {
+    if (out.result.status.ok())
+      out.result.status = Status::Error(StatusCode::InvalidMesh, "no valid shell within the limits (" +
+                                                                     out.stop_reason + ")");
+    out.result.shell = Shell{};
+    out.final_check = det;
+    out.seconds = seconds_since(t0);
+    return out;
+  }
+  // The stuck / limit cases still return the last valid shell, with the reason reported.
+  if (out.stop_reason == "cannot move" && have_valid) out.result.status = Status::Success();
+
+  // The final shell: texture corners for the achieved heights, points exactly the validated ones.
+  progress(0.9, "building the valid shell");
+  ShellOptions final_options = base_options;
+  final_options.vertex_height = requested.cwiseProduct(valid_phi);
+  final_options.height_is_fraction = false;
+  ShellResult final_result = generate_shell(mesh, final_options);
+  if (!final_result.status.ok()) {
+    out.result = final_result;
+    out.seconds = seconds_since(t0);
+    return out;
+  }
+  final_result.shell.X.bottomRows(final_result.shell.X.rows() - n) = valid_points;
+  final_result.shell.height = requested_global;
+  final_result.height = requested_global;
+  final_result.vertex_height = requested.cwiseProduct(valid_phi);
+  final_result.requested_vertex_height = requested;
+  const OffsetPerHeight oh = offset_per_height(final_result.shell, requested);
+  final_result.max_offset_over_h = oh.max;
+  final_result.mean_offset_over_h = oh.mean;
+  final_result.time.total = seconds_since(t0);
+  out.result = std::move(final_result);
+  out.final_check = detect_shell_intersections(out.result.shell, detect_threads);
+  out.achieved = summarize_achieved_height(mesh, requested, valid_phi);
+  out.seconds = seconds_since(t0);
+  progress(1.0, "done");
+  return out;
+}
+
+}  // namespace shellmaps

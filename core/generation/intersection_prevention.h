@@ -1,0 +1,63 @@
+#pragma once
+// Preventing self-intersection (spec §5, the paper's section 2.5), for every offset
+// method: offset at the full height, detect (core/validity/shell_intersections.h), lower the
+// height of the offending faces' vertices (and a ring around them) only, re-solve, and
+// step adaptively back toward the requested height (per-vertex bisection between the
+// highest valid and the lowest invalid fraction) as far as validity allows. Stops when
+// no vertex can move, or at the iteration / time bound. A vertex whose displacement u_i is
+// invalid at every height (u_i . n_t <= 0 for an incident face t, e.g. an angle-weighted
+// normal facing away from a face at a fold) keeps its length but is moved along a valid
+// extrusion direction (core/offset/extrusion_directions.h) instead. The returned shell always passes
+// detection with zero findings, or the status says why none was found.
+// Poisson ("energy") re-solves reuse one symbolic CHOLMOD analysis (core/solve/sparse_cholesky.h):
+// only the numeric factorization changes with the heights. Other methods re-run the offset.
+#include <string>
+
+#include "core/generation/shell_generation.h"
+#include "core/validity/shell_intersections.h"
+
+namespace shellmaps {
+
+struct PreventionOptions {
+  int max_iterations = 40;         // offset solves, the first (full height) included
+  double max_seconds = 300;        // wall-clock bound
+  double min_fraction = 1.0 / 65536;  // lowest height fraction a vertex may be lowered to
+  double tolerance = 1.0 / 32;     // bisection stops when hi - lo <= tolerance (fractions)
+  int ring = 1;                    // rings of vertices around the offending faces also lowered
+  int threads = 0;                 // detection / assembly threads (0 = 2 for detection, default for assembly)
+};
+
+// The height each part of the shell reached (spec §5 "achieved height per face").
+struct AchievedHeight {
+  Eigen::VectorXd vertex;           // absolute achieved h_i per base vertex (units of V)
+  Eigen::VectorXd vertex_fraction;  // achieved / requested per base vertex, in (0, 1]
+  Eigen::VectorXd face;             // per base face: mean of its three vertices' achieved h_i
+  Eigen::VectorXd face_fraction;    // per base face: mean of its vertices' fractions
+  double min_fraction = 1;          // over vertices
+  double mean_fraction = 1;         // over vertices
+  double full_height_face_share = 1;  // faces whose three vertices reached the full height
+};
+
+struct PreventionResult {
+  ShellResult result;               // the valid shell (status not ok when none was found)
+  AchievedHeight achieved;
+  ShellIntersections initial;       // findings at the full height
+  ShellIntersections final_check;   // findings on the returned shell (empty when valid)
+  int iterations = 0;               // offset solves made
+  int redirected_vertices = 0;      // moved along a valid direction instead of the method's (most in one solve)
+  double seconds = 0;
+  std::string stop_reason;          // "valid at full height", "converged", "iteration limit", "time limit", ...
+};
+
+// A valid shell of `mesh` with `options` (options.prevent_intersections is ignored here).
+// Requested heights are resolved as generate_shell does. Fails (status) when the offset
+// fails, when a face stays invalid at min_fraction (InvalidMesh, naming the face: e.g. a
+// base surface that touches itself), or when the limits stop it before any valid shell.
+PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& options,
+                                      const PreventionOptions& prevention = {}, const Progress& progress = {});
+
+// Achieved-height summaries from the per-vertex fractions and the requested heights.
+AchievedHeight summarize_achieved_height(const TriMesh& mesh, const Eigen::VectorXd& requested,
+                                         const Eigen::VectorXd& fraction);
+
+}  // namespace shellmaps

@@ -1,0 +1,23 @@
+#pragma once
+// Candidate pairs for triangle intersection tests (spec §5 "spatial hierarchy"): the
+// pairs of triangles whose closed axis-aligned bounding boxes overlap, found with
+// CGAL's box_intersection_d (a segment-tree sweep, O(F log^3 F) worst, near O(F log F)
+// in practice). Boxes are the exact min/max of the double corners, so no pair that
+// could intersect is missed.
+#include <utility>
+#include <vector>
+
+#include "core/base/eigen_types.h"
+
+namespace shellmaps {
+
+// Pairs (i, j), i < j, of rows of `triangles` (ids into the rows of X) whose boxes
+// overlap, sorted lexicographically. Ids must be valid rows of X.
+std::vector<std::pair<int, int>> overlapping_box_pairs(const MatrixX3d& X, const MatrixX3i& triangles);
+
+// Pairs (i, j), i a row of `a`, j a row of `b` (both index X), whose boxes overlap,
+// sorted lexicographically.
+std::vector<std::pair<int, int>> overlapping_box_pairs(const MatrixX3d& X, const MatrixX3i& a,
+                                                       const MatrixX3i& b);
+
+}  // namespace shellmaps

@@ -1,0 +1,40 @@
+#pragma once
+// Seam transitions (spec §10): two charts A, B sharing a seam edge (u_A0 -> u_A1 in A,
+// u_B0 -> u_B1 in B) are related near it by the 2D similarity T_AB with T_AB(u_A0) = u_B0,
+// T_AB(u_A1) = u_B1, orientation kept (a chart mirrored against the other is first reflected).
+// A texture point just outside chart A, nearest to one of A's seam edges, is carried by that
+// edge's T_AB into B, so the map continues across the seam. A chart meeting itself along a
+// seam (a cut cylinder or torus) has seam edges with B = A.
+#include <complex>
+#include <vector>
+
+#include "core/base/eigen_types.h"
+#include "core/shell/shell.h"
+
+namespace shellmaps {
+
+// One boundary edge of a chart, in that chart's (u, v).
+struct SeamEdge {
+  Eigen::Vector2d a, b;  // the edge's two corners in this chart
+  int to_chart = -1;     // the chart across the edge; -1 on the mesh's own boundary
+  // T(z) = offset + factor * (mirror ? conj(z) : z) with z = u + i v.
+  std::complex<double> factor{1.0, 0.0}, offset{0.0, 0.0};
+  bool mirror = false;
+  Eigen::Vector2d apply(const Eigen::Vector2d& p) const;
+};
+
+struct SeamTransitions {
+  Eigen::VectorXi chart_of_tet;              // per shell tet: the chart of its base face
+  std::vector<std::vector<SeamEdge>> edges;  // per chart: its boundary edges
+  int charts() const { return static_cast<int>(edges.size()); }
+  // The boundary edge of `chart` nearest to p (an index into edges[chart]; a seam edge wins a
+  // tie with a boundary edge); -1 when it has none.
+  int nearest_edge(int chart, const Eigen::Vector2d& p) const;
+};
+
+// The charts of the shell's texture space (core/texture/texture_charts.h) and their seam edges with
+// transitions. Empty (no charts) when the shell has no texture corners. A base edge shared by
+// more than two faces is treated as mesh boundary.
+SeamTransitions seam_transitions(const Shell& shell);
+
+}  // namespace shellmaps

@@ -1,0 +1,442 @@
+#pragma once
+// The energy the barrier offset descends (spec §3.1 reference, spec §6 Jacobian): the
+// per-tet density of the singular values of J (Density) and the assembled problem over a
+// shell with its gradient, Hessian and flip-free step bound (BarrierProblem). Internal to
+// core/offset/barrier/barrier_offset.cpp, which drives the descent.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "core/offset/barrier/barrier_offset.h"
+#include "core/shell/detached_prisms.h"
+#include "core/offset/extrusion_directions.h"
+#include "core/base/parallel_for.h"
+#include "core/shell/shell.h"
+#include "core/solve/sparse_cholesky.h"
+#include "core/base/status.h"
+#include "core/shell/tet_laplacian.h"
+#include "core/stretch/tet_stretch.h"
+#include "core/mesh/tri_mesh.h"
+
+namespace shellmaps {
+namespace barrier_detail {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The per-tet energy as a function of the singular values s of J, with its gradient and
+// Hessian in s (a full 3x3 for the conformal energy, diagonal for the separable ones).
+struct Density {
+  BarrierEnergy kind;
+  double w;
+  // Stretch: the frozen coefficients of the linearized objective at the current iterate,
+  // cA |J|^2 det J / 3 - cB det J (see BarrierProblem::prepare).
+  double cA = 0, cB = 0;
+  static double phi1(BarrierEnergy kind, double w, double s) {
+    if (kind == BarrierEnergy::ArapInverse) return (s - 1) * (s - 1) + w * (1 / s - 1) * (1 / s - 1);
+    return s * s + 1 / (s * s);
+  }
+  static double dphi1(BarrierEnergy kind, double w, double s) {
+    if (kind == BarrierEnergy::ArapInverse) return 2 * (s - 1) - 2 * w * (1 / s - 1) / (s * s);
+    return 2 * s - 2 / (s * s * s);
+  }
+  static double d2phi1(BarrierEnergy kind, double w, double s) {
+    if (kind == BarrierEnergy::ArapInverse) return 2 + 2 * w * (3 / (s * s * s * s) - 2 / (s * s * s));
+    return 2 + 6 / (s * s * s * s);
+  }
+  static double bar(double w, double s) { return w * (1 / s - 1) * (1 / s - 1); }
+  double value(const double* s) const {
+    if (kind == BarrierEnergy::Stretch) {  // only the barrier part; the rest is global (energy())
+      return bar(w, s[0]) + bar(w, s[1]) + bar(w, s[2]);
+    }
+    if (kind == BarrierEnergy::Conformal) {
+      const double S = s[0] * s[0] + s[1] * s[1] + s[2] * s[2], D = s[0] * s[1] * s[2];
+      return S / (3 * std::cbrt(D * D)) + w * (D + 1 / D - 2);
+    }
+    return phi1(kind, w, s[0]) + phi1(kind, w, s[1]) + phi1(kind, w, s[2]);
+  }
+  void grad(const double* s, double* g) const {
+    if (kind == BarrierEnergy::Stretch) {
+      const double S = s[0] * s[0] + s[1] * s[1] + s[2] * s[2], P = s[0] * s[1] * s[2];
+      for (int i = 0; i < 3; ++i)
+        g[i] = cA / 3 * (2 * s[i] * P + S * P / s[i]) - cB * P / s[i] - 2 * w * (1 / s[i] - 1) / (s[i] * s[i]);
+      return;
+    }
+    if (kind == BarrierEnergy::Conformal) {
+      const double S = s[0] * s[0] + s[1] * s[1] + s[2] * s[2], D = s[0] * s[1] * s[2];
+      const double c = 1 / std::cbrt(D * D), fp = w * (1 - 1 / (D * D));
+      for (int i = 0; i < 3; ++i) g[i] = (2.0 / 3.0) * c * (s[i] - S / (3 * s[i])) + fp * D / s[i];
+      return;
+    }
+    for (int i = 0; i < 3; ++i) g[i] = dphi1(kind, w, s[i]);
+  }
+  void hess(const double* s, Eigen::Matrix3d& H) const {
+    H.setZero();
+    if (kind == BarrierEnergy::Stretch) {
+      const double S = s[0] * s[0] + s[1] * s[1] + s[2] * s[2], P = s[0] * s[1] * s[2];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          if (i == j) {
+            H(i, i) = cA / 3 * 6 * P + 2 * w * (3 / (s[i] * s[i] * s[i] * s[i]) - 2 / (s[i] * s[i] * s[i]));
+          } else {
+            const double pij = P / (s[i] * s[j]);
+            H(i, j) = cA / 3 * (2 * s[i] * P / s[j] + 2 * s[j] * P / s[i] + S * pij) - cB * pij;
+          }
+        }
+      return;
+    }
+    if (kind == BarrierEnergy::Conformal) {
+      const double S = s[0] * s[0] + s[1] * s[1] + s[2] * s[2], D = s[0] * s[1] * s[2];
+      const double c = 1 / std::cbrt(D * D), fp = w * (1 - 1 / (D * D)), fpp = 2 * w / (D * D * D);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          double v = -(2 / (3 * s[j])) * (s[i] - S / (3 * s[i])) - 2 * s[j] / (3 * s[i]);
+          if (i == j) v += 1 + S / (3 * s[i] * s[i]);
+          H(i, j) = (2.0 / 3.0) * c * v + fpp * D * D / (s[i] * s[j]) + (i == j ? 0.0 : fp * D / (s[i] * s[j]));
+        }
+      return;
+    }
+    for (int i = 0; i < 3; ++i) H(i, i) = d2phi1(kind, w, s[i]);
+  }
+  double floor() const {
+    return kind == BarrierEnergy::ArapInverse ? 0.0 : kind == BarrierEnergy::SymmetricDirichlet ? 6.0 : 1.0;
+  }
+};
+
+inline Eigen::Matrix3d edge_matrix(const MatrixX3d& X, const MatrixX4i& T, Eigen::Index t) {
+  Eigen::Matrix3d Q;
+  const Eigen::RowVector3d p0 = X.row(T(t, 0));
+  for (int j = 0; j < 3; ++j) Q.col(j) = (X.row(T(t, j + 1)) - p0).transpose();
+  return Q;
+}
+
+// The energy sum_T |T| sum_i phi(sigma_i(J_T)) with J_T = Q_T P_T^-1 (spec §3.1 reference,
+// spec §6 Jacobian), J from the detached right prism of each tet to the shell.
+class BarrierProblem {
+ public:
+  BarrierProblem(const Shell& shell, Density density, int threads)
+      : shell_(shell), density_(density), threads_(threads) {}
+
+  // Reference (detached right prisms at target heights ht, spec §3.1).
+  Status set_reference(const TriMesh& mesh, const MatrixX3d& fn, const Eigen::VectorXd& ht) {
+    const MatrixX12d P = detached_tet_corners(mesh, fn, ht, shell_.layers, shell_.T, shell_.prism_id);
+    const Eigen::Index nt = shell_.T.rows();
+    pinv_.resize(nt);
+    vol_.resize(nt);
+    volume_ = 0;
+    for (Eigen::Index t = 0; t < nt; ++t) {
+      Eigen::Matrix3d M;
+      for (int j = 0; j < 3; ++j)
+        M.col(j) = (P.block<1, 3>(t, 3 * (j + 1)) - P.block<1, 3>(t, 0)).transpose();
+      const double det = M.determinant();
+      if (!(det > 0))
+        return Status::Error(StatusCode::InvalidMesh, "degenerate detached tet in prism of face " +
+                                                          std::to_string(shell_.prism_id[t]))
+            .at_face(shell_.prism_id[t]);
+      pinv_[t] = M.inverse();
+      vol_[t] = det / 6.0;
+      volume_ += vol_[t];
+    }
+    return Status::Success();
+  }
+
+  double volume() const { return volume_; }
+
+  // Energy at shell points X; +inf when any tet has det <= 0 (floating point).
+  double energy(const MatrixX3d& X, std::pair<double, double>* sums = nullptr) const {
+    const Eigen::Index nt = shell_.T.rows();
+    const long long bs = 2048;
+    const bool stretch = density_.kind == BarrierEnergy::Stretch;
+    std::vector<double> part((nt + bs - 1) / bs, 0.0), part_a(part.size(), 0.0), part_b(part.size(), 0.0);
+    parallel_for_blocks(nt, bs, threads_, [&](long long b, long long s, long long e) {
+      double acc = 0, acc_a = 0, acc_b = 0;
+      for (long long t = s; t < e; ++t) {
+        const Eigen::Matrix3d Q = edge_matrix(X, shell_.T, t);
+        if (!(Q.determinant() > 0)) {
+          acc = kInf;
+          break;
+        }
+        const Eigen::Matrix3d J = Q * pinv_[t];
+        Eigen::Matrix<double, 3, 3, Eigen::RowMajor> Jr = J;
+        double g[3];
+        singular_values_3x3(Jr.data(), g);
+        if (!(g[2] > 0)) {
+          acc = kInf;
+          break;
+        }
+        acc += vol_[t] * density_.value(g);
+        if (stretch) {
+          const double dj = g[0] * g[1] * g[2];
+          acc_a += vol_[t] * (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]) * dj / 3;
+          acc_b += vol_[t] * dj;
+        }
+      }
+      part[b] = acc;
+      part_a[b] = acc_a;
+      part_b[b] = acc_b;
+    });
+    double sum = 0, A = 0, B = 0;
+    for (size_t b = 0; b < part.size(); ++b) {
+      sum += part[b];
+      A += part_a[b];
+      B += part_b[b];
+    }
+    if (stretch && std::isfinite(sum)) {
+      // Spec §6: L2n^2 = (A / B) (V' / B)^(2/3), A = sum V' |J|^2 det J / 3, B = sum V' det J.
+      sum += volume_ * (A / B) * std::cbrt((volume_ / B) * (volume_ / B));
+      if (sums) *sums = {A, B};
+    }
+    return std::isfinite(sum) ? sum : kInf;
+  }
+
+  // Stretch: freeze the coefficients of the linearized global term at X (gradient exact,
+  // Hessian without the global rank-one terms).
+  void prepare(const MatrixX3d& X) {
+    if (density_.kind != BarrierEnergy::Stretch) return;
+    std::pair<double, double> ab{0, 0};
+    energy(X, &ab);
+    const double A = ab.first, B = ab.second;
+    const double E1 = volume_ * (A / B) * std::cbrt((volume_ / B) * (volume_ / B));
+    density_.cA = E1 / A;
+    density_.cB = (5.0 / 3.0) * E1 / B;
+  }
+
+  // Gradient with respect to the offset-layer points (k n x 3, row id - n).
+  void gradient(const MatrixX3d& X, Eigen::MatrixXd& G) {
+    prepare(X);
+    const Eigen::Index nt = shell_.T.rows();
+    const int n = shell_.base_vertices;
+    std::vector<Eigen::Matrix3d> dq(nt);
+    parallel_for_blocks(nt, 2048, threads_, [&](long long, long long s, long long e) {
+      for (long long t = s; t < e; ++t) {
+        const Eigen::Matrix3d J = edge_matrix(X, shell_.T, t) * pinv_[t];
+        Eigen::JacobiSVD<Eigen::Matrix3d> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+        const Eigen::Vector3d sv = svd.singularValues();
+        double sg[3] = {std::max(sv[0], 1e-300), std::max(sv[1], 1e-300), std::max(sv[2], 1e-300)};
+        Eigen::Vector3d ds;
+        density_.grad(sg, ds.data());
+        // dE/dJ = U diag(phi'(sigma)) V^T; dE/dQ = |T| dE/dJ P^-T.
+        dq[t] = vol_[t] * (svd.matrixU() * ds.asDiagonal() * svd.matrixV().transpose()) * pinv_[t].transpose();
+      }
+    });
+    G.setZero(static_cast<Eigen::Index>(shell_.layers) * n, 3);
+    for (Eigen::Index t = 0; t < nt; ++t) {
+      const Eigen::Matrix3d& D = dq[t];
+      const Eigen::Vector3d sum = D.rowwise().sum();
+      const int g0 = shell_.T(t, 0);
+      if (g0 >= n) G.row(g0 - n) -= sum.transpose();
+      for (int j = 0; j < 3; ++j) {
+        const int g = shell_.T(t, j + 1);
+        if (g >= n) G.row(g - n) += D.col(j).transpose();
+      }
+    }
+  }
+
+
+  // Projected Newton (issue 9): the Hessian of the energy over the offset-layer coordinates
+  // (3 k n unknowns, row 3 u + c for unknown vertex u = id - n and coordinate c), with every
+  // per-tet Hessian made positive semidefinite through the analytic eigensystem of an isotropic
+  // energy of the singular values (3 scaling modes u_i v_i^T with eigenvalue phi''(s_i); per pair
+  // i < j a twist (u_i v_j^T - u_j v_i^T) / sqrt 2 with (phi'_i + phi'_j) / (s_i + s_j) and a flip
+  // (u_i v_j^T + u_j v_i^T) / sqrt 2 with (phi'_i - phi'_j) / (s_i - s_j); negative ones clamped
+  // to 0). The sparsity pattern (3x3 blocks of the vertex adjacency of the tets, both
+  // triangles) is built once, so the symbolic factorization is reused.
+  const SparseMatrixL& hessian_pattern() {
+    if (H_.rows() == 0) build_pattern();
+    return H_;
+  }
+
+  // Fills the gradient G (k n x 3) and the values of H (pattern of hessian_pattern()).
+  void newton_system(const MatrixX3d& X, Eigen::MatrixXd& G) {
+    if (H_.rows() == 0) build_pattern();
+    prepare(X);
+    const Eigen::Index nt = shell_.T.rows();
+    const int n = shell_.base_vertices;
+    G.setZero(static_cast<Eigen::Index>(shell_.layers) * n, 3);
+    double* val = H_.valuePtr();
+    std::fill(val, val + H_.nonZeros(), 0.0);
+    const long long chunk = 8192;
+    std::vector<Eigen::Matrix<double, 12, 12>> hl(static_cast<size_t>(std::min<long long>(chunk, nt)));
+    std::vector<Eigen::Matrix<double, 12, 1>> gl(hl.size());
+    for (long long c0 = 0; c0 < nt; c0 += chunk) {
+      const long long c1 = std::min<long long>(nt, c0 + chunk);
+      parallel_for_blocks(c1 - c0, 512, threads_, [&](long long, long long s, long long e) {
+        for (long long i = s; i < e; ++i) local_system(X, c0 + i, hl[i], gl[i]);
+      });
+      for (long long t = c0; t < c1; ++t) {
+        const Eigen::Matrix<double, 12, 12>& Ht = hl[t - c0];
+        const Eigen::Matrix<double, 12, 1>& gt = gl[t - c0];
+        for (int a = 0; a < 4; ++a) {
+          const int ua = shell_.T(t, a) - n;
+          if (ua < 0) continue;
+          for (int c = 0; c < 3; ++c) G(ua, c) += gt[3 * a + c];
+          for (int b = 0; b < 4; ++b) {
+            if (shell_.T(t, b) < n) continue;
+            const std::int64_t* o = &off_[static_cast<size_t>(t) * 48 + (a * 4 + b) * 3];
+            for (int d = 0; d < 3; ++d)
+              for (int c = 0; c < 3; ++c) val[o[d] + c] += Ht(3 * a + c, 3 * b + d);
+          }
+        }
+      }
+    }
+  }
+
+  // Adds lambda a a^T to the 3x3 diagonal block of unknown u (entry (c, d) of the block sits
+  // at diag_[3 u + d] - d + c).
+  void add_to_block(Eigen::Index u, const Eigen::RowVector3d& a, double lambda) {
+    double* val = H_.valuePtr();
+    for (int d = 0; d < 3; ++d)
+      for (int c = 0; c < 3; ++c) val[diag_[3 * u + d] - d + c] += lambda * a[c] * a[d];
+  }
+  // Adds mu to the diagonal of H.
+  void add_diagonal(double mu) {
+    double* val = H_.valuePtr();
+    for (std::int64_t p : diag_) val[p] += mu;
+  }
+  double mean_diagonal() const {
+    const double* val = H_.valuePtr();
+    double s = 0;
+    for (std::int64_t p : diag_) s += val[p];
+    return diag_.empty() ? 0.0 : s / static_cast<double>(diag_.size());
+  }
+  const SparseMatrixL& hessian() const { return H_; }
+
+  // Largest a > 0 with every tet positive on [0, a) along X + a dX (per-tet cubic).
+  double max_step(const MatrixX3d& X, const MatrixX3d& dX) const {
+    const Eigen::Index nt = shell_.T.rows();
+    const long long bs = 2048;
+    std::vector<double> part((nt + bs - 1) / bs, kInf);
+    parallel_for_blocks(nt, bs, threads_, [&](long long b, long long s, long long e) {
+      double m = kInf;
+      for (long long t = s; t < e; ++t) {
+        Eigen::Vector3d A[3], B[3];
+        const Eigen::RowVector3d p0 = X.row(shell_.T(t, 0)), d0 = dX.row(shell_.T(t, 0));
+        for (int j = 0; j < 3; ++j) {
+          A[j] = (X.row(shell_.T(t, j + 1)) - p0).transpose();
+          B[j] = (dX.row(shell_.T(t, j + 1)) - d0).transpose();
+        }
+        double c[4];
+        det_cubic(A, B, c);
+        m = std::min(m, smallest_positive_cubic_root(c));
+      }
+      part[b] = m;
+    });
+    double m = kInf;
+    for (double p : part) m = std::min(m, p);
+    return m;
+  }
+
+ private:
+  const Shell& shell_;
+  Density density_;
+  int threads_;
+  std::vector<Eigen::Matrix3d> pinv_;
+  std::vector<double> vol_;
+  double volume_ = 0;
+
+  // Per-tet gradient and PSD-projected Hessian over its 12 corner coordinates (3 a + c).
+  void local_system(const MatrixX3d& X, Eigen::Index t, Eigen::Matrix<double, 12, 12>& H,
+                    Eigen::Matrix<double, 12, 1>& g) const {
+    const Eigen::Matrix3d& D = pinv_[t];
+    Eigen::Matrix<double, 3, 4> B;  // J = sum_a x_a B.col(a)^T
+    for (int j = 0; j < 3; ++j) B.col(j + 1) = D.row(j).transpose();
+    B.col(0) = -(B.col(1) + B.col(2) + B.col(3));
+    const Eigen::Matrix3d J = edge_matrix(X, shell_.T, t) * D;
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::Vector3d sv = svd.singularValues().cwiseMax(1e-300);
+    const Eigen::Matrix3d& U = svd.matrixU();
+    const Eigen::Matrix3d& V = svd.matrixV();
+    double sg[3] = {sv[0], sv[1], sv[2]}, d1[3];
+    density_.grad(sg, d1);
+    Eigen::Matrix3d Hs;
+    density_.hess(sg, Hs);
+    const Eigen::Matrix3d GJ = U * Eigen::Vector3d(d1[0], d1[1], d1[2]).asDiagonal() * V.transpose();
+    for (int a = 0; a < 4; ++a) g.segment<3>(3 * a) = vol_[t] * (GJ * B.col(a));
+    H.setZero();
+    auto add_mode = [&](const Eigen::Matrix3d& M, double lambda) {
+      if (!(lambda > 0)) return;
+      Eigen::Matrix<double, 12, 1> w;
+      for (int a = 0; a < 4; ++a) w.segment<3>(3 * a) = M * B.col(a);
+      H.noalias() += (vol_[t] * lambda) * (w * w.transpose());
+    };
+    // Scaling modes: eigenvectors q of the Hessian in s give U diag(q) V^T.
+    if (density_.kind == BarrierEnergy::Conformal || density_.kind == BarrierEnergy::Stretch) {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(Hs);
+      for (int m = 0; m < 3; ++m)
+        add_mode(U * es.eigenvectors().col(m).asDiagonal() * V.transpose(), es.eigenvalues()[m]);
+    } else {
+      for (int i = 0; i < 3; ++i) add_mode(U.col(i) * V.col(i).transpose(), Hs(i, i));
+    }
+    const double r2 = std::sqrt(0.5);
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 3; ++j) {
+        const Eigen::Matrix3d A = U.col(i) * V.col(j).transpose(), Bm = U.col(j) * V.col(i).transpose();
+        add_mode(r2 * (A - Bm), (d1[i] + d1[j]) / (sv[i] + sv[j]));
+        const double gap = sv[i] - sv[j];
+        const double flip = std::abs(gap) > 1e-7 * (sv[i] + sv[j]) ? (d1[i] - d1[j]) / gap : Hs(i, i) - Hs(i, j);
+        add_mode(r2 * (A + Bm), flip);
+      }
+  }
+
+  void build_pattern() {
+    const Eigen::Index nt = shell_.T.rows();
+    const int n = shell_.base_vertices;
+    const Eigen::Index nu = static_cast<Eigen::Index>(shell_.layers) * n;
+    std::vector<std::vector<int>> nb(static_cast<size_t>(nu));
+    for (Eigen::Index t = 0; t < nt; ++t)
+      for (int a = 0; a < 4; ++a) {
+        const int ua = shell_.T(t, a) - n;
+        if (ua < 0) continue;
+        for (int b = 0; b < 4; ++b) {
+          const int ub = shell_.T(t, b) - n;
+          if (ub >= 0) nb[ua].push_back(ub);
+        }
+      }
+    std::int64_t nnz = 0;
+    for (auto& v : nb) {
+      std::sort(v.begin(), v.end());
+      v.erase(std::unique(v.begin(), v.end()), v.end());
+      nnz += 9 * static_cast<std::int64_t>(v.size());
+    }
+    H_ = SparseMatrixL(3 * nu, 3 * nu);
+    H_.resizeNonZeros(nnz);
+    std::int64_t* outer = H_.outerIndexPtr();
+    std::int64_t* inner = H_.innerIndexPtr();
+    std::int64_t p = 0;
+    diag_.assign(static_cast<size_t>(3 * nu), 0);
+    for (Eigen::Index ub = 0; ub < nu; ++ub)
+      for (int d = 0; d < 3; ++d) {
+        outer[3 * ub + d] = p;
+        for (int ua : nb[ub])
+          for (int c = 0; c < 3; ++c) {
+            if (ua == ub && c == d) diag_[3 * ub + d] = p;
+            inner[p++] = 3 * static_cast<std::int64_t>(ua) + c;
+          }
+      }
+    outer[3 * nu] = p;
+    std::fill(H_.valuePtr(), H_.valuePtr() + nnz, 0.0);
+    off_.assign(static_cast<size_t>(nt) * 48, -1);
+    for (Eigen::Index t = 0; t < nt; ++t)
+      for (int a = 0; a < 4; ++a) {
+        const int ua = shell_.T(t, a) - n;
+        if (ua < 0) continue;
+        for (int b = 0; b < 4; ++b) {
+          const int ub = shell_.T(t, b) - n;
+          if (ub < 0) continue;
+          const auto& v = nb[ub];
+          const std::int64_t pos = std::lower_bound(v.begin(), v.end(), ua) - v.begin();
+          for (int d = 0; d < 3; ++d)
+            off_[static_cast<size_t>(t) * 48 + (a * 4 + b) * 3 + d] = outer[3 * ub + d] + 3 * pos;
+        }
+      }
+  }
+
+  SparseMatrixL H_;
+  std::vector<std::int64_t> off_, diag_;
+};
+
+}  // namespace barrier_detail
+}  // namespace shellmaps

@@ -1,9 +1,0 @@
-#include "core/version.h"
-
-#ifndef SHELLMAPS_VERSION
-#define SHELLMAPS_VERSION "unknown"
-#endif
-
-namespace shellmaps {
-const char* version() { return SHELLMAPS_VERSION; }
-}  // namespace shellmaps
