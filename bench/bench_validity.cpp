@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/generation/intersection_prevention.h"
+#include "core/generation/shell_generation.h"
 #include "core/stretch/tet_stretch.h"
 #include "readers/read_mesh.h"
 

@@ -25,6 +25,12 @@ install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLU
 add_custom_target(shellmaps_core_no_vtk ALL
   COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/CheckNoVTK.cmake
   COMMENT "Checking that core/ includes no VTK header")
+# The build fails when a file of core/ includes a folder of its own level or a higher one
+# (core/layers.txt; the same check runs as a test). Every build of the library runs it.
+add_custom_target(shellmaps_core_layers
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/CheckCoreLayers.cmake
+  COMMENT "Checking that core/ includes point down only")
+add_dependencies(shellmaps_core shellmaps_core_layers)
 set_source_files_properties(base/version.cpp PROPERTIES COMPILE_DEFINITIONS SHELLMAPS_VERSION="${PROJECT_VERSION}")
 # The stretch kernel's lanes vectorize only when sqrt need not set errno and comparisons may
 # be evaluated unconditionally (no floating-point traps; neither is used here), and without

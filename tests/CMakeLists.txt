@@ -26,6 +26,24 @@ if(TARGET shellmaps_parse)
 endif()
 add_test(NAME core.no_vtk_include
   COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/core -P ${PROJECT_SOURCE_DIR}/cmake/CheckNoVTK.cmake)
+add_test(NAME core.layered_includes
+  COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/core -P ${PROJECT_SOURCE_DIR}/cmake/CheckCoreLayers.cmake)
+# The layer check itself: a small tree with one upward and one sideways include, each named
+# with its file and line, and downward / same-folder includes left alone.
+set(layer_fixture "${CMAKE_CURRENT_BINARY_DIR}/core_layers_fixture")
+file(REMOVE_RECURSE "${layer_fixture}")
+file(WRITE "${layer_fixture}/layers.txt" "0 low\n1 mid other\n2 top\n")
+file(WRITE "${layer_fixture}/low/a.h" "#pragma once\n#include \"core/low/b.h\"\n")
+file(WRITE "${layer_fixture}/low/b.h" "#pragma once\n")
+file(WRITE "${layer_fixture}/low/up.h" "#pragma once\n\n#include \"core/top/e.h\"\n")
+file(WRITE "${layer_fixture}/mid/c.cpp" "// [x;\n#include \"core/low/a.h\"\n#include \"core/other/d.h\"\n")
+file(WRITE "${layer_fixture}/other/d.h" "#pragma once\n")
+file(WRITE "${layer_fixture}/top/e.h" "#include \"core/mid/c.h\"\n#include \"core/low/a.h\"\n")
+add_test(NAME core.layered_includes_rejects_upward_and_sideways
+  COMMAND ${CMAKE_COMMAND} -DDIR=${layer_fixture} -P ${PROJECT_SOURCE_DIR}/cmake/CheckCoreLayers.cmake)
+set_tests_properties(core.layered_includes_rejects_upward_and_sideways PROPERTIES
+  PASS_REGULAR_EXPRESSION "core/low/up.h:3: upward include of core/top/e.h.*core/mid/c.cpp:3: sideways include of core/other/d.h"
+  FAIL_REGULAR_EXPRESSION "a.h:|e.h:[0-9]|c.cpp:2")
 
 if(SHELLMAPS_HAVE_VTK)
   shellmaps_add_test_executable(readers_tests readers shellmaps_core ShellMaps::Readers

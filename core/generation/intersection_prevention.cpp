@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/generation/shell_build.h"
 #include "core/solve/sparse_cholesky.h"
 #include "core/shell/tet_laplacian.h"
 
@@ -23,7 +24,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 // Re-solves the offset layers for new absolute heights. The Poisson energy reading keeps
 // one CHOLMOD symbolic analysis (the pattern of L_UU does not depend on h, spec §3.3) and
-// refactorizes numerically; the other methods go through generate_shell.
+// refactorizes numerically; the other methods go through build_shell.
 // Redirects the vertices whose displacement is invalid at every height: where the lifted
 // vertex's corner tet over an incident face t (base triangle plus the vertex moved by u_i) has
 // u_i . n_t <= 0, no lowering of h_i can make it positive. Those vertices keep the length of
@@ -65,7 +66,7 @@ class OffsetResolver {
     o.prevent_intersections = false;
     o.vertex_height = h;
     o.height_is_fraction = false;
-    ShellResult r = generate_shell(mesh_, o);
+    ShellResult r = build_shell(mesh_, o);
     if (!r.status.ok()) return r.status;
     const Eigen::Index n = mesh_.num_vertices();
     layer_points = r.shell.X.bottomRows(r.shell.X.rows() - n);
@@ -126,33 +127,6 @@ int first_offending_face(const ShellIntersections& det) {
 
 }  // namespace
 
-AchievedHeight summarize_achieved_height(const TriMesh& mesh, const Eigen::VectorXd& requested,
-                                         const Eigen::VectorXd& fraction) {
-  AchievedHeight a;
-  a.vertex_fraction = fraction;
-  a.vertex = requested.cwiseProduct(fraction);
-  const int F = mesh.num_faces();
-  a.face.resize(F);
-  a.face_fraction.resize(F);
-  int full = 0;
-  for (int f = 0; f < F; ++f) {
-    double hs = 0, fs = 0;
-    bool all_full = true;
-    for (int c = 0; c < 3; ++c) {
-      hs += a.vertex[mesh.F(f, c)];
-      fs += fraction[mesh.F(f, c)];
-      all_full = all_full && fraction[mesh.F(f, c)] >= 1.0;
-    }
-    a.face[f] = hs / 3;
-    a.face_fraction[f] = fs / 3;
-    full += all_full;
-  }
-  a.min_fraction = fraction.size() ? fraction.minCoeff() : 1.0;
-  a.mean_fraction = fraction.size() ? fraction.mean() : 1.0;
-  a.full_height_face_share = F ? double(full) / F : 1.0;
-  return a;
-}
-
 PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& options,
                                       const PreventionOptions& prevention, const Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -161,7 +135,7 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
   base_options.prevent_intersections = false;
 
   // Iteration 0: the full height, through the ordinary path (resolves the heights, checks the mesh).
-  out.result = generate_shell(mesh, base_options, progress.sub(0.0, 0.2));
+  out.result = build_shell(mesh, base_options, progress.sub(0.0, 0.2));
   out.iterations = 1;
   if (!out.result.status.ok()) {
     out.seconds = seconds_since(t0);
@@ -346,7 +320,7 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
   ShellOptions final_options = base_options;
   final_options.vertex_height = requested.cwiseProduct(valid_phi);
   final_options.height_is_fraction = false;
-  ShellResult final_result = generate_shell(mesh, final_options);
+  ShellResult final_result = build_shell(mesh, final_options);
   if (!final_result.status.ok()) {
     out.result = final_result;
     out.seconds = seconds_since(t0);

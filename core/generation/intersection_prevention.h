@@ -13,7 +13,9 @@
 // only the numeric factorization changes with the heights. Other methods re-run the offset.
 #include <string>
 
-#include "core/generation/shell_generation.h"
+#include "core/base/progress.h"
+#include "core/generation/achieved_height.h"
+#include "core/generation/shell_options.h"
 #include "core/validity/shell_intersections.h"
 
 namespace shellmaps {
@@ -25,17 +27,6 @@ struct PreventionOptions {
   double tolerance = 1.0 / 32;     // bisection stops when hi - lo <= tolerance (fractions)
   int ring = 1;                    // rings of vertices around the offending faces also lowered
   int threads = 0;                 // detection / assembly threads (0 = 2 for detection, default for assembly)
-};
-
-// The height each part of the shell reached (spec §5 "achieved height per face").
-struct AchievedHeight {
-  Eigen::VectorXd vertex;           // absolute achieved h_i per base vertex (units of V)
-  Eigen::VectorXd vertex_fraction;  // achieved / requested per base vertex, in (0, 1]
-  Eigen::VectorXd face;             // per base face: mean of its three vertices' achieved h_i
-  Eigen::VectorXd face_fraction;    // per base face: mean of its vertices' fractions
-  double min_fraction = 1;          // over vertices
-  double mean_fraction = 1;         // over vertices
-  double full_height_face_share = 1;  // faces whose three vertices reached the full height
 };
 
 struct PreventionResult {
@@ -50,14 +41,11 @@ struct PreventionResult {
 };
 
 // A valid shell of `mesh` with `options` (options.prevent_intersections is ignored here).
-// Requested heights are resolved as generate_shell does. Fails (status) when the offset
+// Requested heights are resolved as generate_shell does; each offset is one build_shell
+// (core/generation/shell_build.h), without the barrier's Poisson guard. Fails (status) when the offset
 // fails, when a face stays invalid at min_fraction (InvalidMesh, naming the face: e.g. a
 // base surface that touches itself), or when the limits stop it before any valid shell.
 PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& options,
                                       const PreventionOptions& prevention = {}, const Progress& progress = {});
-
-// Achieved-height summaries from the per-vertex fractions and the requested heights.
-AchievedHeight summarize_achieved_height(const TriMesh& mesh, const Eigen::VectorXd& requested,
-                                         const Eigen::VectorXd& fraction);
 
 }  // namespace shellmaps

@@ -1,95 +1,12 @@
 #pragma once
 // Shell generation (spec §2-§5): the offset surface S' of a base mesh by one of the
-// methods, k stacked layers, and the tet shell with texture corners.
-#include <string>
-
-#include "core/offset/barrier/barrier_offset.h"
+// methods, k stacked layers, and the tet shell with texture corners; with the spec §5
+// prevention of self-intersections when asked, and the barrier's Poisson guard.
 #include "core/base/progress.h"
-#include "core/shell/shell.h"
-#include "core/base/status.h"
+#include "core/generation/shell_options.h"
 #include "core/mesh/tri_mesh.h"
 
 namespace shellmaps {
-
-enum class OffsetMethod {
-  Poisson,           // spec §3.4 "energy": SPD system of kn unknowns, CHOLMOD
-  PoissonLsq,        // spec §3.4 "paper-lsq": the literal least-squares system, SPQR
-  Normal,            // spec §4, Cohen et al. 1996: angle-weighted vertex normals
-  DistanceGradient,  // spec §4, Peng et al. 2004: flow along the distance gradient
-  Barrier,           // issue 9: inversion-free barrier descent from a valid start (core/offset/barrier/barrier_offset.h)
-};
-
-enum class TextureSpaceKind {
-  Intrinsic,  // each prism's detached right prism (spec §1)
-  UV,         // per-corner UVs, w = l H / k, H = h sigma (spec §1)
-  LSCM,       // UVs of a least-squares conformal map (core/texture/lscm.h; disk-shaped meshes), then as UV
-  Atlas,      // UVs of a multi-chart texture atlas (core/texture/texture_atlas.h; any manifold mesh), then as UV
-};
-
-// "poisson", "poisson-lsq", "normal", "distance-gradient", "barrier"; "intrinsic", "uv", "lscm", "atlas".
-const char* to_string(OffsetMethod m);
-const char* to_string(TextureSpaceKind t);
-bool parse_offset_method(const std::string& s, OffsetMethod& m);
-bool parse_texture_space(const std::string& s, TextureSpaceKind& t);
-
-struct ShellOptions {
-  OffsetMethod method = OffsetMethod::Barrier;
-  double height = 0.1;              // global h: absolute, or a fraction of the bbox diagonal
-  bool height_is_fraction = true;
-  Eigen::VectorXd vertex_height;    // optional per-vertex h_i (n values), read like `height`
-  int layers = 1;                   // k >= 1
-  TextureSpaceKind texture = TextureSpaceKind::Intrinsic;
-  // Spec §5: detect self-intersections and lower the height where needed, by adaptive steps
-  // (core/generation/intersection_prevention.h). Off here; vtkShellGenerator and `shellmap generate` turn it on.
-  // Method Barrier ignores it: its result is always certified by its own detection.
-  bool prevent_intersections = false;
-  // Method Barrier (core/offset/barrier/barrier_offset.h): descent iterations, relative energy tolerance and
-  // the Stretch refinement (off: the warm-start energy alone), with BarrierOptions' defaults.
-  int barrier_iterations = BarrierOptions{}.max_iterations;
-  double barrier_tolerance = BarrierOptions{}.tolerance;
-  bool barrier_stretch_refinement = BarrierOptions{}.stretch_refinement;
-  // The height ceiling (spec §10): every shell vertex within (l / k) R h_i of its base vertex.
-  // Method Barrier holds it inside its descent; Poisson's points beyond it are moved back onto
-  // it (before the prevention loop's detection, when that runs); normal offsets lie on it; the
-  // distance-gradient baseline is left as published (it may exceed h). R >= 1, +inf: none.
-  double max_height_ratio = BarrierOptions{}.max_height_ratio;
-  // Method Barrier: never worse than the paper's method. The valid Poisson shell (spec §3.4 with
-  // §5 prevention, under the same ceiling) is generated too, and returned instead when its L2n
-  // (spec §6, each shell against its own texture corners) is lower. Costs the prevention loop.
-  bool barrier_poisson_guard = true;
-};
-
-struct ShellTimings {  // seconds
-  double assemble = 0, factor = 0, solve = 0, total = 0;
-};
-
-struct ShellResult {
-  Status status;
-  Shell shell;
-  ShellTimings time;
-  double height = 0;            // the absolute global height used
-  Eigen::VectorXd vertex_height;  // absolute h_i used per base vertex
-  Eigen::VectorXd requested_vertex_height;  // absolute h_i asked for (> vertex_height where prevention lowered it)
-  // Filled when options.prevent_intersections (spec §5), and always by method Barrier (its
-  // certified target heights, its detection rounds and stop reason); empty / defaults otherwise.
-  Eigen::VectorXd achieved_vertex_height;  // absolute achieved h_i per base vertex (= vertex_height)
-  Eigen::VectorXd achieved_face_height;    // per base face: mean of its vertices' achieved h_i
-  double min_achieved_height_fraction = 1;  // min over vertices of achieved / requested
-  int prevention_iterations = 0;            // offset solves made by the prevention loop
-  std::string prevention_stop;              // why the loop stopped ("converged", ...)
-  int redirected_vertices = 0;              // moved along a valid direction instead of the method's
-  // Method Barrier: accepted descent steps and the energy per unit reference volume.
-  int iterations = 0;
-  double energy_start = 0, energy_end = 0;
-  // Spec §10: largest |p_(l,i) - p_(0,i)| / ((l / k) h_i) over the shell and the mean of the
-  // top layer's |p_(k,i) - p_(0,i)| / h_i, both against the requested heights.
-  double max_offset_over_h = 0, mean_offset_over_h = 0;
-  int ceiling_clamped = 0;  // points moved back onto the ceiling (methods Poisson, PoissonLsq)
-  // Method Barrier with barrier_poisson_guard: the L2n of both shells, and whether the valid
-  // Poisson shell was returned (its prevention fields then describe it).
-  double guard_barrier_l2n = 0, guard_poisson_l2n = 0;
-  bool guard_kept_poisson = false;
-};
 
 // Builds the shell of `mesh` (which must pass validate_for_shell). On failure the
 // status names the problem and the shell is empty.

@@ -3,9 +3,9 @@
 // tet's point order, either intrinsic (the detached right prism of the tet's face, spec §3.1)
 // or from the per-corner UVs with w = (l / k) H, H = h sigma, sigma = sqrt(sum A_uv / sum A_3d).
 #include "core/base/eigen_types.h"
-#include "core/generation/shell_generation.h"
 #include "core/base/status.h"
 #include "core/mesh/tri_mesh.h"
+#include "core/texture/texture_space_kind.h"
 
 namespace shellmaps {
 

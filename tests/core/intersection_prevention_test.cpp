@@ -3,6 +3,7 @@
 // the bumpy sphere and the concave blob, the Poisson re-solve (symbolic analysis reused)
 // matches an independent solve, and a surface touching itself is reported, not looped on.
 #include "core/generation/intersection_prevention.h"
+#include "core/generation/shell_generation.h"
 
 #include <cmath>
 

@@ -1,0 +1,17 @@
+#pragma once
+// One offset of the base mesh and its tet shell (spec §2-§4): checks the mesh, resolves the
+// heights (spec §1), offsets the k layers by the chosen method (clamped to the spec §10
+// ceiling for the Poisson readings), splits the prisms and adds the texture corners. No
+// self-intersection prevention and no Poisson guard: core/generation/shell_generation.h
+// adds those around it, core/generation/intersection_prevention.h calls it per height.
+#include "core/base/progress.h"
+#include "core/generation/shell_options.h"
+#include "core/mesh/tri_mesh.h"
+
+namespace shellmaps {
+
+// The shell of `mesh` at the heights of `options` (options.prevent_intersections and
+// options.barrier_poisson_guard are not read). On failure the status names the problem.
+ShellResult build_shell(const TriMesh& mesh, const ShellOptions& options, const Progress& progress = {});
+
+}  // namespace shellmaps
