@@ -14,13 +14,10 @@
 #include "core/generation/shell_build.h"
 #include "core/solve/sparse_cholesky.h"
 #include "core/shell/tet_laplacian.h"
+#include "core/base/stopwatch.h"
 
 namespace shellmaps {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // Re-solves the offset layers for new absolute heights. The Poisson energy reading keeps
 // one CHOLMOD symbolic analysis (the pattern of L_UU does not depend on h, spec §3.3) and

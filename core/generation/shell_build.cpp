@@ -14,14 +14,11 @@
 #include "core/shell/height_ceiling.h"
 #include "core/shell/prism_split.h"
 #include "core/texture/texture_space.h"
+#include "core/base/stopwatch.h"
 
 namespace shellmaps {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 double bbox_diagonal(const TriMesh& mesh) {
   if (mesh.V.rows() == 0) return 0.0;

@@ -6,15 +6,9 @@
 #include "core/generation/intersection_prevention.h"
 #include "core/generation/shell_build.h"
 #include "core/stretch/tet_stretch.h"
+#include "core/base/stopwatch.h"
 
 namespace shellmaps {
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
 
 ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, const Progress& progress) {
   if (options.method == OffsetMethod::Barrier && options.barrier_poisson_guard) {

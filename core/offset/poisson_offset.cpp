@@ -9,14 +9,11 @@
 #include "core/offset/normal_offset.h"
 #include "core/solve/sparse_cholesky.h"
 #include "core/shell/tet_laplacian.h"
+#include "core/base/stopwatch.h"
 
 namespace shellmaps {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 cholmod_sparse sparse_view(const SparseMatrixL& A) {
   cholmod_sparse s{};

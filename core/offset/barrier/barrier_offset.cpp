@@ -23,6 +23,7 @@
 #include "core/shell/tet_laplacian.h"
 #include "core/stretch/tet_stretch.h"
 #include "core/mesh/vertex_normals.h"
+#include "core/base/stopwatch.h"
 
 namespace shellmaps {
 
@@ -48,8 +49,7 @@ bool parse_barrier_energy(const std::string& s, BarrierEnergy& e) {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+using Clock = SteadyClock;
 using barrier_detail::BarrierProblem;
 using barrier_detail::Density;
 using barrier_detail::kInf;

@@ -1,0 +1,15 @@
+#pragma once
+// Wall-clock seconds for the timings that results report (ShellTimings, BarrierResult, ...).
+// Steady clock: never jumps with the system time.
+#include <chrono>
+
+namespace shellmaps {
+
+using SteadyClock = std::chrono::steady_clock;
+
+// Seconds elapsed since t0.
+inline double seconds_since(SteadyClock::time_point t0) {
+  return std::chrono::duration<double>(SteadyClock::now() - t0).count();
+}
+
+}  // namespace shellmaps
