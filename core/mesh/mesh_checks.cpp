@@ -10,30 +10,14 @@
 #include <Eigen/Geometry>
 
 #include "core/mesh/uv_charts.h"
+#include "core/base/disjoint_sets.h"
 
 namespace shellmaps {
 
 namespace {
 
-// Union-find with path halving; `parity` variant tracks a flip bit relative to the root
-// (used for orientability: two faces sharing an edge in the same direction need opposite flips).
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(static_cast<size_t>(n)) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
-    }
-    return x;
-  }
-  void unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
-
+// Union-find with a parity bit: the flip of each element relative to its root (used for
+// orientability: two faces sharing an edge in the same direction need opposite flips).
 struct ParityUnionFind {
   std::vector<int> parent, rank;
   std::vector<char> parity;  // flip of x relative to parent[x]
@@ -236,7 +220,7 @@ MeshReport check_mesh(const TriMesh& mesh) {
   });
 
   // Components: vertices joined through topological faces.
-  UnionFind vuf(n);
+  DisjointSets vuf(n);
   for (int f = 0; f < m; ++f)
     if (topo[f]) {
       vuf.unite(mesh.F(f, 0), mesh.F(f, 1));
@@ -268,7 +252,7 @@ MeshReport check_mesh(const TriMesh& mesh) {
 
   // Walk the edge groups: boundary, non-manifold, orientation, fans at vertices.
   ParityUnionFind orient(m);
-  UnionFind corners(3 * m);  // corner 3f+k; corners of one vertex joined across shared edges
+  DisjointSets corners(3 * m);  // corner 3f+k; corners of one vertex joined across shared edges
   std::vector<std::array<int, 2>> boundary;
   auto corner_at = [&](int f, int v) {
     for (int k = 0; k < 3; ++k)

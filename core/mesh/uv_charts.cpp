@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <numeric>
 
+#include "core/base/disjoint_sets.h"
+
 namespace shellmaps {
 
 namespace {
@@ -13,14 +15,6 @@ struct Side {
   int face;
   int corner;  // the side runs from corner to corner + 1 of face
 };
-
-int find(std::vector<int>& parent, int x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
 
 // UV of the corner of face f that holds vertex v (the caller knows v is in f).
 Eigen::Vector2d corner_uv(const TriMesh& m, int f, int v) {
@@ -63,8 +57,7 @@ UVCharts compute_uv_charts(const TriMesh& mesh) {
   }
   std::sort(sides.begin(), sides.end(),
             [](const Side& x, const Side& y) { return x.key != y.key ? x.key < y.key : x.face < y.face; });
-  std::vector<int> parent(static_cast<size_t>(m));
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets sets(m);
   for (size_t i = 0; i < sides.size();) {
     size_t j = i;
     while (j < sides.size() && sides[j].key == sides[i].key) ++j;
@@ -77,8 +70,7 @@ UVCharts compute_uv_charts(const TriMesh& mesh) {
         const int f1 = sides[k].face;
         if (same_uv(corner_uv(mesh, f0, a), corner_uv(mesh, f1, a)) &&
             same_uv(corner_uv(mesh, f0, b), corner_uv(mesh, f1, b))) {
-          const int r0 = find(parent, f0), r1 = find(parent, f1);
-          if (r0 != r1) parent[std::max(r0, r1)] = std::min(r0, r1);
+          sets.unite(f0, f1);
         } else {
           seam = true;
         }
@@ -91,7 +83,7 @@ UVCharts compute_uv_charts(const TriMesh& mesh) {
   out.face_chart.resize(m);
   std::vector<int> root_chart(static_cast<size_t>(m), -1);
   for (int f = 0; f < m; ++f) {
-    const int r = find(parent, f);
+    const int r = sets.find(f);
     if (root_chart[r] < 0) root_chart[r] = out.count++;
     out.face_chart[f] = root_chart[r];
   }

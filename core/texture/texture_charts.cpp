@@ -6,15 +6,9 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/disjoint_sets.h"
+
 namespace shellmaps {
-namespace {
-
-int find(std::vector<int>& parent, int a) {
-  while (parent[a] != a) a = parent[a] = parent[parent[a]];
-  return a;
-}
-
-}  // namespace
 
 Eigen::Vector2d BaseFaceUVs::uv_of(int f, int v) const {
   for (int q = 0; q < 3; ++q)
@@ -57,21 +51,19 @@ Eigen::VectorXi texture_charts(const Shell& s) {
       const int a = verts[f][q], b = verts[f][(q + 1) % 3];
       edge_faces[{std::min(a, b), std::max(a, b)}].push_back(f);
     }
-  std::vector<int> parent(F);
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets sets(F);
   for (const auto& [edge, faces] : edge_faces) {
     if (faces.size() != 2) continue;
     const int f = faces[0], g = faces[1];
     if (fuv.uv_of(f, edge.first) == fuv.uv_of(g, edge.first) && fuv.uv_of(f, edge.second) == fuv.uv_of(g, edge.second)) {
-      const int rf = find(parent, f), rg = find(parent, g);
-      if (rf != rg) parent[std::max(rf, rg)] = std::min(rf, rg);
+      sets.unite(f, g);
     }
   }
   Eigen::VectorXi chart(F);
   std::vector<int> number(F, -1);
   int count = 0;
   for (int f = 0; f < F; ++f) {
-    const int r = find(parent, f);
+    const int r = sets.find(f);
     if (number[r] < 0) number[r] = count++;
     chart[f] = number[r];
   }

@@ -12,6 +12,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/base/disjoint_sets.h"
+
 namespace shellmaps {
 
 namespace {
@@ -141,12 +143,7 @@ TextureOptimizerResult optimize_texture_space(const Shell& shell, const TextureO
       }
     }
   }
-  std::vector<int> parent(F);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    return a;
-  };
+  DisjointSets sets(F);
   // Edge incidences (a < b, face, uv at a, uv at b), sorted by edge.
   struct EdgeUse {
     int a, b, f;
@@ -169,7 +166,7 @@ TextureOptimizerResult optimize_texture_space(const Shell& shell, const TextureO
     while (j < uses.size() && uses[j].a == uses[i].a && uses[j].b == uses[i].b) ++j;
     for (size_t x = i; x < j; ++x)
       for (size_t y = x + 1; y < j; ++y)
-        if (uses[x].uv == uses[y].uv) parent[find(uses[x].f)] = find(uses[y].f);
+        if (uses[x].uv == uses[y].uv) sets.unite(uses[x].f, uses[y].f);
     i = j;
   }
   std::vector<int> chart(F, -1);
@@ -177,7 +174,7 @@ TextureOptimizerResult optimize_texture_space(const Shell& shell, const TextureO
   {
     std::vector<int> id(F, -1);
     for (int f = 0; f < F; ++f) {
-      const int r = find(f);
+      const int r = sets.find(f);
       if (id[r] < 0) id[r] = charts++;
       chart[f] = id[r];
     }
