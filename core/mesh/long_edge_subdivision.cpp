@@ -9,6 +9,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/base/edge_key.h"
+
 namespace shellmaps {
 namespace {
 
@@ -90,9 +92,7 @@ SubdividedMesh subdivide_long_edges(const MatrixX3d& V, const MatrixX3i& F, doub
 
   for (;;) {
     std::unordered_map<std::uint64_t, int> mid;  // split edge (lo, hi) -> midpoint vertex
-    auto key = [](int a, int b) {
-      return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
-    };
+    auto key = [](int a, int b) { return edge_key(a, b); };
     for (const auto& t : tris)
       for (int e = 0; e < 3; ++e) {
         const int a = t[e], b = t[(e + 1) % 3];

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/base/edge_key.h"
+
 namespace shellmaps {
 
 namespace {
@@ -39,9 +41,7 @@ bool subdivide_once(const TriMesh& in, TriMesh& out, Status* status) {
   std::vector<Side> sides;
   for (int f = 0; f < m; ++f)
     for (int k = 0; k < 3; ++k) {
-      const auto a = static_cast<std::uint32_t>(std::min(in.F(f, k), in.F(f, (k + 1) % 3)));
-      const auto b = static_cast<std::uint32_t>(std::max(in.F(f, k), in.F(f, (k + 1) % 3)));
-      sides.push_back({(static_cast<std::uint64_t>(a) << 32) | b, f, k});
+      sides.push_back({edge_key(in.F(f, k), in.F(f, (k + 1) % 3)), f, k});
     }
   std::sort(sides.begin(), sides.end(),
             [](const Side& x, const Side& y) { return x.key != y.key ? x.key < y.key : x.face < y.face; });

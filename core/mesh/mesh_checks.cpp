@@ -11,6 +11,7 @@
 
 #include "core/mesh/uv_charts.h"
 #include "core/base/disjoint_sets.h"
+#include "core/base/edge_key.h"
 
 namespace shellmaps {
 
@@ -54,11 +55,6 @@ struct HalfEdge {
   int corner;
 };
 
-std::uint64_t edge_key(int a, int b) {
-  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
-  return (static_cast<std::uint64_t>(lo) << 32) | hi;
-}
 int key_lo(std::uint64_t k) { return static_cast<int>(k >> 32); }
 int key_hi(std::uint64_t k) { return static_cast<int>(k & 0xffffffffu); }
 

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "core/base/disjoint_sets.h"
+#include "core/base/edge_key.h"
 
 namespace shellmaps {
 
@@ -50,9 +51,7 @@ UVCharts compute_uv_charts(const TriMesh& mesh) {
     ok = ok && mesh.F(f, 0) != mesh.F(f, 1) && mesh.F(f, 1) != mesh.F(f, 2) && mesh.F(f, 2) != mesh.F(f, 0);
     if (!ok) continue;
     for (int k = 0; k < 3; ++k) {
-      const auto a = static_cast<std::uint32_t>(std::min(mesh.F(f, k), mesh.F(f, (k + 1) % 3)));
-      const auto b = static_cast<std::uint32_t>(std::max(mesh.F(f, k), mesh.F(f, (k + 1) % 3)));
-      sides.push_back({(static_cast<std::uint64_t>(a) << 32) | b, f, k});
+      sides.push_back({edge_key(mesh.F(f, k), mesh.F(f, (k + 1) % 3)), f, k});
     }
   }
   std::sort(sides.begin(), sides.end(),

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "core/mesh/mesh_checks.h"
+#include "core/base/edge_key.h"
 
 namespace shellmaps {
 
@@ -81,9 +82,7 @@ MatrixX3i face_adjacency(const TriMesh& mesh) {
   sides.reserve(static_cast<size_t>(3) * F);
   for (int f = 0; f < F; ++f)
     for (int c = 0; c < 3; ++c) {
-      const auto a = static_cast<std::uint32_t>(std::min(mesh.F(f, c), mesh.F(f, (c + 1) % 3)));
-      const auto b = static_cast<std::uint32_t>(std::max(mesh.F(f, c), mesh.F(f, (c + 1) % 3)));
-      sides.push_back({(static_cast<std::uint64_t>(a) << 32) | b, f, c});
+      sides.push_back({edge_key(mesh.F(f, c), mesh.F(f, (c + 1) % 3)), f, c});
     }
   std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) {
     return x.key != y.key ? x.key < y.key : x.face < y.face;
