@@ -15,6 +15,7 @@
 #include "core/solve/sparse_cholesky.h"
 #include "core/shell/tet_laplacian.h"
 #include "core/base/stopwatch.h"
+#include "core/validity/offending_vertices.h"
 
 namespace shellmaps {
 namespace {
@@ -98,24 +99,6 @@ class OffsetResolver {
   Eigen::VectorXd radii_;
 };
 
-// Base vertices of the offending offset faces, grown by `ring` rings.
-std::vector<char> offending_vertices(const TriMesh& mesh, const ShellIntersections& det,
-                                     const std::vector<std::vector<int>>& adjacency, int ring) {
-  const int n = mesh.num_vertices();
-  std::vector<char> mark(static_cast<size_t>(n), 0);
-  for (size_t l = 1; l < det.offending_faces.size(); ++l)
-    for (int f : det.offending_faces[l])
-      for (int c = 0; c < 3; ++c) mark[mesh.F(f, c)] = 1;
-  for (int r = 0; r < ring; ++r) {
-    std::vector<char> grown = mark;
-    for (int i = 0; i < n; ++i)
-      if (mark[i])
-        for (int j : adjacency[i]) grown[j] = 1;
-    mark.swap(grown);
-  }
-  return mark;
-}
-
 int first_offending_face(const ShellIntersections& det) {
   for (size_t l = 1; l < det.offending_faces.size(); ++l)
     if (!det.offending_faces[l].empty()) return det.offending_faces[l].front();
@@ -177,13 +160,6 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
     return out;
   }
 
-  std::vector<std::vector<int>> adjacency(static_cast<size_t>(n));
-  for (int f = 0; f < mesh.num_faces(); ++f)
-    for (int c = 0; c < 3; ++c) {
-      adjacency[mesh.F(f, c)].push_back(mesh.F(f, (c + 1) % 3));
-      adjacency[mesh.F(f, c)].push_back(mesh.F(f, (c + 2) % 3));
-    }
-
   // Per-vertex bracket: lo = highest fraction known valid (0 = none yet), hi = lowest seen
   // invalid (2 = never seen invalid).
   Eigen::VectorXd lo = Eigen::VectorXd::Zero(n), hi = Eigen::VectorXd::Constant(n, 2.0);
@@ -203,7 +179,7 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
       valid_points = probe.X.bottomRows(probe.X.rows() - n);
       for (int i = 0; i < n; ++i) lo[i] = std::max(lo[i], phi[i]);
     } else {
-      const std::vector<char> bad = offending_vertices(mesh, det, adjacency, prevention.ring);
+      const std::vector<char> bad = offending_vertices(mesh, det, prevention.ring);
       bool any = false;
       for (int i = 0; i < n; ++i)
         if (bad[i] && phi[i] > lo[i]) {
