@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/texture/texture_charts.h"
+#include "core/shell/face_of_tet.h"
 
 namespace shellmaps {
 namespace {
@@ -59,7 +60,7 @@ SeamTransitions seam_transitions(const Shell& s) {
   const int F = s.base_faces;
   r.chart_of_tet.resize(s.num_tets());
   for (int t = 0; t < s.num_tets(); ++t) {
-    const int f = s.prism_id.size() == s.num_tets() ? s.prism_id[t] : (t / 3) % F;
+    const int f = face_of_tet(s, t);
     r.chart_of_tet[t] = f >= 0 && f < F ? chart[f] : -1;
   }
   r.edges.resize(static_cast<size_t>(chart.maxCoeff()) + 1);

@@ -13,6 +13,7 @@
 #include <unordered_set>
 
 #include "core/base/disjoint_sets.h"
+#include "core/shell/face_of_tet.h"
 
 namespace shellmaps {
 
@@ -126,7 +127,7 @@ TextureOptimizerResult optimize_texture_space(const Shell& shell, const TextureO
     }
 
   // Charts from the layer-0 corners: per face, its base vertices and their (u, v).
-  auto face_of = [&](int t) { return shell.prism_id.size() == nt ? shell.prism_id[t] : (t / 3) % F; };
+  auto face_of = [&](int t) { return face_of_tet(shell, t); };
   std::vector<std::array<int, 3>> fv(F, {-1, -1, -1});
   std::vector<std::array<std::array<double, 2>, 3>> fuv(F);
   for (int t = 0; t < nt; ++t) {
