@@ -1,5 +1,5 @@
 #pragma once
-// Topological and geometric checks of a base mesh (issue: spine, item 4). Every list
+// Topological and geometric checks of a base mesh (spec §1). Every list
 // names the offending elements so that callers can report exactly what is wrong.
 #include <array>
 #include <vector>

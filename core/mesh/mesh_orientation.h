@@ -1,5 +1,5 @@
 #pragma once
-// Consistent, outward orientation of a triangle mesh (issue: real meshes, part 2), applied in
+// Consistent, outward orientation of a triangle mesh (spec §1: oriented triangles), applied in
 // the mesh checks before shell generation; the readers keep the file as it is.
 #include <array>
 

@@ -1,6 +1,6 @@
 #pragma once
-// Repair of a dirty triangle mesh into one that shell generation accepts (issue: real meshes,
-// part 3): coincident vertices merged, collapsed, zero-area and duplicate faces removed,
+// Repair of a dirty triangle mesh into one that shell generation accepts (spec §1):
+// coincident vertices merged, collapsed, zero-area and duplicate faces removed,
 // non-manifold edges and vertices split, faces reoriented, unreferenced vertices dropped.
 #include <string>
 

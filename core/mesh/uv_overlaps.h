@@ -1,5 +1,5 @@
 #pragma once
-// Overlapping UV triangles (issue 10): pairs of faces whose texture triangles share interior
+// Overlapping UV triangles (spec §1 texture space): pairs of faces whose texture triangles share interior
 // points, decided exactly (CGAL's filtered orientation predicate, no epsilon), so that a
 // packed atlas can be certified free of overlaps. Touching along an edge or at a point is
 // not an overlap.

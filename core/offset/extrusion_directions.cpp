@@ -1,4 +1,4 @@
-// Extrusion directions and the largest uniform valid thickness (issue 9, the barrier start).
+// Extrusion directions and the largest uniform valid thickness (the barrier start).
 #include "core/offset/extrusion_directions.h"
 
 #include <algorithm>

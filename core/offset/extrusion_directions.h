@@ -1,5 +1,5 @@
 #pragma once
-// A valid start for the barrier shell (issue 9): per base vertex an extrusion direction d_i
+// A valid start for the barrier shell (spec §10, valid extrusion directions): per base vertex an extrusion direction d_i
 // with d_i . n_t > 0 for every incident face t, chosen to maximize the smallest of those dot
 // products, and the largest uniform thickness fraction s at which the k-layer shell
 // x_(l,i) = v_i + (l / k) s h_i d_i has only positive tets (spec §2 split, exact orient3d).

@@ -1,5 +1,5 @@
 #pragma once
-// Chart segmentation for a texture atlas (issue 10): region growing on face normals,
+// Chart segmentation for a texture atlas (spec §1 texture space): region growing on face normals,
 // then every chart made a topological disk (one boundary loop, Euler characteristic 1)
 // by splitting it in two from far-apart seeds, recursively.
 #include <vector>

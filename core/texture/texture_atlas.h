@@ -1,5 +1,5 @@
 #pragma once
-// A texture atlas for any mesh (issue 10; the Iso-charts step of the paper, after
+// A texture atlas for any mesh (spec §1 texture space; the Iso-charts step of the paper, after
 // UVAtlas): disk charts (core/texture/chart_segmentation.h) each flattened by LSCM, charts split
 // until their normalized 2D L2 stretch (Sander 2001, core/stretch/chart_stretch.h) meets a bound,
 // then scaled to one texel density and packed into [0, 1]^2 with a gutter (skyline packing of the charts' boxes).

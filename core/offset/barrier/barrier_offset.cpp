@@ -1,4 +1,4 @@
-// The barrier offset (issue 9): valid start, preconditioned flip-free descent, certification.
+// The barrier offset: valid start, preconditioned flip-free descent, certification.
 #include "core/offset/barrier/barrier_offset.h"
 
 #include <algorithm>
@@ -106,7 +106,7 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
     res.status = Status::Error(StatusCode::InvalidMesh, "no positive uniform extrusion thickness was certified");
     return res;
   }
-  // The thickest per-vertex start (issue 9): each vertex starts at the root of its own tets,
+  // The thickest per-vertex start: each vertex starts at the root of its own tets,
   // neighbours limited to a thickness ratio, the vertices of non-positive tets lowered until
   // exact orient3d finds every tet positive; then (certify) the vertices of faces the exact
   // detection flags (spec §5) are lowered until it finds nothing.

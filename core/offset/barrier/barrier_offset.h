@@ -1,5 +1,5 @@
 #pragma once
-// The barrier offset (issue 9, beyond the paper): an inversion-free, full-thickness,
+// The barrier offset (beyond the paper): an inversion-free, full-thickness,
 // low-distortion shell. Start from a thin valid extrusion (core/offset/extrusion_directions.h),
 // then minimize over the offset-layer vertices (layers 1..k) a per-tet energy of the
 // Jacobian J from the detached right prism (spec §3.1, the intrinsic texture space of spec
@@ -30,8 +30,8 @@ namespace shellmaps {
 
 enum class BarrierEnergy {
   // Symmetric as-rigid-as-possible: sum_i (sigma_i - 1)^2 + w sum_i (1 / sigma_i - 1)^2
-  // = |J - R|_F^2 + w |J^-1 - R^T|_F^2 (R the rotation of J's polar decomposition). The
-  // issue's "ARAP plus a small weight on |J^-1|_F^2", with the barrier shifted so that a
+  // = |J - R|_F^2 + w |J^-1 - R^T|_F^2 (R the rotation of J's polar decomposition):
+  // ARAP plus a small weight on |J^-1|_F^2, with the barrier shifted so that a
   // rigid J is the exact minimizer (a planar patch keeps v + h n).
   ArapInverse,
   // Symmetric Dirichlet: |J|_F^2 + |J^-1|_F^2 = sum_i sigma_i^2 + sigma_i^-2 (minimum 6 at rotations).
@@ -61,9 +61,8 @@ struct BarrierOptions {
   BarrierSolver solver = BarrierSolver::Newton;
   // After the descent of `energy` (a warm start, stopped at warm_tolerance) is certified,
   // continue with the Stretch energy (the metric itself) from there, in the same iteration
-  // budget. ARAP alone keeps too little thickness (on bunny 10k at 10%: 0.73h, L2n 1.139),
-  // Stretch alone from the thin start is slow and self-intersects early (L2n 1.148); the two
-  // stages give 0.90h and L2n 1.128 (issue 9 note).
+  // budget. ARAP alone keeps less thickness, Stretch alone from the thin start is slow and
+  // self-intersects early; the two stages keep more thickness at a lower L2n (bench/bench_barrier).
   bool stretch_refinement = true;
   double warm_tolerance = 1e-2;
   int max_iterations = 60;       // descent iterations in all, over every round

@@ -236,7 +236,7 @@ class BarrierProblem {
   }
 
 
-  // Projected Newton (issue 9): the Hessian of the energy over the offset-layer coordinates
+  // Projected Newton: the Hessian of the energy over the offset-layer coordinates
   // (3 k n unknowns, row 3 u + c for unknown vertex u = id - n and coordinate c), with every
   // per-tet Hessian made positive semidefinite through the analytic eigensystem of an isotropic
   // energy of the singular values (3 scaling modes u_i v_i^T with eigenvalue phi''(s_i); per pair
