@@ -12,6 +12,7 @@
 #include <Eigen/Dense>
 
 #include "core/offset/barrier/barrier_problem.h"
+#include "core/offset/barrier/barrier_start.h"
 #include "core/base/blas_threads.h"
 #include "core/shell/detached_prisms.h"
 #include "core/offset/extrusion_directions.h"
@@ -92,56 +93,16 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
     return true;
   };
 
-  // 1. The valid start: extrusion directions, the largest uniform positive thickness, and
-  //    (certify) per-vertex lowering until the exact detection finds nothing (spec §5).
+  // 1. The valid start (core/offset/barrier/barrier_start.h).
   auto t0 = Clock::now();
-  progress(0.0, "barrier: extrusion directions");
-  const ExtrusionDirections ed = extrusion_directions(mesh);
-  if (!ed.status.ok()) {
-    res.status = ed.status;
+  barrier_detail::BarrierStart start = barrier_detail::barrier_start(mesh, h, k, o, detect_threads, progress);
+  res.seconds_detect += start.seconds_detect;
+  if (!start.status.ok()) {
+    res.status = start.status;
     return res;
   }
-  const UniformThickness ut = max_uniform_thickness(mesh, ed.d, h, k);
-  if (!(ut.fraction > 0)) {
-    res.status = Status::Error(StatusCode::InvalidMesh, "no positive uniform extrusion thickness was certified");
-    return res;
-  }
-  // The thickest per-vertex start: each vertex starts at the root of its own tets,
-  // neighbours limited to a thickness ratio, the vertices of non-positive tets lowered until
-  // exact orient3d finds every tet positive; then (certify) the vertices of faces the exact
-  // detection flags (spec §5) are lowered until it finds nothing.
-  Eigen::VectorXd s = thickest_extrusion(mesh, ed.d, h, k, ut.vertex_root * o.start_margin, o.start_ratio,
-                                         o.start_lower_factor);
-  if (!(s.minCoeff() > 0)) s.setConstant(o.start_margin * ut.fraction);
-  Shell shell = extruded_shell(mesh, ed.d, h, k, s);
-  if (o.certify) {
-    for (int it = 0;; ++it) {
-      const auto td = Clock::now();
-      ShellIntersections found = detect_shell_intersections(shell, detect_threads);
-      res.seconds_detect += seconds_since(td);
-      if (!found.status.ok()) {
-        res.status = found.status;
-        return res;
-      }
-      if (found.valid()) break;
-      if (it >= 40) {
-        const int f = !found.offending_faces.empty() && found.offending_faces.size() > 1 &&
-                              !found.offending_faces[1].empty()
-                          ? found.offending_faces[1].front()
-                          : -1;
-        res.status = Status::Error(StatusCode::InvalidMesh,
-                                   "no valid start shell: face " + std::to_string(f) +
-                                       " stays invalid at the lowest thickness (does the base touch itself?)")
-                         .at_face(f);
-        return res;
-      }
-      const std::vector<char> mark = offending_vertices(mesh, found, o.ring);
-      for (int i = 0; i < n; ++i)
-        if (mark[i]) s[i] = it < 20 ? s[i] * o.start_lower_factor : std::min(s[i], ut.fraction) * 0.5;
-      shell = extruded_shell(mesh, ed.d, h, k, s);
-    }
-  }
-  res.start_fraction = s.mean();
+  Shell shell = std::move(start.shell);
+  res.start_fraction = start.mean_fraction;
   res.seconds_start = seconds_since(t0) - res.seconds_detect;  // detection is counted in seconds_detect
   if (aborted()) return res;
 

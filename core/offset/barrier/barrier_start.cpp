@@ -1,0 +1,71 @@
+#include "core/offset/barrier/barrier_start.h"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "core/base/stopwatch.h"
+#include "core/offset/extrusion_directions.h"
+#include "core/validity/offending_vertices.h"
+#include "core/validity/shell_intersections.h"
+
+namespace shellmaps {
+namespace barrier_detail {
+
+BarrierStart barrier_start(const TriMesh& mesh, const Eigen::VectorXd& h, int k, const BarrierOptions& o,
+                           int detect_threads, const Progress& progress) {
+  BarrierStart out;
+  const int n = mesh.num_vertices();
+  progress(0.0, "barrier: extrusion directions");
+  const ExtrusionDirections ed = extrusion_directions(mesh);
+  if (!ed.status.ok()) {
+    out.status = ed.status;
+    return out;
+  }
+  const UniformThickness ut = max_uniform_thickness(mesh, ed.d, h, k);
+  if (!(ut.fraction > 0)) {
+    out.status = Status::Error(StatusCode::InvalidMesh, "no positive uniform extrusion thickness was certified");
+    return out;
+  }
+  // The thickest per-vertex start: each vertex starts at the root of its own tets,
+  // neighbours limited to a thickness ratio, the vertices of non-positive tets lowered until
+  // exact orient3d finds every tet positive; then (certify) the vertices of faces the exact
+  // detection flags (spec §5) are lowered until it finds nothing.
+  Eigen::VectorXd s = thickest_extrusion(mesh, ed.d, h, k, ut.vertex_root * o.start_margin, o.start_ratio,
+                                         o.start_lower_factor);
+  if (!(s.minCoeff() > 0)) s.setConstant(o.start_margin * ut.fraction);
+  Shell shell = extruded_shell(mesh, ed.d, h, k, s);
+  if (o.certify) {
+    for (int it = 0;; ++it) {
+      const auto td = SteadyClock::now();
+      ShellIntersections found = detect_shell_intersections(shell, detect_threads);
+      out.seconds_detect += seconds_since(td);
+      if (!found.status.ok()) {
+        out.status = found.status;
+        return out;
+      }
+      if (found.valid()) break;
+      if (it >= 40) {
+        const int f = !found.offending_faces.empty() && found.offending_faces.size() > 1 &&
+                              !found.offending_faces[1].empty()
+                          ? found.offending_faces[1].front()
+                          : -1;
+        out.status = Status::Error(StatusCode::InvalidMesh,
+                                   "no valid start shell: face " + std::to_string(f) +
+                                       " stays invalid at the lowest thickness (does the base touch itself?)")
+                         .at_face(f);
+        return out;
+      }
+      const std::vector<char> mark = offending_vertices(mesh, found, o.ring);
+      for (int i = 0; i < n; ++i)
+        if (mark[i]) s[i] = it < 20 ? s[i] * o.start_lower_factor : std::min(s[i], ut.fraction) * 0.5;
+      shell = extruded_shell(mesh, ed.d, h, k, s);
+    }
+  }
+  out.mean_fraction = s.mean();
+  out.shell = std::move(shell);
+  return out;
+}
+
+}  // namespace barrier_detail
+}  // namespace shellmaps
