@@ -33,15 +33,22 @@ vtkStandardNewMacro(vtkShellGenerator);
 
 namespace {
 
+// Method holds an OffsetMethod's value; its name comes from core/offset/offset_method.h.
+static_assert(static_cast<int>(shellmaps::OffsetMethod::Poisson) == vtkShellGenerator::POISSON &&
+                  static_cast<int>(shellmaps::OffsetMethod::PoissonLsq) == vtkShellGenerator::POISSON_LSQ &&
+                  static_cast<int>(shellmaps::OffsetMethod::Normal) == vtkShellGenerator::NORMAL &&
+                  static_cast<int>(shellmaps::OffsetMethod::DistanceGradient) == vtkShellGenerator::DISTANCE_GRADIENT &&
+                  static_cast<int>(shellmaps::OffsetMethod::Barrier) == vtkShellGenerator::BARRIER,
+              "vtkShellGenerator's method codes are the OffsetMethod values");
+static_assert(static_cast<int>(shellmaps::TextureSpaceKind::Intrinsic) == vtkShellGenerator::TEXTURE_INTRINSIC &&
+                  static_cast<int>(shellmaps::TextureSpaceKind::UV) == vtkShellGenerator::TEXTURE_UV &&
+                  static_cast<int>(shellmaps::TextureSpaceKind::LSCM) == vtkShellGenerator::TEXTURE_LSCM &&
+                  static_cast<int>(shellmaps::TextureSpaceKind::Atlas) == vtkShellGenerator::TEXTURE_ATLAS,
+              "vtkShellGenerator's texture codes are the TextureSpaceKind values");
+
 const char* method_label(int m) {
-  switch (m) {
-    case vtkShellGenerator::POISSON: return "poisson";
-    case vtkShellGenerator::POISSON_LSQ: return "poisson-lsq";
-    case vtkShellGenerator::NORMAL: return "normal";
-    case vtkShellGenerator::DISTANCE_GRADIENT: return "distance-gradient";
-    case vtkShellGenerator::BARRIER: return "barrier";
-    default: return "unknown";
-  }
+  if (m < vtkShellGenerator::POISSON || m > vtkShellGenerator::BARRIER) return "unknown";
+  return shellmaps::to_string(static_cast<shellmaps::OffsetMethod>(m));
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "cli_options.h"
 #include "command.h"
 #include "core/mesh/mesh_checks.h"
+#include "core/texture/texture_space_kind.h"
 #include "core/mesh/mesh_orientation.h"
 #include "core/mesh/mesh_repair.h"
 #include "mesh_repair_json.h"
@@ -173,11 +174,9 @@ int run_generate(const Args& args) {
   if (req.layers < 1 || req.layers > 1024) throw UsageError("--layers must be in 1..1024, got " + std::to_string(req.layers));
   if (vm.count("texture")) {
     const std::string t = vm["texture"].as<std::string>();
+    shellmaps::TextureSpaceKind kind;  // its value is vtkShellGenerator's texture code
     if (t == "auto") req.texture = vtkShellGenerator::TEXTURE_AUTO;
-    else if (t == "intrinsic") req.texture = vtkShellGenerator::TEXTURE_INTRINSIC;
-    else if (t == "uv") req.texture = vtkShellGenerator::TEXTURE_UV;
-    else if (t == "lscm") req.texture = vtkShellGenerator::TEXTURE_LSCM;
-    else if (t == "atlas") req.texture = vtkShellGenerator::TEXTURE_ATLAS;
+    else if (shellmaps::parse_texture_space(t, kind)) req.texture = static_cast<int>(kind);
     else throw UsageError("unknown texture space '" + t + "' (auto, intrinsic, uv, lscm or atlas)");
   }
   req.prevent_intersections = vm.count("no-prevent-intersections") == 0;

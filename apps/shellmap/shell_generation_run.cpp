@@ -9,6 +9,7 @@
 #include <string>
 
 #include "command.h"
+#include "core/offset/offset_method.h"
 #include "core/stretch/tet_stretch.h"
 #include "filters/shell_array_names.h"
 #include "filters/shell_grid.h"
@@ -28,8 +29,6 @@
 namespace shellmap {
 
 namespace {
-const char* const kMethods[] = {"poisson", "poisson-lsq", "normal", "distance-gradient", "barrier"};
-
 double field(vtkFieldData* fd, const char* name) {
   vtkDataArray* a = fd ? fd->GetArray(name) : nullptr;
   return a && a->GetNumberOfTuples() > 0 ? a->GetTuple1(0) : 0.0;
@@ -62,8 +61,8 @@ void check_shell_memory(long long faces, int layers, int method, const std::stri
 }
 
 int parse_method_option(const std::string& name) {
-  for (int m = 0; m < static_cast<int>(std::size(kMethods)); ++m)
-    if (name == kMethods[m]) return m;
+  shellmaps::OffsetMethod m;  // its value is vtkShellGenerator's method code
+  if (shellmaps::parse_offset_method(name, m)) return static_cast<int>(m);
   throw UsageError("unknown method '" + name + "' (one of: poisson, poisson-lsq, normal, distance-gradient, barrier)");
 }
 
@@ -99,7 +98,7 @@ vtkSmartPointer<vtkShellGenerator> run_shell_generator(vtkPolyData* input, const
   });
   gen->AddObserver(vtkCommand::WarningEvent, warn);
   {
-    ProgressBar bar(gen, std::string(kMethods[request.method]) + " shell", quiet);
+    ProgressBar bar(gen, std::string(shellmaps::to_string(static_cast<shellmaps::OffsetMethod>(request.method))) + " shell", quiet);
     gen->Update();
   }
   if (*gen->GetLastErrorMessage()) throw InputError(what + ": " + gen->GetLastErrorMessage());
