@@ -7,6 +7,7 @@
 #include <SuiteSparseQR.hpp>
 
 #include "core/offset/normal_offset.h"
+#include "core/solve/cholmod_views.h"
 #include "core/solve/sparse_cholesky.h"
 #include "core/shell/tet_laplacian.h"
 #include "core/base/stopwatch.h"
@@ -14,35 +15,6 @@
 namespace shellmaps {
 
 namespace {
-
-cholmod_sparse sparse_view(const SparseMatrixL& A) {
-  cholmod_sparse s{};
-  s.nrow = static_cast<size_t>(A.rows());
-  s.ncol = static_cast<size_t>(A.cols());
-  s.nzmax = static_cast<size_t>(A.nonZeros());
-  s.p = const_cast<std::int64_t*>(A.outerIndexPtr());
-  s.i = const_cast<std::int64_t*>(A.innerIndexPtr());
-  s.x = const_cast<double*>(A.valuePtr());
-  s.stype = 0;
-  s.itype = CHOLMOD_LONG;
-  s.xtype = CHOLMOD_REAL;
-  s.dtype = CHOLMOD_DOUBLE;
-  s.sorted = 1;
-  s.packed = 1;
-  return s;
-}
-
-cholmod_dense dense_view(const Eigen::MatrixXd& B) {
-  cholmod_dense d{};
-  d.nrow = static_cast<size_t>(B.rows());
-  d.ncol = static_cast<size_t>(B.cols());
-  d.nzmax = d.nrow * d.ncol;
-  d.d = d.nrow;
-  d.x = const_cast<double*>(B.data());
-  d.xtype = CHOLMOD_REAL;
-  d.dtype = CHOLMOD_DOUBLE;
-  return d;
-}
 
 // spec §3.4 "paper-lsq": X_U = argmin || A X_U - r ||, A = L[:, U], r = b - L[:, B] f_B, by a
 // sparse QR of A (SuiteSparseQR; A^T A is never formed): X = E R^-1 (Q^T r).
@@ -62,7 +34,7 @@ Status solve_paper_lsq(const TriMesh& mesh, const ShellSystem& sys, Eigen::Matri
   cc.print = 0;
   Status status;
   t0 = std::chrono::steady_clock::now();
-  cholmod_sparse a = sparse_view(A);
+  cholmod_sparse a = cholmod_sparse_view(A, 0);
   SuiteSparseQR_factorization<double>* QR = SuiteSparseQR_factorize<double>(SPQR_ORDERING_DEFAULT, SPQR_DEFAULT_TOL, &a, &cc);
   time.factor = seconds_since(t0);
   if (!QR) {
@@ -76,7 +48,7 @@ Status solve_paper_lsq(const TriMesh& mesh, const ShellSystem& sys, Eigen::Matri
                                                                std::to_string(A.cols()) + ")");
     } else {
       t0 = std::chrono::steady_clock::now();
-      cholmod_dense rv = dense_view(r);
+      cholmod_dense rv = cholmod_dense_view(r);
       cholmod_dense* y = SuiteSparseQR_qmult<double>(SPQR_QTX, QR, &rv, &cc);
       cholmod_dense* x = y ? SuiteSparseQR_solve<double>(SPQR_RETX_EQUALS_B, QR, y, &cc) : nullptr;
       time.solve = seconds_since(t0);

@@ -4,6 +4,8 @@
 
 #include <cholmod.h>
 
+#include "core/solve/cholmod_views.h"
+
 namespace shellmaps {
 
 static_assert(sizeof(SuiteSparse_long) == sizeof(std::int64_t), "CHOLMOD long must be 64-bit");
@@ -36,24 +38,9 @@ std::string cholmod_failure(const char* step, int status) {
   return std::string("CHOLMOD ") + step + " failed (status " + std::to_string(status) + ")";
 }
 
-// A CHOLMOD view of an Eigen compressed column-major matrix (no copy).
+// A CHOLMOD view of the stored triangle of A (no copy).
 cholmod_sparse view(const SparseMatrixL& A, SparseCholesky::Triangle tri) {
-  cholmod_sparse s{};
-  s.nrow = static_cast<size_t>(A.rows());
-  s.ncol = static_cast<size_t>(A.cols());
-  s.nzmax = static_cast<size_t>(A.nonZeros());
-  s.p = const_cast<std::int64_t*>(A.outerIndexPtr());
-  s.i = const_cast<std::int64_t*>(A.innerIndexPtr());
-  s.nz = nullptr;
-  s.x = const_cast<double*>(A.valuePtr());
-  s.z = nullptr;
-  s.stype = tri == SparseCholesky::Triangle::Upper ? 1 : -1;
-  s.itype = CHOLMOD_LONG;
-  s.xtype = CHOLMOD_REAL;
-  s.dtype = CHOLMOD_DOUBLE;
-  s.sorted = 1;
-  s.packed = 1;
-  return s;
+  return cholmod_sparse_view(A, tri == SparseCholesky::Triangle::Upper ? 1 : -1);
 }
 
 Status check_shape(const SparseMatrixL& A) {
@@ -219,15 +206,7 @@ Status SparseCholesky::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const
     X.resize(rows_, 0);
     return Status::Success();
   }
-  cholmod_dense b{};
-  b.nrow = static_cast<size_t>(B.rows());
-  b.ncol = static_cast<size_t>(B.cols());
-  b.nzmax = b.nrow * b.ncol;
-  b.d = b.nrow;
-  b.x = const_cast<double*>(B.data());
-  b.z = nullptr;
-  b.xtype = CHOLMOD_REAL;
-  b.dtype = CHOLMOD_DOUBLE;
+  cholmod_dense b = cholmod_dense_view(B);
   cholmod_dense* x = cholmod_l_solve(CHOLMOD_A, impl_->L, &b, &impl_->c);
   if (!x) return Status::Error(StatusCode::NumericalFailure, cholmod_failure("solve", impl_->c.status));
   X = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(x->x), B.rows(), B.cols());
