@@ -1,26 +1,19 @@
 #include "core/offset/offset_method.h"
 
+#include "core/base/enum_names.h"
+
 namespace shellmaps {
+namespace {
 
-const char* to_string(OffsetMethod m) {
-  switch (m) {
-    case OffsetMethod::Poisson: return "poisson";
-    case OffsetMethod::PoissonLsq: return "poisson-lsq";
-    case OffsetMethod::Normal: return "normal";
-    case OffsetMethod::DistanceGradient: return "distance-gradient";
-    case OffsetMethod::Barrier: return "barrier";
-  }
-  return "unknown";
-}
+const EnumName<OffsetMethod> kNames[] = {{OffsetMethod::Poisson, "poisson"},
+                                         {OffsetMethod::PoissonLsq, "poisson-lsq"},
+                                         {OffsetMethod::Normal, "normal"},
+                                         {OffsetMethod::DistanceGradient, "distance-gradient"},
+                                         {OffsetMethod::Barrier, "barrier"}};
 
-bool parse_offset_method(const std::string& s, OffsetMethod& m) {
-  for (OffsetMethod c : {OffsetMethod::Poisson, OffsetMethod::PoissonLsq, OffsetMethod::Normal,
-                         OffsetMethod::DistanceGradient, OffsetMethod::Barrier})
-    if (s == to_string(c)) {
-      m = c;
-      return true;
-    }
-  return false;
-}
+}  // namespace
+
+const char* to_string(OffsetMethod m) { return enum_name(kNames, m); }
+bool parse_offset_method(const std::string& s, OffsetMethod& m) { return parse_enum_name(kNames, s, m); }
 
 }  // namespace shellmaps

@@ -1,25 +1,18 @@
 #include "core/texture/texture_space_kind.h"
 
+#include "core/base/enum_names.h"
+
 namespace shellmaps {
+namespace {
 
-const char* to_string(TextureSpaceKind t) {
-  switch (t) {
-    case TextureSpaceKind::Intrinsic: return "intrinsic";
-    case TextureSpaceKind::UV: return "uv";
-    case TextureSpaceKind::LSCM: return "lscm";
-    case TextureSpaceKind::Atlas: return "atlas";
-  }
-  return "unknown";
-}
+const EnumName<TextureSpaceKind> kNames[] = {{TextureSpaceKind::Intrinsic, "intrinsic"},
+                                             {TextureSpaceKind::UV, "uv"},
+                                             {TextureSpaceKind::LSCM, "lscm"},
+                                             {TextureSpaceKind::Atlas, "atlas"}};
 
-bool parse_texture_space(const std::string& s, TextureSpaceKind& t) {
-  for (TextureSpaceKind c : {TextureSpaceKind::Intrinsic, TextureSpaceKind::UV, TextureSpaceKind::LSCM,
-                             TextureSpaceKind::Atlas})
-    if (s == to_string(c)) {
-      t = c;
-      return true;
-    }
-  return false;
-}
+}  // namespace
+
+const char* to_string(TextureSpaceKind t) { return enum_name(kNames, t); }
+bool parse_texture_space(const std::string& s, TextureSpaceKind& t) { return parse_enum_name(kNames, s, t); }
 
 }  // namespace shellmaps

@@ -24,30 +24,23 @@
 #include "core/shell/tet_laplacian.h"
 #include "core/stretch/tet_stretch.h"
 #include "core/mesh/vertex_normals.h"
+#include "core/base/enum_names.h"
 #include "core/base/stopwatch.h"
 #include "core/validity/offending_vertices.h"
 
 namespace shellmaps {
 
-const char* to_string(BarrierEnergy e) {
-  switch (e) {
-    case BarrierEnergy::ArapInverse: return "arap";
-    case BarrierEnergy::SymmetricDirichlet: return "symmetric-dirichlet";
-    case BarrierEnergy::Conformal: return "conformal";
-    case BarrierEnergy::Stretch: return "stretch";
-  }
-  return "unknown";
-}
+namespace {
 
-bool parse_barrier_energy(const std::string& s, BarrierEnergy& e) {
-  for (BarrierEnergy c : {BarrierEnergy::ArapInverse, BarrierEnergy::SymmetricDirichlet, BarrierEnergy::Conformal,
-                          BarrierEnergy::Stretch})
-    if (s == to_string(c)) {
-      e = c;
-      return true;
-    }
-  return false;
-}
+const EnumName<BarrierEnergy> kEnergyNames[] = {{BarrierEnergy::ArapInverse, "arap"},
+                                                {BarrierEnergy::SymmetricDirichlet, "symmetric-dirichlet"},
+                                                {BarrierEnergy::Conformal, "conformal"},
+                                                {BarrierEnergy::Stretch, "stretch"}};
+
+}  // namespace
+
+const char* to_string(BarrierEnergy e) { return enum_name(kEnergyNames, e); }
+bool parse_barrier_energy(const std::string& s, BarrierEnergy& e) { return parse_enum_name(kEnergyNames, s, e); }
 
 namespace {
 
