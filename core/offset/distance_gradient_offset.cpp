@@ -48,13 +48,9 @@ Status distance_gradient_offset(const TriMesh& mesh, const Eigen::VectorXd& h, i
   Status st = check_offset_heights(mesh, h, layers);
   if (!st.ok()) return st;
   const int n = mesh.num_vertices(), k = layers;
-  const MatrixX3d N = angle_weighted_normals(mesh);
-  for (int i = 0; i < n; ++i) {
-    if (N.row(i).squaredNorm() == 0.0)
-      return Status::Error(StatusCode::InvalidMesh,
-                           "vertex " + std::to_string(i) + " has no normal (no face uses it, or its faces cancel)")
-          .at_vertex(i);
-  }
+  MatrixX3d N;
+  st = offset_normals(mesh, N);
+  if (!st.ok()) return st;
   progress(0.0, "distance-gradient: spatial index");
   const ClosestPointQuery query(mesh.V, mesh.F);
   const Eigen::VectorXd edge = mean_edge_length(mesh);

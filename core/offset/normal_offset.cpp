@@ -24,17 +24,24 @@ Status check_offset_heights(const TriMesh& mesh, const Eigen::VectorXd& h, int l
   return Status::Success();
 }
 
-Status normal_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int layers, MatrixX3d& layer_points) {
-  Status st = check_offset_heights(mesh, h, layers);
-  if (!st.ok()) return st;
-  const int n = mesh.num_vertices();
-  const MatrixX3d N = angle_weighted_normals(mesh);
-  for (int i = 0; i < n; ++i) {
+Status offset_normals(const TriMesh& mesh, MatrixX3d& N) {
+  N = angle_weighted_normals(mesh);
+  for (int i = 0; i < mesh.num_vertices(); ++i) {
     if (N.row(i).squaredNorm() == 0.0)
       return Status::Error(StatusCode::InvalidMesh,
                            "vertex " + std::to_string(i) + " has no normal (no face uses it, or its faces cancel)")
           .at_vertex(i);
   }
+  return Status::Success();
+}
+
+Status normal_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int layers, MatrixX3d& layer_points) {
+  Status st = check_offset_heights(mesh, h, layers);
+  if (!st.ok()) return st;
+  const int n = mesh.num_vertices();
+  MatrixX3d N;
+  st = offset_normals(mesh, N);
+  if (!st.ok()) return st;
   layer_points.resize(static_cast<Eigen::Index>(layers) * n, 3);
   for (int l = 1; l <= layers; ++l) {
     const double frac = static_cast<double>(l) / layers;

@@ -14,6 +14,11 @@ namespace shellmaps {
 // vertex has no normal (unused by every face, or its fan's normals cancel).
 Status normal_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int layers, MatrixX3d& layer_points);
 
+// The angle-weighted vertex normals N (n x 3) the normal and distance-gradient offsets start
+// from. Fails (InvalidMesh naming the vertex) when a vertex has none (unused by every face,
+// or its fan's normals cancel).
+Status offset_normals(const TriMesh& mesh, MatrixX3d& N);
+
 // The checks on h and layers shared by the offsets: size n, every h_i finite and > 0, k >= 1.
 Status check_offset_heights(const TriMesh& mesh, const Eigen::VectorXd& h, int layers);
 

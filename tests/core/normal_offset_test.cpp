@@ -86,5 +86,17 @@ TEST(NormalOffset, UnusedVertexIsNamed) {
   EXPECT_EQ(st.vertex, m.num_vertices() - 1);
 }
 
+TEST(NormalOffset, OffsetNormalsAreTheAngleWeightedNormalsOrNameTheVertexWithout) {
+  TriMesh m = make_icosphere(1);
+  MatrixX3d N;
+  ASSERT_TRUE(offset_normals(m, N).ok());
+  EXPECT_EQ(N, angle_weighted_normals(m));
+  m.V.conservativeResize(m.V.rows() + 1, 3);  // a vertex no face uses
+  m.V.row(m.V.rows() - 1) << 5, 5, 5;
+  const Status st = offset_normals(m, N);
+  EXPECT_EQ(st.code, StatusCode::InvalidMesh);
+  EXPECT_EQ(st.vertex, m.num_vertices() - 1);
+}
+
 }  // namespace
 }  // namespace shellmaps
