@@ -33,27 +33,25 @@ Status texture_corners(const TriMesh& mesh, const Eigen::VectorXd& h, double hei
     out.orientation = Eigen::VectorXi::Ones(T.rows());
     return Status::Success();
   }
-  if (kind == TextureSpaceKind::LSCM) {  // a single conformal chart (core/texture/lscm.h), then as 'uv'
+  // LSCM and Atlas: the UVs of a single conformal chart (core/texture/lscm.h) or of a
+  // multi-chart atlas (core/texture/texture_atlas.h), then as 'uv'.
+  auto as_uv = [&](const Status& made, const MatrixX6d& uv, const char* name) {
+    if (!made.ok()) {
+      Status s = made;
+      s.message = std::string("texture space '") + name + "': " + s.message;
+      return s;
+    }
+    TriMesh with_uv = mesh;
+    with_uv.UV = uv;
+    return texture_corners(with_uv, h, height, layers, TextureSpaceKind::UV, T, prism_id, out);
+  };
+  if (kind == TextureSpaceKind::LSCM) {
     const LSCMResult chart = lscm(mesh);
-    if (!chart.status.ok()) {
-      Status s = chart.status;
-      s.message = "texture space 'lscm': " + s.message;
-      return s;
-    }
-    TriMesh with_uv = mesh;
-    with_uv.UV = chart.uv;
-    return texture_corners(with_uv, h, height, layers, TextureSpaceKind::UV, T, prism_id, out);
+    return as_uv(chart.status, chart.uv, "lscm");
   }
-  if (kind == TextureSpaceKind::Atlas) {  // a multi-chart atlas (core/texture/texture_atlas.h), then as 'uv'
+  if (kind == TextureSpaceKind::Atlas) {
     const TextureAtlas atlas = compute_texture_atlas(mesh);
-    if (!atlas.status.ok()) {
-      Status s = atlas.status;
-      s.message = "texture space 'atlas': " + s.message;
-      return s;
-    }
-    TriMesh with_uv = mesh;
-    with_uv.UV = atlas.uv;
-    return texture_corners(with_uv, h, height, layers, TextureSpaceKind::UV, T, prism_id, out);
+    return as_uv(atlas.status, atlas.uv, "atlas");
   }
   if (!mesh.has_uv())
     return Status::Error(StatusCode::InvalidArgument, "texture space 'uv' needs per-corner texture coordinates");
