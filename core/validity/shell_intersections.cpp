@@ -147,16 +147,26 @@ Status shell_base_faces(const Shell& shell, MatrixX3i& faces) {
   return Status::Success();
 }
 
+namespace {
+
+// The checks both detections start with, then the base and offset triangles they test.
+Status shell_triangles(const Shell& shell, MatrixX3i& base, MatrixX3i& off) {
+  Status st = check_shell(shell);
+  if (st.ok()) st = shell_base_faces(shell, base);
+  if (st.ok()) off = offset_triangles(shell, base);
+  return st;
+}
+
+}  // namespace
+
 ShellIntersections detect_shell_intersections(const Shell& shell, int threads, const Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   ShellIntersections r;
   if (threads <= 0) threads = 2;
-  r.status = check_shell(shell);
-  MatrixX3i base;
-  if (r.status.ok()) r.status = shell_base_faces(shell, base);
+  MatrixX3i base, off;
+  r.status = shell_triangles(shell, base, off);
   if (!r.status.ok()) return r;
   const int F = shell.base_faces;
-  const MatrixX3i off = offset_triangles(shell, base);
   progress(0.0, "finding candidate pairs");
 
   // Offset layers against themselves and each other (rows (l-1)F+f -> layer l).
@@ -202,12 +212,10 @@ ShellIntersections detect_shell_intersections(const Shell& shell, int threads, c
 
 ShellIntersections detect_shell_intersections_brute_force(const Shell& shell) {
   ShellIntersections r;
-  r.status = check_shell(shell);
-  MatrixX3i base;
-  if (r.status.ok()) r.status = shell_base_faces(shell, base);
+  MatrixX3i base, off;
+  r.status = shell_triangles(shell, base, off);
   if (!r.status.ok()) return r;
   const int F = shell.base_faces;
-  const MatrixX3i off = offset_triangles(shell, base);
   for (int i = 0; i < off.rows(); ++i) {
     for (int j = i + 1; j < off.rows(); ++j)
       if (triangles_intersect_improperly(corners(shell.X, off, i), ids(off, i), corners(shell.X, off, j), ids(off, j)))
