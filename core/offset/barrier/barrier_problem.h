@@ -299,15 +299,7 @@ class BarrierProblem {
     const int n = shell_.base_vertices;
     const Eigen::Index nu = static_cast<Eigen::Index>(shell_.layers) * n;
     std::vector<std::vector<int>> nb(static_cast<size_t>(nu));
-    for (Eigen::Index t = 0; t < nt; ++t)
-      for (int a = 0; a < 4; ++a) {
-        const int ua = shell_.T(t, a) - n;
-        if (ua < 0) continue;
-        for (int b = 0; b < 4; ++b) {
-          const int ub = shell_.T(t, b) - n;
-          if (ub >= 0) nb[ua].push_back(ub);
-        }
-      }
+    for_each_unknown_pair([&](Eigen::Index, int, int, int ua, int ub) { nb[ua].push_back(ub); });
     std::int64_t nnz = 0;
     for (auto& v : nb) {
       std::sort(v.begin(), v.end());
@@ -332,17 +324,25 @@ class BarrierProblem {
     outer[3 * nu] = p;
     std::fill(H_.valuePtr(), H_.valuePtr() + nnz, 0.0);
     off_.assign(static_cast<size_t>(nt) * 48, -1);
-    for (Eigen::Index t = 0; t < nt; ++t)
+    for_each_unknown_pair([&](Eigen::Index t, int a, int b, int ua, int ub) {
+      const auto& v = nb[ub];
+      const std::int64_t pos = std::lower_bound(v.begin(), v.end(), ua) - v.begin();
+      for (int d = 0; d < 3; ++d) off_[static_cast<size_t>(t) * 48 + (a * 4 + b) * 3 + d] = outer[3 * ub + d] + 3 * pos;
+    });
+  }
+
+  // Calls f(t, a, b, ua, ub) for every ordered pair of corners a, b of tet t that are both
+  // unknowns (offset-layer vertices; ua = shell id - n), tets and corners in order.
+  template <class Fn>
+  void for_each_unknown_pair(Fn&& f) const {
+    const int n = shell_.base_vertices;
+    for (Eigen::Index t = 0; t < shell_.T.rows(); ++t)
       for (int a = 0; a < 4; ++a) {
         const int ua = shell_.T(t, a) - n;
         if (ua < 0) continue;
         for (int b = 0; b < 4; ++b) {
           const int ub = shell_.T(t, b) - n;
-          if (ub < 0) continue;
-          const auto& v = nb[ub];
-          const std::int64_t pos = std::lower_bound(v.begin(), v.end(), ua) - v.begin();
-          for (int d = 0; d < 3; ++d)
-            off_[static_cast<size_t>(t) * 48 + (a * 4 + b) * 3 + d] = outer[3 * ub + d] + 3 * pos;
+          if (ub >= 0) f(t, a, b, ua, ub);
         }
       }
   }
