@@ -1,5 +1,5 @@
 // vtkShellGenerator: converts vtkPolyData to the core TriMesh, runs generate_shell
-// (core/shell_generation.h) and converts the shell back (filters/shell_grid.h). RequestData
+// (core/generation/shell_generation.h) and converts the shell back (filters/shell_grid.h). RequestData
 // follows vtkPolyDataNormals: validate, convert, run, convert back.
 #include "vtkShellGenerator.h"
 
@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh_checks.h"
-#include "core/mesh_orientation.h"
-#include "core/shell_generation.h"
+#include "core/mesh/mesh_checks.h"
+#include "core/mesh/mesh_orientation.h"
+#include "core/generation/shell_generation.h"
 #include "distributed_shell.h"
 #include "field_data.h"
 #include "gather_pieces.h"
@@ -35,15 +35,22 @@ vtkStandardNewMacro(vtkShellGenerator);
 
 namespace {
 
+// Method holds an OffsetMethod's value; its name comes from core/offset/offset_method.h.
+static_assert(static_cast<int>(shellmaps::OffsetMethod::Poisson) == vtkShellGenerator::POISSON &&
+                  static_cast<int>(shellmaps::OffsetMethod::PoissonLsq) == vtkShellGenerator::POISSON_LSQ &&
+                  static_cast<int>(shellmaps::OffsetMethod::Normal) == vtkShellGenerator::NORMAL &&
+                  static_cast<int>(shellmaps::OffsetMethod::DistanceGradient) == vtkShellGenerator::DISTANCE_GRADIENT &&
+                  static_cast<int>(shellmaps::OffsetMethod::Barrier) == vtkShellGenerator::BARRIER,
+              "vtkShellGenerator's method codes are the OffsetMethod values");
+static_assert(static_cast<int>(shellmaps::TextureSpaceKind::Intrinsic) == vtkShellGenerator::TEXTURE_INTRINSIC &&
+                  static_cast<int>(shellmaps::TextureSpaceKind::UV) == vtkShellGenerator::TEXTURE_UV &&
+                  static_cast<int>(shellmaps::TextureSpaceKind::LSCM) == vtkShellGenerator::TEXTURE_LSCM &&
+                  static_cast<int>(shellmaps::TextureSpaceKind::Atlas) == vtkShellGenerator::TEXTURE_ATLAS,
+              "vtkShellGenerator's texture codes are the TextureSpaceKind values");
+
 const char* method_label(int m) {
-  switch (m) {
-    case vtkShellGenerator::POISSON: return "poisson";
-    case vtkShellGenerator::POISSON_LSQ: return "poisson-lsq";
-    case vtkShellGenerator::NORMAL: return "normal";
-    case vtkShellGenerator::DISTANCE_GRADIENT: return "distance-gradient";
-    case vtkShellGenerator::BARRIER: return "barrier";
-    default: return "unknown";
-  }
+  if (m < vtkShellGenerator::POISSON || m > vtkShellGenerator::BARRIER) return "unknown";
+  return shellmaps::to_string(static_cast<shellmaps::OffsetMethod>(m));
 }
 
 }  // namespace

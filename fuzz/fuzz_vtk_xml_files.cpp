@@ -14,8 +14,8 @@
 
 #include "apps/shellmap/command.h"
 #include "apps/shellmap/shell_file.h"
-#include "core/mesh_checks.h"
-#include "core/tet_stretch.h"
+#include "core/mesh/mesh_checks.h"
+#include "core/stretch/tet_stretch.h"
 #include "filters/shell_grid.h"
 #include "readers/read_mesh.h"
 #include "vtkUnstructuredGrid.h"

@@ -6,9 +6,9 @@
 #include <string_view>
 #include <vector>
 
-#include "core/input_numbering.h"
-#include "core/status.h"
-#include "core/tri_mesh.h"
+#include "core/mesh/input_numbering.h"
+#include "core/base/status.h"
+#include "core/mesh/tri_mesh.h"
 
 class vtkAlgorithm;
 class vtkPolyData;

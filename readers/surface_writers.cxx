@@ -9,7 +9,7 @@
 #include <tuple>
 #include <vector>
 
-#include "core/mesh_cleanup.h"
+#include "core/mesh/mesh_cleanup.h"
 #include "readers/read_mesh.h"
 #include "readers/trimesh_polydata.h"
 #include "readers/vtk_messages.h"

@@ -7,8 +7,8 @@
 // different UVs, as glTF keeps UVs per vertex).
 #include <string>
 
-#include "core/status.h"
-#include "core/tri_mesh.h"
+#include "core/base/status.h"
+#include "core/mesh/tri_mesh.h"
 #include "shellmapsReadersModule.h"
 
 class vtkPolyData;

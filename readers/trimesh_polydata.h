@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "core/input_numbering.h"
-#include "core/status.h"
-#include "core/tri_mesh.h"
+#include "core/mesh/input_numbering.h"
+#include "core/base/status.h"
+#include "core/mesh/tri_mesh.h"
 #include "shellmapsReadersModule.h"
 #include "vtkSmartPointer.h"
 
@@ -20,7 +20,7 @@ namespace arrays {
 // written by the OFF/OBJ readers so UV seams survive with shared positions.
 inline constexpr const char* CornerUV = "CornerUV";
 // Point and cell arrays "InputVertexId" / "InputFaceId": each point's and triangle's id in the
-// file it was read from, present only where the readers renumbered (see core/input_numbering.h).
+// file it was read from, present only where the readers renumbered (see core/mesh/input_numbering.h).
 inline constexpr const char* InputVertexId = "InputVertexId";
 inline constexpr const char* InputFaceId = "InputFaceId";
 }  // namespace arrays

@@ -22,7 +22,7 @@
 #include "output_files.h"
 #include "cli_options.h"
 #include "command.h"
-#include "core/tile_fit.h"
+#include "core/mapping/tile_fit.h"
 #include "filters/vtkShellMapper.h"
 #include "progress_bar.h"
 #include "shell_file.h"
@@ -179,7 +179,7 @@ int run_map(const Args& args) {
     j["tile_copies"] = copies;
     if (!p.vm.count("inverse")) {
       j["fit"] = shellmaps::to_string(fit);
-      // Area share of the base faces whose prisms receive mapped geometry (core/covered_share.h).
+      // Area share of the base faces whose prisms receive mapped geometry (core/mapping/covered_share.h).
       j["covered_share"] = field_value(out, "CoveredShare");
     }
     if (field_count(out, "TornTriangles") >= 0) {

@@ -1,14 +1,14 @@
-// Tests of core/corner_uv_transfer.h: a tile whose UVs are a different affine function of the
+// Tests of core/mapping/corner_uv_transfer.h: a tile whose UVs are a different affine function of the
 // position on every face (so every edge is a UV seam) keeps, after layout and long-edge
 // subdivision, at every output corner the UV that its own face's function gives at the corner's
 // position (recomputed from the output points, not from the origins); point sources re-point
 // corners at copies; a corner off its face is refused.
-#include "core/corner_uv_transfer.h"
+#include "core/mapping/corner_uv_transfer.h"
 
 #include <gtest/gtest.h>
 
-#include "core/geometric_texture.h"
-#include "core/procedural_meshes.h"
+#include "core/mapping/geometric_texture.h"
+#include "core/mesh/procedural_meshes.h"
 
 namespace shellmaps {
 namespace {

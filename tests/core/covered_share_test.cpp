@@ -1,15 +1,15 @@
-// Tests of core/covered_share.h on a closed form: a planar 4 x 4 patch with UVs (x, y), and flat
+// Tests of core/mapping/covered_share.h on a closed form: a planar 4 x 4 patch with UVs (x, y), and flat
 // tiles placed once over its unit UV square. A tile over u in [0, 0.49] covers the two left
 // columns of squares (every base triangle there holds tile points, none to the right): share
 // 1/2; a tile over [0, 0.49]^2 one quarter; the whole square 1; nothing mapped 0. Shares weigh
 // faces by area: on a patch with unequal columns the left half of u covers its area share.
-#include "core/covered_share.h"
+#include "core/mapping/covered_share.h"
 
 #include <gtest/gtest.h>
 
-#include "core/geometric_texture.h"
-#include "core/procedural_meshes.h"
-#include "core/shell_map.h"
+#include "core/mapping/geometric_texture.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/mapping/shell_map.h"
 #include "support/planar_uv_shell.h"
 
 namespace shellmaps {

@@ -1,10 +1,10 @@
-// core/input_numbering.h: composing the drop of vertices, and messages rewritten to input ids
+// core/mesh/input_numbering.h: composing the drop of vertices, and messages rewritten to input ids
 // (every element word mapped, counts and other meshes' ids left alone), against maps built by hand.
-#include "core/input_numbering.h"
+#include "core/mesh/input_numbering.h"
 
 #include <gtest/gtest.h>
 
-#include "core/mesh_cleanup.h"
+#include "core/mesh/mesh_cleanup.h"
 
 namespace {
 

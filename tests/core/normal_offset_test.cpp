@@ -1,13 +1,13 @@
-// Tests of core/normal_offset.h: the planar closed form v + (l/k) h n, covariance under
+// Tests of core/offset/normal_offset.h: the planar closed form v + (l/k) h n, covariance under
 // rigid motion and uniform scaling, the per-vertex height, and the named errors.
-#include "core/normal_offset.h"
+#include "core/offset/normal_offset.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 
-#include "core/procedural_meshes.h"
-#include "core/vertex_normals.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/mesh/vertex_normals.h"
 
 namespace shellmaps {
 namespace {
@@ -82,6 +82,18 @@ TEST(NormalOffset, UnusedVertexIsNamed) {
   m.V.row(m.num_vertices() - 1) << 5, 5, 5;
   MatrixX3d P;
   const Status st = normal_offset(m, Eigen::VectorXd::Constant(m.num_vertices(), 0.1), 1, P);
+  EXPECT_EQ(st.code, StatusCode::InvalidMesh);
+  EXPECT_EQ(st.vertex, m.num_vertices() - 1);
+}
+
+TEST(NormalOffset, OffsetNormalsAreTheAngleWeightedNormalsOrNameTheVertexWithout) {
+  TriMesh m = make_icosphere(1);
+  MatrixX3d N;
+  ASSERT_TRUE(offset_normals(m, N).ok());
+  EXPECT_EQ(N, angle_weighted_normals(m));
+  m.V.conservativeResize(m.V.rows() + 1, 3);  // a vertex no face uses
+  m.V.row(m.V.rows() - 1) << 5, 5, 5;
+  const Status st = offset_normals(m, N);
   EXPECT_EQ(st.code, StatusCode::InvalidMesh);
   EXPECT_EQ(st.vertex, m.num_vertices() - 1);
 }

@@ -1,15 +1,15 @@
 // Pinned prism corners (spec §10): one tet per layer of each prism corner at a vertex of height
 // 0 is a pinned tet, recognized from the shell alone; detection and stretch leave exactly those out.
-#include "core/pinned_corners.h"
+#include "core/shell/pinned_corners.h"
 
 #include <gtest/gtest.h>
 
-#include "core/extrusion_directions.h"
-#include "core/procedural_meshes.h"
-#include "core/shell_intersections.h"
-#include "core/tet_stretch.h"
-#include "core/texture_space.h"
-#include "core/vertex_normals.h"
+#include "core/offset/extrusion_directions.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/validity/shell_intersections.h"
+#include "core/stretch/tet_stretch.h"
+#include "core/texture/texture_space.h"
+#include "core/mesh/vertex_normals.h"
 
 using namespace shellmaps;
 

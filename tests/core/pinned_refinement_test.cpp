@@ -1,15 +1,15 @@
 // Refinement around pinned vertices (spec §10): no face keeps two pinned corners, the refined
 // mesh covers the same surface (areas per input face, conforming edges), UVs follow per face.
-#include "core/pinned_refinement.h"
+#include "core/mesh/pinned_refinement.h"
 
 #include <map>
 #include <utility>
 
 #include <gtest/gtest.h>
 
-#include "core/mesh_checks.h"
-#include "core/procedural_meshes.h"
-#include "core/vertex_normals.h"
+#include "core/mesh/mesh_checks.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/mesh/vertex_normals.h"
 
 using namespace shellmaps;
 

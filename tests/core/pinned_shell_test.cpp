@@ -1,7 +1,7 @@
 // Shells of meshes with folds (spec §10): every method that prevents intersections builds a
 // valid shell (exact detection, no inverted tet against the texture corners), pins exactly the
 // vertices without a valid extrusion direction, and keeps the old 1-ring thick.
-#include "core/pinned_shell.h"
+#include "core/generation/pinned_shell.h"
 
 #include <cmath>
 #include <string>
@@ -9,11 +9,11 @@
 
 #include <gtest/gtest.h>
 
-#include "core/extrusion_directions.h"
-#include "core/pinned_corners.h"
-#include "core/procedural_meshes.h"
-#include "core/shell_intersections.h"
-#include "core/tet_stretch.h"
+#include "core/offset/extrusion_directions.h"
+#include "core/shell/pinned_corners.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/validity/shell_intersections.h"
+#include "core/stretch/tet_stretch.h"
 
 using namespace shellmaps;
 

@@ -1,16 +1,16 @@
 // Self-intersection removal (CGAL PMP): a patch with a vertex pushed through its neighbours
 // crosses itself (checked by the shell detection's own exact predicates); after the repair no
 // two faces cross, the mesh passes validate_for_shell, and a clean mesh is left untouched.
-#include "core/self_intersection_repair.h"
+#include "core/mesh/self_intersection_repair.h"
 
 #include <array>
 
 #include <gtest/gtest.h>
 
-#include "core/exact_predicates.h"
-#include "core/mesh_checks.h"
-#include "core/mesh_repair.h"
-#include "core/procedural_meshes.h"
+#include "core/geometry/exact_predicates.h"
+#include "core/mesh/mesh_checks.h"
+#include "core/mesh/mesh_repair.h"
+#include "core/mesh/procedural_meshes.h"
 
 using namespace shellmaps;
 

@@ -12,7 +12,7 @@
 #include <map>
 #include <vector>
 
-#include "core/procedural_meshes.h"
+#include "core/mesh/procedural_meshes.h"
 #include "readers/read_mesh.h"
 #include "readers/trimesh_polydata.h"
 #include "support/test_paths.h"
