@@ -94,10 +94,9 @@ int main(int argc, char** argv) {
         ShellOptions o;
         o.method = method;
         o.height = h;
-        PreventionOptions po;
-        po.max_seconds = 120;
+        o.prevention.max_seconds = 120;
         const double t = now();
-        const PreventionResult p = generate_valid_shell(mesh, o, po);
+        const PreventionResult p = generate_valid_shell(mesh, o);
         const double secs = now() - t;
         if (!p.result.status.ok() && p.result.shell.num_tets() == 0) {
           std::printf("%-13s %-5.2f %-18s %5d %8.2f  failed: %s\n", m.label, h, to_string(method), p.iterations, secs,

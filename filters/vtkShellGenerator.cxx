@@ -55,7 +55,17 @@ const char* method_label(int m) {
 
 }  // namespace
 
-vtkShellGenerator::vtkShellGenerator() { this->SetNumberOfOutputPorts(2); }
+vtkShellGenerator::vtkShellGenerator() {
+  const shellmaps::ShellOptions defaults;  // the one home of these defaults
+  this->Method = static_cast<int>(defaults.method);
+  this->Height = defaults.height;
+  this->HeightIsFraction = defaults.height_is_fraction;
+  this->Layers = defaults.layers;
+  this->BarrierIterations = defaults.barrier.max_iterations;
+  this->BarrierTolerance = defaults.barrier.tolerance;
+  this->MaxHeightRatio = defaults.max_height_ratio;
+  this->SetNumberOfOutputPorts(2);
+}
 
 vtkPolyData* vtkShellGenerator::GetOffsetSurface() { return vtkPolyData::SafeDownCast(this->GetOutputDataObject(1)); }
 
@@ -150,8 +160,8 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   options.height_is_fraction = this->HeightIsFraction;
   options.layers = this->Layers;
   options.prevent_intersections = this->PreventIntersections;
-  options.barrier_iterations = this->BarrierIterations;
-  options.barrier_tolerance = this->BarrierTolerance;
+  options.barrier.max_iterations = this->BarrierIterations;
+  options.barrier.tolerance = this->BarrierTolerance;
   options.max_height_ratio = this->MaxHeightRatio;
   if (!height_array.empty()) {
     vtkDataArray* a = input->GetPointData()->GetArray(height_array.c_str());

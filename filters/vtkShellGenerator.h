@@ -36,13 +36,13 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
                           TEXTURE_ATLAS = 3 };
 
   // The offset method (spec §3-§4): 0 poisson, 1 poisson-lsq, 2 normal, 3 distance-gradient,
-  // 4 barrier (default; issue 9: inversion-free descent, certified valid).
+  // 4 barrier (inversion-free descent, certified valid). Default: core's ShellOptions.
   // The range leaves room for more methods later; unknown ones fail in RequestData.
   vtkSetClampMacro(Method, int, 0, 15);
   vtkGetMacro(Method, int);
 
   // Global height h: a fraction of the bounding-box diagonal when HeightIsFraction is on
-  // (default, 0.1), else absolute (units of the input points). Must be > 0 at RequestData.
+  // (default; value: core's ShellOptions), else absolute (units of the input points). Must be > 0 at RequestData.
   vtkSetClampMacro(Height, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(Height, double);
   vtkSetMacro(HeightIsFraction, bool);
@@ -125,18 +125,21 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   // Solver distributed, Method poisson: this rank's piece of the shell (collective).
   int RequestDistributed(vtkPolyData* input, vtkUnstructuredGrid* grid_out, vtkPolyData* surface_out);
 
-  int Method = BARRIER;
-  double Height = 0.1;
-  bool HeightIsFraction = true;
+  // Method, Height, HeightIsFraction, Layers, BarrierIterations, BarrierTolerance and
+  // MaxHeightRatio default to core's ShellOptions (set in the constructor); the others are
+  // the filter's own choices.
+  int Method;
+  double Height;
+  bool HeightIsFraction;
   std::string HeightArrayName;
-  int Layers = 1;
+  int Layers;
   int TextureSpace = TEXTURE_AUTO;
   bool PreventIntersections = true;
-  int BarrierIterations = 60;
-  double BarrierTolerance = 3e-3;
+  int BarrierIterations;
+  double BarrierTolerance;
   int Solver = SOLVER_DIRECT;
   vtkIdType MaxGatheredFaces = 4000000;  // about 20 GB for the barrier method on one node
-  double MaxHeightRatio = 1.0;
+  double MaxHeightRatio;
   std::string LastErrorMessage;
 
  private:

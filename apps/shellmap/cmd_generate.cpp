@@ -20,6 +20,7 @@
 #include "core/texture/texture_space_kind.h"
 #include "core/mesh/mesh_orientation.h"
 #include "core/mesh/mesh_repair.h"
+#include "core/offset/offset_method.h"
 #include "mesh_repair_json.h"
 #include "filters/vtkShellGenerator.h"
 #include "filters/vtkShellValidity.h"
@@ -126,21 +127,23 @@ std::string shortest(double v) {
 }
 
 int run_generate(const Args& args) {
+  const GenerateRequest defaults;  // vtkShellGenerator's, which are core's ShellOptions
+  const std::string default_method = shellmaps::to_string(static_cast<shellmaps::OffsetMethod>(defaults.method));
   po::options_description opts("generate options");
   opts.add_options()("output,o", po::value<std::string>(), "output shell (.vtu)")(
-      "method", po::value<std::string>()->default_value("barrier"), "barrier (default) | poisson | poisson-lsq | normal | distance-gradient")(
+      "method", po::value<std::string>()->default_value(default_method), "barrier | poisson | poisson-lsq | normal | distance-gradient")(
       "height", po::value<double>(), "absolute height h (units of the mesh)")(
-      "height-fraction", po::value<double>(), "height as a fraction of the bounding-box diagonal (default 0.1)")(
-      "layers", po::value<int>()->default_value(1), "number of layers k >= 1")(
+      "height-fraction", po::value<double>(), ("height as a fraction of the bounding-box diagonal (default " + shortest(defaults.height) + ")").c_str())(
+      "layers", po::value<int>()->default_value(defaults.layers), "number of layers k >= 1")(
       "height-array", po::value<std::string>(),
       "per-vertex height: a point array of a .vtp/.vtk input, in mesh units; times --height S, or times "
       "--height-fraction F and the bounding-box diagonal, when given")(
       "texture", po::value<std::string>(), "texture space: auto | intrinsic | uv | lscm | atlas (auto, the default: uv when the mesh has UVs, else atlas)")(
       "offset-surface", po::value<std::string>(), ("also write the offset surface S' (" + extension_list(OutputKind::Surface) + ")").c_str())(
-      "iterations", po::value<int>()->default_value(GenerateRequest{}.iterations), "method barrier: descent iterations in all (>= 1)")(
-      "tolerance", po::value<double>()->default_value(GenerateRequest{}.tolerance, shortest(GenerateRequest{}.tolerance)),
+      "iterations", po::value<int>()->default_value(defaults.iterations), "method barrier: descent iterations in all (>= 1)")(
+      "tolerance", po::value<double>()->default_value(defaults.tolerance, shortest(defaults.tolerance)),
       "method barrier: stop when one step lowers the energy by less than this fraction")(
-      "max-height-ratio", po::value<double>()->default_value(GenerateRequest{}.max_height_ratio),
+      "max-height-ratio", po::value<double>()->default_value(defaults.max_height_ratio),
       "height ceiling R >= 1: no shell vertex farther than R h from its base vertex")(
       "compression", po::value<std::string>()->default_value("lz4"), "compressor of the .vtu: lz4 | zlib | none")(
       "no-prevent-intersections", "keep the full height everywhere, even where the shell self-intersects (not barrier: always certified)")(

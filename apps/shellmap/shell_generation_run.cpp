@@ -60,6 +60,19 @@ void check_shell_memory(long long faces, int layers, int method, const std::stri
   throw InputError(what + ": " + line);
 }
 
+GenerateRequest::GenerateRequest() {
+  vtkNew<vtkShellGenerator> defaults;  // its defaults: core's ShellOptions and its own choices
+  method = defaults->GetMethod();
+  height = defaults->GetHeight();
+  height_is_fraction = defaults->GetHeightIsFraction();
+  layers = defaults->GetLayers();
+  texture = defaults->GetTextureSpace();
+  prevent_intersections = defaults->GetPreventIntersections();
+  iterations = defaults->GetBarrierIterations();
+  tolerance = defaults->GetBarrierTolerance();
+  max_height_ratio = defaults->GetMaxHeightRatio();
+}
+
 int parse_method_option(const std::string& name) {
   shellmaps::OffsetMethod m;  // its value is vtkShellGenerator's method code
   if (shellmaps::parse_offset_method(name, m)) return static_cast<int>(m);

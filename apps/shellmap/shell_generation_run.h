@@ -14,17 +14,20 @@ class vtkShellGenerator;
 
 namespace shellmap {
 
+// The settings of one generator run; a default request holds vtkShellGenerator's defaults
+// (core's ShellOptions, and the filter's own for the texture space and prevention).
 struct GenerateRequest {
-  int method = 4;               // vtkShellGenerator::MethodType (barrier, the default)
-  double height = 0.1;          // fraction of the bbox diagonal or absolute
-  bool height_is_fraction = true;
-  int layers = 1;
+  GenerateRequest();
+  int method;                   // vtkShellGenerator::MethodType
+  double height;                // fraction of the bbox diagonal or absolute
+  bool height_is_fraction;
+  int layers;
   std::string height_array;     // point array of the mesh's polydata ("" = global height)
-  int texture = -1;             // vtkShellGenerator::TextureSpaceType
-  bool prevent_intersections = true;  // spec §5 (vtkShellGenerator::PreventIntersections)
-  int iterations = shellmaps::ShellOptions{}.barrier_iterations;  // method barrier: descent iterations in all
-  double tolerance = shellmaps::ShellOptions{}.barrier_tolerance;  // method barrier: relative energy drop that stops it
-  double max_height_ratio = shellmaps::ShellOptions{}.max_height_ratio;  // spec §10 height ceiling R
+  int texture;                  // vtkShellGenerator::TextureSpaceType
+  bool prevent_intersections;   // spec §5 (vtkShellGenerator::PreventIntersections)
+  int iterations;               // method barrier: descent iterations in all
+  double tolerance;             // method barrier: relative energy drop that stops it
+  double max_height_ratio;      // spec §10 height ceiling R
 };
 
 // Parses "poisson|poisson-lsq|normal|distance-gradient|barrier" into vtkShellGenerator's Method;

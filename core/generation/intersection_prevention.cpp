@@ -109,9 +109,9 @@ int first_offending_face(const ShellIntersections& det) {
 
 }  // namespace
 
-PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& options,
-                                      const PreventionOptions& prevention, const Progress& progress) {
+PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& options, const Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
+  const PreventionOptions& prevention = options.prevention;
   PreventionResult out;
   ShellOptions base_options = options;
   base_options.prevent_intersections = false;

@@ -20,15 +20,6 @@
 
 namespace shellmaps {
 
-struct PreventionOptions {
-  int max_iterations = 40;         // offset solves, the first (full height) included
-  double max_seconds = 300;        // wall-clock bound
-  double min_fraction = 1.0 / 65536;  // lowest height fraction a vertex may be lowered to
-  double tolerance = 1.0 / 32;     // bisection stops when hi - lo <= tolerance (fractions)
-  int ring = 1;                    // rings of vertices around the offending faces also lowered
-  int threads = 0;                 // detection / assembly threads (0 = 2 for detection, default for assembly)
-};
-
 struct PreventionResult {
   ShellResult result;               // the valid shell (status not ok when none was found)
   AchievedHeight achieved;
@@ -40,12 +31,13 @@ struct PreventionResult {
   std::string stop_reason;          // "valid at full height", "converged", "iteration limit", "time limit", ...
 };
 
-// A valid shell of `mesh` with `options` (options.prevent_intersections is ignored here).
+// A valid shell of `mesh` with `options` (options.prevent_intersections is ignored here; the
+// loop's settings are options.prevention).
 // Requested heights are resolved as generate_shell does; each offset is one build_shell
 // (core/generation/shell_build.h), without the barrier's Poisson guard. Fails (status) when the offset
 // fails, when a face stays invalid at min_fraction (InvalidMesh, naming the face: e.g. a
 // base surface that touches itself), or when the limits stop it before any valid shell.
 PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& options,
-                                      const PreventionOptions& prevention = {}, const Progress& progress = {});
+                                      const Progress& progress = {});
 
 }  // namespace shellmaps

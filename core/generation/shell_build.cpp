@@ -111,11 +111,8 @@ ShellResult build_shell(const TriMesh& mesh, const ShellOptions& options, const 
       break;
     }
     case OffsetMethod::Barrier: {  // certified valid by its own exact detection
-      BarrierOptions bo;
-      bo.max_iterations = options.barrier_iterations;
-      bo.tolerance = options.barrier_tolerance;
-      bo.stretch_refinement = options.barrier_stretch_refinement;
-      bo.max_height_ratio = options.max_height_ratio;
+      BarrierOptions bo = options.barrier;
+      bo.max_height_ratio = options.max_height_ratio;  // the ceiling of every method
       BarrierResult b = barrier_offset(mesh, h, k, bo, solve_progress);
       res.status = b.status;
       res.time.assemble = b.seconds_start;

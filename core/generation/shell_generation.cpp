@@ -54,7 +54,7 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
   if (options.prevent_intersections && options.method != OffsetMethod::Barrier) {
     ShellOptions plain = options;
     plain.prevent_intersections = false;
-    PreventionResult p = generate_valid_shell(mesh, plain, {}, progress);
+    PreventionResult p = generate_valid_shell(mesh, plain, progress);
     ShellResult r = std::move(p.result);
     r.achieved_vertex_height = p.achieved.vertex;
     r.achieved_face_height = p.achieved.face;

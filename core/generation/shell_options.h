@@ -1,11 +1,12 @@
 #pragma once
 // The options and the result of shell generation (spec §2-§5): method, heights, layers,
-// texture space, prevention and the barrier's settings in; the shell, timings and the
+// texture space, prevention and the barrier's settings (nested) in; the shell, timings and the
 // heights reached out. Read by core/generation/shell_generation.h and the parts it calls.
 #include <string>
 #include <vector>
 
 #include "core/base/eigen_types.h"
+#include "core/generation/prevention_options.h"
 #include "core/mesh/tri_mesh.h"
 #include "core/offset/barrier/barrier_offset.h"
 #include "core/offset/offset_method.h"
@@ -26,11 +27,12 @@ struct ShellOptions {
   // (core/generation/intersection_prevention.h). Off here; vtkShellGenerator and `shellmap generate` turn it on.
   // Method Barrier ignores it: its result is always certified by its own detection.
   bool prevent_intersections = false;
-  // Method Barrier (core/offset/barrier/barrier_offset.h): descent iterations, relative energy tolerance and
-  // the Stretch refinement (off: the warm-start energy alone), with BarrierOptions' defaults.
-  int barrier_iterations = BarrierOptions{}.max_iterations;
-  double barrier_tolerance = BarrierOptions{}.tolerance;
-  bool barrier_stretch_refinement = BarrierOptions{}.stretch_refinement;
+  // Spec §5, the prevention loop's bounds and steps (when prevent_intersections is on).
+  PreventionOptions prevention;
+  // Method Barrier (core/offset/barrier/barrier_offset.h): energy, solver, descent iterations,
+  // tolerance, Stretch refinement, start and certification. Its max_height_ratio is not read:
+  // the ceiling below holds for every method.
+  BarrierOptions barrier;
   // The height ceiling (spec §10): every shell vertex within (l / k) R h_i of its base vertex.
   // Method Barrier holds it inside its descent; Poisson's points beyond it are moved back onto
   // it (before the prevention loop's detection, when that runs); normal offsets lie on it; the

@@ -113,9 +113,9 @@ TEST(IntersectionPrevention, SurfaceTouchingItselfIsReportedNotLoopedOn) {
     m.V.row(a.num_vertices() + i) << 0.5, a.V(i, 1), a.V(i, 0) - 0.5;
   m.F.topRows(a.num_faces()) = a.F;
   m.F.bottomRows(a.num_faces()) = a.F.array() + a.num_vertices();
-  PreventionOptions po;
-  po.max_iterations = 100;
-  const PreventionResult p = generate_valid_shell(m, opts(OffsetMethod::Normal, 0.05, false), po);
+  ShellOptions o = opts(OffsetMethod::Normal, 0.05, false);
+  o.prevention.max_iterations = 100;
+  const PreventionResult p = generate_valid_shell(m, o);
   ASSERT_NE(p.stop_reason, "offset failed") << p.result.status.message;
   EXPECT_FALSE(p.initial.valid());
   EXPECT_GT(p.initial.offset_base_intersections(), 0);

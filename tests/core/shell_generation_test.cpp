@@ -217,7 +217,7 @@ TEST(ShellGeneration, TheDefaultIsNeverWorseThanTheValidPoissonShell) {
       for (int iterations : {1, 20}) {
         ShellOptions o;
         o.height = frac;
-        o.barrier_iterations = iterations;
+        o.barrier.max_iterations = iterations;
         const ShellResult d = generate_shell(mesh, o);
         ASSERT_TRUE(d.status.ok()) << d.status.message;
         EXPECT_LE(l2n_of(d.shell), l2n_of(p.shell) * (1 + 1e-12)) << frac << " " << iterations;

@@ -4,6 +4,11 @@
 #include "vtkShellGenerator.h"
 
 #include <gtest/gtest.h>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <regex>
 
 #include <string>
 #include <vector>
@@ -274,17 +279,45 @@ TEST(ShellGenerator, AbortDuringTheRunLeavesAnEmptyOutputWithoutError) {
   EXPECT_EQ(gen->GetOutput()->GetNumberOfCells(), 0);
 }
 
-TEST(ShellGenerator, DefaultsAreTheCoreDefaults) {
-  // The filter (and its XML) keep the defaults as literals; they must not drift from core's.
+// default_values of every property of the plugin's ShellGenerator.xml, by property name.
+static std::map<std::string, std::string> xml_default_values() {
+  std::ifstream in(std::string(SHELLMAPS_SOURCE_DIR) + "/paraview_plugin/ShellMaps/xml/ShellGenerator.xml");
+  const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::regex property(R"re(<\w+VectorProperty\s+name="(\w+)"[^>]*\sdefault_values="([^"]*)")re");
+  std::map<std::string, std::string> out;
+  for (std::sregex_iterator it(xml.begin(), xml.end(), property), e; it != e; ++it) out[(*it)[1]] = (*it)[2];
+  return out;
+}
+
+TEST(ShellGenerator, PluginXmlDefaultsAreCoresAndTheFiltersOwn) {
+  // The filter reads core's ShellOptions for these; the XML keeps them as literals.
+  const std::map<std::string, std::string> xml = xml_default_values();
+  ASSERT_EQ(xml.size(), 12u) << "properties with default_values in ShellGenerator.xml";
+  const shellmaps::ShellOptions core;
   vtkNew<vtkShellGenerator> g;
-  const shellmaps::ShellOptions o;
-  EXPECT_EQ(g->GetMethod(), vtkShellGenerator::BARRIER);
-  EXPECT_EQ(o.method, shellmaps::OffsetMethod::Barrier);
-  EXPECT_EQ(g->GetBarrierIterations(), o.barrier_iterations);
-  EXPECT_DOUBLE_EQ(g->GetBarrierTolerance(), o.barrier_tolerance);
-  EXPECT_DOUBLE_EQ(g->GetHeight(), o.height);
-  EXPECT_EQ(g->GetLayers(), o.layers);
-  EXPECT_DOUBLE_EQ(g->GetMaxHeightRatio(), o.max_height_ratio);
+  auto number = [&](const char* name) {
+    EXPECT_EQ(xml.count(name), 1u) << name;
+    return xml.count(name) ? std::stod(xml.at(name)) : std::nan("");
+  };
+  EXPECT_EQ(number("Method"), static_cast<int>(core.method));
+  EXPECT_EQ(number("Height"), core.height);
+  EXPECT_EQ(number("HeightIsFraction"), core.height_is_fraction ? 1.0 : 0.0);
+  EXPECT_EQ(number("Layers"), core.layers);
+  EXPECT_EQ(number("BarrierIterations"), core.barrier.max_iterations);
+  EXPECT_EQ(number("BarrierTolerance"), core.barrier.tolerance);
+  EXPECT_EQ(number("MaxHeightRatio"), core.max_height_ratio);
+  // The filter's own choices.
+  EXPECT_EQ(number("PreventIntersections"), g->GetPreventIntersections() ? 1.0 : 0.0);
+  EXPECT_EQ(number("TextureSpace"), g->GetTextureSpace());
+  EXPECT_EQ(number("Solver"), g->GetSolver());
+  EXPECT_EQ(number("MaxGatheredFaces"), g->GetMaxGatheredFaces());
+  EXPECT_EQ(xml.at("HeightArrayName"), "");
+  // And the filter starts from core's values.
+  EXPECT_EQ(g->GetMethod(), static_cast<int>(core.method));
+  EXPECT_EQ(g->GetHeight(), core.height);
+  EXPECT_EQ(g->GetBarrierIterations(), core.barrier.max_iterations);
+  EXPECT_EQ(g->GetBarrierTolerance(), core.barrier.tolerance);
+  EXPECT_EQ(g->GetMaxHeightRatio(), core.max_height_ratio);
 }
 
 TEST(ShellGenerator, PropertiesClampAndPrint) {

@@ -1,0 +1,18 @@
+#pragma once
+// The settings of the self-intersection prevention loop (spec §5): its iteration and time
+// bounds, how far a vertex may be lowered, the bisection tolerance and the ring of vertices
+// lowered around offending faces. Nested in ShellOptions (core/generation/shell_options.h),
+// read by generate_valid_shell (core/generation/intersection_prevention.h).
+
+namespace shellmaps {
+
+struct PreventionOptions {
+  int max_iterations = 40;         // offset solves, the first (full height) included
+  double max_seconds = 300;        // wall-clock bound
+  double min_fraction = 1.0 / 65536;  // lowest height fraction a vertex may be lowered to
+  double tolerance = 1.0 / 32;     // bisection stops when hi - lo <= tolerance (fractions)
+  int ring = 1;                    // rings of vertices around the offending faces also lowered
+  int threads = 0;                 // detection / assembly threads (0 = 2 for detection, default for assembly)
+};
+
+}  // namespace shellmaps
