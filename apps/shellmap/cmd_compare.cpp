@@ -8,6 +8,7 @@
 #include "cli_options.h"
 #include "command.h"
 #include "comparison_table.h"
+#include "core/generation/shell_options.h"
 #include "core/mesh/loop_subdivision.h"
 #include "readers/read_mesh.h"
 
@@ -16,10 +17,11 @@ namespace shellmap {
 namespace {
 
 int run_compare(const Args& args) {
+  const shellmaps::ShellOptions defaults;  // core's
   po::options_description opts("compare options");
-  opts.add_options()("height-fraction", po::value<double>()->default_value(0.1),
+  opts.add_options()("height-fraction", po::value<double>()->default_value(defaults.height),
                      "shell height h as a fraction of the bounding-box diagonal")(
-      "layers", po::value<int>()->default_value(1), "layers k >= 1")(
+      "layers", po::value<int>()->default_value(defaults.layers), "layers k >= 1")(
       "subdivide", po::value<int>()->default_value(0), "rounds of Loop subdivision of MESH first (0-6)")(
       "no-prevent-intersections", "keep every method at full height, even where its shell self-intersects")(
       "methods", po::value<std::string>(), "comma-separated subset, e.g. normal,poisson (default: all five)")(
