@@ -1,14 +1,10 @@
 #include "readers/read_mesh.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <cstdlib>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,8 +12,8 @@
 #include <system_error>
 
 #include "core/mesh/mesh_cleanup.h"
+#include "readers/file_status.h"
 #include "readers/parse/header_counts.h"
-#include "readers/parse/mesh_writers.h"
 #include "readers/parse/obj_parse.h"
 #include "readers/parse/off_parse.h"
 #include "readers/trimesh_polydata.h"
@@ -36,37 +32,18 @@
 #include "vtkPolyDataReader.h"
 #include "vtkUnstructuredGridReader.h"
 #include "vtkPLYReader.h"
-#include "vtkPLYWriter.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSTLReader.h"
-#include "vtkSTLWriter.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLPolyDataReader.h"
-#include "vtkXMLPolyDataWriter.h"
 
 namespace shellmaps {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string lower_extension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
-Status file_error(const std::string& path, const Status& s) {
-  Status out = s;
-  out.message = "'" + path + "': " + s.message;
-  return out;
-}
-
-Status file_error(const std::string& path, StatusCode code, const std::string& what) {
-  return Status::Error(code, "'" + path + "': " + what);
-}
 
 // The 2D cells of an unstructured grid as polydata (legacy .vtk files holding a surface
 // as an unstructured grid); fails on 3D cells.
@@ -258,86 +235,6 @@ Status read_mesh(const std::string& path, TriMesh& mesh, std::vector<std::string
                           " vertices are used by no face and were dropped");
   }
   if (numbering) *numbering = std::move(ids);
-  return Status::Success();
-}
-
-Status write_mesh_file(const std::string& path, const TriMesh& mesh, const std::string& format) {
-  const int nv = mesh.num_vertices();
-  for (int f = 0; f < mesh.num_faces(); ++f)
-    for (int c = 0; c < 3; ++c)
-      if (mesh.F(f, c) < 0 || mesh.F(f, c) >= nv)
-        return file_error(path, Status::Error(StatusCode::InvalidMesh, "cannot write: face " + std::to_string(f) +
-                                                                           " has index " + std::to_string(mesh.F(f, c)) +
-                                                                           " out of range")
-                                    .at_face(f));
-  const std::string ext = format.empty() ? lower_extension(path) : format;
-  std::string error;
-  if (ext == ".obj" || ext == ".off") {
-    const std::string text = ext == ".obj" ? write_obj(mesh) : write_off(mesh);
-    errno = 0;
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) error = errno ? std::strerror(errno) : "write error";
-  } else if (ext == ".vtp" || ext == ".ply" || ext == ".stl") {
-    CaptureScope capture;
-    vtkSmartPointer<vtkPolyData> poly = trimesh_to_polydata(mesh);
-    int ok = 0;
-    if (ext == ".vtp") {
-      vtkNew<vtkXMLPolyDataWriter> w;
-      VTKMessages msgs(w);
-      w->SetInputData(poly);
-      w->SetFileName(path.c_str());
-      // Inline binary: this VTK build cannot read back appended data past ~4 KB.
-      w->SetDataModeToBinary();
-      w->SetCompressorTypeToZLib();
-      ok = w->Write();
-      error = msgs.error;
-    } else {  // binary PLY or STL: the writers share their interface, not a base class
-      auto write_binary = [&](auto* w) {
-        VTKMessages msgs(w);
-        w->SetInputData(poly);
-        w->SetFileName(path.c_str());
-        w->SetFileTypeToBinary();
-        ok = w->Write();
-        error = msgs.error;
-      };
-      if (ext == ".stl") write_binary(vtkNew<vtkSTLWriter>().GetPointer());
-      else write_binary(vtkNew<vtkPLYWriter>().GetPointer());
-    }
-    if (error.empty() && !capture.window->first_error.empty()) error = clean_vtk_message(capture.window->first_error);
-    if (error.empty() && ok != 1) error = "the writer failed";
-  } else {
-    return file_error(path, StatusCode::Unsupported,
-                      "cannot write extension '" + ext + "' (use .obj, .off, .vtp, .ply or .stl)");
-  }
-  if (!error.empty()) {
-    std::error_code ec;
-    fs::remove(path, ec);
-    return file_error(path, StatusCode::InvalidArgument, "cannot write: " + error);
-  }
-  return Status::Success();
-}
-
-Status write_mesh(const std::string& path, const TriMesh& mesh) {
-  const fs::path parent = fs::path(path).parent_path();
-  std::error_code ec;
-  if (!parent.empty() && !fs::is_directory(parent, ec))
-    return file_error(path, StatusCode::InvalidArgument, "cannot write: folder '" + parent.string() + "' does not exist");
-  const std::string ext = lower_extension(path);
-  // The temporary keeps the extension: VTK's PLY writer insists on ".ply".
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid()) + ext;
-  Status s = write_mesh_file(tmp, mesh, ext);
-  if (!s.ok()) {
-    s.message.replace(0, tmp.size() + 2, "'" + path + "'");  // name the file the caller asked for
-    return s;
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    const std::string why = ec.message();
-    fs::remove(tmp, ec);
-    return file_error(path, StatusCode::InvalidArgument, "cannot write: " + why);
-  }
   return Status::Success();
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// One entry to read a mesh file into the core TriMesh (picked by extension) and one to
-// write it back, atomically. OFF and OBJ go through the project's parsers (shared
+// One entry to read a mesh file into the core TriMesh (picked by extension); writing is in
+// readers/write_mesh_file.h. OFF and OBJ go through the project's parsers (shared
 // positions, per-corner UVs); PLY, STL, VTP and legacy VTK through VTK's readers.
 #include <string>
 #include <vector>
@@ -32,17 +32,5 @@ SHELLMAPSREADERS_EXPORT Status read_mesh(const std::string& path, TriMesh& mesh,
                                          std::vector<std::string>* warnings = nullptr);
 SHELLMAPSREADERS_EXPORT Status read_mesh(const std::string& path, TriMesh& mesh, std::vector<std::string>* warnings,
                                          const ReadMeshOptions& options, InputNumbering* numbering = nullptr);
-
-// Writes `mesh` to .obj (with per-corner UVs), .off, .vtp (CornerUV cell array), .ply or .stl
-// (binary; positions as VTK's PLY / STL writers store them, faces, no UVs) through "<path>.tmp-<pid>" renamed into place, so that nothing
-// half-written is left at `path`. Fails naming the path (bad extension, missing folder,
-// I/O error, face index out of range).
-SHELLMAPSREADERS_EXPORT Status write_mesh(const std::string& path, const TriMesh& mesh);
-
-// Writes `mesh` straight to `path` in the format of `format` (".obj", ".off", ".vtp",
-// ".ply", ".stl"; "" = path's extension), for callers that manage their own temporaries; a
-// failed write removes what it wrote. Messages name `path` and the cause.
-SHELLMAPSREADERS_EXPORT Status write_mesh_file(const std::string& path, const TriMesh& mesh,
-                                               const std::string& format = "");
 
 }  // namespace shellmaps

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/mesh/mesh_cleanup.h"
-#include "readers/read_mesh.h"
+#include "readers/write_mesh_file.h"
 #include "readers/trimesh_polydata.h"
 #include "readers/vtk_messages.h"
 #include "vtkCellArray.h"

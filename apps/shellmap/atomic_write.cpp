@@ -12,6 +12,13 @@ void write_dataset_atomically(vtkDataObject* data, const std::string& path) {
   files.commit();
 }
 
+void write_mesh_atomically(const shellmaps::TriMesh& mesh, const std::string& path) {
+  OutputFiles files({});
+  files.add(path, OutputKind::Mesh);
+  files.write_mesh(path, mesh);
+  files.commit();
+}
+
 void write_text_atomically(const std::string& text, const std::string& path) {
   OutputFiles files({});
   files.add(path, OutputKind::Text);

@@ -15,7 +15,6 @@
 #include "core/mesh/procedural_meshes.h"
 #include "filters/shell_grid.h"
 #include "filters/vtkShellGenerator.h"
-#include "readers/read_mesh.h"
 #include "readers/trimesh_polydata.h"
 #include "shell_file.h"
 #include "shell_generation_run.h"
@@ -88,8 +87,7 @@ int run_demo(const Args& args) {
   const shellmaps::TriMesh mesh = shellmaps::make_named_mesh(mesh_name, &st);
   if (!st.ok()) throw InputError(st.message);
   const std::string base_path = (dir / (mesh_name + ".obj")).string();
-  st = shellmaps::write_mesh(base_path, mesh);
-  if (!st.ok()) throw InputError(st.message);
+  write_mesh_atomically(mesh, base_path);
   std::cout << "wrote " << base_path << " (base mesh: " << mesh.num_vertices() << " vertices, " << mesh.num_faces()
             << " faces)\n";
 

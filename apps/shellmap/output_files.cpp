@@ -15,7 +15,7 @@
 #include <system_error>
 
 #include "command.h"
-#include "readers/read_mesh.h"
+#include "readers/write_mesh_file.h"
 #include "readers/surface_writers.h"
 #include "readers/vtk_messages.h"
 #include "vtkDataObject.h"

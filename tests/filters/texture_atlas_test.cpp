@@ -1,5 +1,5 @@
 // Tests for filters/vtkTextureAtlas: the output carries the core atlas exactly (CornerUV,
-// ChartId, field data), survives an OBJ round trip through write_mesh/read_mesh with the
+// ChartId, field data), survives an OBJ round trip through write_mesh_file/read_mesh with the
 // same charts and seams, reports progress, and fails clearly on a non-manifold mesh.
 #include "filters/vtkTextureAtlas.h"
 
@@ -13,6 +13,7 @@
 #include "core/texture/texture_atlas.h"
 #include "core/mesh/uv_charts.h"
 #include "readers/read_mesh.h"
+#include "readers/write_mesh_file.h"
 #include "readers/trimesh_polydata.h"
 #include "support/test_paths.h"
 #include "vtkCellData.h"
@@ -80,7 +81,7 @@ TEST(vtkTextureAtlas, ObjRoundTripKeepsChartsAndSeams) {
   ASSERT_TRUE(atlas.has_uv());
   const auto dir = test::scratch_dir("texture_atlas_obj");
   const std::string path = (dir / "atlas.obj").string();
-  ASSERT_TRUE(write_mesh(path, atlas).ok());
+  ASSERT_TRUE(write_mesh_file(path, atlas).ok());
   TriMesh read;
   const Status st = read_mesh(path, read);
   ASSERT_TRUE(st.ok()) << st.message;

@@ -1,5 +1,6 @@
-// read_mesh / write_mesh: every format round-trips, bad files give clear errors.
+// read_mesh: every format written by write_mesh_file round-trips, bad files give clear errors.
 #include "readers/read_mesh.h"
+#include "readers/write_mesh_file.h"
 
 #include <gtest/gtest.h>
 
@@ -53,7 +54,7 @@ TEST(read_mesh, RoundTripsEveryWritableFormat) {
   const TriMesh sphere = make_icosphere(2);
   for (const char* ext : {".obj", ".off", ".vtp", ".ply"}) {
     const std::string path = (dir / (std::string("sphere") + ext)).string();
-    const Status w = write_mesh(path, sphere);
+    const Status w = write_mesh_file(path, sphere);
     ASSERT_TRUE(w.ok()) << ext << ": " << w.message;
     TriMesh back;
     std::vector<std::string> warnings;
@@ -73,7 +74,7 @@ TEST(read_mesh, KeepsUVSeamsThroughOBJAndVTP) {
   const TriMesh m = seam_mesh();
   for (const char* ext : {".obj", ".vtp"}) {
     const std::string path = (dir / (std::string("seam") + ext)).string();
-    ASSERT_TRUE(write_mesh(path, m).ok());
+    ASSERT_TRUE(write_mesh_file(path, m).ok());
     TriMesh back;
     ASSERT_TRUE(read_mesh(path, back).ok());
     expect_same(m, back, true);
@@ -220,19 +221,6 @@ TEST(read_mesh, RejectsBadFilesNamingTheProblem) {
   const Status missing = read_mesh((dir / "nope.obj").string(), m);
   EXPECT_FALSE(missing.ok());
   EXPECT_NE(missing.message.find("no such file"), std::string::npos) << missing.message;
-}
-
-TEST(write_mesh, LeavesNothingBehindOnFailure) {
-  const fs::path dir = test::scratch_dir("write_mesh_fail");
-  const TriMesh sphere = make_icosphere(0);
-  EXPECT_FALSE(write_mesh((dir / "no_folder" / "a.obj").string(), sphere).ok());
-  EXPECT_FALSE(write_mesh((dir / "a.xyz").string(), sphere).ok());  // no such format
-  TriMesh bad = sphere;
-  bad.F(3, 1) = 99;
-  const Status s = write_mesh((dir / "bad.obj").string(), bad);
-  EXPECT_FALSE(s.ok());
-  EXPECT_NE(s.message.find("face 3"), std::string::npos) << s.message;
-  EXPECT_TRUE(fs::is_empty(dir));
 }
 
 }  // namespace
