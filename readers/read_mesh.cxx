@@ -16,6 +16,7 @@
 #include "readers/parse/header_counts.h"
 #include "readers/parse/obj_parse.h"
 #include "readers/parse/off_parse.h"
+#include "readers/parse/ply_counts.h"
 #include "readers/trimesh_polydata.h"
 #include "readers/vtk_messages.h"
 #include "vtkAlgorithm.h"

@@ -45,6 +45,20 @@ set_tests_properties(core.layered_includes_rejects_upward_and_sideways PROPERTIE
   PASS_REGULAR_EXPRESSION "core/low/up.h:3: upward include of core/top/e.h.*core/mid/c.cpp:3: sideways include of core/other/d.h"
   FAIL_REGULAR_EXPRESSION "a.h:|e.h:[0-9]|c.cpp:2")
 
+# The seed corpora of the VTK-free fuzzers (the parsers, the PLY and header-count checks,
+# the mesh checks) replayed without libFuzzer, as fuzz.vtk_xml_files_corpus below does.
+if(TARGET shellmaps_parse)
+  file(GLOB fuzz_replay_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/fuzz/fuzz_*.cpp")
+  list(FILTER fuzz_replay_sources EXCLUDE REGEX "fuzz_vtk_xml_files\\.cpp$")
+  foreach(src IN LISTS fuzz_replay_sources)
+    get_filename_component(n "${src}" NAME_WE)
+    string(REGEX REPLACE "^fuzz_" "" short "${n}")
+    add_executable(${n}_replay "${src}" "${PROJECT_SOURCE_DIR}/fuzz/replay_main.cpp")
+    target_link_libraries(${n}_replay PRIVATE shellmaps_core shellmaps_parse shellmaps_build_flags)
+    add_test(NAME fuzz.${short}_corpus COMMAND ${n}_replay "${PROJECT_SOURCE_DIR}/fuzz/corpus/${n}")
+  endforeach()
+endif()
+
 if(SHELLMAPS_HAVE_VTK)
   shellmaps_add_test_executable(readers_tests readers shellmaps_core ShellMaps::Readers
     VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy VTK::IOGeometry)

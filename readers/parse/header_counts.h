@@ -4,6 +4,7 @@
 // indices past the vertex count make them read out of bounds (SIGSEGV), and data past
 // the counts would be dropped without a word. Every check allows at least one byte per
 // counted item, so no valid file is refused. Messages name no file: callers add it.
+// PLY, whose whole body is walked, has its own check: readers/parse/ply_counts.h.
 #include <string>
 
 #include "core/base/status.h"
@@ -12,10 +13,6 @@ namespace shellmaps {
 
 // ASCII or binary STL: a binary header's triangle count against the file size.
 Status check_stl_counts(const std::string& data);
-
-// PLY (ascii, binary little / big endian): walks the whole body; fails on a short body,
-// bytes or tokens after the last element, a face index outside the vertex count.
-Status check_ply_counts(const std::string& data);
 
 // Legacy VTK: POINTS, POLYGONS, CELLS, ... counts against the file size.
 Status check_legacy_vtk_counts(const std::string& data);
