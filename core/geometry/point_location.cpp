@@ -18,8 +18,10 @@
 #include <thread>
 #include <vector>
 
+#include "core/base/morton_code.h"
 #include "core/base/parallel_for.h"
 #include "core/base/radix_sort.h"
+#include "core/geometry/tet_barycentric.h"
 #include "core/geometry/tet_slab_boxes.h"
 
 namespace shellmaps {
@@ -29,62 +31,10 @@ constexpr double kCellScale = 0.5;      // cell size / median largest extent of 
 constexpr double kCellsPerEntry = 16.0;  // cap on the cells: this many per slab box (and 2^26)
 constexpr long long kBlock = 4096;
 
-struct Inverse {
-  double inv[9];
-  double origin[3];
-};
-
-// Inverse of [c1-c0, c2-c0, c3-c0]; false when the tet is flat.
-bool make_inverse(const double* c, Inverse& d) {
-  const double a[9] = {c[3] - c[0], c[6] - c[0], c[9] - c[0],    // row x of the edge matrix
-                       c[4] - c[1], c[7] - c[1], c[10] - c[1],   // row y
-                       c[5] - c[2], c[8] - c[2], c[11] - c[2]};  // row z
-  const double det = a[0] * (a[4] * a[8] - a[5] * a[7]) - a[1] * (a[3] * a[8] - a[5] * a[6]) +
-                     a[2] * (a[3] * a[7] - a[4] * a[6]);
-  double lmax = 0;
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j) {
-      const double dx = c[3 * i] - c[3 * j], dy = c[3 * i + 1] - c[3 * j + 1], dz = c[3 * i + 2] - c[3 * j + 2];
-      lmax = std::max(lmax, std::sqrt(dx * dx + dy * dy + dz * dz));
-    }
-  if (!(std::abs(det) > 1e-14 * lmax * lmax * lmax)) return false;
-  const double id = 1.0 / det;
-  d.inv[0] = (a[4] * a[8] - a[5] * a[7]) * id;
-  d.inv[1] = (a[2] * a[7] - a[1] * a[8]) * id;
-  d.inv[2] = (a[1] * a[5] - a[2] * a[4]) * id;
-  d.inv[3] = (a[5] * a[6] - a[3] * a[8]) * id;
-  d.inv[4] = (a[0] * a[8] - a[2] * a[6]) * id;
-  d.inv[5] = (a[2] * a[3] - a[0] * a[5]) * id;
-  d.inv[6] = (a[3] * a[7] - a[4] * a[6]) * id;
-  d.inv[7] = (a[1] * a[6] - a[0] * a[7]) * id;
-  d.inv[8] = (a[0] * a[4] - a[1] * a[3]) * id;
-  d.origin[0] = c[0];
-  d.origin[1] = c[1];
-  d.origin[2] = c[2];
-  return true;
-}
-
-// Barycentric coordinates of p; returns their minimum.
-inline double eval(const double inv[9], const double origin[3], const double* p, double l[4]) {
-  const double x = p[0] - origin[0], y = p[1] - origin[1], z = p[2] - origin[2];
-  l[1] = inv[0] * x + inv[1] * y + inv[2] * z;
-  l[2] = inv[3] * x + inv[4] * y + inv[5] * z;
-  l[3] = inv[6] * x + inv[7] * y + inv[8] * z;
-  l[0] = 1.0 - l[1] - l[2] - l[3];
-  return std::min(std::min(l[0], l[1]), std::min(l[2], l[3]));
-}
-
 // The acceptance rule shared by the index and the brute force: candidate (m, id) beats the
 // current best (best_m, best_id) when it has a larger minimum coordinate, ties to the lower id.
 inline bool better(double m, int id, double best_m, int best_id) {
   return m > best_m || (m == best_m && (best_id < 0 || id < best_id));
-}
-
-double vol6(const double* a, const double* b, const double* c, const double* d) {
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
 }
 
 // A hint to load the cache line of p (where the compiler has one).
@@ -96,49 +46,16 @@ inline void prefetch(const void* p) {
 #endif
 }
 
-// Interleaves the low 21 bits of x, y, z into a 63-bit Morton code.
-std::uint64_t spread(std::uint64_t v) {
-  v &= 0x1fffff;
-  v = (v | v << 32) & 0x1f00000000ffffULL;
-  v = (v | v << 16) & 0x1f0000ff0000ffULL;
-  v = (v | v << 8) & 0x100f00f00f00f00fULL;
-  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-  v = (v | v << 2) & 0x1249249249249249ULL;
-  return v;
-}
-std::uint64_t morton3(std::uint64_t x, std::uint64_t y, std::uint64_t z) {
-  return spread(x) | spread(y) << 1 | spread(z) << 2;
-}
 
 }  // namespace
-
-bool tet_barycentric(const double c[12], const double p[3], double lambda[4]) {
-  const double* q[4] = {c, c + 3, c + 6, c + 9};
-  const double v = vol6(q[0], q[1], q[2], q[3]);
-  if (v == 0.0 || !std::isfinite(v)) return false;
-  for (int j = 0; j < 4; ++j) {
-    const double* r[4] = {q[0], q[1], q[2], q[3]};
-    r[j] = p;
-    lambda[j] = vol6(r[0], r[1], r[2], r[3]) / v;
-  }
-  return true;
-}
-
-MatrixX12d tet_corners(const MatrixX3d& X, const MatrixX4i& T) {
-  MatrixX12d c(T.rows(), 12);
-  for (Eigen::Index t = 0; t < T.rows(); ++t)
-    for (int j = 0; j < 4; ++j)
-      for (int k = 0; k < 3; ++k) c(t, 3 * j + k) = X(T(t, j), k);
-  return c;
-}
 
 int locate_brute_force(const MatrixX12d& corners, const double p[3], double eps, double lambda[4]) {
   int best = -1;
   double best_m = -std::numeric_limits<double>::infinity(), l[4];
   for (Eigen::Index t = 0; t < corners.rows(); ++t) {
-    Inverse d;
-    if (!make_inverse(&corners(t, 0), d)) continue;
-    const double m = eval(d.inv, d.origin, p, l);
+    TetInverse d;
+    if (!tet_inverse(&corners(t, 0), d)) continue;
+    const double m = barycentric_min(d.inv, d.origin, p, l);
     if (m >= -eps && better(m, static_cast<int>(t), best_m, best)) {
       best = static_cast<int>(t);
       best_m = m;
@@ -168,7 +85,7 @@ Status TetLocator::build(const MatrixX12d& corners, double eps) {
   const int t = static_cast<int>(corners.rows());
   num_tets_ = t;
   std::vector<int> listed;             // non-flat tets
-  std::vector<Inverse> inverse;        // per listed tet
+  std::vector<TetInverse> inverse;        // per listed tet
   std::vector<SlabBox> boxes;          // per listed tet: boxes [box_first[k], box_first[k + 1])
   std::vector<int> box_first{0};
   for (int i = 0; i < t; ++i) {
@@ -180,8 +97,8 @@ Status TetLocator::build(const MatrixX12d& corners, double eps) {
                              "tet " + std::to_string(i) + " has a non-finite corner coordinate")
             .at_face(i);
       }
-    Inverse inv;
-    if (!make_inverse(c, inv)) {
+    TetInverse inv;
+    if (!tet_inverse(c, inv)) {
       ++flat_tets_;
       continue;
     }
@@ -302,7 +219,7 @@ Status TetLocator::build(const MatrixX12d& corners, double eps) {
               seen[cell] = j;
               const double ctr[3] = {lo_[0] + (x + 0.5) * h, lo_[1] + (y + 0.5) * h, lo_[2] + (z + 0.5) * h};
               double l[4], bound[4];
-              eval(d.inv, d.origin, ctr, l);
+              barycentric_min(d.inv, d.origin, ctr, l);
               const double xmax = std::max(
                   std::max(std::abs(ctr[0] - d.origin[0]), std::abs(ctr[1] - d.origin[1])), std::abs(ctr[2] - d.origin[2]));
               bool meets = true;
@@ -379,7 +296,7 @@ int TetLocator::locate_in_cell(long long code, const double p[3], double lambda[
       if (!(cell_mask_[e] & bit)) continue;
       const int j = cell_tets_[e];
       const TetData& d = data_[j];
-      const double m = eval(d.inv, d.origin, p, l);
+      const double m = barycentric_min(d.inv, d.origin, p, l);
       if (m >= -eps_ && better(m, id_[j], best_m, best_id)) {
         best_id = id_[j];
         best_m = m;

@@ -17,6 +17,7 @@
 #include "core/base/eigen_types.h"
 #include "core/base/progress.h"
 #include "core/base/status.h"
+#include "core/geometry/tet_barycentric.h"
 
 namespace shellmaps {
 
@@ -29,10 +30,6 @@ struct PointLocations {
   long long outside = 0;  // points with tet == -1
   bool aborted = false;   // progress.aborted() returned true; the arrays are incomplete
 };
-
-// Barycentric coordinates of p in the tet with corners c (12 doubles: x y z of corners 0..3),
-// by ratios of signed volumes (either orientation). Returns false for a flat tet.
-bool tet_barycentric(const double c[12], const double p[3], double lambda[4]);
 
 class TetLocator {
  public:
@@ -88,8 +85,5 @@ class TetLocator {
 // The reference search: every tet tested with the same rule as TetLocator (flat tets skipped).
 // O(t) per point; for tests and benchmarks. Returns the tet or -1.
 int locate_brute_force(const MatrixX12d& corners, const double p[3], double eps, double lambda[4]);
-
-// The corners of tets T over points X as a t x 12 array (no index check).
-MatrixX12d tet_corners(const MatrixX3d& X, const MatrixX4i& T);
 
 }  // namespace shellmaps

@@ -1,8 +1,8 @@
 #pragma once
 // The energy the barrier offset descends (spec §3.1 reference, spec §6 Jacobian), assembled
 // over a shell from the per-tet density (core/offset/barrier/barrier_energy.h), with its
-// gradient, Hessian and flip-free step bound (BarrierProblem). Internal to
-// core/offset/barrier/barrier_offset.cpp, which drives the descent.
+// gradient, Hessian and flip-free step bound (BarrierProblem). Internal to the barrier offset
+// (core/offset/barrier/barrier_descent.h drives the descent over it).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
