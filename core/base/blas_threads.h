@@ -3,6 +3,7 @@
 // Debian's alternatives), set in code: OpenBLAS's idle threads spin (sched_yield) between calls
 // and compete with the project's own std::thread loops on a small machine. Looked up at run
 // time (dlsym), so any BLAS works; a BLAS without the entry point is left alone.
+// Spec: none of its own; serves the sparse solves of spec §3.4 (Poisson offset) and §7.
 namespace shellmaps {
 
 // The current BLAS thread count, or 0 when the BLAS offers no way to ask.

@@ -1,6 +1,7 @@
 #pragma once
 // Disjoint sets (union-find) over 0..n-1 with path halving; the smaller root stays the root,
 // so every set is represented by its smallest element once all unions are made.
+// Spec: none of its own; groups faces into the charts of spec §1 (texture space, seams).
 #include <algorithm>
 #include <numeric>
 #include <vector>

@@ -1,6 +1,7 @@
 #pragma once
 // The key of an undirected mesh edge {a, b} (vertex ids >= 0): (min << 32) | max, one
 // 64-bit integer that sorts edges by their smaller, then their larger vertex.
+// Spec: none of its own; names the mesh edges of spec §1 (checks, charts, subdivision).
 #include <algorithm>
 #include <cstdint>
 

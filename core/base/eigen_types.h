@@ -1,6 +1,7 @@
 #pragma once
 // Plain-array types shared by the whole core: row-major so that rows are
 // contiguous (one vertex, one face, one tet) and convert to VTK arrays by copy.
+// Spec §1 (objects): V n x 3, F m x 3, shell tets T x 4 are these types.
 #include <Eigen/Core>
 
 namespace shellmaps {

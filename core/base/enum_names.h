@@ -1,6 +1,7 @@
 #pragma once
 // Names of enum values from one table per enum, so that each enum's to_string and parse are
 // one line each: the table is the single place its names are written.
+// Spec: none of its own; the names of methods and energies (spec §3-§4, §10) live in these tables.
 #include <cstddef>
 #include <string>
 #include <utility>

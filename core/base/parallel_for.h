@@ -2,6 +2,7 @@
 // Deterministic chunked parallel loops over std::thread: the index range is cut into
 // fixed blocks whose boundaries do not depend on the thread count, so per-block partial
 // results combined in block order are bit-identical whatever the number of threads.
+// Spec: none of its own; the loops of spec §3 (assembly), §6 (stretch) and §8 (location).
 #include <algorithm>
 #include <atomic>
 #include <cstdlib>

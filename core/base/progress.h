@@ -3,6 +3,7 @@
 // vtkAlgorithm::UpdateProgress and `aborted` to the abort flag; the CLI draws a bar.
 // Both are optional; core calls them at real milestones, and `aborted` every few
 // thousand items in long loops (from one thread only).
+// Spec: none of its own; the hooks of every long step of spec §3-§7.
 #include <functional>
 #include <string>
 

@@ -3,6 +3,7 @@
 // above a 32-bit payload such as an index): three passes of 11 bits, O(n) time, n extra values.
 // Each pass counts and scatters fixed blocks in parallel (threads 0 = default_thread_count());
 // the result does not depend on the thread count.
+// Spec: none of its own; sorts the point-location keys of spec §8.
 #include <cstdint>
 #include <vector>
 

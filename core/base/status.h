@@ -1,6 +1,7 @@
 #pragma once
 // Errors as values: what went wrong, and where (face, vertex, edge), so that a
 // filter can say it with vtkErrorMacro and the CLI in one line with exit code 2.
+// Spec: none of its own; the errors name the objects of spec §1 (face, vertex, edge).
 #include <array>
 #include <string>
 

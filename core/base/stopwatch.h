@@ -1,6 +1,7 @@
 #pragma once
 // Wall-clock seconds for the timings that results report (ShellTimings, BarrierResult, ...).
 // Steady clock: never jumps with the system time.
+// Spec: none of its own; the timings of spec §9 (figures) are measured with it.
 #include <chrono>
 
 namespace shellmaps {

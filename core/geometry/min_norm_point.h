@@ -3,6 +3,7 @@
 // nearest point in a polytope"). Used for extrusion directions: for unit face normals n_t the
 // unit d maximizing min_t d . n_t is p / |p| for the min-norm point p of conv{n_t}, and that
 // minimum is |p| (no direction with every d . n_t > 0 exists when p = 0).
+// Spec §10 (pinned vertices: extrusion directions).
 #include <vector>
 
 #include "core/base/eigen_types.h"

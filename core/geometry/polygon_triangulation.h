@@ -3,6 +3,7 @@
 // triangles that cover it exactly once: convex polygons as a fan from corner 0 (the
 // order readers always used), non-convex ones by ear clipping in the plane of the
 // polygon's Newell normal, which keeps the polygon's orientation.
+// Spec §1 (objects: the base surface is a triangle mesh).
 #include <vector>
 
 #include "core/base/status.h"

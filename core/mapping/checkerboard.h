@@ -2,6 +2,7 @@
 // The volumetric checkerboard of the paper's Figures 8-9: texture space cut into cubes of side
 // `cell`, coloured by the parity of floor(u / cell) + floor(v / cell) + floor(w / cell). Through
 // the inverse shell map (core/mapping/shell_map.h) it colours any point lying in the shell.
+// Spec §8 (the shell map) and §9 (figures).
 #include "core/base/eigen_types.h"
 #include "core/base/status.h"
 

@@ -1,6 +1,7 @@
 #pragma once
 // Conversion between TriMesh and CGAL::Surface_mesh for the repairs done by CGAL Polygon Mesh
 // Processing (core/mesh/mesh_repair.cpp, core/mesh/self_intersection_repair.cpp). Internal: includes CGAL.
+// Spec §1 (objects: the base surface S).
 #include <array>
 #include <vector>
 

@@ -3,6 +3,7 @@
 // (unreferenced vertices dropped, polygons triangulated): for each vertex and face of the
 // cleaned mesh, its id in the input. Messages and per-vertex arrays (BaseVertexId) name
 // input ids, so a user can find the vertex in the file.
+// Spec §1 (objects: vertex and face ids).
 #include <string>
 
 #include "core/base/eigen_types.h"

@@ -1,6 +1,7 @@
 #pragma once
 // Loop subdivision (C. Loop, "Smooth Subdivision Surfaces Based on Triangles", 1987),
 // for scaling runs: each level splits every triangle into four.
+// Spec §9 (figures: scaling runs).
 #include "core/base/status.h"
 #include "core/mesh/tri_mesh.h"
 

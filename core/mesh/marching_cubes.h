@@ -4,6 +4,7 @@
 // every cube so neighbours agree) and each tetrahedron is polygonized on its own
 // ("marching tetrahedra"): no ambiguous cases, and the result is a closed, manifold,
 // consistently oriented surface whenever f > 0 on the whole grid boundary.
+// Spec §1 (objects: the base surface S, here generated).
 #include <functional>
 
 #include "core/mesh/tri_mesh.h"

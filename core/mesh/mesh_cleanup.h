@@ -1,5 +1,6 @@
 #pragma once
 // Small repairs applied before generation, each reported to the caller.
+// Spec §1 (objects: what a base surface must be).
 #include "core/mesh/tri_mesh.h"
 
 namespace shellmaps {

@@ -1,6 +1,7 @@
 #pragma once
 // Meshes the project makes itself, for tests, benchmarks and the demo. All are
 // consistently oriented with outward normals (positive signed volume when closed).
+// Spec §1 (objects: base surfaces) and §9 (figures).
 #include <string>
 #include <vector>
 

@@ -1,6 +1,7 @@
 #pragma once
 // Why no shell can be valid at a base vertex without an extrusion direction (every unit d has
 // d . n_t <= 0 for some incident face t, so some corner tet is flat or inverted at any height).
+// Spec §10 (pinned vertices).
 #include <vector>
 
 #include "core/base/eigen_types.h"

@@ -2,6 +2,7 @@
 // 2D texture stretch of a parameterization (Sander, Snyder, Gortler, Hoppe 2001, section 3):
 // per triangle the L2 and Linf stretch of the map from UV to the surface, and per atlas the
 // area-weighted L2 and the maximum Linf, normalized so that a uniformly scaled isometry is 1.
+// Spec §7 (texture-space optimization; Sander et al. 2001).
 #include "core/base/eigen_types.h"
 #include "core/mesh/tri_mesh.h"
 

@@ -5,6 +5,7 @@
 // UV texture spaces (uv, lscm, atlas); the detached prisms of the intrinsic space share a
 // reference placement, so there faces may join where their corners coincide by chance.
 // Used to tell a mapped triangle that stays in one chart from one that spans two.
+// Spec §1 (texture space, seams) and §10 (seam transitions).
 #include <array>
 #include <vector>
 
