@@ -2,8 +2,9 @@
 // the CLI takes: read_shell_file (header counts, VTK's reader with its messages captured,
 // connectivity, non-finite points and texture corners) then grid_to_shell and the stretch
 // of every tet (shellmap stretch / check / optimize / map); read_mesh then the mesh checks
-// (shellmap info / generate). Nothing may crash, hang or allocate from a count; a refusal
-// must say why. The format is picked from the file's own type attribute.
+// (shellmap info / generate); read_vtk_xml with VTK's image reader (a volume texture, shellmap
+// volume). Nothing may crash, hang or allocate from a count; a refusal must say why. The
+// format is picked from the file's own type attribute.
 #include <unistd.h>
 
 #include <cstdint>
@@ -18,7 +19,10 @@
 #include "core/stretch/tet_stretch.h"
 #include "filters/shell_grid.h"
 #include "readers/read_mesh.h"
+#include "readers/read_vtk_xml.h"
+#include "vtkNew.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkXMLImageDataReader.h"
 
 namespace {
 
@@ -48,21 +52,29 @@ void read_surface(const std::string& path) {
   (void)shellmaps::validate_for_shell(mesh);
 }
 
+void read_image(const std::string& path) {
+  vtkNew<vtkXMLImageDataReader> reader;
+  const shellmaps::Status st = shellmaps::read_vtk_xml(path, reader, "VTK XML image file (.vti)");
+  if (!st.ok() && st.message.empty()) std::abort();
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   const bool grid = text.find("type=\"UnstructuredGrid\"") != std::string::npos;
+  const bool image = !grid && text.find("type=\"ImageData\"") != std::string::npos;
   static const std::string dir = [] {
     const char* tmp = std::getenv("TMPDIR");
     return std::string(tmp && *tmp ? tmp : "/tmp");
   }();
-  const std::string path = dir + "/fuzz_vtk_xml_files-" + std::to_string(::getpid()) + (grid ? ".vtu" : ".vtp");
+  const std::string path = dir + "/fuzz_vtk_xml_files-" + std::to_string(::getpid()) + (grid ? ".vtu" : image ? ".vti" : ".vtp");
   {
     std::ofstream out(path, std::ios::binary);
     out << text;
   }
   if (grid) read_shell(path);
+  else if (image) read_image(path);
   else read_surface(path);
   std::remove(path.c_str());
   return 0;

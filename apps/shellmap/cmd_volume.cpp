@@ -18,6 +18,7 @@
 #include "command.h"
 #include "core/mapping/volume_texture.h"
 #include "filters/vtkShellVolumeTexture.h"
+#include "readers/read_vtk_xml.h"
 #include "progress_bar.h"
 #include "shell_file.h"
 #include "vtkDataArray.h"
@@ -87,8 +88,8 @@ int run_volume(const Args& args) {
   } else {
     if (!std::filesystem::is_regular_file(texture))
       throw InputError(texture + ": no such file (a texture is a .vti, or checker, noise or rings)");
-    if (!image->CanReadFile(texture.c_str())) throw InputError(texture + ": not a VTK XML image file (.vti)");
-    image->SetFileName(texture.c_str());
+    const shellmaps::Status st = shellmaps::read_vtk_xml(texture, image, "VTK XML image file (.vti)");
+    if (!st.ok()) throw InputError(st.message);
     filter->SetInputConnection(1, image->GetOutputPort());
   }
   filter->SetTileSize(tile);

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <sstream>
+#include <string_view>
 
 namespace shellmaps {
 
@@ -55,6 +56,34 @@ Status check_legacy_vtk_counts(const std::string& data) {
   return Status::Success();
 }
 
+// Points and cells of a structured piece (image, rectilinear, structured grid) from its
+// Extent "x0 x1 y0 y1 z0 z1"; a flat axis (x0 == x1) has one layer of cells. A malformed or
+// inverted extent gives 0 (VTK's reader refuses it); sizes saturate at UINT64_MAX.
+void vtk_xml_extent_counts(std::string_view extent, uint64_t& points, uint64_t& cells) {
+  const std::string text(extent);
+  const char* c = text.c_str();
+  points = cells = 1;
+  constexpr long long limit = 1ll << 40;  // beyond any file: counts as saturated
+  for (int axis = 0; axis < 3; ++axis) {
+    char* e1 = nullptr;
+    char* e2 = nullptr;
+    const long long lo = std::strtoll(c, &e1, 10);
+    const long long hi = std::strtoll(e1, &e2, 10);
+    if (e1 == c || e2 == e1 || hi < lo) {
+      points = cells = 0;
+      return;
+    }
+    if (lo < -limit || hi > limit) {
+      points = cells = UINT64_MAX;
+      return;
+    }
+    const uint64_t n = static_cast<uint64_t>(hi - lo);
+    points = points > UINT64_MAX / (n + 1) ? UINT64_MAX : points * (n + 1);
+    cells = n == 0 ? cells : (cells > UINT64_MAX / n ? UINT64_MAX : cells * n);
+    c = e2;
+  }
+}
+
 // VTK XML: the Number* attributes of pieces and arrays. Compressed data may be far
 // smaller than what it holds (zlib stays under ~1:1032, and every item is at least 1
 // byte), hence the generous factor.
@@ -71,6 +100,23 @@ Status check_vtk_xml_counts(const std::string& data) {
         return Status::Error(StatusCode::InvalidMesh,
                           k.substr(0, k.size() - 2) + " " + std::to_string(n) + " is more than the " +
                               std::to_string(data.size()) + "-byte file can hold");
+    }
+  }
+  // Structured pieces (.vti and the like) state their size as extents.
+  for (const char* key : {"WholeExtent=\"", " Extent=\""}) {
+    const std::string k = key;
+    for (size_t p = data.find(k); p != std::string::npos; p = data.find(k, p + 1)) {
+      const size_t b = p + k.size();
+      const size_t e = data.find('"', b);
+      if (e == std::string::npos) break;
+      uint64_t points = 0, cells = 0;
+      vtk_xml_extent_counts(std::string_view(data).substr(b, e - b), points, cells);
+      if (points > cap)
+        return Status::Error(StatusCode::InvalidMesh,
+                             k.substr(k[0] == ' ' ? 1 : 0, k.size() - (k[0] == ' ' ? 3 : 2)) + " \"" +
+                                 data.substr(b, std::min<size_t>(e - b, 80)) + "\" spans " +
+                                 (points == UINT64_MAX ? std::string("more than 2^64") : std::to_string(points)) +
+                                 " points, more than the " + std::to_string(data.size()) + "-byte file can hold");
     }
   }
   return Status::Success();

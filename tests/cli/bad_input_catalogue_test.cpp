@@ -115,15 +115,24 @@ Outcome judge(const Case& c, const fs::path& dir, std::string& why) {
 }
 
 // A one-tet shell in ASCII with the given connectivity (VTK's reader keeps any index).
-std::string ascii_tet_vtu(const std::string& connectivity) {
+std::string ascii_tet_vtu(const std::string& connectivity, const std::string& corners = "0 0 0 1 0 0 0 1 0 0 0 1") {
   return "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
          "<UnstructuredGrid>\n<Piece NumberOfPoints=\"4\" NumberOfCells=\"1\">\n<Points><DataArray type=\"Float64\" "
          "NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1</DataArray></Points>\n<Cells>\n"
          "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">" + connectivity + "</DataArray>\n"
          "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">4</DataArray>\n"
          "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">10</DataArray>\n</Cells>\n<CellData><DataArray "
-         "type=\"Float64\" Name=\"TextureCorners\" NumberOfComponents=\"12\" format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1"
+         "type=\"Float64\" Name=\"TextureCorners\" NumberOfComponents=\"12\" format=\"ascii\">" + corners +
          "</DataArray></CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+}
+
+// A 2x2x2-point image over the unit tile with the given extent (both WholeExtent and the
+// piece's) and ASCII point scalars.
+std::string ascii_vti(const std::string& extent, const std::string& values) {
+  return "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+         "<ImageData WholeExtent=\"" + extent + "\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n<Piece Extent=\"" + extent +
+         "\">\n<PointData Scalars=\"s\"><DataArray type=\"Float32\" Name=\"s\" format=\"ascii\">" + values +
+         "</DataArray></PointData>\n</Piece>\n</ImageData>\n</VTKFile>\n";
 }
 
 // An octahedron whose 6 vertices are OBJ vertices 1, 2, 4, 5, 6, 7 (0-based; 0 and 3 unused).
@@ -238,6 +247,20 @@ std::vector<Case> catalogue(const fs::path& base) {
        "cell 0 has point index 100000000 out of range [0, 4)"},
       {"tet_point_index_negative_check", text("neg.vtu", ascii_tet_vtu("0 1 2 -5")), "check @/neg.vtu", 2,
        "cell 0 has point index -5 out of range"},
+      // VTK 9.2's XML reader segfaults on a short ASCII cell-data array (found by fuzz_vtk_xml_files).
+      {"ascii_cell_data_with_a_non_number_stretch", text("dot.vtu", ascii_tet_vtu("0 1 2 3", "0 . 0 1 0 0 0 1 0 0 0 1")),
+       "stretch @/dot.vtu", 2, "cell data array 'TextureCorners': value 1 ('.') is not a number"},
+      {"ascii_cell_data_too_short_check", text("short.vtu", ascii_tet_vtu("0 1 2 3", "0 0 0 1 0 0 0 1 0 0 0")),
+       "check @/short.vtu", 2, "holds 11 values where 1 cells x 12 components need 12"},
+      {"ascii_cell_data_too_short_map_texture",
+       with({"shell.vtu"}, text("short.vtu", ascii_tet_vtu("0 1 2 3", "0 0 0 1"))),
+       "map @/shell.vtu @/short.vtu -o @/m.vtp", 2, "holds 4 values where 1 cells x 12 components need 12"},
+      {"vti_extent_past_the_file_volume", with({"shell.vtu"}, text("huge.vti", ascii_vti("0 100000 0 100000 0 100000", "0 1 0 1 0 1 0 1"))),
+       "volume @/shell.vtu @/huge.vti -o @/v.vti --dims 8", 2, "WholeExtent \"0 100000 0 100000 0 100000\" spans"},
+      {"vti_ascii_point_data_too_short_volume", with({"shell.vtu"}, text("short.vti", ascii_vti("0 1 0 1 0 1", "0 1 0 1 0 1 0"))),
+       "volume @/shell.vtu @/short.vti -o @/v.vti --dims 8", 2, "holds 7 values where 8 points x 1 components need 8"},
+      {"vti_ascii_texture_is_sampled", with({"shell.vtu"}, text("cube.vti", ascii_vti("0 1 0 1 0 1", "0 1 0 1 0 1 0 1"))),
+       "volume @/shell.vtu @/cube.vti -o @/v.vti --dims 8 --json", 0, "\"voxels\": 512"},
       {"one_finite_tet_is_measured", text("one.vtu", cat::one_tet_vtu(false, false)), "stretch @/one.vtu --json", 0, "\"tets\": 1"},
       {"off_declares_fewer_faces", text("short.off", cat::replace_once(ico_off, "642 1280 0", "642 1270 0")),
        "info @/short.off", 2, "data after the 1270 faces"},

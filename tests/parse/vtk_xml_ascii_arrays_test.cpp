@@ -1,0 +1,97 @@
+// The ASCII-array check that stands before VTK's XML readers (readers/parse/vtk_xml_ascii_arrays.h)
+// and the extent counts of header_counts.h.
+#include "readers/parse/vtk_xml_ascii_arrays.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <string>
+
+#include "readers/parse/header_counts.h"
+
+namespace shellmaps {
+namespace {
+
+// A one-piece .vtu with `cells` cells (the cell arrays are all this test looks at) and a cell
+// data array of `comps` components holding `values`.
+std::string vtu(int cells, int comps, const std::string& values, const std::string& type = "Float64",
+                const std::string& format = "ascii") {
+  return "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece NumberOfPoints=\"4\" NumberOfCells=\"" +
+         std::to_string(cells) +
+         "\"><PointData><DataArray type=\"Int32\" Name=\"p\" format=\"ascii\">0 1 2 3</DataArray></PointData>"
+         "<CellData><DataArray type=\"" + type + "\" Name=\"c\" NumberOfComponents=\"" + std::to_string(comps) +
+         "\" format=\"" + format + "\">" + values + "</DataArray></CellData></Piece></UnstructuredGrid></VTKFile>";
+}
+
+TEST(VtkXmlAsciiArrays, AcceptsExactlyEnoughValuesAndMore) {
+  EXPECT_TRUE(check_vtk_xml_ascii_arrays(vtu(2, 3, "1 2 3\n4 5 6")).ok());
+  EXPECT_TRUE(check_vtk_xml_ascii_arrays(vtu(2, 3, " -1.5e3 +2 .5 4. 5E-2 6 7")).ok());  // one extra: VTK ignores it
+  EXPECT_TRUE(check_vtk_xml_ascii_arrays(vtu(0, 3, "")).ok());
+}
+
+TEST(VtkXmlAsciiArrays, RefusesTooFewValuesNamingPieceArrayAndCounts) {
+  const Status s = check_vtk_xml_ascii_arrays(vtu(2, 3, "1 2 3 4 5"));
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message, "piece 0: cell data array 'c' holds 5 values where 2 cells x 3 components need 6");
+}
+
+TEST(VtkXmlAsciiArrays, RefusesAValueTheArraysTypeCannotParse) {
+  Status s = check_vtk_xml_ascii_arrays(vtu(1, 3, "0 . 1"));
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message, "piece 0: cell data array 'c': value 1 ('.') is not a number of type Float64");
+  EXPECT_FALSE(check_vtk_xml_ascii_arrays(vtu(1, 2, "nan 1")).ok());       // an istream >> double refuses it
+  EXPECT_FALSE(check_vtk_xml_ascii_arrays(vtu(1, 2, "1 1.5", "Int64")).ok());  // not an integer
+  EXPECT_TRUE(check_vtk_xml_ascii_arrays(vtu(1, 2, "-7 12", "Int64")).ok());
+}
+
+TEST(VtkXmlAsciiArrays, LeavesBinaryAndAppendedArraysToVtk) {
+  EXPECT_TRUE(check_vtk_xml_ascii_arrays(vtu(5, 3, "AAAA", "Float64", "binary")).ok());
+  const std::string appended = vtu(1, 1, "7") + "<AppendedData encoding=\"raw\">_<Piece NumberOfCells=\"9\">"
+                               "<CellData><DataArray format=\"ascii\" type=\"Float32\"></DataArray>";
+  EXPECT_TRUE(check_vtk_xml_ascii_arrays(appended).ok());
+}
+
+TEST(VtkXmlAsciiArrays, PolyDataCellsAreEveryKindOfCellAndPointDataIsChecked) {
+  const std::string vtp =
+      "<VTKFile type=\"PolyData\"><PolyData><Piece NumberOfPoints=\"3\" NumberOfVerts=\"1\" NumberOfPolys=\"2\">"
+      "<CellData><DataArray type=\"Float32\" Name=\"a\" format=\"ascii\">1 2</DataArray></CellData></Piece>";
+  const Status s = check_vtk_xml_ascii_arrays(vtp);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message.find("where 3 cells x 1 components need 3"), std::string::npos) << s.message;
+  const std::string points =
+      "<Piece NumberOfPoints=\"3\" NumberOfCells=\"0\"><PointData><DataArray type=\"UInt8\" Name=\"q\" "
+      "NumberOfComponents=\"2\" format=\"ascii\">1 2 3 4 5</DataArray></PointData></Piece>";
+  EXPECT_NE(check_vtk_xml_ascii_arrays(points).message.find("point data array 'q' holds 5 values where 3 points"),
+            std::string::npos);
+}
+
+TEST(VtkXmlAsciiArrays, ImagePiecesCountPointsAndCellsFromTheirExtent) {
+  // Extent 0..3 x 0..0 x 0..2: 4*1*3 = 12 points, 3*1*2 = 6 cells (a flat axis keeps one layer).
+  uint64_t points = 0, cells = 0;
+  vtk_xml_extent_counts("0 3 0 0 0 2", points, cells);
+  EXPECT_EQ(points, 12u);
+  EXPECT_EQ(cells, 6u);
+  vtk_xml_extent_counts("-2 1 5 6 0 0", points, cells);
+  EXPECT_EQ(points, 4u * 2u * 1u);
+  EXPECT_EQ(cells, 3u * 1u * 1u);
+  vtk_xml_extent_counts("0 1 0 x 0 1", points, cells);
+  EXPECT_EQ(points, 0u);  // malformed: left to VTK
+  vtk_xml_extent_counts("0 9000000000000 0 1 0 1", points, cells);
+  EXPECT_EQ(points, UINT64_MAX);  // beyond any file
+  const std::string vti = "<Piece Extent=\"0 3 0 0 0 2\"><CellData><DataArray type=\"Float32\" Name=\"c\" "
+                          "format=\"ascii\">1 2 3 4 5</DataArray></CellData></Piece>";
+  EXPECT_NE(check_vtk_xml_ascii_arrays(vti).message.find("holds 5 values where 6 cells"), std::string::npos);
+}
+
+TEST(VtkXmlCounts, RefusesAnExtentTheFileCannotHold) {
+  const std::string vti = "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 100000 0 100000 0 100000\">";
+  const Status s = check_vtk_xml_counts(vti);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message.find("WholeExtent \"0 100000 0 100000 0 100000\" spans 1000030000300001 points"),
+            std::string::npos)
+      << s.message;
+  EXPECT_TRUE(check_vtk_xml_counts("<ImageData WholeExtent=\"0 1 0 1 0 1\"><Piece Extent=\"0 1 0 1 0 1\">").ok());
+}
+
+}  // namespace
+}  // namespace shellmaps
