@@ -7,7 +7,7 @@
 #include <string>
 
 #include "readers/parse/header_counts.h"
-#include "readers/parse/vtk_xml_ascii_arrays.h"
+#include "readers/parse/vtk_xml_arrays.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (text.compare(0, 5, "# vtk") == 0) s = shellmaps::check_legacy_vtk_counts(text);
   else if (text.compare(0, 1, "<") == 0) {
     s = shellmaps::check_vtk_xml_counts(text);
-    if (s.ok()) s = shellmaps::check_vtk_xml_ascii_arrays(text);
+    if (s.ok()) s = shellmaps::check_vtk_xml_arrays(text);
   }
   else s = shellmaps::check_stl_counts(text);
   if (!s.ok() && s.message.empty()) std::abort();

@@ -17,7 +17,7 @@
 #include "readers/parse/obj_parse.h"
 #include "readers/parse/off_parse.h"
 #include "readers/parse/ply_counts.h"
-#include "readers/parse/vtk_xml_ascii_arrays.h"
+#include "readers/parse/vtk_xml_arrays.h"
 #include "readers/trimesh_polydata.h"
 #include "readers/vtk_messages.h"
 #include "vtkAlgorithm.h"
@@ -79,7 +79,7 @@ Status read_with_vtk(const std::string& path, const std::string& ext, TriMesh& m
     else if (ext == ".vtk") s = check_legacy_vtk_counts(data);
     else if (ext == ".vtp") {
       s = check_vtk_xml_counts(data);
-      if (s.ok()) s = check_vtk_xml_ascii_arrays(data);
+      if (s.ok()) s = check_vtk_xml_arrays(data);
     }
     if (!s.ok()) return file_error(path, s);
   }

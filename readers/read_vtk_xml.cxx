@@ -6,7 +6,7 @@
 #include <system_error>
 
 #include "readers/parse/header_counts.h"
-#include "readers/parse/vtk_xml_ascii_arrays.h"
+#include "readers/parse/vtk_xml_arrays.h"
 #include "readers/vtk_messages.h"
 #include "vtkXMLReader.h"
 
@@ -28,7 +28,7 @@ Status read_vtk_xml(const std::string& path, vtkXMLReader* reader, const std::st
   }
   if (data.empty()) return fail("empty file");
   Status s = check_vtk_xml_counts(data);
-  if (s.ok()) s = check_vtk_xml_ascii_arrays(data);
+  if (s.ok()) s = check_vtk_xml_arrays(data);
   if (!s.ok()) return fail(s.message);
   CaptureScope capture;
   VTKMessages messages(reader);

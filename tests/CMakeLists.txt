@@ -60,8 +60,8 @@ if(TARGET shellmaps_parse)
 endif()
 
 if(SHELLMAPS_HAVE_VTK)
-  shellmaps_add_test_executable(readers_tests readers shellmaps_core ShellMaps::Readers
-    VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy VTK::IOGeometry)
+  shellmaps_add_test_executable(readers_tests readers shellmaps_core shellmaps_parse ShellMaps::Readers
+    VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOXML VTK::IOLegacy VTK::IOGeometry)
   shellmaps_add_test_executable(filters_tests filters shellmaps_core shellmaps_analysis
     ShellMaps::Readers ShellMaps::Filters
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML VTK::FiltersCore)

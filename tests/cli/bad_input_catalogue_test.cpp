@@ -252,6 +252,9 @@ std::vector<Case> catalogue(const fs::path& base) {
        "stretch @/dot.vtu", 2, "cell data array 'TextureCorners': value 1 ('.') is not a number"},
       {"ascii_cell_data_too_short_check", text("short.vtu", ascii_tet_vtu("0 1 2 3", "0 0 0 1 0 0 0 1 0 0 0")),
        "check @/short.vtu", 2, "holds 11 values where 1 cells x 12 components need 12"},
+      {"cell_offset_past_the_connectivity_check",  // VTK sizes the connectivity from it and aborts
+       text("far.vtu", cat::replace_once(ascii_tet_vtu("0 1 2 3"), ">4</DataArray>", ">4000000000000</DataArray>")),
+       "check @/far.vtu", 2, "offset 0 is 4000000000000, past the 4 connectivity values"},
       {"ascii_cell_data_too_short_map_texture",
        with({"shell.vtu"}, text("short.vtu", ascii_tet_vtu("0 1 2 3", "0 0 0 1"))),
        "map @/shell.vtu @/short.vtu -o @/m.vtp", 2, "holds 4 values where 1 cells x 12 components need 12"},

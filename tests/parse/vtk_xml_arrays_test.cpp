@@ -1,6 +1,6 @@
-// The ASCII-array check that stands before VTK's XML readers (readers/parse/vtk_xml_ascii_arrays.h)
+// The array checks that stand before VTK's XML readers (readers/parse/vtk_xml_arrays.h)
 // and the extent counts of header_counts.h.
-#include "readers/parse/vtk_xml_ascii_arrays.h"
+#include "readers/parse/vtk_xml_arrays.h"
 
 #include <gtest/gtest.h>
 
@@ -23,49 +23,77 @@ std::string vtu(int cells, int comps, const std::string& values, const std::stri
          "\" format=\"" + format + "\">" + values + "</DataArray></CellData></Piece></UnstructuredGrid></VTKFile>";
 }
 
-TEST(VtkXmlAsciiArrays, AcceptsExactlyEnoughValuesAndMore) {
-  EXPECT_TRUE(check_vtk_xml_ascii_arrays(vtu(2, 3, "1 2 3\n4 5 6")).ok());
-  EXPECT_TRUE(check_vtk_xml_ascii_arrays(vtu(2, 3, " -1.5e3 +2 .5 4. 5E-2 6 7")).ok());  // one extra: VTK ignores it
-  EXPECT_TRUE(check_vtk_xml_ascii_arrays(vtu(0, 3, "")).ok());
+TEST(VtkXmlArrays, AcceptsExactlyEnoughValuesAndMore) {
+  EXPECT_TRUE(check_vtk_xml_arrays(vtu(2, 3, "1 2 3\n4 5 6")).ok());
+  EXPECT_TRUE(check_vtk_xml_arrays(vtu(2, 3, " -1.5e3 +2 .5 4. 5E-2 6 7")).ok());  // one extra: VTK ignores it
+  EXPECT_TRUE(check_vtk_xml_arrays(vtu(0, 3, "")).ok());
 }
 
-TEST(VtkXmlAsciiArrays, RefusesTooFewValuesNamingPieceArrayAndCounts) {
-  const Status s = check_vtk_xml_ascii_arrays(vtu(2, 3, "1 2 3 4 5"));
+TEST(VtkXmlArrays, RefusesTooFewValuesNamingPieceArrayAndCounts) {
+  const Status s = check_vtk_xml_arrays(vtu(2, 3, "1 2 3 4 5"));
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.message, "piece 0: cell data array 'c' holds 5 values where 2 cells x 3 components need 6");
 }
 
-TEST(VtkXmlAsciiArrays, RefusesAValueTheArraysTypeCannotParse) {
-  Status s = check_vtk_xml_ascii_arrays(vtu(1, 3, "0 . 1"));
+TEST(VtkXmlArrays, RefusesAValueTheArraysTypeCannotParse) {
+  Status s = check_vtk_xml_arrays(vtu(1, 3, "0 . 1"));
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.message, "piece 0: cell data array 'c': value 1 ('.') is not a number of type Float64");
-  EXPECT_FALSE(check_vtk_xml_ascii_arrays(vtu(1, 2, "nan 1")).ok());       // an istream >> double refuses it
-  EXPECT_FALSE(check_vtk_xml_ascii_arrays(vtu(1, 2, "1 1.5", "Int64")).ok());  // not an integer
-  EXPECT_TRUE(check_vtk_xml_ascii_arrays(vtu(1, 2, "-7 12", "Int64")).ok());
+  EXPECT_FALSE(check_vtk_xml_arrays(vtu(1, 2, "nan 1")).ok());       // an istream >> double refuses it
+  EXPECT_FALSE(check_vtk_xml_arrays(vtu(1, 2, "1 1.5", "Int64")).ok());  // not an integer
+  EXPECT_TRUE(check_vtk_xml_arrays(vtu(1, 2, "-7 12", "Int64")).ok());
 }
 
-TEST(VtkXmlAsciiArrays, LeavesBinaryAndAppendedArraysToVtk) {
-  EXPECT_TRUE(check_vtk_xml_ascii_arrays(vtu(5, 3, "AAAA", "Float64", "binary")).ok());
+TEST(VtkXmlArrays, LeavesBinaryAndAppendedArraysToVtk) {
+  EXPECT_TRUE(check_vtk_xml_arrays(vtu(5, 3, "AAAA", "Float64", "binary")).ok());
   const std::string appended = vtu(1, 1, "7") + "<AppendedData encoding=\"raw\">_<Piece NumberOfCells=\"9\">"
                                "<CellData><DataArray format=\"ascii\" type=\"Float32\"></DataArray>";
-  EXPECT_TRUE(check_vtk_xml_ascii_arrays(appended).ok());
+  EXPECT_TRUE(check_vtk_xml_arrays(appended).ok());
 }
 
-TEST(VtkXmlAsciiArrays, PolyDataCellsAreEveryKindOfCellAndPointDataIsChecked) {
+TEST(VtkXmlArrays, RefusesWordsVtkActsOnWithoutChecking) {
+  const std::string good = vtu(1, 1, "AAAA", "Float64", "binary");
+  EXPECT_TRUE(check_vtk_xml_arrays(good).ok());
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    t.replace(t.find(from), from.size(), to);
+    return check_vtk_xml_arrays(t);
+  };
+  EXPECT_EQ(with("type=\"Float64\"", "type=\"Float28\"").message,
+            "array 'c': type 'Float28' is not a VTK XML type (Int8 to UInt64, Float32, Float64, String, Bit)");
+  EXPECT_EQ(with("format=\"binary\"", "format=\"binery\"").message,
+            "array 'c': format 'binery' is not ascii, binary or appended");
+  EXPECT_EQ(with("NumberOfComponents=\"1\"", "NumberOfComponents=\"0\"").message,
+            "array 'c': NumberOfComponents '0' is not a positive integer");
+  EXPECT_FALSE(with("NumberOfComponents=\"1\"", "NumberOfComponents=\"2x\"").ok());
+  EXPECT_FALSE(with("type=\"Float64\" ", "").ok());  // no type at all
+  const std::string root = "<VTKFile type=\"UnstructuredGrid\" header_type=\"UInt64\" byte_order=\"BigEndian\" "
+                           "compressor=\"vtkLZ4DataCompressor\">";
+  EXPECT_TRUE(check_vtk_xml_arrays(root).ok());
+  EXPECT_NE(check_vtk_xml_arrays("<VTKFile header_type=\"UInt16\">").message.find("header_type 'UInt16'"),
+            std::string::npos);
+  EXPECT_NE(check_vtk_xml_arrays("<VTKFile byte_order=\"Middle\">").message.find("byte_order"), std::string::npos);
+  EXPECT_NE(check_vtk_xml_arrays("<VTKFile compressor=\"vtkFoo\">").message.find("compressor 'vtkFoo'"),
+            std::string::npos);
+  // Tags that only begin like an array tag are not arrays.
+  EXPECT_TRUE(check_vtk_xml_arrays("<ArrayOfThings type=\"x\"/>").ok());
+}
+
+TEST(VtkXmlArrays, PolyDataCellsAreEveryKindOfCellAndPointDataIsChecked) {
   const std::string vtp =
       "<VTKFile type=\"PolyData\"><PolyData><Piece NumberOfPoints=\"3\" NumberOfVerts=\"1\" NumberOfPolys=\"2\">"
       "<CellData><DataArray type=\"Float32\" Name=\"a\" format=\"ascii\">1 2</DataArray></CellData></Piece>";
-  const Status s = check_vtk_xml_ascii_arrays(vtp);
+  const Status s = check_vtk_xml_arrays(vtp);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message.find("where 3 cells x 1 components need 3"), std::string::npos) << s.message;
   const std::string points =
       "<Piece NumberOfPoints=\"3\" NumberOfCells=\"0\"><PointData><DataArray type=\"UInt8\" Name=\"q\" "
       "NumberOfComponents=\"2\" format=\"ascii\">1 2 3 4 5</DataArray></PointData></Piece>";
-  EXPECT_NE(check_vtk_xml_ascii_arrays(points).message.find("point data array 'q' holds 5 values where 3 points"),
+  EXPECT_NE(check_vtk_xml_arrays(points).message.find("point data array 'q' holds 5 values where 3 points"),
             std::string::npos);
 }
 
-TEST(VtkXmlAsciiArrays, ImagePiecesCountPointsAndCellsFromTheirExtent) {
+TEST(VtkXmlArrays, ImagePiecesCountPointsAndCellsFromTheirExtent) {
   // Extent 0..3 x 0..0 x 0..2: 4*1*3 = 12 points, 3*1*2 = 6 cells (a flat axis keeps one layer).
   uint64_t points = 0, cells = 0;
   vtk_xml_extent_counts("0 3 0 0 0 2", points, cells);
@@ -80,7 +108,7 @@ TEST(VtkXmlAsciiArrays, ImagePiecesCountPointsAndCellsFromTheirExtent) {
   EXPECT_EQ(points, UINT64_MAX);  // beyond any file
   const std::string vti = "<Piece Extent=\"0 3 0 0 0 2\"><CellData><DataArray type=\"Float32\" Name=\"c\" "
                           "format=\"ascii\">1 2 3 4 5</DataArray></CellData></Piece>";
-  EXPECT_NE(check_vtk_xml_ascii_arrays(vti).message.find("holds 5 values where 6 cells"), std::string::npos);
+  EXPECT_NE(check_vtk_xml_arrays(vti).message.find("holds 5 values where 6 cells"), std::string::npos);
 }
 
 TEST(VtkXmlCounts, RefusesAnExtentTheFileCannotHold) {

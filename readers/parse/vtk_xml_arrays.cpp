@@ -1,0 +1,224 @@
+#include "readers/parse/vtk_xml_arrays.h"
+
+#include "readers/parse/header_counts.h"
+#include "readers/parse/vtk_xml_binary.h"
+#include "readers/parse/xml_attribute.h"
+
+#include <cctype>
+#include <cstdint>
+#include <cstdlib>
+#include <initializer_list>
+#include <string_view>
+
+namespace shellmaps {
+namespace {
+
+// A count attribute; absent or unreadable counts as 0 (check_vtk_xml_counts bounds them).
+uint64_t count(std::string_view tag, std::string_view name) {
+  const std::string value(xml_attribute(tag, name));
+  return value.empty() ? 0 : std::strtoull(value.c_str(), nullptr, 10);
+}
+
+// Would VTK's ASCII parse (an istream >> of the array's type) take the whole token?
+bool is_value(std::string_view token, bool floating) {
+  if (token.size() > 64) return false;
+  const std::string t(token);
+  char* end = nullptr;
+  if (floating) {
+    for (char c : t)
+      if (!std::isdigit(static_cast<unsigned char>(c)) && c != '+' && c != '-' && c != '.' && c != 'e' && c != 'E')
+        return false;  // no "nan" / "inf": the stream refuses them
+    std::strtod(t.c_str(), &end);
+  } else {
+    std::strtoll(t.c_str(), &end, 10);
+  }
+  return end != t.c_str() && *end == '\0';
+}
+
+// The ASCII DataArrays of one <PointData> or <CellData> section, each against `tuples`.
+Status check_section(std::string_view section, uint64_t tuples, const std::string& what, const char* unit,
+                     size_t piece) {
+  for (size_t p = section.find("<DataArray"); p != std::string_view::npos; p = section.find("<DataArray", p + 1)) {
+    const size_t close = section.find('>', p);
+    if (close == std::string_view::npos) return Status::Success();  // VTK's XML parser refuses it
+    const std::string_view tag = section.substr(p, close - p);
+    if (xml_attribute(tag, "format") != "ascii") continue;
+    const std::string_view type = xml_attribute(tag, "type");
+    if (type.empty() || type == "String" || type == "Bit") continue;
+    const bool floating = type.substr(0, 5) == "Float";
+    const std::string comps_text(xml_attribute(tag, "NumberOfComponents"));
+    const uint64_t comps = comps_text.empty() ? 1 : std::strtoull(comps_text.c_str(), nullptr, 10);
+    const std::string name = "piece " + std::to_string(piece) + ": " + what + " array '" +
+                             std::string(xml_attribute(tag, "Name")) + "'";
+    std::string_view body;
+    if (tag.back() != '/') {
+      const size_t end = section.find("</DataArray>", close);
+      body = section.substr(close + 1, end == std::string_view::npos ? std::string_view::npos : end - close - 1);
+    }
+    uint64_t values = 0;
+    const uint64_t needed = comps != 0 && tuples > UINT64_MAX / comps ? UINT64_MAX : tuples * comps;
+    for (size_t i = 0; i < body.size() && values < needed;) {
+      while (i < body.size() && std::isspace(static_cast<unsigned char>(body[i]))) ++i;
+      size_t j = i;
+      while (j < body.size() && !std::isspace(static_cast<unsigned char>(body[j]))) ++j;
+      if (j == i) break;
+      const std::string_view token = body.substr(i, j - i);
+      if (!is_value(token, floating))
+        return Status::Error(StatusCode::InvalidMesh,
+                             name + ": value " + std::to_string(values) + " ('" + std::string(token.substr(0, 32)) +
+                                 "') is not a number of type " + std::string(type));
+      ++values;
+      i = j;
+    }
+    if (values < needed)
+      return Status::Error(StatusCode::InvalidMesh,
+                           name + " holds " + std::to_string(values) + " values where " + std::to_string(tuples) +
+                               " " + unit + " x " + std::to_string(comps) + " components need " + std::to_string(needed));
+  }
+  return Status::Success();
+}
+
+// The text between `<open` and `</close>` inside `piece`, or empty.
+std::string_view section(std::string_view piece, std::string_view open, std::string_view close) {
+  const size_t b = piece.find(open);
+  if (b == std::string_view::npos) return {};
+  const size_t e = piece.find(close, b);
+  return piece.substr(b, e == std::string_view::npos ? std::string_view::npos : e - b);
+}
+
+bool one_of(std::string_view v, std::initializer_list<std::string_view> words) {
+  for (std::string_view w : words)
+    if (v == w) return true;
+  return false;
+}
+
+// The attributes VTK's reader acts on without checking: an unknown word type leaves it a null
+// array (SIGSEGV in ReadXMLInformation), as would an unknown format, a component count that is
+// not a positive integer, or an unknown header type or compressor.
+Status check_attributes(std::string_view text) {
+  const size_t root = text.find("<VTKFile");
+  if (root != std::string_view::npos) {
+    const std::string_view tag = text.substr(root, text.find('>', root) - root);
+    const std::string_view header = xml_attribute(tag, "header_type"), order = xml_attribute(tag, "byte_order"),
+                           compressor = xml_attribute(tag, "compressor");
+    if (!header.empty() && !one_of(header, {"UInt32", "UInt64"}))
+      return Status::Error(StatusCode::InvalidMesh, "header_type '" + std::string(header.substr(0, 32)) +
+                                                        "' is neither UInt32 nor UInt64");
+    if (!order.empty() && !one_of(order, {"LittleEndian", "BigEndian"}))
+      return Status::Error(StatusCode::InvalidMesh, "byte_order '" + std::string(order.substr(0, 32)) +
+                                                        "' is neither LittleEndian nor BigEndian");
+    if (!compressor.empty() &&
+        !one_of(compressor, {"vtkZLibDataCompressor", "vtkLZ4DataCompressor", "vtkLZMADataCompressor"}))
+      return Status::Error(StatusCode::InvalidMesh,
+                           "compressor '" + std::string(compressor.substr(0, 40)) + "' is not one VTK has");
+  }
+  for (const std::string_view open : {std::string_view("<DataArray"), std::string_view("<Array")}) {
+    for (size_t p = text.find(open); p != std::string_view::npos; p = text.find(open, p + 1)) {
+      const size_t after = p + open.size();
+      if (after < text.size() && !std::isspace(static_cast<unsigned char>(text[after])) && text[after] != '>') continue;
+      const size_t close = text.find('>', p);
+      if (close == std::string_view::npos) break;  // VTK's XML parser refuses it
+      const std::string_view tag = text.substr(p, close - p);
+      const std::string name = "array '" + std::string(xml_attribute(tag, "Name").substr(0, 64)) + "'";
+      const std::string_view type = xml_attribute(tag, "type");
+      if (!one_of(type, {"Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64", "Float32",
+                         "Float64", "String", "Bit"}))
+        return Status::Error(StatusCode::InvalidMesh,
+                             name + ": type '" + std::string(type.substr(0, 32)) +
+                                 "' is not a VTK XML type (Int8 to UInt64, Float32, Float64, String, Bit)");
+      const std::string_view format = xml_attribute(tag, "format");
+      if (!format.empty() && !one_of(format, {"ascii", "binary", "appended"}))
+        return Status::Error(StatusCode::InvalidMesh, name + ": format '" + std::string(format.substr(0, 32)) +
+                                                          "' is not ascii, binary or appended");
+      const std::string_view comps = xml_attribute(tag, "NumberOfComponents");
+      if (!comps.empty()) {
+        const std::string c(comps);
+        char* end = nullptr;
+        const long long n = std::strtoll(c.c_str(), &end, 10);
+        if (end == c.c_str() || *end != '\0' || n < 1)
+          return Status::Error(StatusCode::InvalidMesh, name + ": NumberOfComponents '" + c.substr(0, 32) +
+                                                            "' is not a positive integer");
+      }
+    }
+  }
+  return Status::Success();
+}
+
+// The start tag and inline text of the DataArray named `name` in `section`; false if none.
+bool find_array(std::string_view section, std::string_view name, std::string_view& tag, std::string_view& body) {
+  for (size_t p = section.find("<DataArray"); p != std::string_view::npos; p = section.find("<DataArray", p + 1)) {
+    const size_t close = section.find('>', p);
+    if (close == std::string_view::npos) return false;
+    tag = section.substr(p, close - p);
+    if (xml_attribute(tag, "Name") != name) continue;
+    body = {};
+    if (tag.back() != '/') {
+      const size_t end = section.find("</DataArray>", close);
+      body = section.substr(close + 1, end == std::string_view::npos ? std::string_view::npos : end - close - 1);
+    }
+    return true;
+  }
+  return false;
+}
+
+// The offsets of one cell section (<Cells>, <Polys>, ...): VTK 9.2 sizes the connectivity from
+// the last offset and aborts when that allocation fails, so every offset must lie between the
+// one before it and the number of connectivity values.
+Status check_cell_offsets(std::string_view section, uint64_t cells, const VtkXmlEncoding& encoding, size_t piece,
+                          const std::string& what) {
+  std::string_view conn_tag, conn_body, off_tag, off_body;
+  if (!find_array(section, "connectivity", conn_tag, conn_body) || !find_array(section, "offsets", off_tag, off_body))
+    return Status::Success();  // VTK's reader says what is missing
+  const std::string where = "piece " + std::to_string(piece) + ": " + what + " ";
+  uint64_t values = 0;
+  Status s = visit_vtk_xml_integers(conn_tag, conn_body, encoding, 0, values, [](uint64_t, int64_t) { return false; });
+  if (!s.ok()) return Status::Error(StatusCode::InvalidMesh, where + "connectivity: " + s.message);
+  uint64_t offsets = 0;
+  int64_t previous = 0;
+  std::string bad;
+  s = visit_vtk_xml_integers(off_tag, off_body, encoding, cells, offsets, [&](uint64_t i, int64_t v) {
+    if (v < previous || static_cast<uint64_t>(v) > values)
+      bad = where + "offset " + std::to_string(i) + " is " + std::to_string(v) +
+            (v < previous ? ", below the offset before it (" + std::to_string(previous) + ")"
+                          : ", past the " + std::to_string(values) + " connectivity values");
+    previous = v;
+    return bad.empty();
+  });
+  if (!s.ok()) return Status::Error(StatusCode::InvalidMesh, where + "offsets: " + s.message);
+  if (!bad.empty()) return Status::Error(StatusCode::InvalidMesh, bad);
+  return Status::Success();
+}
+
+}  // namespace
+
+Status check_vtk_xml_arrays(const std::string& data) {
+  std::string_view text(data);
+  text = text.substr(0, text.find("<AppendedData"));  // raw appended bytes may hold anything
+  if (Status s = check_attributes(text); !s.ok()) return s;
+  const VtkXmlEncoding encoding = vtk_xml_encoding(data);
+  size_t piece = 0;
+  for (size_t p = text.find("<Piece"); p != std::string_view::npos; p = text.find("<Piece", p + 1), ++piece) {
+    const size_t close = text.find('>', p);
+    if (close == std::string_view::npos) break;
+    const std::string_view tag = text.substr(p, close - p);
+    const size_t end = text.find("</Piece>", close);
+    const std::string_view body = text.substr(close, end == std::string_view::npos ? std::string_view::npos : end - close);
+    uint64_t points = count(tag, "NumberOfPoints");
+    uint64_t cells = count(tag, "NumberOfCells") + count(tag, "NumberOfVerts") + count(tag, "NumberOfLines") +
+                     count(tag, "NumberOfStrips") + count(tag, "NumberOfPolys");
+    if (!xml_attribute(tag, "Extent").empty()) vtk_xml_extent_counts(xml_attribute(tag, "Extent"), points, cells);
+    Status s = check_section(section(body, "<PointData", "</PointData>"), points, "point data", "points", piece);
+    if (!s.ok()) return s;
+    s = check_section(section(body, "<CellData", "</CellData>"), cells, "cell data", "cells", piece);
+    if (!s.ok()) return s;
+    for (const char* kind : {"Cells", "Verts", "Lines", "Strips", "Polys"}) {
+      const std::string k = kind;
+      const uint64_t n = count(tag, k == "Cells" ? "NumberOfCells" : "NumberOf" + k);
+      s = check_cell_offsets(section(body, "<" + k + ">", "</" + k + ">"), n, encoding, piece, "<" + k + ">");
+      if (!s.ok()) return s;
+    }
+  }
+  return Status::Success();
+}
+
+}  // namespace shellmaps

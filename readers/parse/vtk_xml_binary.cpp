@@ -1,0 +1,260 @@
+#include "readers/parse/vtk_xml_binary.h"
+
+#include "readers/parse/xml_attribute.h"
+
+#include <lz4.h>
+#include <lzma.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+namespace shellmaps {
+namespace {
+
+
+Status fail(const std::string& what) { return Status::Error(StatusCode::InvalidMesh, what); }
+
+int base64_digit(char c) {
+  if (c >= 'A' && c <= 'Z') return c - 'A';
+  if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+  if (c >= '0' && c <= '9') return c - '0' + 52;
+  if (c == '+') return 62;
+  if (c == '/') return 63;
+  return -1;
+}
+
+// Bytes from raw data or from base64 text, decoded one 4-character quantum at a time; a padded
+// quantum ends one base64 segment and the next begins after it (how vtkXMLWriter writes a
+// compressed array's header and its blocks).
+class ByteSource {
+ public:
+  ByteSource(std::string_view data, bool base64) : data_(data), base64_(base64) {}
+
+  // An upper bound of the bytes left.
+  uint64_t remaining() const {
+    return base64_ ? (data_.size() - pos_) / 4 * 3 + 3 + pending_.size() - taken_ : data_.size() - pos_;
+  }
+
+  bool read(uint8_t* out, size_t n) {
+    if (!base64_) {
+      if (data_.size() - pos_ < n) return false;
+      std::memcpy(out, data_.data() + pos_, n);
+      pos_ += n;
+      return true;
+    }
+    for (size_t i = 0; i < n; ++i) {
+      if (taken_ == pending_.size() && !decode_quantum()) return false;
+      out[i] = pending_[taken_++];
+    }
+    return true;
+  }
+
+ private:
+  bool decode_quantum() {
+    pending_.clear();
+    taken_ = 0;
+    int digits[4];
+    int k = 0;
+    while (k < 4 && pos_ < data_.size()) {
+      const char c = data_[pos_++];
+      if (std::isspace(static_cast<unsigned char>(c))) continue;
+      if (c == '=') {
+        digits[k++] = -2;
+        continue;
+      }
+      const int d = base64_digit(c);
+      if (d < 0) return false;  // VTK's decoder stops there too: the data ends short
+      digits[k++] = d;
+    }
+    if (k < 4 || digits[0] < 0 || digits[1] < 0) return false;
+    pending_.push_back(static_cast<uint8_t>((digits[0] << 2) | (digits[1] >> 4)));
+    if (digits[2] >= 0) pending_.push_back(static_cast<uint8_t>(((digits[1] & 15) << 4) | (digits[2] >> 2)));
+    if (digits[2] >= 0 && digits[3] >= 0) pending_.push_back(static_cast<uint8_t>(((digits[2] & 3) << 6) | digits[3]));
+    return true;
+  }
+
+  std::string_view data_;
+  bool base64_;
+  size_t pos_ = 0;
+  std::vector<uint8_t> pending_;
+  size_t taken_ = 0;
+};
+
+uint64_t unsigned_word(const uint8_t* b, int size, bool big_endian) {
+  uint64_t v = 0;
+  for (int i = 0; i < size; ++i) v = (v << 8) | b[big_endian ? i : size - 1 - i];
+  return v;
+}
+
+int64_t signed_word(const uint8_t* b, int size, bool is_signed, bool big_endian) {
+  const uint64_t u = unsigned_word(b, size, big_endian);
+  if (!is_signed) return u > static_cast<uint64_t>(std::numeric_limits<int64_t>::max())
+                             ? std::numeric_limits<int64_t>::max()
+                             : static_cast<int64_t>(u);
+  if (size == 8) return static_cast<int64_t>(u);
+  const uint64_t sign = uint64_t{1} << (8 * size - 1);
+  return static_cast<int64_t>(u ^ sign) - static_cast<int64_t>(sign);
+}
+
+bool decompress(const std::string& compressor, const std::vector<uint8_t>& in, std::vector<uint8_t>& out) {
+  if (compressor == "vtkZLibDataCompressor") {
+    uLongf n = static_cast<uLongf>(out.size());
+    return uncompress(out.data(), &n, in.data(), static_cast<uLong>(in.size())) == Z_OK && n == out.size();
+  }
+  if (compressor == "vtkLZ4DataCompressor") {
+    if (in.size() > static_cast<size_t>(std::numeric_limits<int>::max()) ||
+        out.size() > static_cast<size_t>(std::numeric_limits<int>::max()))
+      return false;
+    return LZ4_decompress_safe(reinterpret_cast<const char*>(in.data()), reinterpret_cast<char*>(out.data()),
+                               static_cast<int>(in.size()), static_cast<int>(out.size())) ==
+           static_cast<int>(out.size());
+  }
+  if (compressor == "vtkLZMADataCompressor") {
+    uint64_t memlimit = uint64_t{1} << 30;
+    size_t in_pos = 0, out_pos = 0;
+    return lzma_stream_buffer_decode(&memlimit, 0, nullptr, in.data(), &in_pos, in.size(), out.data(), &out_pos,
+                                     out.size()) == LZMA_OK &&
+           out_pos == out.size();
+  }
+  return false;
+}
+
+// Bytes one compressed block can expand to, at most: zlib stays under ~1:1032, LZ4 under 1:255,
+// LZMA (.xz) is bounded here generously; no block of a real file is over 256 MB.
+uint64_t block_bound(uint64_t compressed) {
+  return std::min<uint64_t>(compressed > (uint64_t{1} << 40) ? uint64_t{1} << 40 : 8192 * compressed + 65536,
+                            uint64_t{256} << 20);
+}
+
+}  // namespace
+
+VtkXmlEncoding vtk_xml_encoding(std::string_view file) {
+  VtkXmlEncoding e;
+  const size_t root = file.find("<VTKFile");
+  if (root != std::string_view::npos) {
+    const size_t close = file.find('>', root);
+    const std::string_view tag = file.substr(root, close == std::string_view::npos ? 0 : close - root);
+    if (xml_attribute(tag, "header_type") == "UInt64") e.header_bytes = 8;
+    e.big_endian = xml_attribute(tag, "byte_order") == "BigEndian";
+    e.compressor = std::string(xml_attribute(tag, "compressor"));
+  }
+  const size_t app = file.find("<AppendedData");
+  if (app != std::string_view::npos) {
+    const size_t close = file.find('>', app);
+    if (close != std::string_view::npos) {
+      e.appended_base64 = xml_attribute(file.substr(app, close - app), "encoding") == "base64";
+      const size_t underscore = file.find('_', close);
+      if (underscore != std::string_view::npos) e.appended = file.substr(underscore + 1);
+    }
+  }
+  return e;
+}
+
+Status visit_vtk_xml_integers(std::string_view tag, std::string_view body, const VtkXmlEncoding& encoding,
+                              uint64_t limit, uint64_t& count,
+                              const std::function<bool(uint64_t, int64_t)>& visit) {
+  count = 0;
+  const std::string_view type = xml_attribute(tag, "type");
+  int size = 0;
+  bool is_signed = type.substr(0, 1) == "I";
+  for (const auto& [name, bytes] : {std::pair<std::string_view, int>{"Int8", 1}, {"UInt8", 1}, {"Int16", 2},
+                                    {"UInt16", 2}, {"Int32", 4}, {"UInt32", 4}, {"Int64", 8}, {"UInt64", 8}})
+    if (type == name) size = bytes;
+  if (size == 0) return fail("type '" + std::string(type.substr(0, 32)) + "' is not an integer type");
+  const std::string_view format = xml_attribute(tag, "format");
+
+  if (format == "ascii") {
+    bool going = true;
+    for (size_t i = 0; i < body.size();) {
+      while (i < body.size() && std::isspace(static_cast<unsigned char>(body[i]))) ++i;
+      size_t j = i;
+      while (j < body.size() && !std::isspace(static_cast<unsigned char>(body[j]))) ++j;
+      if (j == i) break;
+      if (going && count < limit) {
+        const std::string token(body.substr(i, std::min<size_t>(j - i, 64)));
+        char* end = nullptr;
+        const long long v = std::strtoll(token.c_str(), &end, 10);
+        if (end == token.c_str() || *end != '\0')
+          return fail("value " + std::to_string(count) + " ('" + token.substr(0, 32) + "') is not an integer");
+        going = visit(count, v);
+      }
+      ++count;
+      i = j;
+    }
+    return Status::Success();
+  }
+
+  std::string_view data = body;
+  bool base64 = true;
+  if (format == "appended") {
+    const std::string offset_text(xml_attribute(tag, "offset"));
+    char* end = nullptr;
+    const unsigned long long offset = std::strtoull(offset_text.c_str(), &end, 10);
+    if (offset_text.empty() || *end != '\0') return fail("appended data without an offset");
+    if (offset > encoding.appended.size())
+      return fail("offset " + offset_text + " is past the " + std::to_string(encoding.appended.size()) +
+                  " bytes of appended data");
+    data = encoding.appended.substr(offset);
+    base64 = encoding.appended_base64;
+  } else if (format != "binary") {
+    return fail("format '" + std::string(format.substr(0, 32)) + "' is not ascii, binary or appended");
+  }
+  ByteSource in(data, base64);
+  const int h = encoding.header_bytes;
+  uint8_t word[8];
+  auto header = [&](uint64_t& v) {
+    if (!in.read(word, static_cast<size_t>(h))) return false;
+    v = unsigned_word(word, h, encoding.big_endian);
+    return true;
+  };
+  const auto short_data = [] { return fail("the data is shorter than its header says"); };
+
+  if (encoding.compressor.empty()) {
+    uint64_t bytes = 0;
+    if (!header(bytes)) return short_data();
+    count = std::min(bytes, in.remaining()) / static_cast<uint64_t>(size);
+    for (uint64_t i = 0; i < count && i < limit; ++i) {
+      if (!in.read(word, static_cast<size_t>(size))) return short_data();
+      if (!visit(i, signed_word(word, size, is_signed, encoding.big_endian))) break;
+    }
+    return Status::Success();
+  }
+
+  uint64_t blocks = 0, block_size = 0, last_size = 0;
+  if (!header(blocks) || !header(block_size) || !header(last_size)) return short_data();
+  if (blocks > in.remaining() / static_cast<uint64_t>(h)) return short_data();
+  std::vector<uint64_t> compressed(blocks);
+  for (uint64_t& c : compressed)
+    if (!header(c)) return short_data();
+  std::vector<uint64_t> raw(blocks, block_size);
+  if (blocks > 0 && last_size != 0) raw.back() = last_size;
+  uint64_t total = 0;
+  for (uint64_t b = 0; b < blocks; ++b) total += std::min(raw[b], block_bound(compressed[b]));
+  count = total / static_cast<uint64_t>(size);
+  std::vector<uint8_t> packed, unpacked, carry;
+  uint64_t index = 0;
+  for (uint64_t b = 0; b < blocks && index < limit; ++b) {
+    if (compressed[b] > in.remaining()) return short_data();
+    if (raw[b] > block_bound(compressed[b]))
+      return fail("block " + std::to_string(b) + " says " + std::to_string(raw[b]) + " bytes, more than its " +
+                  std::to_string(compressed[b]) + " compressed bytes can hold");
+    packed.resize(compressed[b]);
+    if (!in.read(packed.data(), packed.size())) return short_data();
+    unpacked.resize(raw[b]);
+    if (!decompress(encoding.compressor, packed, unpacked))
+      return fail("block " + std::to_string(b) + " does not decompress (" + encoding.compressor + ")");
+    carry.insert(carry.end(), unpacked.begin(), unpacked.end());
+    size_t at = 0;
+    for (; at + static_cast<size_t>(size) <= carry.size() && index < limit; at += static_cast<size_t>(size))
+      if (!visit(index++, signed_word(carry.data() + at, size, is_signed, encoding.big_endian))) return Status::Success();
+    carry.erase(carry.begin(), carry.begin() + static_cast<std::ptrdiff_t>(at));
+  }
+  return Status::Success();
+}
+
+}  // namespace shellmaps

@@ -1,0 +1,40 @@
+#pragma once
+// The values of one integer DataArray of a VTK XML file, decoded without VTK: inline ASCII,
+// inline binary (base64) and appended (raw or base64) data, with a UInt32 or UInt64 header,
+// either byte order, uncompressed or in zlib, LZ4 or LZMA blocks — the layouts vtkXMLWriter
+// writes. The decoder never allocates from a count the file states beyond what the file can
+// hold: blocks are decompressed one at a time into at most a bounded multiple of their
+// compressed size, and each value is handed to a visitor rather than stored.
+// The guard of cell offsets (readers/parse/vtk_xml_arrays.h) stands on it: VTK 9.2 allocates
+// the connectivity from the last offset and aborts when that allocation fails.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+
+#include "core/base/status.h"
+
+namespace shellmaps {
+
+// How the file stores its binary data: the <VTKFile> attributes and the <AppendedData> section.
+struct VtkXmlEncoding {
+  int header_bytes = 4;            // header_type UInt32 (4) or UInt64 (8)
+  bool big_endian = false;         // byte_order
+  std::string compressor;          // "", vtkZLibDataCompressor, vtkLZ4DataCompressor, vtkLZMADataCompressor
+  std::string_view appended;       // the bytes after the '_' of <AppendedData>
+  bool appended_base64 = false;    // encoding="base64" (else raw)
+};
+
+// The encoding of a whole file (its root element and appended section).
+VtkXmlEncoding vtk_xml_encoding(std::string_view file);
+
+// Calls visit(i, value) for values 0, 1, ... of the DataArray whose start tag is `tag` and whose
+// inline text (between the tag and </DataArray>) is `body`, of word type `type` (Int8 ... UInt64),
+// until visit returns false or `limit` values were visited. `count` receives how many values the
+// array holds (for binary data, from its header, without decoding them all). Fails, with a message
+// naming what is wrong, on data that cannot be decoded.
+Status visit_vtk_xml_integers(std::string_view tag, std::string_view body, const VtkXmlEncoding& encoding,
+                              uint64_t limit, uint64_t& count,
+                              const std::function<bool(uint64_t, int64_t)>& visit);
+
+}  // namespace shellmaps
