@@ -36,13 +36,16 @@ bool is_value(std::string_view token, bool floating) {
 }
 
 // The ASCII DataArrays of one <PointData> or <CellData> section, each against `tuples`.
+// With `binary_too`, binary and appended arrays are decoded as well (cell data, whose failed read
+// is what VTK crashes on; VTK refuses short point data cleanly).
 Status check_section(std::string_view section, uint64_t tuples, const std::string& what, const char* unit,
-                     size_t piece) {
+                     size_t piece, const VtkXmlEncoding& encoding, bool binary_too) {
   for (size_t p = section.find("<DataArray"); p != std::string_view::npos; p = section.find("<DataArray", p + 1)) {
     const size_t close = section.find('>', p);
     if (close == std::string_view::npos) return Status::Success();  // VTK's XML parser refuses it
     const std::string_view tag = section.substr(p, close - p);
-    if (xml_attribute(tag, "format") != "ascii") continue;
+    const bool ascii = xml_attribute(tag, "format") == "ascii";
+    if (!ascii && !binary_too) continue;
     const std::string_view type = xml_attribute(tag, "type");
     if (type.empty() || type == "String" || type == "Bit") continue;
     const bool floating = type.substr(0, 5) == "Float";
@@ -57,7 +60,17 @@ Status check_section(std::string_view section, uint64_t tuples, const std::strin
     }
     uint64_t values = 0;
     const uint64_t needed = comps != 0 && tuples > UINT64_MAX / comps ? UINT64_MAX : tuples * comps;
-    for (size_t i = 0; i < body.size() && values < needed;) {
+    if (!ascii) {
+      const uint64_t size = static_cast<uint64_t>(vtk_xml_word_size(type));
+      uint64_t bytes = 0;
+      const uint64_t want = needed > UINT64_MAX / size ? UINT64_MAX : needed * size;
+      const Status s = decode_vtk_xml_binary(tag, body, encoding, bytes, [&](const uint8_t*, size_t) {
+        return bytes < want;  // `bytes` counts what was decoded so far
+      });
+      if (!s.ok()) return Status::Error(StatusCode::InvalidMesh, name + ": " + s.message);
+      values = bytes / size;
+    }
+    for (size_t i = 0; ascii && i < body.size() && values < needed;) {
       while (i < body.size() && std::isspace(static_cast<unsigned char>(body[i]))) ++i;
       size_t j = i;
       while (j < body.size() && !std::isspace(static_cast<unsigned char>(body[j]))) ++j;
@@ -207,9 +220,10 @@ Status check_vtk_xml_arrays(const std::string& data) {
     uint64_t cells = count(tag, "NumberOfCells") + count(tag, "NumberOfVerts") + count(tag, "NumberOfLines") +
                      count(tag, "NumberOfStrips") + count(tag, "NumberOfPolys");
     if (!xml_attribute(tag, "Extent").empty()) vtk_xml_extent_counts(xml_attribute(tag, "Extent"), points, cells);
-    Status s = check_section(section(body, "<PointData", "</PointData>"), points, "point data", "points", piece);
+    Status s = check_section(section(body, "<PointData", "</PointData>"), points, "point data", "points", piece,
+                             encoding, false);
     if (!s.ok()) return s;
-    s = check_section(section(body, "<CellData", "</CellData>"), cells, "cell data", "cells", piece);
+    s = check_section(section(body, "<CellData", "</CellData>"), cells, "cell data", "cells", piece, encoding, true);
     if (!s.ok()) return s;
     for (const char* kind : {"Cells", "Verts", "Lines", "Strips", "Polys"}) {
       const std::string k = kind;

@@ -40,6 +40,22 @@ class ByteSource {
     return base64_ ? (data_.size() - pos_) / 4 * 3 + 3 + pending_.size() - taken_ : data_.size() - pos_;
   }
 
+  // Reads up to n bytes; returns how many there were.
+  size_t read_some(uint8_t* out, size_t n) {
+    if (!base64_) {
+      const size_t k = std::min(n, data_.size() - pos_);
+      std::memcpy(out, data_.data() + pos_, k);
+      pos_ += k;
+      return k;
+    }
+    size_t i = 0;
+    for (; i < n; ++i) {
+      if (taken_ == pending_.size() && !decode_quantum()) break;
+      out[i] = pending_[taken_++];
+    }
+    return i;
+  }
+
   bool read(uint8_t* out, size_t n) {
     if (!base64_) {
       if (data_.size() - pos_ < n) return false;
@@ -155,20 +171,85 @@ VtkXmlEncoding vtk_xml_encoding(std::string_view file) {
   return e;
 }
 
+Status decode_vtk_xml_binary(std::string_view tag, std::string_view body, const VtkXmlEncoding& encoding,
+                             uint64_t& bytes, const std::function<bool(const uint8_t*, size_t)>& chunk) {
+  bytes = 0;
+  std::string_view data = body;
+  bool base64 = true;
+  const std::string_view format = xml_attribute(tag, "format");
+  if (format == "appended") {
+    const std::string offset_text(xml_attribute(tag, "offset"));
+    char* end = nullptr;
+    const unsigned long long offset = std::strtoull(offset_text.c_str(), &end, 10);
+    if (offset_text.empty() || *end != '\0') return fail("appended data without an offset");
+    if (offset > encoding.appended.size())
+      return fail("offset " + offset_text + " is past the " + std::to_string(encoding.appended.size()) +
+                  " bytes of appended data");
+    data = encoding.appended.substr(offset);
+    base64 = encoding.appended_base64;
+  } else if (format != "binary") {
+    return fail("format '" + std::string(format.substr(0, 32)) + "' is not binary or appended");
+  }
+  ByteSource in(data, base64);
+  const int h = encoding.header_bytes;
+  uint8_t word[8];
+  auto header = [&](uint64_t& v) {
+    if (!in.read(word, static_cast<size_t>(h))) return false;
+    v = unsigned_word(word, h, encoding.big_endian);
+    return true;
+  };
+  const auto short_header = [] { return fail("the data is shorter than its header"); };
+  std::vector<uint8_t> buffer;
+
+  if (encoding.compressor.empty()) {
+    uint64_t declared = 0;
+    if (!header(declared)) return short_header();
+    declared = std::min(declared, in.remaining());
+    buffer.resize(65536);
+    while (bytes < declared) {
+      const size_t n = static_cast<size_t>(std::min<uint64_t>(buffer.size(), declared - bytes));
+      const size_t got = in.read_some(buffer.data(), n);  // the rest of a short stream counts too
+      bytes += got;
+      if (got < n || !chunk(buffer.data(), got)) break;
+    }
+    return Status::Success();
+  }
+
+  uint64_t blocks = 0, block_size = 0, last_size = 0;
+  if (!header(blocks) || !header(block_size) || !header(last_size)) return short_header();
+  if (blocks > in.remaining() / static_cast<uint64_t>(h)) return short_header();
+  std::vector<uint64_t> compressed(blocks);
+  for (uint64_t& c : compressed)
+    if (!header(c)) return short_header();
+  std::vector<uint8_t> packed;
+  for (uint64_t b = 0; b < blocks; ++b) {
+    const uint64_t raw = b + 1 == blocks && last_size != 0 ? last_size : block_size;
+    if (compressed[b] > in.remaining()) return Status::Success();  // short: the caller counts the bytes
+    if (raw > block_bound(compressed[b]))
+      return fail("block " + std::to_string(b) + " says " + std::to_string(raw) + " bytes, more than its " +
+                  std::to_string(compressed[b]) + " compressed bytes can hold");
+    packed.resize(compressed[b]);
+    if (!in.read(packed.data(), packed.size())) return Status::Success();
+    buffer.resize(raw);
+    if (!decompress(encoding.compressor, packed, buffer))
+      return fail("block " + std::to_string(b) + " does not decompress (" + encoding.compressor + ")");
+    bytes += raw;
+    if (!chunk(buffer.data(), buffer.size())) break;
+  }
+  return Status::Success();
+}
+
 Status visit_vtk_xml_integers(std::string_view tag, std::string_view body, const VtkXmlEncoding& encoding,
                               uint64_t limit, uint64_t& count,
                               const std::function<bool(uint64_t, int64_t)>& visit) {
   count = 0;
   const std::string_view type = xml_attribute(tag, "type");
-  int size = 0;
-  bool is_signed = type.substr(0, 1) == "I";
-  for (const auto& [name, bytes] : {std::pair<std::string_view, int>{"Int8", 1}, {"UInt8", 1}, {"Int16", 2},
-                                    {"UInt16", 2}, {"Int32", 4}, {"UInt32", 4}, {"Int64", 8}, {"UInt64", 8}})
-    if (type == name) size = bytes;
-  if (size == 0) return fail("type '" + std::string(type.substr(0, 32)) + "' is not an integer type");
-  const std::string_view format = xml_attribute(tag, "format");
+  const int size = vtk_xml_word_size(type);
+  if (size == 0 || type.substr(0, 5) == "Float")
+    return fail("type '" + std::string(type.substr(0, 32)) + "' is not an integer type");
+  const bool is_signed = type.substr(0, 1) == "I";
 
-  if (format == "ascii") {
+  if (xml_attribute(tag, "format") == "ascii") {
     bool going = true;
     for (size_t i = 0; i < body.size();) {
       while (i < body.size() && std::isspace(static_cast<unsigned char>(body[i]))) ++i;
@@ -189,72 +270,29 @@ Status visit_vtk_xml_integers(std::string_view tag, std::string_view body, const
     return Status::Success();
   }
 
-  std::string_view data = body;
-  bool base64 = true;
-  if (format == "appended") {
-    const std::string offset_text(xml_attribute(tag, "offset"));
-    char* end = nullptr;
-    const unsigned long long offset = std::strtoull(offset_text.c_str(), &end, 10);
-    if (offset_text.empty() || *end != '\0') return fail("appended data without an offset");
-    if (offset > encoding.appended.size())
-      return fail("offset " + offset_text + " is past the " + std::to_string(encoding.appended.size()) +
-                  " bytes of appended data");
-    data = encoding.appended.substr(offset);
-    base64 = encoding.appended_base64;
-  } else if (format != "binary") {
-    return fail("format '" + std::string(format.substr(0, 32)) + "' is not ascii, binary or appended");
-  }
-  ByteSource in(data, base64);
-  const int h = encoding.header_bytes;
-  uint8_t word[8];
-  auto header = [&](uint64_t& v) {
-    if (!in.read(word, static_cast<size_t>(h))) return false;
-    v = unsigned_word(word, h, encoding.big_endian);
-    return true;
-  };
-  const auto short_data = [] { return fail("the data is shorter than its header says"); };
-
-  if (encoding.compressor.empty()) {
-    uint64_t bytes = 0;
-    if (!header(bytes)) return short_data();
-    count = std::min(bytes, in.remaining()) / static_cast<uint64_t>(size);
-    for (uint64_t i = 0; i < count && i < limit; ++i) {
-      if (!in.read(word, static_cast<size_t>(size))) return short_data();
-      if (!visit(i, signed_word(word, size, is_signed, encoding.big_endian))) break;
-    }
-    return Status::Success();
-  }
-
-  uint64_t blocks = 0, block_size = 0, last_size = 0;
-  if (!header(blocks) || !header(block_size) || !header(last_size)) return short_data();
-  if (blocks > in.remaining() / static_cast<uint64_t>(h)) return short_data();
-  std::vector<uint64_t> compressed(blocks);
-  for (uint64_t& c : compressed)
-    if (!header(c)) return short_data();
-  std::vector<uint64_t> raw(blocks, block_size);
-  if (blocks > 0 && last_size != 0) raw.back() = last_size;
-  uint64_t total = 0;
-  for (uint64_t b = 0; b < blocks; ++b) total += std::min(raw[b], block_bound(compressed[b]));
-  count = total / static_cast<uint64_t>(size);
-  std::vector<uint8_t> packed, unpacked, carry;
-  uint64_t index = 0;
-  for (uint64_t b = 0; b < blocks && index < limit; ++b) {
-    if (compressed[b] > in.remaining()) return short_data();
-    if (raw[b] > block_bound(compressed[b]))
-      return fail("block " + std::to_string(b) + " says " + std::to_string(raw[b]) + " bytes, more than its " +
-                  std::to_string(compressed[b]) + " compressed bytes can hold");
-    packed.resize(compressed[b]);
-    if (!in.read(packed.data(), packed.size())) return short_data();
-    unpacked.resize(raw[b]);
-    if (!decompress(encoding.compressor, packed, unpacked))
-      return fail("block " + std::to_string(b) + " does not decompress (" + encoding.compressor + ")");
-    carry.insert(carry.end(), unpacked.begin(), unpacked.end());
+  // Every value is decoded (so `count` is exact), and visited up to `limit` or a refusal.
+  std::vector<uint8_t> carry;
+  bool going = true;
+  uint64_t bytes = 0;
+  const Status s = decode_vtk_xml_binary(tag, body, encoding, bytes, [&](const uint8_t* data, size_t n) {
+    if (!going || count >= limit) return true;
+    carry.insert(carry.end(), data, data + n);
     size_t at = 0;
-    for (; at + static_cast<size_t>(size) <= carry.size() && index < limit; at += static_cast<size_t>(size))
-      if (!visit(index++, signed_word(carry.data() + at, size, is_signed, encoding.big_endian))) return Status::Success();
+    for (; at + static_cast<size_t>(size) <= carry.size() && going && count < limit; at += static_cast<size_t>(size))
+      going = visit(count++, signed_word(carry.data() + at, size, is_signed, encoding.big_endian));
     carry.erase(carry.begin(), carry.begin() + static_cast<std::ptrdiff_t>(at));
-  }
-  return Status::Success();
+    return true;
+  });
+  count = bytes / static_cast<uint64_t>(size);
+  return s;
+}
+
+int vtk_xml_word_size(std::string_view type) {
+  for (const auto& [name, bytes] :
+       {std::pair<std::string_view, int>{"Int8", 1}, {"UInt8", 1}, {"Int16", 2}, {"UInt16", 2}, {"Int32", 4},
+        {"UInt32", 4}, {"Int64", 8}, {"UInt64", 8}, {"Float32", 4}, {"Float64", 8}})
+    if (type == name) return bytes;
+  return 0;
 }
 
 }  // namespace shellmaps

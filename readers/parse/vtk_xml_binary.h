@@ -28,13 +28,23 @@ struct VtkXmlEncoding {
 // The encoding of a whole file (its root element and appended section).
 VtkXmlEncoding vtk_xml_encoding(std::string_view file);
 
-// Calls visit(i, value) for values 0, 1, ... of the DataArray whose start tag is `tag` and whose
-// inline text (between the tag and </DataArray>) is `body`, of word type `type` (Int8 ... UInt64),
-// until visit returns false or `limit` values were visited. `count` receives how many values the
-// array holds (for binary data, from its header, without decoding them all). Fails, with a message
-// naming what is wrong, on data that cannot be decoded.
+// Decodes a binary or appended array (format="binary" | "appended") and hands its bytes, in
+// order, to chunk(data, n) until chunk returns false; `bytes` receives how many were decoded —
+// fewer than its header states when the data ends early or stops being base64 (as VTK's reader
+// would fail there). Fails, naming what is wrong, on a header that is cut short, a block that
+// cannot hold what it states, or a block that does not decompress.
+Status decode_vtk_xml_binary(std::string_view tag, std::string_view body, const VtkXmlEncoding& encoding,
+                             uint64_t& bytes, const std::function<bool(const uint8_t*, size_t)>& chunk);
+
+// Calls visit(i, value) for values 0, 1, ... of the integer DataArray (Int8 ... UInt64, any
+// format) whose start tag is `tag` and whose inline text (between the tag and </DataArray>) is
+// `body`, until visit returns false or `limit` values were visited; `count` receives how many
+// values the array holds.
 Status visit_vtk_xml_integers(std::string_view tag, std::string_view body, const VtkXmlEncoding& encoding,
                               uint64_t limit, uint64_t& count,
                               const std::function<bool(uint64_t, int64_t)>& visit);
+
+// Bytes per value of a VTK XML word type (Int8 ... Float64), 0 for String, Bit or an unknown word.
+int vtk_xml_word_size(std::string_view type);
 
 }  // namespace shellmaps

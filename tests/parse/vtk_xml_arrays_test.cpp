@@ -44,15 +44,20 @@ TEST(VtkXmlArrays, RefusesAValueTheArraysTypeCannotParse) {
   EXPECT_TRUE(check_vtk_xml_arrays(vtu(1, 2, "-7 12", "Int64")).ok());
 }
 
-TEST(VtkXmlArrays, LeavesBinaryAndAppendedArraysToVtk) {
-  EXPECT_TRUE(check_vtk_xml_arrays(vtu(5, 3, "AAAA", "Float64", "binary")).ok());
+TEST(VtkXmlArrays, BinaryCellDataIsDecodedAndCountedAndAppendedBytesAreNotReadAsTags) {
+  const std::string one = "CAAAAAAAAAAAAPg/";  // base64 of a UInt32 header (8 bytes) and the Float64 1.5
+  EXPECT_TRUE(check_vtk_xml_arrays(vtu(1, 1, one, "Float64", "binary")).ok());
+  EXPECT_EQ(check_vtk_xml_arrays(vtu(5, 3, one, "Float64", "binary")).message,
+            "piece 0: cell data array 'c' holds 1 values where 5 cells x 3 components need 15");
+  // Not base64 from its fourth character on: VTK's read fails there, and so does the count.
+  EXPECT_FALSE(check_vtk_xml_arrays(vtu(1, 1, "CAA~AAAAAAAAAPg/", "Float64", "binary")).ok());
   const std::string appended = vtu(1, 1, "7") + "<AppendedData encoding=\"raw\">_<Piece NumberOfCells=\"9\">"
                                "<CellData><DataArray format=\"ascii\" type=\"Float32\"></DataArray>";
   EXPECT_TRUE(check_vtk_xml_arrays(appended).ok());
 }
 
 TEST(VtkXmlArrays, RefusesWordsVtkActsOnWithoutChecking) {
-  const std::string good = vtu(1, 1, "AAAA", "Float64", "binary");
+  const std::string good = vtu(1, 1, "CAAAAAAAAAAAAPg/", "Float64", "binary");
   EXPECT_TRUE(check_vtk_xml_arrays(good).ok());
   auto with = [&](const std::string& from, const std::string& to) {
     std::string t = good;
