@@ -210,7 +210,7 @@ Status decode_vtk_xml_binary(std::string_view tag, std::string_view body, const 
       const size_t n = static_cast<size_t>(std::min<uint64_t>(buffer.size(), declared - bytes));
       const size_t got = in.read_some(buffer.data(), n);  // the rest of a short stream counts too
       bytes += got;
-      if (got < n || !chunk(buffer.data(), got)) break;
+      if ((got > 0 && !chunk(buffer.data(), got)) || got < n) break;
     }
     return Status::Success();
   }
