@@ -36,22 +36,26 @@ bool is_value(std::string_view token, bool floating) {
 }
 
 // The ASCII DataArrays of one <PointData> or <CellData> section, each against `tuples`.
-// With `binary_too`, binary and appended arrays are decoded as well (cell data, whose failed read
-// is what VTK crashes on; VTK refuses short point data cleanly).
-Status check_section(std::string_view section, uint64_t tuples, const std::string& what, const char* unit,
-                     size_t piece, const VtkXmlEncoding& encoding, bool binary_too) {
+// Every array of the section, of every format, is decoded and counted: VTK crashes on a failed
+// read of cell data and of field data. `tuples` 0 with `unit` "tuples" takes each array's own
+// NumberOfTuples (field data).
+Status check_section(std::string_view section, uint64_t section_tuples, const std::string& what, const char* unit,
+                     const std::string& piece, const VtkXmlEncoding& encoding) {
   for (size_t p = section.find("<DataArray"); p != std::string_view::npos; p = section.find("<DataArray", p + 1)) {
     const size_t close = section.find('>', p);
     if (close == std::string_view::npos) return Status::Success();  // VTK's XML parser refuses it
     const std::string_view tag = section.substr(p, close - p);
     const bool ascii = xml_attribute(tag, "format") == "ascii";
-    if (!ascii && !binary_too) continue;
+    const uint64_t tuples = std::string_view(unit) == "tuples" ? count(tag, "NumberOfTuples") : section_tuples;
+    const std::string_view array_name = xml_attribute(tag, "Name");
+    if (array_name == "connectivity" || array_name == "faces" || array_name == "faceoffsets")
+      continue;  // not one value per cell: check_cell_offsets bounds the connectivity
     const std::string_view type = xml_attribute(tag, "type");
-    if (type.empty() || type == "String" || type == "Bit") continue;
+    if (vtk_xml_word_size(type) == 0) continue;  // String, Bit, or a tag that only begins like <DataArray
     const bool floating = type.substr(0, 5) == "Float";
     const std::string comps_text(xml_attribute(tag, "NumberOfComponents"));
     const uint64_t comps = comps_text.empty() ? 1 : std::strtoull(comps_text.c_str(), nullptr, 10);
-    const std::string name = "piece " + std::to_string(piece) + ": " + what + " array '" +
+    const std::string name = piece + what + " array '" +
                              std::string(xml_attribute(tag, "Name")) + "'";
     std::string_view body;
     if (tag.back() != '/') {
@@ -209,6 +213,12 @@ Status check_vtk_xml_arrays(const std::string& data) {
   text = text.substr(0, text.find("<AppendedData"));  // raw appended bytes may hold anything
   if (Status s = check_attributes(text); !s.ok()) return s;
   const VtkXmlEncoding encoding = vtk_xml_encoding(data);
+  for (size_t f = text.find("<FieldData"); f != std::string_view::npos; f = text.find("<FieldData", f + 1)) {
+    const size_t end = text.find("</FieldData>", f);
+    const Status s = check_section(text.substr(f, end == std::string_view::npos ? std::string_view::npos : end - f), 0,
+                                   "field data", "tuples", "", encoding);
+    if (!s.ok()) return s;
+  }
   size_t piece = 0;
   for (size_t p = text.find("<Piece"); p != std::string_view::npos; p = text.find("<Piece", p + 1), ++piece) {
     const size_t close = text.find('>', p);
@@ -220,15 +230,17 @@ Status check_vtk_xml_arrays(const std::string& data) {
     uint64_t cells = count(tag, "NumberOfCells") + count(tag, "NumberOfVerts") + count(tag, "NumberOfLines") +
                      count(tag, "NumberOfStrips") + count(tag, "NumberOfPolys");
     if (!xml_attribute(tag, "Extent").empty()) vtk_xml_extent_counts(xml_attribute(tag, "Extent"), points, cells);
-    Status s = check_section(section(body, "<PointData", "</PointData>"), points, "point data", "points", piece,
-                             encoding, false);
-    if (!s.ok()) return s;
-    s = check_section(section(body, "<CellData", "</CellData>"), cells, "cell data", "cells", piece, encoding, true);
+    const std::string where = "piece " + std::to_string(piece) + ": ";
+    Status s = check_section(section(body, "<PointData", "</PointData>"), points, "point data", "points", where, encoding);
+    if (s.ok()) s = check_section(section(body, "<Points", "</Points>"), points, "points", "points", where, encoding);
+    if (s.ok()) s = check_section(section(body, "<CellData", "</CellData>"), cells, "cell data", "cells", where, encoding);
     if (!s.ok()) return s;
     for (const char* kind : {"Cells", "Verts", "Lines", "Strips", "Polys"}) {
       const std::string k = kind;
       const uint64_t n = count(tag, k == "Cells" ? "NumberOfCells" : "NumberOf" + k);
-      s = check_cell_offsets(section(body, "<" + k + ">", "</" + k + ">"), n, encoding, piece, "<" + k + ">");
+      const std::string_view cell_section = section(body, "<" + k + ">", "</" + k + ">");
+      s = check_section(cell_section, n, "<" + k + ">", "cells", where, encoding);
+      if (s.ok()) s = check_cell_offsets(cell_section, n, encoding, piece, "<" + k + ">");
       if (!s.ok()) return s;
     }
   }

@@ -6,13 +6,14 @@
 //   component count that is not a positive integer makes it read an empty grid without a word;
 //   an unknown header type, byte order or compressor it refuses with a multi-line log, which a
 //   one-line message here replaces;
-// - point and cell data against their piece's counts: vtkXMLDataReader::ReadPieceData
-//   segfaults when a cell-data array cannot be read whole (an ASCII array with fewer values than
-//   the piece's cells times its components, or a value that is not a number; a binary one whose
-//   base64 breaks off or whose blocks do not decompress), so cell data of every format is
-//   decoded (readers/parse/vtk_xml_binary.h) and counted; VTK refuses short point data
-//   cleanly, so only its ASCII arrays are read, for a clearer message; more values than needed
-//   are left to VTK (it ignores them);
+// - every array against its count (field data: its NumberOfTuples; points and point data: the
+//   piece's points; cell data and the offsets and types of <Cells>, <Polys>, ...: the piece's
+//   cells; times the components): VTK 9.2 segfaults in vtkXMLDataReader::ReadPieceData when a
+//   cell-data array cannot be read whole, and in vtkXMLDataParser::ReadBlock on a field-data
+//   array of zero compressed blocks. So every array of every format is decoded
+//   (readers/parse/vtk_xml_binary.h) and counted: an ASCII array must hold enough numbers of its
+//   type, a binary one enough bytes whose base64 does not break off and whose blocks decompress;
+//   more values than needed are left to VTK (it ignores them);
 // - cell offsets against the connectivity: VTK sizes the connectivity from the last offset and
 //   aborts when that allocation fails.
 // The check is VTK-free, decodes each checked array once, allocates nothing from a count, and refuses only

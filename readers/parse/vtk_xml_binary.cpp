@@ -7,6 +7,7 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstdlib>
 #include <cstring>
@@ -19,14 +20,6 @@ namespace {
 
 Status fail(const std::string& what) { return Status::Error(StatusCode::InvalidMesh, what); }
 
-int base64_digit(char c) {
-  if (c >= 'A' && c <= 'Z') return c - 'A';
-  if (c >= 'a' && c <= 'z') return c - 'a' + 26;
-  if (c >= '0' && c <= '9') return c - '0' + 52;
-  if (c == '+') return 62;
-  if (c == '/') return 63;
-  return -1;
-}
 
 // Bytes from raw data or from base64 text, decoded one 4-character quantum at a time; a padded
 // quantum ends one base64 segment and the next begins after it (how vtkXMLWriter writes a
@@ -37,7 +30,7 @@ class ByteSource {
 
   // An upper bound of the bytes left.
   uint64_t remaining() const {
-    return base64_ ? (data_.size() - pos_) / 4 * 3 + 3 + pending_.size() - taken_ : data_.size() - pos_;
+    return base64_ ? (data_.size() - pos_) / 4 * 3 + 3 + pending_size_ - taken_ : data_.size() - pos_;
   }
 
   // Reads up to n bytes; returns how many there were.
@@ -50,7 +43,7 @@ class ByteSource {
     }
     size_t i = 0;
     for (; i < n; ++i) {
-      if (taken_ == pending_.size() && !decode_quantum()) break;
+      if (taken_ == pending_size_ && !decode_quantum()) break;
       out[i] = pending_[taken_++];
     }
     return i;
@@ -64,7 +57,7 @@ class ByteSource {
       return true;
     }
     for (size_t i = 0; i < n; ++i) {
-      if (taken_ == pending_.size() && !decode_quantum()) return false;
+      if (taken_ == pending_size_ && !decode_quantum()) return false;
       out[i] = pending_[taken_++];
     }
     return true;
@@ -72,32 +65,43 @@ class ByteSource {
 
  private:
   bool decode_quantum() {
-    pending_.clear();
+    pending_size_ = 0;
     taken_ = 0;
     int digits[4];
     int k = 0;
     while (k < 4 && pos_ < data_.size()) {
       const char c = data_[pos_++];
-      if (std::isspace(static_cast<unsigned char>(c))) continue;
-      if (c == '=') {
+      const int d = kDigits[static_cast<unsigned char>(c)];
+      if (d >= 0) {
+        digits[k++] = d;
+      } else if (c == '=') {
         digits[k++] = -2;
-        continue;
+      } else if (!std::isspace(static_cast<unsigned char>(c))) {
+        return false;  // VTK's decoder stops there too: the data ends short
       }
-      const int d = base64_digit(c);
-      if (d < 0) return false;  // VTK's decoder stops there too: the data ends short
-      digits[k++] = d;
     }
     if (k < 4 || digits[0] < 0 || digits[1] < 0) return false;
-    pending_.push_back(static_cast<uint8_t>((digits[0] << 2) | (digits[1] >> 4)));
-    if (digits[2] >= 0) pending_.push_back(static_cast<uint8_t>(((digits[1] & 15) << 4) | (digits[2] >> 2)));
-    if (digits[2] >= 0 && digits[3] >= 0) pending_.push_back(static_cast<uint8_t>(((digits[2] & 3) << 6) | digits[3]));
+    pending_[pending_size_++] = static_cast<uint8_t>((digits[0] << 2) | (digits[1] >> 4));
+    if (digits[2] >= 0) pending_[pending_size_++] = static_cast<uint8_t>(((digits[1] & 15) << 4) | (digits[2] >> 2));
+    if (digits[2] >= 0 && digits[3] >= 0) pending_[pending_size_++] = static_cast<uint8_t>(((digits[2] & 3) << 6) | digits[3]);
     return true;
   }
+
+  static constexpr auto kDigits = [] {
+    std::array<int, 256> t{};
+    for (int& v : t) v = -1;
+    for (int i = 0; i < 26; ++i) t['A' + i] = i, t['a' + i] = 26 + i;
+    for (int i = 0; i < 10; ++i) t['0' + i] = 52 + i;
+    t['+'] = 62;
+    t['/'] = 63;
+    return t;
+  }();
 
   std::string_view data_;
   bool base64_;
   size_t pos_ = 0;
-  std::vector<uint8_t> pending_;
+  uint8_t pending_[3] = {0, 0, 0};
+  size_t pending_size_ = 0;
   size_t taken_ = 0;
 };
 
