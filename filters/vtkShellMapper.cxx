@@ -273,7 +273,7 @@ int vtkShellMapper::RequestData(vtkInformation*, vtkInformationVector** inputVec
   shellmaps::SeamMappedTriangles whole;
   const bool cross = this->CrossSeams && g.F.rows() > 0;
   if (cross) {
-    whole = shellmaps::map_across_seams(map, shellmaps::seam_transitions(shell), g.V, g.F, plain, 3,
+    whole = shellmaps::map_across_seams(map, shellmaps::seam_transitions(shell), g.V, g.F, plain, 8,
                                         progress.sub(0.6, 1.0), this->NumberOfThreads);
     if (whole.aborted) return 1;
     if (!whole.status.ok()) return fail(whole.status.message);

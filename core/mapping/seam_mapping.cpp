@@ -100,7 +100,7 @@ SeamMappedTriangles map_across_seams(const ShellMap& map, const SeamTransitions&
   }
   // Carry each pending query over the nearest seam edge of its current chart and locate it
   // there; accept it when it lands in the chart across, else carry it on from there.
-  std::vector<int> current(queries.size());
+  std::vector<int> current(queries.size()), came_over(queries.size(), -1);  // chart; edge not to go back over
   for (size_t q = 0; q < queries.size(); ++q) current[q] = queries[q].chart;
   std::vector<int> pending(queries.size());
   for (size_t q = 0; q < queries.size(); ++q) pending[q] = static_cast<int>(q);
@@ -110,12 +110,13 @@ SeamMappedTriangles map_across_seams(const ShellMap& map, const SeamTransitions&
     for (size_t i = 0; i < pending.size(); ++i) {
       Query& q = queries[static_cast<size_t>(pending[i])];
       const int chart = current[static_cast<size_t>(pending[i])];
-      const int e = seams.nearest_edge(chart, q.p.head<2>());
+      const int e = seams.nearest_edge(chart, q.p.head<2>(), came_over[static_cast<size_t>(pending[i])]);
       if (e >= 0) {
         const SeamEdge& edge = seams.edges[static_cast<size_t>(chart)][static_cast<size_t>(e)];
         if (edge.to_chart >= 0) {
           q.p.head<2>() = edge.apply(q.p.head<2>());
           target[i] = edge.to_chart;
+          came_over[static_cast<size_t>(pending[i])] = edge.twin;
         }
       }
       Q.row(static_cast<Eigen::Index>(i)) = q.p.transpose();

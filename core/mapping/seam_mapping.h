@@ -4,8 +4,9 @@
 // triangle whose corners fall in different charts, or partly between charts, is torn apart on
 // the surface. Here each such triangle gets a reference chart (the one most of its located
 // corners lie in); every other corner is carried from that chart by the transition of the
-// chart's seam edge nearest to it (core/mapping/seam_transitions.h), up to max_hops seams, and located
-// in the chart across; a triangle with no corner in any chart (in a gap between charts) that is
+// chart's seam edge nearest to it (core/mapping/seam_transitions.h), up to max_hops seams (never
+// straight back over the seam it just crossed: around a chart corner where several charts
+// meet it goes on chart by chart), and located in the chart across; a triangle with no corner in any chart (in a gap between charts) that is
 // joined through shared points to such a triangle takes its chart (a copy straddling a seam
 // continues whole), and is kept only when all its corners land across. Those corners become
 // new points, so a tile vertex shared by triangles
@@ -36,7 +37,7 @@ struct SeamMappedTriangles {
 // P: texture-space points (rows), F: triangles over them, plain: map.to_shell(P). Fails on a
 // triangle index out of range or a mismatch between plain and P.
 SeamMappedTriangles map_across_seams(const ShellMap& map, const SeamTransitions& seams, const MatrixX3d& P,
-                                     const MatrixX3i& F, const MappedPoints& plain, int max_hops = 3,
+                                     const MatrixX3i& F, const MappedPoints& plain, int max_hops = 8,
                                      const Progress& progress = {}, int threads = 0);
 
 }  // namespace shellmaps

@@ -2,6 +2,7 @@
 #include "core/mapping/seam_transitions.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <utility>
@@ -19,11 +20,21 @@ double signed_uv_area(const std::array<Eigen::Vector2d, 3>& uv) {
   return 0.5 * (e1.x() * e2.y() - e1.y() * e2.x());
 }
 
-double segment_distance2(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+// The squared distance from p to the segment ab, and the angle at the segment's endpoint
+// nearest to p's projection between the segment and p (0 when p lies along it).
+struct EdgeDistance {
+  double d2 = 0, angle = 0;
+};
+EdgeDistance edge_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
   const double len2 = ab.squaredNorm();
   const double s = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + s * ab)).squaredNorm();
+  EdgeDistance r;
+  r.d2 = (p - (a + s * ab)).squaredNorm();
+  const Eigen::Vector2d corner = s < 0.5 ? a : b, along = s < 0.5 ? ab : Eigen::Vector2d(-ab), to_p = p - corner;
+  const double cross = along.x() * to_p.y() - along.y() * to_p.x();
+  r.angle = std::atan2(std::abs(cross), along.dot(to_p));
+  return r;
 }
 
 }  // namespace
@@ -35,18 +46,24 @@ Eigen::Vector2d SeamEdge::apply(const Eigen::Vector2d& p) const {
   return {w.real(), w.imag()};
 }
 
-int SeamTransitions::nearest_edge(int chart, const Eigen::Vector2d& p) const {
+int SeamTransitions::nearest_edge(int chart, const Eigen::Vector2d& p, int except) const {
   if (chart < 0 || chart >= charts()) return -1;
   int best = -1;
-  double best_d = std::numeric_limits<double>::infinity();
+  EdgeDistance best_d;
   const auto& list = edges[static_cast<size_t>(chart)];
-  // Ties (a point as near to a seam as to the boundary it meets) go to the seam.
   for (size_t e = 0; e < list.size(); ++e) {
-    const double d = segment_distance2(p, list[e].a, list[e].b), tol = 1e-12 * (1 + best_d);
-    const bool tie_to_seam = best >= 0 && d <= best_d + tol && list[e].to_chart >= 0 &&
-                             list[static_cast<size_t>(best)].to_chart < 0;
-    if (d < best_d - tol || tie_to_seam || best < 0) {
-      best_d = std::min(d, best_d);
+    if (static_cast<int>(e) == except) continue;
+    const EdgeDistance d = edge_distance(p, list[e].a, list[e].b);
+    bool better = best < 0;
+    if (!better) {
+      const double tol = 1e-12 * (1 + best_d.d2);
+      const bool seam = list[e].to_chart >= 0, best_seam = list[static_cast<size_t>(best)].to_chart >= 0;
+      if (d.d2 < best_d.d2 - tol) better = true;
+      else if (d.d2 <= best_d.d2 + tol)  // a tie: the seam over the boundary, then the nearer angle
+        better = seam != best_seam ? seam : d.angle < best_d.angle;
+    }
+    if (better) {
+      best_d = d;
       best = static_cast<int>(e);
     }
   }
@@ -78,10 +95,13 @@ SeamTransitions seam_transitions(const Shell& s) {
         SeamEdge e;
         e.a = fuv.uv_of(f, v0);
         e.b = fuv.uv_of(f, v1);
+        e.va = v0;
+        e.vb = v1;
         r.edges[static_cast<size_t>(chart[f])].push_back(e);
       }
       continue;
     }
+    std::pair<int, int> slot[2] = {{-1, -1}, {-1, -1}};  // (chart, index) of each side's seam edge
     for (int side = 0; side < 2; ++side) {
       const int f = faces[side], g = faces[1 - side];
       const Eigen::Vector2d a0 = fuv.uv_of(f, v0), a1 = fuv.uv_of(f, v1);
@@ -90,6 +110,8 @@ SeamTransitions seam_transitions(const Shell& s) {
       SeamEdge e;
       e.a = a0;
       e.b = a1;
+      e.va = v0;
+      e.vb = v1;
       e.to_chart = chart[g];
       // Mirrored against each other when the two faces' UV triangles wind oppositely.
       e.mirror = (signed_uv_area(fuv.uv[f]) > 0) != (signed_uv_area(fuv.uv[g]) > 0);
@@ -106,6 +128,11 @@ SeamTransitions seam_transitions(const Shell& s) {
         e.offset = zb0 - e.factor * za0;
       }
       r.edges[static_cast<size_t>(chart[f])].push_back(e);
+      slot[side] = {chart[f], static_cast<int>(r.edges[static_cast<size_t>(chart[f])].size()) - 1};
+    }
+    if (slot[0].first >= 0 && slot[1].first >= 0) {  // both sides are seam edges: each other's twin
+      r.edges[static_cast<size_t>(slot[0].first)][static_cast<size_t>(slot[0].second)].twin = slot[1].second;
+      r.edges[static_cast<size_t>(slot[1].first)][static_cast<size_t>(slot[1].second)].twin = slot[0].second;
     }
   }
   return r;

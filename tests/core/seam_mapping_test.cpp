@@ -3,12 +3,20 @@
 // the seam in either chart's frame is torn (or, in the gap between the charts, lost) by the
 // plain map, and mapped whole across the seam:
 // no torn triangle, every corner lands exactly where the surface continues (the isometric
-// image), so edge lengths do not jump at the seam; also for a mirrored chart.
+// image), so edge lengths do not jump at the seam; also for a mirrored chart. Where four charts
+// meet at one vertex, a grid laid over that corner in one chart's frame continues isometrically
+// into all four (points beyond the corner are carried around it chart by chart). On the atlas of
+// a generated blob, a tiled spikes tile has no torn triangle and no stretched one at the seams.
 #include "core/mapping/seam_mapping.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/generation/shell_generation.h"
+#include "core/mapping/geometric_texture.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/mesh/tile_meshes.h"
 #include "support/two_chart_patch.h"
 
 namespace shellmaps {
@@ -87,6 +95,117 @@ TEST(SeamMapping, StripAcrossTheSeamIsMappedWholeAndIsometrically) {
         longest = std::max(longest, (plain.points.row(F(f, k)) - plain.points.row(F(f, (k + 1) % 3))).norm());
     EXPECT_GT(longest, 0.5);
   }
+}
+
+// The unit patch cut into four quadrant charts meeting at (0.5, 0.5), each quadrant's UVs moved
+// by its own rigid motion (quadrant 0, lower left, kept).
+TriMesh four_chart_patch(int nx, const double angle[4], const Eigen::Vector2d shift[4]) {
+  TriMesh m = make_planar_patch(nx, nx);
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const Eigen::RowVector3d c = (m.V.row(m.F(f, 0)) + m.V.row(m.F(f, 1)) + m.V.row(m.F(f, 2))) / 3.0;
+    const int q = (c.x() > 0.5 ? 1 : 0) + (c.y() > 0.5 ? 2 : 0);
+    if (q == 0) continue;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector2d uv = test::move_uv({m.UV(f, 2 * k), m.UV(f, 2 * k + 1)}, angle[q], shift[q], false);
+      m.UV(f, 2 * k) = uv.x();
+      m.UV(f, 2 * k + 1) = uv.y();
+    }
+  }
+  return m;
+}
+
+TEST(SeamMapping, GridOverACornerWhereFourChartsMeetContinuesIntoAllFour) {
+  const double angle[4] = {0.0, 0.9, -2.1, 2.6};
+  const Eigen::Vector2d shift[4] = {{0, 0}, {3.0, 0.5}, {-1.0, 4.0}, {5.0, 5.0}};
+  const double h = 0.1;
+  ShellOptions o;
+  o.method = OffsetMethod::Normal;
+  o.height = h;
+  o.height_is_fraction = false;
+  o.texture = TextureSpaceKind::UV;
+  const ShellResult r = generate_shell(four_chart_patch(6, angle, shift), o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  ShellMap map;
+  ASSERT_TRUE(map.build(r.shell).ok());
+  const SeamTransitions seams = seam_transitions(r.shell);
+  ASSERT_EQ(seams.charts(), 4);
+  // A 9 x 9 grid over [0.3, 0.7]^2 in quadrant 0's frame, skewed so that no point lies on a
+  // seam: three quarters of it lie beyond chart 0, a quarter beyond its corner (0.5, 0.5).
+  const int n = 9;
+  MatrixX3d P(n * n, 3);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) P.row(j * n + i) << 0.3 + 0.05 * i + 0.003 * j, 0.3 + 0.05 * j + 0.002 * i, 0.4 * h;
+  MatrixX3i F(2 * (n - 1) * (n - 1), 3);
+  int tri = 0;
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const int a = j * n + i, b = a + 1, c = a + n + 1, d = a + n;
+      F.row(tri++) << a, b, c;
+      F.row(tri++) << a, c, d;
+    }
+  const MappedPoints plain = map.to_shell(P);
+  const SeamMappedTriangles s = map_across_seams(map, seams, P, F, plain);
+  ASSERT_TRUE(s.status.ok()) << s.status.message;
+  EXPECT_GT(s.torn_before, F.rows() / 2);
+  EXPECT_EQ(s.torn_after, 0);
+  EXPECT_EQ(s.outside_triangles, 0);
+  EXPECT_EQ(s.crossed, s.torn_before);
+  // Every corner lands where the flat surface continues: at (x, y, w) itself (an isometry).
+  std::vector<int> charts_hit(4, 0);
+  double worst = 0;
+  for (int f = 0; f < s.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int out = s.F(f, k);
+      ASSERT_GE(s.tet[out], 0);
+      ++charts_hit[static_cast<size_t>(seams.chart_of_tet[s.tet[out]])];
+      worst = std::max(worst, (s.points.row(out) - P.row(F(f, k))).norm());
+    }
+  EXPECT_LT(worst, 1e-9);
+  for (int c = 0; c < 4; ++c) EXPECT_GT(charts_hit[static_cast<size_t>(c)], 0) << "chart " << c;
+}
+
+TEST(SeamMapping, TiledSpikesOnABlobAtlasHaveNoTornTriangle) {
+  ShellOptions o;
+  o.method = OffsetMethod::Normal;
+  o.texture = TextureSpaceKind::Atlas;
+  const ShellResult r = generate_shell(make_implicit_blob(), o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  ShellMap map;
+  ASSERT_TRUE(map.build(r.shell, true, false).ok());
+  const TriMesh spikes = make_spikes_tile();
+  TilingOptions t;
+  t.domain = texture_domain(r.shell.texture_corners);
+  t.tile_size = 0.2;
+  t.edge_tolerance = median_texture_edge(r.shell.texture_corners);
+  const GeometricTexture g = tile_geometric_texture(spikes.V, spikes.F, t);
+  ASSERT_TRUE(g.status.ok()) << g.status.message;
+  const MappedPoints plain = map.to_shell(g.V);
+  const SeamMappedTriangles s = map_across_seams(map, seam_transitions(r.shell), g.V, g.F, plain);
+  ASSERT_TRUE(s.status.ok()) << s.status.message;
+  EXPECT_GT(s.torn_before, 1000);
+  EXPECT_EQ(s.torn_after, 0);
+  EXPECT_GT(s.crossed, 1000);
+  // Carried triangles with a corner in a chart are stretched no more than those inside one chart
+  // (no corner is sent far away): per triangle, its longest shell-space edge over its longest
+  // texture-space edge. (Those wholly between charts, carried by their neighbours' chart, are
+  // stretched more near chart corners whose UV angles do not add up to a full turn.)
+  double in_chart = 0, carried = 0;
+  for (int f = 0; f < g.F.rows(); ++f) {
+    if (s.torn[f]) continue;
+    double shell_edge = 0, texture_edge = 0;
+    int located = 0;
+    for (int k = 0; k < 3; ++k) {
+      shell_edge = std::max(shell_edge, (s.points.row(s.F(f, k)) - s.points.row(s.F(f, (k + 1) % 3))).norm());
+      texture_edge = std::max(texture_edge, (g.V.row(g.F(f, k)) - g.V.row(g.F(f, (k + 1) % 3))).norm());
+      located += plain.tet[g.F(f, k)] >= 0;
+    }
+    if (located == 0) continue;
+    double& worst = s.F.row(f) != g.F.row(f) ? carried : in_chart;
+    worst = std::max(worst, shell_edge / texture_edge);
+  }
+  EXPECT_GT(in_chart, 0);
+  EXPECT_GT(carried, 0);
+  EXPECT_LT(carried, 1.5 * in_chart);
 }
 
 TEST(SeamMapping, BadTriangleIndexFails) {
