@@ -17,6 +17,7 @@
 #include "readers/parse/obj_parse.h"
 #include "readers/parse/off_parse.h"
 #include "readers/parse/ply_counts.h"
+#include "readers/uv_corner_vertices.h"
 #include "readers/trimesh_polydata.h"
 #include "readers/vtk_messages.h"
 #include "vtkAlgorithm.h"
@@ -33,6 +34,7 @@
 #include "vtkPolyDataReader.h"
 #include "vtkUnstructuredGridReader.h"
 #include "vtkPLYReader.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSTLReader.h"
@@ -161,6 +163,8 @@ Status read_with_vtk(const std::string& path, const std::string& ext, TriMesh& m
                                     .at_face(f)
                                     .at_vertex(mesh.F(f, c)));
   }
+  // PLY keeps UVs per vertex, so a UV seam is stored as split vertices: weld them back.
+  if (ext == ".ply" && poly->GetPointData()->GetTCoords()) weld_uv_split_vertices(mesh, numbering);
   return Status::Success();
 }
 

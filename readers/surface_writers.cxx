@@ -12,6 +12,7 @@
 #include "core/mesh/mesh_cleanup.h"
 #include "readers/write_mesh_file.h"
 #include "readers/trimesh_polydata.h"
+#include "readers/uv_corner_vertices.h"
 #include "readers/vtk_messages.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -59,32 +60,7 @@ void drop_outside(vtkPolyData* surface, TriMesh& mesh) {
 
 Status write_glb(const std::string& path, const TriMesh& mesh) {
   // One glTF vertex per distinct (position, UV) corner.
-  std::map<std::tuple<int, double, double>, vtkIdType> index;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkDoubleArray> tcoords;
-  tcoords->SetName("TCoords");
-  tcoords->SetNumberOfComponents(2);
-  vtkNew<vtkCellArray> tris;
-  const bool uv = mesh.has_uv();
-  for (int f = 0; f < mesh.num_faces(); ++f) {
-    vtkIdType ids[3];
-    for (int c = 0; c < 3; ++c) {
-      const int v = mesh.F(f, c);
-      const double u = uv ? mesh.UV(f, 2 * c) : 0, w = uv ? mesh.UV(f, 2 * c + 1) : 0;
-      auto it = index.emplace(std::make_tuple(v, u, w), points->GetNumberOfPoints()).first;
-      if (it->second == points->GetNumberOfPoints()) {
-        points->InsertNextPoint(mesh.V(v, 0), mesh.V(v, 1), mesh.V(v, 2));
-        tcoords->InsertNextTuple2(u, w);
-      }
-      ids[c] = it->second;
-    }
-    tris->InsertNextCell(3, ids);
-  }
-  vtkNew<vtkPolyData> poly;
-  poly->SetPoints(points);
-  poly->SetPolys(tris);
-  if (uv) poly->GetPointData()->SetTCoords(tcoords);
+  vtkSmartPointer<vtkPolyData> poly = uv_split_polydata(mesh);
   // The writer takes buildings made of pieces: a multiblock of multiblocks of polydata.
   vtkNew<vtkMultiBlockDataSet> piece, scene;
   piece->SetBlock(0, poly);

@@ -1,7 +1,8 @@
 #pragma once
 // Surfaces for the tools graphics users take them to (Blender, Houdini, game engines): a
 // polydata written as .obj (positions, triangles, texture coordinates: the CornerUV cell array,
-// else point texture coordinates), .off, .ply and .stl (positions and triangles), or binary glTF
+// else point texture coordinates), .ply (the same, UVs as vertex properties u v, vertices split
+// at UV seams: readers/uv_corner_vertices.h), .off and .stl (positions and triangles), or binary glTF
 // .glb through VTK's vtkGLTFWriter (float positions, triangles, TEXCOORD_0 with v stored as
 // 1 - v, glTF's texture origin being top-left; a vertex is split where its corners carry
 // different UVs, as glTF keeps UVs per vertex).

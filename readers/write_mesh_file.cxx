@@ -9,8 +9,11 @@
 #include "readers/file_status.h"
 #include "readers/parse/mesh_writers.h"
 #include "readers/trimesh_polydata.h"
+#include "readers/uv_corner_vertices.h"
 #include "readers/vtk_messages.h"
+#include "vtkFloatArray.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPLYWriter.h"
 #include "vtkPolyData.h"
 #include "vtkSTLWriter.h"
@@ -41,7 +44,15 @@ Status write_mesh_file(const std::string& path, const TriMesh& mesh, const std::
     if (!out) error = errno ? std::strerror(errno) : "write error";
   } else if (ext == ".vtp" || ext == ".ply" || ext == ".stl") {
     CaptureScope capture;
-    vtkSmartPointer<vtkPolyData> poly = trimesh_to_polydata(mesh);
+    // PLY keeps UVs per vertex (properties u v): split where corners differ (read_mesh welds them back).
+    vtkSmartPointer<vtkPolyData> poly =
+        ext == ".ply" && mesh.has_uv() ? uv_split_polydata(mesh) : trimesh_to_polydata(mesh);
+    if (vtkDataArray* uv = ext == ".ply" ? poly->GetPointData()->GetTCoords() : nullptr) {
+      vtkNew<vtkFloatArray> floats;  // vtkPLYWriter reads texture coordinates as floats only
+      floats->DeepCopy(uv);
+      floats->SetName(uv->GetName());
+      poly->GetPointData()->SetTCoords(floats);
+    }
     int ok = 0;
     if (ext == ".vtp") {
       vtkNew<vtkXMLPolyDataWriter> w;

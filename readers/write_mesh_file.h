@@ -12,8 +12,9 @@
 namespace shellmaps {
 
 // Writes `mesh` to `path` in the format of `format` (".obj" with per-corner UVs, ".off",
-// ".vtp" with a CornerUV cell array, binary ".ply" or ".stl" with positions as VTK's PLY /
-// STL writers store them and no UVs; "" = path's extension). Fails naming `path` and the
+// ".vtp" with a CornerUV cell array, binary ".ply" (VTK's PLY writer: float positions, UVs as
+// vertex properties u v on vertices split at UV seams, readers/uv_corner_vertices.h) or ".stl"
+// (float positions, no UVs: the format has none); "" = path's extension). Fails naming `path` and the
 // cause (unsupported extension, face index out of range, I/O error), before writing for
 // the first two; a failed write removes what it wrote.
 SHELLMAPSREADERS_EXPORT Status write_mesh_file(const std::string& path, const TriMesh& mesh,

@@ -66,7 +66,7 @@ if(SHELLMAPS_HAVE_VTK)
     ShellMaps::Readers ShellMaps::Filters
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML VTK::FiltersCore)
   shellmaps_add_test_executable(cli_tests cli shellmaps_core nlohmann_json::nlohmann_json
-    ShellMaps::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+    ShellMaps::Readers ShellMaps::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
   if(TARGET cli_tests)
     target_compile_definitions(cli_tests PRIVATE SHELLMAP_EXE="$<TARGET_FILE:shellmap>")
     add_dependencies(cli_tests shellmap)

@@ -6,7 +6,7 @@
 // --inverse: TEXTURE lies in shell space and is mapped to texture space. Exit 0 on success
 // (points outside the shell are counted, not an error), 2 on bad input or when no point lands
 // in the shell (the message says why), nothing written then. OUT: .vtp/.vtk with every array,
-// .vtu for a grid tile, or .obj (the tile's own UVs) .off .ply .stl .glb for graphics tools
+// .vtu for a grid tile, or .obj .ply .glb (the tile's own UVs), .off .stl (no UVs) for graphics tools
 // (readers/surface_writers.h: the triangles wholly in the shell).
 #include <nlohmann/json.hpp>
 
@@ -83,8 +83,8 @@ double field_value(vtkDataObject* d, const char* name) {
 
 int run_map(const Args& args) {
   po::options_description opts("map options");
-  opts.add_options()("output,o", po::value<std::string>(), "output file: a surface to .vtp/.vtk (every array) or .obj (with the tile's own UVs), .off, .ply, .stl, "
-      ".glb (triangles wholly in the shell); a grid to .vtu/.vtk")(
+  opts.add_options()("output,o", po::value<std::string>(), "output file: a surface to .vtp/.vtk (every array) or .obj, .ply, .glb (with the tile's own UVs), .off, "
+      ".stl (no UVs: the format has none) (triangles wholly in the shell); a grid to .vtu/.vtk")(
       "tile-size", po::value<double>()->default_value(0.0), "UV side of one tile copy (0: place the tile once)")(
       "fit", po::value<std::string>()->default_value("box"),
       "fit the tile into the unit tile: box (each axis onto [0,1]) | uniform (proportions kept) | none")(

@@ -12,16 +12,19 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 #include <system_error>
 
 #include "command.h"
 #include "readers/write_mesh_file.h"
 #include "readers/surface_writers.h"
 #include "readers/vtk_messages.h"
+#include "vtkCellData.h"
 #include "vtkDataObject.h"
 #include "vtkDataSetWriter.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
@@ -195,6 +198,11 @@ OutputFiles::Output& OutputFiles::find(const std::string& path) {
   throw std::logic_error("output '" + path + "' was not declared");
 }
 
+// STL has no texture coordinates (the format holds triangles and normals only).
+static void warn_stl_drops_uvs(const std::string& path) {
+  std::cerr << "warning: " << path << ": STL cannot hold texture coordinates, the UVs are not written (use .obj, .ply or .glb)\n";
+}
+
 void OutputFiles::write_dataset(const std::string& path, vtkDataObject* data) {
   Output& o = find(path);
   const std::string ext = lower_extension(o.path);
@@ -208,6 +216,8 @@ void OutputFiles::write_dataset(const std::string& path, vtkDataObject* data) {
     // Graphics formats: triangles, positions and UVs only (readers/surface_writers.h).
     auto* poly = vtkPolyData::SafeDownCast(data);
     if (!poly) refuse(o.path, "the result is not a surface (use .vtu or .vtk)");
+    if (ext == ".stl" && (poly->GetCellData()->GetArray("CornerUV") || poly->GetPointData()->GetTCoords()))
+      warn_stl_drops_uvs(o.path);
     const shellmaps::Status st = shellmaps::write_surface_file(o.temp, poly, ext);
     if (!st.ok()) {
       const size_t p = st.message.find("cannot write: ");
@@ -279,6 +289,7 @@ void OutputFiles::write_text(const std::string& path, const std::string& text) {
 void OutputFiles::write_mesh(const std::string& path, const shellmaps::TriMesh& mesh) {
   Output& o = find(path);
   register_temp(o.temp);
+  if (lower_extension(o.path) == ".stl" && mesh.has_uv()) warn_stl_drops_uvs(o.path);
   const shellmaps::Status st = shellmaps::write_mesh_file(o.temp, mesh, lower_extension(o.path));
   if (!st.ok()) {
     std::string why = st.message;

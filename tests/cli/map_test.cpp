@@ -12,6 +12,7 @@
 
 #include "core/mesh/procedural_meshes.h"
 #include "core/generation/shell_generation.h"
+#include "readers/read_mesh.h"
 #include "support/run_command.h"
 #include "support/test_paths.h"
 
@@ -219,7 +220,20 @@ TEST(MapCommand, GraphicsFormatsCarryTheMappedTileWithItsOwnUVs) {
                                f.dir);
     EXPECT_EQ(r.exit_code, 0) << ext << ": " << r.err;
     EXPECT_GT(fs::file_size(out), 0u) << ext;
+    // STL has no texture coordinates: said once, and only there.
+    const size_t at = r.err.find("STL cannot hold texture coordinates");
+    EXPECT_EQ(at != std::string::npos, ext == ".stl") << ext << ": " << r.err;
+    if (at != std::string::npos) EXPECT_EQ(r.err.find("STL cannot", at + 1), std::string::npos);
   }
+  // The PLY carries the tile's UVs too (vertex properties u v, read back per corner).
+  shellmaps::TriMesh ply;
+  ASSERT_TRUE(shellmaps::read_mesh((f.dir / "mapped.ply").string(), ply).ok());
+  ASSERT_TRUE(ply.has_uv());
+  for (int t = 0; t < ply.num_faces(); ++t)
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(ply.UV(t, 2 * c), 0.3 + 0.5 * ply.V(ply.F(t, c), 0), 1e-6);
+      EXPECT_NEAR(ply.UV(t, 2 * c + 1), 0.7 * ply.V(ply.F(t, c), 1), 1e-6);
+    }
   const auto r = run_command(std::string(SHELLMAP_EXE) + " map -q " + quoted(f.shell.string()) + " " +
                                  quoted(tile.string()) + " -o " + quoted((f.dir / "m.vtu").string()),
                              f.dir);

@@ -69,15 +69,54 @@ TEST(read_mesh, RoundTripsEveryWritableFormat) {
   }
 }
 
-TEST(read_mesh, KeepsUVSeamsThroughOBJAndVTP) {
+TEST(read_mesh, KeepsUVSeamsThroughOBJVTPAndPLY) {
   const fs::path dir = test::scratch_dir("read_mesh_seams");
   const TriMesh m = seam_mesh();
-  for (const char* ext : {".obj", ".vtp"}) {
+  for (const char* ext : {".obj", ".vtp", ".ply"}) {
     const std::string path = (dir / (std::string("seam") + ext)).string();
     ASSERT_TRUE(write_mesh_file(path, m).ok());
     TriMesh back;
     ASSERT_TRUE(read_mesh(path, back).ok());
-    expect_same(m, back, true);
+    if (std::string(ext) != ".ply") {
+      expect_same(m, back, true);
+      continue;
+    }
+    // PLY: split at the seam on writing, welded on reading (its own vertex numbering, float UVs).
+    ASSERT_EQ(back.num_vertices(), m.num_vertices());
+    ASSERT_EQ(back.num_faces(), m.num_faces());
+    ASSERT_TRUE(back.has_uv());
+    for (int f = 0; f < m.num_faces(); ++f)
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(back.V.row(back.F(f, c)), m.V.row(m.F(f, c))) << "face " << f;
+        EXPECT_FLOAT_EQ(back.UV(f, 2 * c), m.UV(f, 2 * c));
+        EXPECT_FLOAT_EQ(back.UV(f, 2 * c + 1), m.UV(f, 2 * c + 1));
+      }
+  }
+}
+
+// PLY keeps UVs per vertex, so other tools store a UV seam as split vertices: a square of two
+// triangles whose diagonal is a seam (its two ends written twice, with other UVs) reads back
+// as 4 vertices with the file's UVs per corner, for the vertex property names VTK reads.
+TEST(read_mesh, WeldsPLYVerticesSplitAtAUVSeam) {
+  const fs::path dir = test::scratch_dir("read_mesh_ply_seam");
+  for (const std::string names : {"u v", "texture_u texture_v"}) {
+    const std::string u = names.substr(0, names.find(' ')), v = names.substr(names.find(' ') + 1);
+    const std::string path = (dir / (u + ".ply")).string();
+    write_file(path, "ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\nproperty float z\n"
+                     "property float " + u + "\nproperty float " + v + "\nelement face 2\n"
+                     "property list uchar int vertex_indices\nend_header\n"
+                     "0 0 0 0 0\n1 0 0 0.5 0\n1 1 0 0.5 0.5\n0 1 0 0.75 1\n0 0 0 0.25 0.5\n1 1 0 1 1\n"
+                     "3 0 1 2\n3 4 5 3\n");
+    TriMesh m;
+    ASSERT_TRUE(read_mesh(path, m).ok()) << names;
+    ASSERT_EQ(m.num_vertices(), 4) << names;
+    ASSERT_EQ(m.num_faces(), 2);
+    ASSERT_TRUE(m.has_uv()) << names;
+    EXPECT_EQ(m.F(1, 0), m.F(0, 0)) << names;  // the diagonal's ends are shared again
+    EXPECT_EQ(m.F(1, 1), m.F(0, 2)) << names;
+    const double uv[2][6] = {{0, 0, 0.5, 0, 0.5, 0.5}, {0.25, 0.5, 1, 1, 0.75, 1}};
+    for (int f = 0; f < 2; ++f)
+      for (int k = 0; k < 6; ++k) EXPECT_FLOAT_EQ(m.UV(f, k), uv[f][k]) << names << " face " << f;
   }
 }
 

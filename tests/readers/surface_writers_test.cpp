@@ -2,7 +2,8 @@
 // readers (read_mesh for .obj .off .ply .stl; VTK's vtkGLTFReader for .glb, which the project
 // does not read): the same triangles over the same positions (exactly for .obj and .off, at
 // float precision for the binary formats), the same per-corner UVs where the format has them
-// (.obj, .glb), across a mesh where every vertex is on a UV seam. Points flagged Outside go with
+// (.obj, .glb, .ply: its vertices split at UV seams and welded back on reading, so the mesh
+// reads back closed with its own vertex count), across a mesh where every vertex is on a UV seam. Points flagged Outside go with
 // their triangles; a surface with no triangle and an unknown extension are refused.
 #include "readers/surface_writers.h"
 
@@ -104,12 +105,13 @@ TEST(SurfaceWriters, EveryFormatRoundTripsPositionsTrianglesAndUVs) {
       // Blender's importer expect), and VTK's reader hands it back as stored.
       for (int f = 0; f < back.UV.rows(); ++f)
         for (int c = 0; c < 3; ++c) back.UV(f, 2 * c + 1) = 1.0 - back.UV(f, 2 * c + 1);
+    } else {
+      ASSERT_TRUE(read_mesh(path, back).ok()) << ext;
     }
-    else ASSERT_TRUE(read_mesh(path, back).ok()) << ext;
     ASSERT_EQ(back.num_faces(), mesh.num_faces()) << ext;
-    const bool uv = ext == ".obj" || ext == ".glb";
+    const bool uv = ext == ".obj" || ext == ".glb" || ext == ".ply";
     EXPECT_EQ(back.has_uv(), uv) << ext;
-    expect_same_triangles(back, mesh, uv, ext == ".glb" ? 1e-6 : 0.0, ext);  // glTF stores floats
+    expect_same_triangles(back, mesh, uv, ext == ".glb" || ext == ".ply" ? 1e-6 : 0.0, ext);  // UVs as floats
     if (ext == ".obj" || ext == ".off") {  // text with 17 digits: exact, same numbering
       EXPECT_EQ(back.V, mesh.V) << ext;
       EXPECT_EQ(back.F, mesh.F) << ext;
