@@ -1,0 +1,194 @@
+// A seamless atlas by rigid chart moves, one scale and whole-tile packing (spec §10).
+#include "core/texture/seamless_atlas.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numeric>
+#include <queue>
+#include <vector>
+
+#include "core/mesh/uv_charts.h"
+
+namespace shellmaps {
+namespace {
+
+using C = std::complex<double>;
+C z(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
+C quarter_turns(int k) { return std::polar(1.0, k * M_PI / 2); }
+int nearest_quarter(C w) { return ((static_cast<int>(std::lround(std::arg(w) / (M_PI / 2))) % 4) + 4) % 4; }
+
+struct Seam {
+  int a, b;     // charts of face_a and face_b
+  C a0, a1, b0, b1;
+  double length;
+};
+
+}  // namespace
+
+SeamlessAtlas seamless_atlas(const TriMesh& mesh, double tile) {
+  SeamlessAtlas r;
+  if (!mesh.has_uv()) {
+    r.status = Status::Error(StatusCode::InvalidArgument, "the mesh has no UVs: build an atlas first");
+    return r;
+  }
+  if (!(tile > 0) || !std::isfinite(tile)) {
+    r.status = Status::Error(StatusCode::InvalidArgument, "the tile size must be > 0");
+    return r;
+  }
+  const UVCharts charts = compute_uv_charts(mesh);
+  const int n = charts.count;
+  r.charts = n;
+  r.before = seam_residual(mesh.F, mesh.UV, tile);
+  std::vector<Seam> seams;
+  std::vector<std::vector<int>> around(static_cast<size_t>(n));  // chart -> its seams
+  for (const SeamEdgeUV& e : seam_edges_of(mesh.F, mesh.UV)) {
+    Seam s{charts.face_chart[e.face_a], charts.face_chart[e.face_b], z(e.a0), z(e.a1), z(e.b0), z(e.b1), 0.0};
+    s.length = 0.5 * (std::abs(s.a1 - s.a0) + std::abs(s.b1 - s.b0));
+    if (!(s.length > 0)) continue;
+    around[static_cast<size_t>(s.a)].push_back(static_cast<int>(seams.size()));
+    if (s.b != s.a) around[static_cast<size_t>(s.b)].push_back(static_cast<int>(seams.size()));
+    seams.push_back(s);
+  }
+  // Each seam seen from chart c: (c's copy, the other chart's copy, the other chart).
+  auto from = [](const Seam& s, int c, C& p0, C& p1, C& q0, C& q1) {
+    if (s.a == c) p0 = s.a0, p1 = s.a1, q0 = s.b0, q1 = s.b1;
+    else p0 = s.b0, p1 = s.b1, q0 = s.a0, q1 = s.a1;
+    return s.a == c ? s.b : s.a;
+  };
+  // 1. Rotations down a spanning tree (breadth first): rho_b = rho_a - arg(w) mod 90 degrees,
+  // w the turn from a's copy of a seam to b's, averaged over their seams in 4x angle space.
+  std::vector<double> rho(static_cast<size_t>(n), 0.0);
+  std::vector<int> parent(static_cast<size_t>(n), -2), order, component(static_cast<size_t>(n), -1);
+  for (int root = 0; root < n; ++root) {
+    if (parent[static_cast<size_t>(root)] != -2) continue;
+    parent[static_cast<size_t>(root)] = -1;
+    component[static_cast<size_t>(root)] = root;
+    std::queue<int> q;
+    q.push(root);
+    while (!q.empty()) {
+      const int c = q.front();
+      q.pop();
+      order.push_back(c);
+      std::vector<int> next;
+      for (int si : around[static_cast<size_t>(c)]) {
+        C p0, p1, q0, q1;
+        const int d = from(seams[static_cast<size_t>(si)], c, p0, p1, q0, q1);
+        if (parent[static_cast<size_t>(d)] != -2) continue;
+        C sum(0, 0);
+        for (int sj : around[static_cast<size_t>(d)]) {
+          C r0, r1, t0, t1;
+          if (from(seams[static_cast<size_t>(sj)], d, r0, r1, t0, t1) != c || c == d) continue;
+          // d's copy turned by rho_d should match c's copy turned by rho_c, mod 90 degrees.
+          const double want = rho[static_cast<size_t>(c)] + std::arg((t1 - t0) / (r1 - r0));
+          sum += seams[static_cast<size_t>(sj)].length * std::polar(1.0, 4 * want);
+        }
+        rho[static_cast<size_t>(d)] = std::arg(sum) / 4;
+        parent[static_cast<size_t>(d)] = c;
+        component[static_cast<size_t>(d)] = root;
+        q.push(d);
+      }
+    }
+  }
+  // 2. Per component, the rotation aligning the charts' own periods with the axes, and the
+  // scale making the longest period whole tiles.
+  std::vector<C> align(static_cast<size_t>(n), C(0, 0));
+  double longest = 0;
+  for (const Seam& s : seams) {
+    if (s.a != s.b) continue;
+    const C period = std::polar(1.0, rho[static_cast<size_t>(s.a)]) * (0.5 * (s.b0 + s.b1 - s.a0 - s.a1));
+    if (std::abs(period) == 0) continue;
+    align[static_cast<size_t>(component[static_cast<size_t>(s.a)])] +=
+        s.length * std::pow(period / std::abs(period), 4);
+    longest = std::max(longest, std::abs(period));
+  }
+  for (int c = 0; c < n; ++c) {
+    const C a = align[static_cast<size_t>(component[static_cast<size_t>(c)])];
+    if (std::abs(a) > 0) rho[static_cast<size_t>(c)] -= std::arg(a) / 4;
+  }
+  if (longest > 0) r.scale = tile * std::max(1.0, std::round(longest / tile)) / longest;
+  // 3. Rotate and scale every chart, then translations down the tree: tau_d makes d's seams
+  // with its parent c (turned by their common quarter turn k) whole-tile translations.
+  r.uv = mesh.UV;
+  std::vector<C> turn(static_cast<size_t>(n));
+  for (int c = 0; c < n; ++c) turn[static_cast<size_t>(c)] = r.scale * std::polar(1.0, rho[static_cast<size_t>(c)]);
+  std::vector<C> tau(static_cast<size_t>(n), C(0, 0));
+  for (int d : order) {
+    const int c = parent[static_cast<size_t>(d)];
+    if (c < 0) continue;
+    C votes(0, 0), shift(0, 0);
+    double weight = 0;
+    for (int pass = 0; pass < 2; ++pass)
+      for (int sj : around[static_cast<size_t>(d)]) {
+        C r0, r1, t0, t1;
+        if (from(seams[static_cast<size_t>(sj)], d, r0, r1, t0, t1) != c) continue;
+        // New coordinates: c's copy t' = turn_c t + tau_c, d's copy r' = turn_d r + tau_d.
+        const C tc0 = turn[static_cast<size_t>(c)] * t0 + tau[static_cast<size_t>(c)],
+                tc1 = turn[static_cast<size_t>(c)] * t1 + tau[static_cast<size_t>(c)];
+        const C rd0 = turn[static_cast<size_t>(d)] * r0, rd1 = turn[static_cast<size_t>(d)] * r1;
+        const double w = seams[static_cast<size_t>(sj)].length;
+        if (pass == 0) {
+          votes += w * std::polar(1.0, 4 * std::arg((tc1 - tc0) / (rd1 - rd0)));
+          continue;
+        }
+        // d's copy, turned by k, lands on c's: i^k (rd + tau_d) = tc  =>  tau_d = i^-k tc - rd.
+        const C back = quarter_turns(-nearest_quarter(std::polar(1.0, std::arg(votes) / 4)));
+        shift += w * (0.5 * (back * tc0 - rd0 + back * tc1 - rd1));
+        weight += w;
+      }
+    tau[static_cast<size_t>(d)] = weight > 0 ? shift / weight : C(0, 0);
+  }
+  // 4. Whole-tile shifts into a shelf layout of cells (in tiles), one chart per cell.
+  std::vector<Eigen::Vector2d> lo(static_cast<size_t>(n), Eigen::Vector2d::Constant(1e300)),
+      hi(static_cast<size_t>(n), Eigen::Vector2d::Constant(-1e300));
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    const int c = charts.face_chart[f];
+    for (int k = 0; k < 3; ++k) {
+      const C p = turn[static_cast<size_t>(c)] * C(mesh.UV(f, 2 * k), mesh.UV(f, 2 * k + 1)) + tau[static_cast<size_t>(c)];
+      r.uv(f, 2 * k) = p.real();
+      r.uv(f, 2 * k + 1) = p.imag();
+      lo[static_cast<size_t>(c)] = lo[static_cast<size_t>(c)].cwiseMin(Eigen::Vector2d(p.real(), p.imag()));
+      hi[static_cast<size_t>(c)] = hi[static_cast<size_t>(c)].cwiseMax(Eigen::Vector2d(p.real(), p.imag()));
+    }
+  }
+  std::vector<Eigen::Vector2i> cells(static_cast<size_t>(n));
+  double area = 0;
+  for (int c = 0; c < n; ++c) {
+    const Eigen::Vector2d start = lo[static_cast<size_t>(c)] / tile;
+    const Eigen::Vector2d frac = start - start.array().floor().matrix();
+    for (int a = 0; a < 2; ++a)
+      cells[static_cast<size_t>(c)][a] =
+          static_cast<int>(std::ceil(frac[a] + (hi[static_cast<size_t>(c)][a] - lo[static_cast<size_t>(c)][a]) / tile + 1e-6));
+    area += cells[static_cast<size_t>(c)].cast<double>().prod();
+  }
+  std::vector<int> by_height(static_cast<size_t>(n));
+  std::iota(by_height.begin(), by_height.end(), 0);
+  std::sort(by_height.begin(), by_height.end(),
+            [&](int a, int b) { return cells[static_cast<size_t>(a)].y() > cells[static_cast<size_t>(b)].y(); });
+  const int row_width = std::max(1, static_cast<int>(std::ceil(1.2 * std::sqrt(area))));
+  std::vector<Eigen::Vector2i> shift(static_cast<size_t>(n));
+  int x = 0, y = 0, row_height = 0;
+  for (int c : by_height) {
+    const Eigen::Vector2i size = cells[static_cast<size_t>(c)];
+    if (x > 0 && x + size.x() > row_width) {
+      x = 0;
+      y += row_height;
+      row_height = 0;
+    }
+    const Eigen::Vector2d start = (lo[static_cast<size_t>(c)] / tile).array().floor().matrix();
+    shift[static_cast<size_t>(c)] = Eigen::Vector2i(x, y) - start.cast<int>();
+    x += size.x();
+    row_height = std::max(row_height, size.y());
+  }
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    const Eigen::Vector2i s = shift[static_cast<size_t>(charts.face_chart[f])];
+    for (int k = 0; k < 3; ++k) {
+      r.uv(f, 2 * k) += tile * s.x();
+      r.uv(f, 2 * k + 1) += tile * s.y();
+    }
+  }
+  r.after = seam_residual(mesh.F, r.uv, tile);
+  return r;
+}
+
+}  // namespace shellmaps
