@@ -12,6 +12,7 @@
 #include "core/mapping/geometric_texture.h"
 #include "core/mapping/seam_mapping.h"
 #include "core/mapping/seam_transitions.h"
+#include "core/texture/seam_residual.h"
 #include "core/mapping/shell_map.h"
 #include "core/texture/texture_charts.h"
 #include "core/mapping/tile_fit.h"
@@ -369,6 +370,20 @@ int vtkShellMapper::RequestData(vtkInformation*, vtkInformationVector** inputVec
       }
   }
   shellmaps::set_field_value(fd, "CoveredShare", shellmaps::covered_share(shell, m.tet));
+  if (this->TileSize > 0) {  // how far the seams are from symmetries of the tiling (spec §10)
+    const shellmaps::BaseFaceUVs fuv = shellmaps::base_face_uvs(shell);
+    shellmaps::MatrixX3i BF(static_cast<Eigen::Index>(fuv.verts.size()), 3);
+    shellmaps::MatrixX6d BUV(BF.rows(), 6);
+    for (Eigen::Index f = 0; f < BF.rows(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        BF(f, k) = fuv.verts[static_cast<size_t>(f)][static_cast<size_t>(k)];
+        BUV(f, 2 * k) = fuv.uv[static_cast<size_t>(f)][static_cast<size_t>(k)].x();
+        BUV(f, 2 * k + 1) = fuv.uv[static_cast<size_t>(f)][static_cast<size_t>(k)].y();
+      }
+    const shellmaps::SeamResidual sr = shellmaps::seam_residual(BF, BUV, this->TileSize);
+    shellmaps::set_field_value(fd, "SeamResidualMax", sr.max);
+    shellmaps::set_field_value(fd, "SeamResidualMean", sr.mean);
+  }
   shellmaps::set_field_count(fd, "MappedPoints", nv - m.outside);
   shellmaps::set_field_count(fd, "OutsidePoints", m.outside);
   shellmaps::set_field_count(fd, "TileCopies", copies);

@@ -4,6 +4,7 @@
 // the mesh is written with per-corner UVs (seams kept), atomically.
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -12,6 +13,7 @@
 
 #include "cli_options.h"
 #include "command.h"
+#include "core/texture/seamless_atlas.h"
 #include "core/texture/texture_atlas.h"
 #include "output_files.h"
 #include "readers/read_mesh.h"
@@ -30,14 +32,18 @@ int run_atlas(const Args& args) {
       "max-normal-deviation", po::value<double>()->default_value(defaults.max_normal_deviation_deg),
       "degrees: initial charts grow while a face's normal is this close to the chart's mean normal")(
       "gutter", po::value<double>()->default_value(defaults.gutter), "gap between charts, fraction of the square's side")(
-      "no-rotate", "do not rotate charts to their minimal bounding box")("json", "print one JSON object instead of text");
+      "no-rotate", "do not rotate charts to their minimal bounding box")(
+      "seamless", po::value<double>(),
+      "TILE_SIZE: move each chart rigidly (and all by one scale) so seam transitions come near symmetries of the "
+      "tiling by tiles of this side (quarter turns, whole tiles; map with the same --tile-size); JSON seam_residual")(
+      "json", "print one JSON object instead of text");
   po::options_description hidden;
   hidden.add_options()("mesh", po::value<std::string>(), "input mesh");
   po::positional_options_description pos;
   pos.add("mesh", 1);
   ParsedOptions p = parse_options(
       args, "atlas",
-      "MESH -o OUT.obj [--max-stretch S] [--max-charts N] [--json]\n\nA texture atlas for any manifold, oriented "
+      "MESH -o OUT.obj [--max-stretch S] [--max-charts N] [--seamless TILE_SIZE] [--json]\n\nA texture atlas for any manifold, oriented "
       "mesh: charts by region growing on normals cut into disks, each flattened by LSCM and split while its "
       "normalized 2D L2 stretch exceeds S, then scaled to one texel density and packed into [0,1]^2. Existing UVs "
       "are replaced.",
@@ -58,6 +64,9 @@ int run_atlas(const Args& args) {
   if (!(o.max_normal_deviation_deg > 0 && o.max_normal_deviation_deg <= 180))
     throw UsageError("--max-normal-deviation must be in (0, 180] degrees");
   if (!(o.gutter >= 0 && o.gutter < 0.1)) throw UsageError("--gutter must be in [0, 0.1)");
+  const double seamless = p.vm.count("seamless") ? p.vm["seamless"].as<double>() : 0.0;
+  if (p.vm.count("seamless") && !(seamless > 0 && std::isfinite(seamless)))
+    throw UsageError("--seamless needs a tile size > 0");
   OutputFiles files({path});
   files.add(out, OutputKind::UVMesh);  // formats that keep per-corner UVs
 
@@ -69,6 +78,12 @@ int run_atlas(const Args& args) {
   const shellmaps::TextureAtlas a = shellmaps::compute_texture_atlas(mesh, o);
   if (!a.status.ok()) throw InputError(path + ": " + shellmaps::in_input_numbering(a.status.message, ids));
   mesh.UV = a.uv;
+  shellmaps::SeamlessAtlas sa;
+  if (seamless > 0) {  // spec §10: seam transitions near symmetries of the tiling
+    sa = shellmaps::seamless_atlas(mesh, seamless);
+    if (!sa.status.ok()) throw InputError(path + ": " + sa.status.message);
+    mesh.UV = sa.uv;
+  }
   files.write_mesh(out, mesh);
   files.commit();
 
@@ -85,6 +100,14 @@ int run_atlas(const Args& args) {
     j["stretch_splits"] = a.stretch_splits;
     j["validity_splits"] = a.validity_splits;
     j["time_s"] = a.time_s;
+    if (seamless > 0) {
+      auto residual = [](const shellmaps::SeamResidual& r) {
+        return nlohmann::json{{"max", r.max}, {"mean", r.mean}, {"seam_edges", r.seam_edges}};
+      };
+      j["seamless"] = {{"tile_size", seamless}, {"scale", sa.scale}};
+      j["seam_residual"] = residual(sa.after);  // in tile units (core/texture/seam_residual.h)
+      j["seam_residual_before"] = residual(sa.before);
+    }
     print_json(j);
   } else {
     char line[160];
@@ -95,6 +118,11 @@ int run_atlas(const Args& args) {
     std::snprintf(line, sizeof line, "  packing efficiency  %.4f\n  time                %.3f s\n", a.packing_efficiency,
                   a.time_s);
     std::cout << line;
+    if (seamless > 0) {
+      std::snprintf(line, sizeof line, "  seam residual       max %.4f mean %.4f tiles (before: %.4f, %.4f)\n", sa.after.max,
+                    sa.after.mean, sa.before.max, sa.before.mean);
+      std::cout << line;
+    }
   }
   return 0;
 }

@@ -181,6 +181,9 @@ int run_map(const Args& args) {
       j["fit"] = shellmaps::to_string(fit);
       // Area share of the base faces whose prisms receive mapped geometry (core/mapping/covered_share.h).
       j["covered_share"] = field_value(out, "CoveredShare");
+      // Seams against the tiling's symmetries, in tiles (core/texture/seam_residual.h; 0 = seamless).
+      if (tile > 0 && out->GetFieldData()->GetArray("SeamResidualMax"))
+        j["seam_residual"] = {{"max", field_value(out, "SeamResidualMax")}, {"mean", field_value(out, "SeamResidualMean")}};
     }
     if (field_count(out, "TornTriangles") >= 0) {
       j["torn_triangles"] = field_count(out, "TornTriangles");

@@ -12,6 +12,7 @@
 #include "core/mesh/procedural_meshes.h"
 #include "core/mesh/uv_charts.h"
 #include "core/mesh/uv_overlaps.h"
+#include "core/texture/seam_residual.h"
 #include "support/run_command.h"
 #include "support/test_paths.h"
 
@@ -108,6 +109,27 @@ TEST(atlas, TorusAtlasReadsBackValid) {
   EXPECT_GE(j["time_s"].get<double>(), 0.0);
 }
 
+TEST(atlas, SeamlessReportsTheSeamResidualOfWhatItWrites) {
+  // --seamless S: the written UVs' seam residual (recomputed here from the file) is what the
+  // JSON reports, over the same seam edges as before; charts do not overlap.
+  const fs::path dir = shellmaps::test::scratch_dir("atlas_seamless");
+  const fs::path in = make_mesh("torus", dir), out = dir / "seamless.obj";
+  const auto r = run_command(kExe + " atlas " + quoted(in.string()) + " -o " + quoted(out.string()) +
+                                 " --seamless 0.1 --json",
+                             dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("seam_residual") && j.contains("seam_residual_before")) << r.out;
+  const shellmaps::TriMesh m = parse_obj(out, true);
+  const shellmaps::SeamResidual sr = shellmaps::seam_residual(m.F, m.UV, 0.1);
+  EXPECT_GT(sr.seam_edges, 0);
+  EXPECT_EQ(j["seam_residual"]["seam_edges"].get<int>(), sr.seam_edges);
+  EXPECT_EQ(j["seam_residual_before"]["seam_edges"].get<int>(), sr.seam_edges);
+  EXPECT_NEAR(j["seam_residual"]["max"].get<double>(), sr.max, 1e-9);
+  EXPECT_NEAR(j["seam_residual"]["mean"].get<double>(), sr.mean, 1e-9);
+  EXPECT_TRUE(shellmaps::find_uv_overlaps(m, 1).pairs.empty());
+}
+
 TEST(atlas, MaxChartsAndMaxStretchSteerTheSplitting) {
   const fs::path dir = shellmaps::test::scratch_dir("atlas_options");
   const fs::path in = make_mesh("icosphere", dir);
@@ -149,7 +171,8 @@ TEST(atlas, BadOptionsExitTwoAndWriteNothing) {
   const fs::path out = dir / "out.obj";
   const fs::path in = make_mesh("icosphere", dir);
   shellmaps::test::CommandResult r;
-  for (const std::string bad : {"--max-stretch 0.5", "--max-charts -3", "--gutter 0.5", "--max-normal-deviation 0"}) {
+  for (const std::string bad : {"--max-stretch 0.5", "--max-charts -3", "--gutter 0.5", "--max-normal-deviation 0",
+                                "--seamless 0", "--seamless -0.1"}) {
     r = run_command(kExe + " atlas " + quoted(in.string()) + " -o " + quoted(out.string()) + " " + bad, dir);
     EXPECT_EQ(r.exit_code, 2) << bad;
     EXPECT_FALSE(fs::exists(out)) << bad;
