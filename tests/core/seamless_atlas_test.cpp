@@ -20,33 +20,6 @@
 namespace shellmaps {
 namespace {
 
-// A torus of nu x nv quads with u = i / nu, v = j / nv (1 on the last column / row): one chart
-// meeting itself along two seams that cross at one vertex.
-TriMesh cut_torus(int nu, int nv) {
-  TriMesh m;
-  m.V.resize(nu * nv, 3);
-  for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      const double a = 2 * M_PI * i / nu, b = 2 * M_PI * j / nv;
-      m.V.row(j * nu + i) << (2 + 0.6 * std::cos(b)) * std::cos(a), (2 + 0.6 * std::cos(b)) * std::sin(a),
-          0.6 * std::sin(b);
-    }
-  m.F.resize(2 * nu * nv, 3);
-  m.UV.resize(2 * nu * nv, 6);
-  int f = 0;
-  for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      const int i1 = (i + 1) % nu, j1 = (j + 1) % nv;
-      const int a = j * nu + i, b = j * nu + i1, c = j1 * nu + i1, d = j1 * nu + i;
-      const double u0 = double(i) / nu, u1 = double(i + 1) / nu, v0 = double(j) / nv, v1 = double(j + 1) / nv;
-      m.F.row(f) << a, b, c;
-      m.UV.row(f++) << u0, v0, u1, v0, u1, v1;
-      m.F.row(f) << a, c, d;
-      m.UV.row(f++) << u0, v0, u1, v1, u0, v1;
-    }
-  return m;
-}
-
 // All UVs turned by `angle` about the origin and shifted: the same layout, no longer on the axes.
 void turn_uvs(TriMesh& m, double angle, const Eigen::Vector2d& shift) {
   for (int f = 0; f < m.num_faces(); ++f)
@@ -85,7 +58,7 @@ void expect_seamless(const TriMesh& input, double tile, const std::string& what)
 
 TEST(SeamlessAtlas, CutCylinderAndTorusBecomeSeamless) {
   expect_seamless(test::cut_cylinder(12, 3), 0.3, "cylinder");
-  expect_seamless(cut_torus(16, 8), 0.3, "torus");
+  expect_seamless(test::cut_torus(16, 8), 0.3, "torus");
 }
 
 TEST(SeamlessAtlas, TwoChartsTurnedByAnyAngleBecomeSeamless) {
