@@ -241,13 +241,38 @@ def render_tile(mesh, mapper, camera, path, size):
     return out
 
 
-def render_layers(layered_source, camera, path, size, layers):
-    """A close-up of the slice x = camera.cut_x through a multi-layer shell, layer i in LAYER_COLOURS[i]
-    and every cut tet outlined, around the top of the slice (figure_plots.layers labels it)."""
+def layers_focus(cut, height):
+    """Where the close-up of a multi-layer cut looks, and how far: the top point p of layer 0's cut (its
+    cells by a Threshold on the cell array Layer, so that a far piece of the cut holding only outer
+    layers, as a bunny's ear, does not pull the frame away), and over p the whole stack, from the base
+    below p (the lowest layer-0 point near p) to the offset surface above it (the highest cut point
+    near p). Returns (focus [x, y, z], half-height of the frame), the stack filling 0.6 of the frame."""
+    low = Threshold(Input=cut)
+    low.Scalars = ["CELLS", "Layer"]
+    low.LowerThreshold = 0
+    low.UpperThreshold = 0
+    data0, data = servermanager.Fetch(low), servermanager.Fetch(cut)
+    Delete(low)
+    if data0.GetNumberOfPoints() == 0 or data.GetNumberOfPoints() == 0:
+        return None, None
+    P0 = ns.vtk_to_numpy(data0.GetPoints().GetData())
+    P = ns.vtk_to_numpy(data.GetPoints().GetData())
+    p = P0[np.argmax(P0[:, 1])]
+    near = 0.25 * height  # a strip of the cut plane around p, across the layers
+    base = P0[(np.abs(P0[:, 2] - p[2]) < near) & (P0[:, 1] > p[1] - height), 1].min()
+    top = P[(np.abs(P[:, 2] - p[2]) < near) & (P[:, 1] >= p[1]) & (P[:, 1] < p[1] + 2 * height), 1].max()
+    stack = max(top - base, 1e-9 * height)
+    return [float(p[0]), float(0.5 * (base + top)), float(p[2])], stack / 1.2
+
+
+def render_layers(layered_source, camera, path, size, layers, height):
+    """A close-up of the slice x = camera.cut_x through a multi-layer shell of height `height`, layer i in
+    LAYER_COLOURS[i] and every cut tet outlined, framed on the top of layer 0's cut (layers_focus) so that
+    all layers fill the picture (figure_plots.layers labels it)."""
     v = view(size)
     _hide_all(v)
     cut = _slice(layered_source, camera)
-    b = servermanager.Fetch(cut).GetBounds()
+    focus, half = layers_focus(cut, height)
     d = Show(cut, v)
     ColorBy(d, ("CELLS", "Layer"))
     lut = GetColorTransferFunction("Layer")
@@ -258,8 +283,10 @@ def render_layers(layered_source, camera, path, size, layers):
     d.EdgeColor = [0.1, 0.1, 0.1]
     d.Ambient, d.Diffuse = 1.0, 0.0
     d.SetScalarBarVisibility(v, False)
-    top = [camera.cut_x, b[3] - 0.08 * (b[3] - b[2]), 0.5 * (b[4] + b[5])]
-    camera.apply(v, [1.0, 0.0, 0.0], focus=top, zoom=4.0)
+    if focus is None:  # the plane misses the shell: the whole slice
+        camera.apply(v, [1.0, 0.0, 0.0])
+    else:  # Camera.apply shows a half-height of 0.8 radius / zoom at the focus
+        camera.apply(v, [1.0, 0.0, 0.0], focus=focus, zoom=0.8 * camera.radius / half)
     out = _save(v, path, size)
     Hide(cut, v)
     Delete(cut)

@@ -183,7 +183,7 @@ def main():
         layered = TetStretch(Input=shell_of(mesh, "poisson", args.height_fraction, TEXTURES["intrinsic"],
                                             layers=args.layers))
         panel = panels.render_layers(layered, camera, os.path.join(args.out, "%s.layers_panel.png" % base), size,
-                                     args.layers)
+                                     args.layers, grow)
         files, legend = plots.layers(panel, args.layers, panels.LAYER_COLOURS,
                                      "%s: a %d-layer Poisson shell\nh = %g%% of the diagonal"
                                      % (base, args.layers, 100 * args.height_fraction),

@@ -5,7 +5,8 @@ project makes itself (the tile is the built-in tile-weave), writes the montage (
     edges (few pixels of an in-between colour);
   - the montage's colour bar has dark tick labels beside it and a dark label; every method's column
     title is drawn in dark text; the histogram legend names every method with its L2n;
-  - the mapped-tile panels exist and show the tile's colour."""
+  - the mapped-tile panels exist and show the tile's colour;
+  - the multi-layer close-up is filled by its layers, each in its colour."""
 import json
 import os
 import subprocess
@@ -106,6 +107,14 @@ u.check("base surface" in layers["legend"][0]["text"] and "offset surface" in la
 for e in layers["legend"]:
     u.check(dark(layers_png, e["box"]) > 15, "%s is dark text" % e["text"])
 u.check(dark(layers_png, layers["title_box"]) > 30 and "2-layer" in layers["title"], "the layers picture is titled")
+# The close-up is framed on the stack of layers: each layer's colour covers a real share of the panel, and
+# together they fill most of it (a frame pulled away by a far piece of the cut leaves a layer cut off).
+sys.path.insert(0, os.path.join(os.environ["SHELLMAPS_SOURCE_DIR"], "python"))
+from figure_panels import LAYER_COLOURS  # noqa: E402
+panel = pixels(os.path.join(out, "ball.layers_panel.png"))
+shares = [float((np.abs(panel - np.array(c) * 255).max(axis=2) < 40).mean()) for c in LAYER_COLOURS[:2]]
+u.check(min(shares) > 0.2 and sum(shares) > 0.42,
+        "every layer fills the close-up (shares of the panel %s)" % ", ".join("%.2f" % s for s in shares))
 
 # The poisson column measures the shell read from disk: its title's L2n is that file's, recomputed here.
 u.check(("the shell on disk, " + on_disk) in run.stdout, "figures.py read the poisson shell from --shells")
