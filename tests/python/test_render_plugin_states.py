@@ -2,8 +2,9 @@
 example, made by paraview_plugin/ShellMaps/make_states.py) load with LoadState against a copy of
 the sample data the build made (data_directory: the states' file names are relocated into it), and
 every view they hold renders the pipeline (not a blank background). The default colour maps of the
-plugin hold in the loaded states: Checkerboard in two colours on 0 to 1, NormalizedL2Stretch on the
-fixed range 1 to 1.5."""
+plugin hold in the loaded states: Checkerboard in two colours on 0 to 1 (annotated even cube, odd cube),
+NormalizedL2Stretch on the fixed range 1 to 1.5; and the plugin's OBJ reader is the default reader of *.obj
+(ParaView's ReaderDetails setting, so File > Open does not ask)."""
 import os
 import shutil
 import sys
@@ -22,6 +23,13 @@ scratch = u.scratch("plugin_states")
 data = os.path.join(scratch, "data")
 shutil.rmtree(data, ignore_errors=True)
 shutil.copytree(os.path.join(plugin_dir, "data"), data)
+from paraview import servermanager  # noqa: E402
+u.load_plugin(globals())
+settings = servermanager.ProxyManager().GetProxy("settings", "RepresentedArrayListSettings")
+prop = settings.SMProxy.GetProperty("ReaderDetails")
+details = [prop.GetElement(i) for i in range(prop.GetNumberOfElements())]
+u.check(details[:3] == ["*.obj", "ShellMaps OBJ mesh", "ShellMapsOBJMeshReader"],
+        "the plugin's OBJ reader is the default reader of *.obj (%s)" % details)
 for name in found:
     ResetSession()
     u.load_plugin(globals())
@@ -47,6 +55,7 @@ for name in found:
         lut = GetColorTransferFunction("Checkerboard")
         u.check(lut.Discretize == 1 and lut.NumberOfTableValues == 2 and list(lut.RGBPoints[::4]) == [0.0, 1.0],
                 "the checkerboard is drawn in two colours on 0 to 1")
+        u.check(list(lut.Annotations) == ["0", "even cube", "1", "odd cube"], "the checkerboard's two values are named")
     if name == "tet_stretch":
         pts = GetColorTransferFunction("NormalizedL2Stretch").RGBPoints
         u.check((pts[0], pts[-4]) == (1.0, 1.5), "normalized L2 stretch on the fixed range 1 to 1.5 (%g to %g)" % (pts[0], pts[-4]))

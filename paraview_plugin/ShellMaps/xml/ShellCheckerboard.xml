@@ -30,11 +30,11 @@
         </DataTypeDomain>
         <Documentation>The shell grid (output of Shell Generator) with the cell array TextureCorners.</Documentation>
       </InputProperty>
-      <DoubleVectorProperty name="CellSize" command="SetCellSize" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="CellSize" label="Cell Size" command="SetCellSize" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Side of one checkerboard cube in texture units; 0 = half the texture height.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+      <IntVectorProperty name="NumberOfThreads" label="Number Of Threads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>Threads for point location; 0 uses SHELLMAPS_NUM_THREADS or every core.</Documentation>
       </IntVectorProperty>

@@ -22,7 +22,7 @@
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
         <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" optional="1"/>
-        <Documentation>A closed or open, manifold, consistently oriented triangle mesh (polygons are triangulated).</Documentation>
+        <Documentation>A closed or open, manifold, consistently oriented triangle mesh (polygons are triangulated). It needs no point array; a one-component point array can serve as Height Array.</Documentation>
       </InputProperty>
       <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="4">
         <EnumerationDomain name="enum">
@@ -38,7 +38,7 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>The shell's height h: a fraction of the bounding-box diagonal when Height Is Fraction is on (the paper uses 0.1), else in the units of the input points. Must be positive.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="HeightIsFraction" command="SetHeightIsFraction" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="HeightIsFraction" label="Height Is Fraction" command="SetHeightIsFraction" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Read Height (and the height array) as a fraction of the bounding-box diagonal instead of an absolute length.</Documentation>
       </IntVectorProperty>
@@ -50,35 +50,35 @@
         </ArrayListDomain>
         <Documentation>A point array of the input giving a height per vertex (variable thickness), read like Height. None uses the global Height.</Documentation>
       </StringVectorProperty>
-      <IntVectorProperty name="PreventIntersections" command="SetPreventIntersections" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="PreventIntersections" label="Prevent Intersections" command="SetPreventIntersections" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Detect self-intersections and inverted tets exactly and lower the height only where they occur, stepping back toward the requested height as far as validity allows. The height reached is in the AchievedHeight arrays. The barrier method certifies its shell with the same exact detection whatever this setting.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="BarrierIterations" command="SetBarrierIterations" number_of_elements="1" default_values="60">
+      <IntVectorProperty name="BarrierIterations" label="Barrier Iterations" command="SetBarrierIterations" number_of_elements="1" default_values="60">
         <IntRangeDomain name="range" min="1" max="1000"/>
         <Documentation>Barrier method only: the number of descent iterations in all.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="4"/>
         </Hints>
       </IntVectorProperty>
-      <DoubleVectorProperty name="BarrierTolerance" command="SetBarrierTolerance" number_of_elements="1" default_values="0.003">
+      <DoubleVectorProperty name="BarrierTolerance" label="Barrier Tolerance" command="SetBarrierTolerance" number_of_elements="1" default_values="0.003">
         <DoubleRangeDomain name="range" min="0" max="0.01"/>
         <Documentation>Barrier method only: the descent stops when one step lowers the energy by less than this fraction of it.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="4"/>
         </Hints>
       </DoubleVectorProperty>
-      <IntVectorProperty name="Solver" command="SetSolver" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="Solver" command="SetSolver" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Direct on rank 0 (gather the pieces)"/>
           <Entry value="1" text="Distributed (PETSc CG + multigrid over the ranks)"/>
         </EnumerationDomain>
-        <Documentation>Where the Poisson system is solved in MPI runs. Direct: the pieces are gathered on rank 0 and solved there by a sparse Cholesky factorization; the other ranks output nothing. Distributed: each rank keeps its piece (apply Generate Global Ids before Redistribute DataSet; triangles only), the ranks solve one system by conjugate gradients with algebraic multigrid (PETSc), and each rank outputs the tets of its own faces, numbered by point and cell GlobalIds as in a serial run. Distributed serves the Poisson method with the intrinsic texture space and Prevent Intersections off; the other methods stay gathered on rank 0 (field data Solver says so) and are refused above Max Gathered Faces.</Documentation>
+        <Documentation>Where the Poisson system is solved in MPI runs (shown with the advanced properties). Direct: the pieces are gathered on rank 0 and solved there by a sparse Cholesky factorization; the other ranks output nothing. Distributed: each rank keeps its piece (apply Generate Global Ids before Redistribute DataSet; triangles only), the ranks solve one system by conjugate gradients with algebraic multigrid (PETSc), and each rank outputs the tets of its own faces, numbered by point and cell GlobalIds as in a serial run. Distributed serves the Poisson method with the intrinsic texture space and Prevent Intersections off; the other methods stay gathered on rank 0 (field data Solver says so) and are refused above Max Gathered Faces.</Documentation>
       </IntVectorProperty>
-      <IdTypeVectorProperty name="MaxGatheredFaces" command="SetMaxGatheredFaces" number_of_elements="1" default_values="4000000" panel_visibility="advanced">
+      <IdTypeVectorProperty name="MaxGatheredFaces" label="Max Gathered Faces" command="SetMaxGatheredFaces" number_of_elements="1" default_values="4000000" panel_visibility="advanced">
         <Documentation>With Solver Distributed, methods that stay gathered on rank 0 refuse meshes of more base faces times layers than this.</Documentation>
       </IdTypeVectorProperty>
-      <DoubleVectorProperty name="MaxHeightRatio" command="SetMaxHeightRatio" number_of_elements="1" default_values="1">
+      <DoubleVectorProperty name="MaxHeightRatio" label="Max Height Ratio" command="SetMaxHeightRatio" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="1" max="3"/>
         <Documentation>The height ceiling R: no shell vertex lies farther than R times its height from its base vertex (layer l of k: l R h / k). 1 keeps the shell within the height asked for; above 1 the offset may fluctuate above it. The barrier method holds the ceiling during its descent and Poisson is clamped to it; the distance-gradient baseline is left as published and may exceed it. The field data MaxOffsetOverH and MeanOffsetOverH report the offsets reached.</Documentation>
       </DoubleVectorProperty>
@@ -86,7 +86,7 @@
         <IntRangeDomain name="range" min="1" max="16"/>
         <Documentation>Number k of stacked layers; the shell has 3 k F tets for F triangles.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="TextureSpace" command="SetTextureSpace" number_of_elements="1" default_values="-1">
+      <IntVectorProperty name="TextureSpace" label="Texture Space" command="SetTextureSpace" number_of_elements="1" default_values="-1">
         <EnumerationDomain name="enum">
           <Entry value="-1" text="Automatic (UV when the mesh has UVs, else Atlas)"/>
           <Entry value="0" text="Intrinsic (detached right prisms)"/>
@@ -100,6 +100,9 @@
       <OutputPort name="Offset Surface" index="1"/>
       <Hints>
         <ShowInMenu category="Shell Maps" icon=":/ShellMaps/ShellGenerator.png"/>
+        <!-- The offset surface is the shell's outer boundary: shown too, it would z-fight with the
+             shell and with Tet Stretch's colours on it. Its eye in the Pipeline Browser shows it. -->
+        <View type="None" port="1"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

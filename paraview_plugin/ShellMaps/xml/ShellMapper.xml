@@ -35,15 +35,15 @@
         </DataTypeDomain>
         <Documentation>The tile (forward, in [0,1]^3 tile units) or shell-space geometry (Inverse).</Documentation>
       </InputProperty>
-      <DoubleVectorProperty name="TileSize" command="SetTileSize" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="TileSize" label="Tile Size" command="SetTileSize" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>UV side of one tile copy; 0 places the tile once over the whole UV domain.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="SubdivideEdges" command="SetSubdivideEdges" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="SubdivideEdges" label="Subdivide Edges" command="SetSubdivideEdges" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Split triangle edges longer than EdgeTolerance so that mapped triangles follow the tets.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="EdgeTolerance" command="SetEdgeTolerance" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="EdgeTolerance" label="Edge Tolerance" command="SetEdgeTolerance" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Longest texture-space edge after subdivision; 0 uses the median shortest texture-tet edge (the local tet size).</Documentation>
       </DoubleVectorProperty>
@@ -55,7 +55,7 @@
         </EnumerationDomain>
         <Documentation>How the tile's bounding box is fitted into the unit tile before it is laid out: each axis onto [0,1], or all axes by one factor (largest extent 1, centred), or not at all. A flat axis keeps a value in [0,1].</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="CrossSeams" command="SetCrossSeams" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="CrossSeams" label="Cross Seams" command="SetCrossSeams" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Carry triangles whole across chart seams: a triangle with corners in different charts, or partly or wholly between charts next to a seam, is mapped through the neighbouring chart by the seam's 2D similarity, so the geometry continues across the seam (cell array SpansCharts flags what stays torn).</Documentation>
       </IntVectorProperty>
@@ -63,7 +63,7 @@
         <BooleanDomain name="bool"/>
         <Documentation>Map shell-space points to texture space instead.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+      <IntVectorProperty name="NumberOfThreads" label="Number Of Threads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>Threads for point location; 0 uses SHELLMAPS_NUM_THREADS or every core. The results do not depend on it.</Documentation>
       </IntVectorProperty>

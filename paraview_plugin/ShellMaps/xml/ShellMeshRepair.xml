@@ -21,7 +21,7 @@
         </DataTypeDomain>
         <Documentation>A triangle mesh (polygons are triangulated).</Documentation>
       </InputProperty>
-      <DoubleVectorProperty name="MergeTolerance" command="SetMergeTolerance" number_of_elements="1" default_values="1e-09">
+      <DoubleVectorProperty name="MergeTolerance" label="Merge Tolerance" command="SetMergeTolerance" number_of_elements="1" default_values="1e-09">
         <DoubleRangeDomain name="range" min="0" max="0.1"/>
         <Documentation>Vertices closer than this fraction of the bounding-box diagonal are merged; 0 merges none.</Documentation>
       </DoubleVectorProperty>

@@ -29,7 +29,7 @@
       <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="1">
         <Documentation>Seed of the random search directions; the same seed gives the same result.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="AllLayers" command="SetAllLayers" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="AllLayers" label="All Layers" command="SetAllLayers" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>For shells of several layers, also move the texture vertices of the layers between the base and the top.</Documentation>
       </IntVectorProperty>

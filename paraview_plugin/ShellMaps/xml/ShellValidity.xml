@@ -21,7 +21,7 @@
         </DataTypeDomain>
         <Documentation>A shell grid of tetrahedra as Shell Generator writes it (points layer by layer, cell arrays PrismId and Layer).</Documentation>
       </InputProperty>
-      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+      <IntVectorProperty name="NumberOfThreads" label="Number Of Threads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>Threads for the pair and tet tests; 0 uses 2. The results do not depend on it.</Documentation>
       </IntVectorProperty>

@@ -33,7 +33,7 @@
         </Hints>
         <Documentation>Optional: an image over the unit tile (its extent stretched onto [0,1]^3; its point scalars). Without it, the procedural texture is used.</Documentation>
       </InputProperty>
-      <IntVectorProperty name="ProceduralTexture" command="SetProceduralTexture" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="ProceduralTexture" label="Procedural Texture" command="SetProceduralTexture" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Checker"/>
           <Entry value="1" text="Noise"/>
@@ -41,11 +41,11 @@
         </EnumerationDomain>
         <Documentation>The built-in texture when no Texture image is given: a 4 x 4 x 2 checker, periodic value noise, or rings around the tile's axis.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="TileSize" command="SetTileSize" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="TileSize" label="Tile Size" command="SetTileSize" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>UV side of one texture copy; 0 places it once over the whole UV domain.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="SamplingDimensions" command="SetSamplingDimensions" number_of_elements="3" default_values="64 64 64">
+      <IntVectorProperty name="SamplingDimensions" label="Sampling Dimensions" command="SetSamplingDimensions" number_of_elements="3" default_values="64 64 64">
         <IntRangeDomain name="range" min="2 2 2" max="1024 1024 1024"/>
         <Documentation>Grid points along x, y and z; the grid spans the shell's bounds.</Documentation>
       </IntVectorProperty>

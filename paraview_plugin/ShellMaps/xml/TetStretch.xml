@@ -24,11 +24,11 @@
         </DataTypeDomain>
         <Documentation>A shell grid of tetrahedra with the cell array TextureCorners.</Documentation>
       </InputProperty>
-      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+      <IntVectorProperty name="NumberOfThreads" label="Number Of Threads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>Threads for the per-tet loop; 0 uses SHELLMAPS_NUM_THREADS or every core. The results do not depend on it.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="ReduceAcrossProcesses" command="SetReduceAcrossProcesses" number_of_elements="1" default_values="1" panel_visibility="advanced">
+      <IntVectorProperty name="ReduceAcrossProcesses" label="Reduce Across Processes" command="SetReduceAcrossProcesses" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Reduce the global sums across MPI ranks so every rank reports the figures of the whole shell.</Documentation>
       </IntVectorProperty>

@@ -22,15 +22,15 @@
         </DataTypeDomain>
         <Documentation>A manifold, consistently oriented triangle mesh (closed or open, any genus).</Documentation>
       </InputProperty>
-      <DoubleVectorProperty name="MaxStretch" command="SetMaxStretch" number_of_elements="1" default_values="1.15">
+      <DoubleVectorProperty name="MaxStretch" label="Max Stretch" command="SetMaxStretch" number_of_elements="1" default_values="1.15">
         <DoubleRangeDomain name="range" min="1.0" max="3.0"/>
         <Documentation>Split charts whose normalized 2D L2 stretch exceeds this (1 = isometric).</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="MaxCharts" command="SetMaxCharts" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="MaxCharts" label="Max Charts" command="SetMaxCharts" number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0" max="10000"/>
         <Documentation>Stop splitting for stretch at this many charts; 0 means no limit.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="MaxNormalDeviation" command="SetMaxNormalDeviation" number_of_elements="1" default_values="50" panel_visibility="advanced">
+      <DoubleVectorProperty name="MaxNormalDeviation" label="Max Normal Deviation" command="SetMaxNormalDeviation" number_of_elements="1" default_values="50" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1" max="180"/>
         <Documentation>Degrees: the initial charts grow while a face's normal stays this close to the chart's mean normal.</Documentation>
       </DoubleVectorProperty>
@@ -38,7 +38,7 @@
         <DoubleRangeDomain name="range" min="0" max="0.099"/>
         <Documentation>Gap between charts and at the border, as a fraction of the unit square's side.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="RotateCharts" command="SetRotateCharts" number_of_elements="1" default_values="1" panel_visibility="advanced">
+      <IntVectorProperty name="RotateCharts" label="Rotate Charts" command="SetRotateCharts" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Rotate each chart to its minimal-area bounding box before packing.</Documentation>
       </IntVectorProperty>
