@@ -73,12 +73,6 @@ bool generate_pinned_shell(const TriMesh& mesh, ShellOptions& options, const Pro
   o.pinned.assign(static_cast<size_t>(ref.mesh.num_vertices()), 0);
   for (int p : pinned) o.pinned[static_cast<size_t>(p)] = 1;
   if (o.vertex_height.size() == n) o.vertex_height = refine_vertex_field(ref, o.vertex_height);
-  const bool barrier = o.method == OffsetMethod::Barrier;
-  if (barrier) {  // the barrier's start and descent need a direction everywhere
-    o.method = OffsetMethod::Poisson;
-    o.prevent_intersections = true;
-    o.barrier_poisson_guard = false;
-  }
   out = generate_shell(ref.mesh, o, progress);
   if (!out.status.ok()) {  // named in the input's numbering: the obstruction, then what pinning met
     if (out.status.code == StatusCode::Aborted) return true;
@@ -96,7 +90,6 @@ bool generate_pinned_shell(const TriMesh& mesh, ShellOptions& options, const Pro
   out.pinned_vertices = pinned;
   out.refined_faces = ref.refined_faces;
   out.refined_base = std::move(ref.mesh);
-  out.guard_kept_poisson = out.guard_kept_poisson || barrier;
   for (int p : pinned) {
     if (out.vertex_height.size() > p) out.vertex_height[p] = 0;
     if (out.achieved_vertex_height.size() > p) out.achieved_vertex_height[p] = 0;

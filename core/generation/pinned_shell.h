@@ -11,8 +11,8 @@ namespace shellmaps {
 // Looks for vertices without a valid extrusion direction (core/offset/extrusion_directions.h) and
 // records the answer in options.pinned (n flags; all 0 when there is none). When there are
 // some, builds the shell on the refined mesh into `out` (fields pinned_vertices, refined_faces
-// and refined_base say so) and returns true; method Barrier then returns the valid Poisson
-// shell (its descent has no pinned corners). Fails (out.status) when the refined mesh still
+// and refined_base say so) and returns true; every method, the barrier too, keeps the pinned
+// corners at their base points (spec §10). Fails (out.status) when the refined mesh still
 // has a vertex without a direction besides the pinned ones (two faces exactly opposite).
 bool generate_pinned_shell(const TriMesh& mesh, ShellOptions& options, const Progress& progress, ShellResult& out);
 

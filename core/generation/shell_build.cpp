@@ -113,7 +113,10 @@ ShellResult build_shell(const TriMesh& mesh, const ShellOptions& options, const 
     case OffsetMethod::Barrier: {  // certified valid by its own exact detection
       BarrierOptions bo = options.barrier;
       bo.max_height_ratio = options.max_height_ratio;  // the ceiling of every method
-      BarrierResult b = barrier_offset(mesh, h, k, bo, solve_progress);
+      Eigen::VectorXd hb = h;  // spec §10: height 0 pins a vertex in the descent
+      for (size_t i = 0; i < options.pinned.size() && i < static_cast<size_t>(n); ++i)
+        if (options.pinned[i]) hb[static_cast<Eigen::Index>(i)] = 0;
+      BarrierResult b = barrier_offset(mesh, hb, k, bo, solve_progress);
       res.status = b.status;
       res.time.assemble = b.seconds_start;
       res.time.factor = b.seconds_factor;

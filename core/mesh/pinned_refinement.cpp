@@ -7,7 +7,7 @@
 
 namespace shellmaps {
 
-PinnedRefinement refine_around_pinned(const TriMesh& mesh, const std::vector<int>& pinned) {
+PinnedRefinement refine_around_pinned(const TriMesh& mesh, const std::vector<int>& pinned, double pin_fraction) {
   PinnedRefinement r;
   const int n = mesh.num_vertices(), nf = mesh.num_faces();
   std::vector<char> pin(static_cast<size_t>(n), 0);
@@ -17,15 +17,25 @@ PinnedRefinement refine_around_pinned(const TriMesh& mesh, const std::vector<int
   std::map<std::pair<int, int>, int> mid;  // sorted input edge -> appended vertex id
   std::vector<Eigen::RowVector3d> new_points;
   std::vector<std::pair<int, int>> new_edges;
+  std::vector<double> new_weights;
+  // The weight of b in the split point of edge (a, b): pin_fraction from a pinned end, 1/2
+  // between two pinned ends.
+  auto weight = [&](int a, int b) { return pin[a] == pin[b] ? 0.5 : pin[a] ? pin_fraction : 1 - pin_fraction; };
   auto midpoint = [&](int a, int b) {
     const std::pair<int, int> key = std::minmax(a, b);
     auto it = mid.find(key);
     if (it != mid.end()) return it->second;
     const int id = n + static_cast<int>(new_points.size());
-    new_points.push_back(0.5 * (mesh.V.row(a) + mesh.V.row(b)));
+    const double w = weight(key.first, key.second);
+    new_points.push_back((1 - w) * mesh.V.row(key.first) + w * mesh.V.row(key.second));
     new_edges.push_back(key);
+    new_weights.push_back(w);
     mid.emplace(key, id);
     return id;
+  };
+  auto lerp = [&](int a, int b, const Eigen::Vector2d& ta, const Eigen::Vector2d& tb) -> Eigen::Vector2d {
+    const double w = weight(a, b);
+    return (1 - w) * ta + w * tb;
   };
   // Output faces as (vertex ids, uv of each corner).
   std::vector<Eigen::Vector3i> faces;
@@ -54,11 +64,11 @@ PinnedRefinement refine_around_pinned(const TriMesh& mesh, const std::vector<int
       const int p = c[j], q = c[(j + 1) % 3], s = c[(j + 2) % 3];
       const Eigen::Vector2d tp = t[j], tq = t[(j + 1) % 3], ts = t[(j + 2) % 3];
       const int m1 = midpoint(p, q), m2 = midpoint(s, p);
-      const Eigen::Vector2d t1 = 0.5 * (tp + tq), t2 = 0.5 * (ts + tp);
+      const Eigen::Vector2d t1 = lerp(p, q, tp, tq), t2 = lerp(s, p, ts, tp);
       emit(p, m1, m2, tp, t1, t2);
       // The quad (m1, q, s, m2) along its shorter diagonal.
-      const double d_m1s = (0.5 * (mesh.V.row(p) + mesh.V.row(q)) - mesh.V.row(s)).squaredNorm();
-      const double d_qm2 = (0.5 * (mesh.V.row(s) + mesh.V.row(p)) - mesh.V.row(q)).squaredNorm();
+      const double d_m1s = (new_points[m1 - n] - mesh.V.row(s)).squaredNorm();
+      const double d_qm2 = (new_points[m2 - n] - mesh.V.row(q)).squaredNorm();
       if (d_m1s <= d_qm2) {
         emit(m1, q, s, t1, tq, ts);
         emit(m1, s, m2, t1, ts, t2);
@@ -70,7 +80,8 @@ PinnedRefinement refine_around_pinned(const TriMesh& mesh, const std::vector<int
     }
     // Two or three pinned corners: every edge has a pinned end; the red split.
     const int m01 = midpoint(c[0], c[1]), m12 = midpoint(c[1], c[2]), m20 = midpoint(c[2], c[0]);
-    const Eigen::Vector2d t01 = 0.5 * (t[0] + t[1]), t12 = 0.5 * (t[1] + t[2]), t20 = 0.5 * (t[2] + t[0]);
+    const Eigen::Vector2d t01 = lerp(c[0], c[1], t[0], t[1]), t12 = lerp(c[1], c[2], t[1], t[2]),
+                          t20 = lerp(c[2], c[0], t[2], t[0]);
     emit(c[0], m01, m20, t[0], t01, t20);
     emit(m01, c[1], m12, t01, t[1], t12);
     emit(m20, m12, c[2], t20, t12, t[2]);
@@ -79,9 +90,11 @@ PinnedRefinement refine_around_pinned(const TriMesh& mesh, const std::vector<int
   r.mesh.V.resize(n + static_cast<Eigen::Index>(new_points.size()), 3);
   r.mesh.V.topRows(n) = mesh.V;
   r.midpoint_edge.resize(static_cast<Eigen::Index>(new_points.size()), 2);
+  r.split_weight.resize(static_cast<Eigen::Index>(new_points.size()));
   for (size_t q = 0; q < new_points.size(); ++q) {
     r.mesh.V.row(n + static_cast<Eigen::Index>(q)) = new_points[q];
     r.midpoint_edge.row(static_cast<Eigen::Index>(q)) << new_edges[q].first, new_edges[q].second;
+    r.split_weight[static_cast<Eigen::Index>(q)] = new_weights[q];
   }
   const Eigen::Index m = static_cast<Eigen::Index>(faces.size());
   r.mesh.F.resize(m, 3);
@@ -100,7 +113,7 @@ Eigen::VectorXd refine_vertex_field(const PinnedRefinement& r, const Eigen::Vect
   Eigen::VectorXd out(n + extra);
   out.head(n) = field;
   for (Eigen::Index q = 0; q < extra; ++q)
-    out[n + q] = 0.5 * (field[r.midpoint_edge(q, 0)] + field[r.midpoint_edge(q, 1)]);
+    out[n + q] = (1 - r.split_weight[q]) * field[r.midpoint_edge(q, 0)] + r.split_weight[q] * field[r.midpoint_edge(q, 1)];
   return out;
 }
 

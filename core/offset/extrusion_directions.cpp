@@ -14,6 +14,7 @@
 #include "core/offset/extrusion_obstruction.h"
 #include "core/geometry/min_norm_point.h"
 #include "core/base/parallel_for.h"
+#include "core/shell/pinned_corners.h"
 #include "core/shell/prism_split.h"
 #include "core/mesh/vertex_normals.h"
 
@@ -208,7 +209,7 @@ bool all_tets_positive(const Shell& shell) {
   parallel_for_blocks(shell.num_tets(), 4096, 0, [&](long long, long long b, long long e) {
     for (long long t = b; t < e && ok.load(std::memory_order_relaxed); ++t) {
       const auto p = [&](int q) -> Eigen::Vector3d { return shell.X.row(shell.T(t, q)).transpose(); };
-      if (orient3d(p(0), p(1), p(2), p(3)) <= 0) ok = false;
+      if (!is_pinned_tet(shell, t) && orient3d(p(0), p(1), p(2), p(3)) <= 0) ok = false;
     }
   });
   return ok;
@@ -220,7 +221,7 @@ std::vector<int> nonpositive_tets(const Shell& shell) {
   parallel_for_blocks(nt, 4096, 0, [&](long long, long long b, long long e) {
     for (long long t = b; t < e; ++t) {
       const auto p = [&](int q) -> Eigen::Vector3d { return shell.X.row(shell.T(t, q)).transpose(); };
-      bad[t] = orient3d(p(0), p(1), p(2), p(3)) <= 0;
+      bad[t] = !is_pinned_tet(shell, t) && orient3d(p(0), p(1), p(2), p(3)) <= 0;
     }
   });
   std::vector<int> out;
@@ -281,6 +282,10 @@ UniformThickness max_uniform_thickness(const TriMesh& mesh, const MatrixX3d& d, 
   std::vector<double> root(nt);
   parallel_for_blocks(nt, 4096, 0, [&](long long, long long b, long long e) {
     for (long long t = b; t < e; ++t) {
+      if (is_pinned_tet(unit, t)) {  // spec §10: left out, as the validity check leaves it out
+        root[t] = std::numeric_limits<double>::infinity();
+        continue;
+      }
       Eigen::Vector3d base[4], w[4];
       for (int q = 0; q < 4; ++q) {
         const int g = unit.T(t, q);

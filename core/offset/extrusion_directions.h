@@ -41,7 +41,9 @@ double smallest_positive_cubic_root(const double c[4]);
 Shell extruded_shell(const TriMesh& mesh, const MatrixX3d& d, const Eigen::VectorXd& h, int layers,
                      const Eigen::VectorXd& s);
 
-// True when every tet of `shell` is positively oriented by exact orient3d (spec §5).
+// True when every tet of `shell` is positively oriented by exact orient3d (spec §5). Here and
+// below, the tets of pinned prism corners (a zero vertical edge, spec §10: a vertex with
+// h_i = 0) are left out, as the validity check leaves them out.
 bool all_tets_positive(const Shell& shell);
 
 // The tets of `shell` that exact orient3d does not find positive, ascending.

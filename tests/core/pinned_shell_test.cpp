@@ -142,3 +142,46 @@ TEST(PinnedShell, ABaseThatCrossesItselfAtTheFoldIsNamed) {
   EXPECT_NE(r.status.message.find("the base surface crosses itself there (faces 1 and 3)"), std::string::npos)
       << r.status.message;
 }
+
+namespace {
+
+// Mean offset (layer k) over base vertices 1..6, the old 1-ring of the fan's apex 0.
+double ring_thickness(const ShellResult& r) {
+  const Shell& s = r.shell;
+  double sum = 0;
+  for (int i = 1; i <= 6; ++i) sum += (s.X.row(s.point_id(s.layers, i)) - s.X.row(i)).norm();
+  return sum / 6;
+}
+
+}  // namespace
+
+TEST(PinnedShell, BarrierDescendsWithThePinFixed) {
+  const TriMesh mesh = folded_fan(150);
+  for (int layers : {1, 2}) {
+    SCOPED_TRACE(layers);
+    ShellOptions o = options_for(OffsetMethod::Barrier);
+    o.layers = layers;
+    o.barrier_poisson_guard = false;  // the barrier's own shell
+    if (layers == 2) o.barrier.solver = BarrierSolver::Sobolev;  // both descent directions
+    const ShellResult r = generate_shell(mesh, o);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    EXPECT_FALSE(r.guard_kept_poisson);
+    EXPECT_GT(r.iterations, 0);
+    ASSERT_EQ(r.pinned_vertices, std::vector<int>{0});
+    const int n = r.shell.base_vertices;
+    for (int l = 1; l <= layers; ++l) EXPECT_EQ(r.shell.X.row(l * n), r.shell.X.row(0));
+    const ShellIntersections det = detect_shell_intersections(r.shell);
+    EXPECT_TRUE(det.valid());
+    // Exactly the tet with the zero edge over 0 in every layer of the 6 prisms around it.
+    std::vector<int> expected;
+    for (int t = 0; t < r.shell.num_tets(); ++t)
+      for (int a = 0; a < 4; ++a)
+        for (int b = a + 1; b < 4; ++b)
+          if (r.shell.T(t, a) % n == 0 && r.shell.T(t, b) % n == 0) expected.push_back(t);
+    EXPECT_EQ(det.pinned_tets, expected);
+    EXPECT_EQ(det.pinned_tets.size(), 6u * layers);
+    const GlobalStretch g = finalize_stretch(stretch_sums(compute_tet_stretch(r.shell)));
+    EXPECT_EQ(g.inverted, 0);
+    EXPECT_TRUE(std::isfinite(g.l2) && g.l2 >= 1.0) << g.l2;
+  }
+}

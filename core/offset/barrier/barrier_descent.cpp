@@ -153,6 +153,7 @@ bool BarrierDescent::descent_direction(BarrierProblem& problem, Eigen::MatrixXd&
     if (!res_.status.ok()) return false;
     if (any_active) remove_normal_components(active_normal_, D);
   }
+  problem.zero_fixed(D);  // pinned offset points stay at their base point (spec §10)
   res_.seconds_solve += seconds_since(tp);
   return true;
 }

@@ -52,10 +52,10 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
     return res;
   }
   for (int i = 0; i < n; ++i)
-    if (!std::isfinite(h[i]) || !(h[i] > 0)) {
+    if (!std::isfinite(h[i]) || !(h[i] >= 0)) {
       res.status = Status::Error(StatusCode::InvalidArgument,
                                  "height " + std::to_string(h[i]) + " at vertex " + std::to_string(i) +
-                                     " must be finite and > 0")
+                                     " must be finite and >= 0 (0: pinned)")
                        .at_vertex(i);
       return res;
     }
@@ -93,7 +93,8 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
   SparseCholesky chol;
   if (o.solver == BarrierSolver::Sobolev) {
     ShellSystem sys;
-    res.status = assemble_shell_laplacian(mesh, h, k, ShellLaplacianPart::EnergyUnknowns, sys, threads);
+    const Eigen::VectorXd hp = (h.array() > 0).select(h, h.maxCoeff());  // pinned: any height will do
+    res.status = assemble_shell_laplacian(mesh, hp, k, ShellLaplacianPart::EnergyUnknowns, sys, threads);
     if (!res.status.ok()) return res;
     res.status = chol.compute(sys.M, SparseCholesky::Triangle::Upper);
     if (!res.status.ok()) return res;

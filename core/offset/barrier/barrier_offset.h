@@ -109,9 +109,12 @@ struct BarrierResult {
 };
 
 // Layer points of the barrier offset of `mesh` (must pass validate_for_shell) with absolute
-// per-vertex heights h (n values > 0, units of V) and k layers. Fails with InvalidArgument
-// (bad h or layers), InvalidMesh (a vertex without an extrusion direction, naming it; a face
-// that stays invalid), NumericalFailure (the factorization), Aborted (progress.aborted()).
+// per-vertex heights h (n values >= 0, units of V) and k layers. h_i = 0 pins vertex i (spec §10):
+// its offset points stay at its base point, it needs no extrusion direction, and the tets of its
+// zero vertical edges are left out of the energy and the flip-free bound (its faces must have
+// no other pinned corner). Fails with InvalidArgument (bad h or layers), InvalidMesh (an
+// unpinned vertex without an extrusion direction, naming it; a face that stays invalid),
+// NumericalFailure (the factorization), Aborted (progress.aborted()).
 BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int layers,
                              const BarrierOptions& options = {}, const Progress& progress = {});
 

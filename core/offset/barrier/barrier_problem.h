@@ -33,14 +33,29 @@ class BarrierProblem {
   BarrierProblem(const Shell& shell, Density density, int threads)
       : shell_(shell), density_(density), threads_(threads) {}
 
-  // Reference (detached right prisms at target heights ht, spec §3.1).
+  // Reference (detached right prisms at target heights ht, spec §3.1). A vertex with ht = 0 is
+  // pinned (spec §10): its offset points are fixed at the base point and the tets with its
+  // zero vertical edge are left out of the energy and the step bound, as the validity check
+  // leaves them out.
   Status set_reference(const TriMesh& mesh, const MatrixX3d& fn, const Eigen::VectorXd& ht) {
     const MatrixX12d P = detached_tet_corners(mesh, fn, ht, shell_.layers, shell_.T, shell_.prism_id);
     const Eigen::Index nt = shell_.T.rows();
+    const int n = shell_.base_vertices;
+    fixed_.assign(static_cast<size_t>(n), 0);
+    for (int i = 0; i < n && i < ht.size(); ++i) fixed_[i] = ht[i] == 0;
+    skip_.assign(static_cast<size_t>(nt), 0);
     pinv_.resize(nt);
     vol_.resize(nt);
     volume_ = 0;
     for (Eigen::Index t = 0; t < nt; ++t) {
+      for (int a = 0; a < 4; ++a)
+        for (int b = a + 1; b < 4; ++b)
+          if (shell_.T(t, a) % n == shell_.T(t, b) % n && fixed_[shell_.T(t, a) % n]) skip_[t] = 1;
+      if (skip_[t]) {
+        pinv_[t].setZero();
+        vol_[t] = 0;
+        continue;
+      }
       Eigen::Matrix3d M;
       for (int j = 0; j < 3; ++j)
         M.col(j) = (P.block<1, 3>(t, 3 * (j + 1)) - P.block<1, 3>(t, 0)).transpose();
@@ -67,6 +82,7 @@ class BarrierProblem {
     parallel_for_blocks(nt, bs, threads_, [&](long long b, long long s, long long e) {
       double acc = 0, acc_a = 0, acc_b = 0;
       for (long long t = s; t < e; ++t) {
+        if (skip_[t]) continue;
         const Eigen::Matrix3d Q = edge_matrix(X, shell_.T, t);
         if (!(Q.determinant() > 0)) {
           acc = kInf;
@@ -125,6 +141,10 @@ class BarrierProblem {
     std::vector<Eigen::Matrix3d> dq(nt);
     parallel_for_blocks(nt, 2048, threads_, [&](long long, long long s, long long e) {
       for (long long t = s; t < e; ++t) {
+        if (skip_[t]) {
+          dq[t].setZero();
+          continue;
+        }
         const Eigen::Matrix3d J = edge_matrix(X, shell_.T, t) * pinv_[t];
         Eigen::JacobiSVD<Eigen::Matrix3d> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
         const Eigen::Vector3d sv = svd.singularValues();
@@ -146,6 +166,15 @@ class BarrierProblem {
         if (g >= n) G.row(g - n) += D.col(j).transpose();
       }
     }
+    zero_fixed(G);
+  }
+
+  // Zeroes the rows (k n x 3, row id - n) of the pinned vertices' offset points (spec §10).
+  template <class M>
+  void zero_fixed(M& D) const {
+    const int n = shell_.base_vertices;
+    for (Eigen::Index u = 0; u < D.rows(); ++u)
+      if (fixed_[static_cast<size_t>(u % n)]) D.row(u).setZero();
   }
 
 
@@ -177,17 +206,19 @@ class BarrierProblem {
     for (long long c0 = 0; c0 < nt; c0 += chunk) {
       const long long c1 = std::min<long long>(nt, c0 + chunk);
       parallel_for_blocks(c1 - c0, 512, threads_, [&](long long, long long s, long long e) {
-        for (long long i = s; i < e; ++i) local_system(X, c0 + i, hl[i], gl[i]);
+        for (long long i = s; i < e; ++i)
+          if (!skip_[c0 + i]) local_system(X, c0 + i, hl[i], gl[i]);
       });
       for (long long t = c0; t < c1; ++t) {
         const Eigen::Matrix<double, 12, 12>& Ht = hl[t - c0];
         const Eigen::Matrix<double, 12, 1>& gt = gl[t - c0];
+        if (skip_[t]) continue;
         for (int a = 0; a < 4; ++a) {
           const int ua = shell_.T(t, a) - n;
-          if (ua < 0) continue;
+          if (ua < 0 || fixed_[ua % n]) continue;
           for (int c = 0; c < 3; ++c) G(ua, c) += gt[3 * a + c];
           for (int b = 0; b < 4; ++b) {
-            if (shell_.T(t, b) < n) continue;
+            if (shell_.T(t, b) < n || fixed_[shell_.T(t, b) % n]) continue;
             const std::int64_t* o = &off_[static_cast<size_t>(t) * 48 + (a * 4 + b) * 3];
             for (int d = 0; d < 3; ++d)
               for (int c = 0; c < 3; ++c) val[o[d] + c] += Ht(3 * a + c, 3 * b + d);
@@ -225,6 +256,7 @@ class BarrierProblem {
     parallel_for_blocks(nt, bs, threads_, [&](long long b, long long s, long long e) {
       double m = kInf;
       for (long long t = s; t < e; ++t) {
+        if (skip_[t]) continue;
         Eigen::Vector3d A[3], B[3];
         const Eigen::RowVector3d p0 = X.row(shell_.T(t, 0)), d0 = dX.row(shell_.T(t, 0));
         for (int j = 0; j < 3; ++j) {
@@ -249,6 +281,8 @@ class BarrierProblem {
   std::vector<Eigen::Matrix3d> pinv_;
   std::vector<double> vol_;
   double volume_ = 0;
+  std::vector<char> fixed_;  // per base vertex: pinned (target height 0, spec §10)
+  std::vector<char> skip_;   // per tet: a pinned tet (its zero vertical edge over a fixed vertex)
 
   // Per-tet gradient and PSD-projected Hessian over its 12 corner coordinates (3 a + c).
   void local_system(const MatrixX3d& X, Eigen::Index t, Eigen::Matrix<double, 12, 12>& H,

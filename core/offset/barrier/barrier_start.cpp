@@ -18,10 +18,12 @@ BarrierStart barrier_start(const TriMesh& mesh, const Eigen::VectorXd& h, int k,
   const int n = mesh.num_vertices();
   progress(0.0, "barrier: extrusion directions");
   const ExtrusionDirections ed = extrusion_directions(mesh);
-  if (!ed.status.ok()) {
-    out.status = ed.status;
-    return out;
-  }
+  // Spec §10: a pinned vertex (h_i = 0) needs no direction; its offset is the base point.
+  for (int i : ed.infeasible)
+    if (h[i] > 0) {
+      out.status = ed.status;
+      return out;
+    }
   const UniformThickness ut = max_uniform_thickness(mesh, ed.d, h, k);
   if (!(ut.fraction > 0)) {
     out.status = Status::Error(StatusCode::InvalidMesh, "no positive uniform extrusion thickness was certified");
@@ -31,9 +33,10 @@ BarrierStart barrier_start(const TriMesh& mesh, const Eigen::VectorXd& h, int k,
   // neighbours limited to a thickness ratio, the vertices of non-positive tets lowered until
   // exact orient3d finds every tet positive; then (certify) the vertices of faces the exact
   // detection flags (spec §5) are lowered until it finds nothing.
-  Eigen::VectorXd s = thickest_extrusion(mesh, ed.d, h, k, ut.vertex_root * o.start_margin, o.start_ratio,
-                                         o.start_lower_factor);
-  if (!(s.minCoeff() > 0)) s.setConstant(o.start_margin * ut.fraction);
+  const Eigen::VectorXd root = (h.array() > 0).select(ut.vertex_root * o.start_margin, 1.0);  // pins limit nobody
+  Eigen::VectorXd s = thickest_extrusion(mesh, ed.d, h, k, root, o.start_ratio, o.start_lower_factor);
+  if (!((h.array() > 0).select(s, 1.0).minCoeff() > 0)) s.setConstant(o.start_margin * ut.fraction);
+  s = (h.array() > 0).select(s, 0.0);
   Shell shell = extruded_shell(mesh, ed.d, h, k, s);
   if (o.certify) {
     for (int it = 0;; ++it) {
