@@ -21,9 +21,11 @@ namespace {
 
 // A fan around apex 0 at the origin whose rim (unit radius, angles in degrees, heights z) folds
 // back at 150 degrees over the faces before it, stacked above them (embedded: no two faces
-// cross); with the rim point at 225 degrees instead the fold is flattened (a star fan).
-TriMesh folded_fan(double back_angle) {
-  const double a[6] = {0, 100, 200, back_angle, 250, 330}, z[6] = {0, 0, 0, 0.03, 0.05, -0.3};
+// cross); with the rim point at 225 degrees instead the fold is flattened (a star fan). `lift`
+// scales the heights: at 1 the stacked sheets are 0.03 to 0.05 apart at the rim, at 10 they
+// are farther apart than the shell is thick.
+TriMesh folded_fan(double back_angle, double lift = 1) {
+  const double a[6] = {0, 100, 200, back_angle, 250, 330}, z[6] = {0, 0, 0, 0.03 * lift, 0.05 * lift, -0.3 * lift};
   TriMesh m;
   m.V.resize(7, 3);
   m.V.row(0) << 0, 0, 0;
@@ -183,5 +185,24 @@ TEST(PinnedShell, BarrierDescendsWithThePinFixed) {
     const GlobalStretch g = finalize_stretch(stretch_sums(compute_tet_stretch(r.shell)));
     EXPECT_EQ(g.inverted, 0);
     EXPECT_TRUE(std::isfinite(g.l2) && g.l2 >= 1.0) << g.l2;
+  }
+}
+
+TEST(PinnedShell, TheOldRingKeepsHalfTheFlatThickness) {
+  // The pin costs the old 1-ring little: at least half the mean thickness it gets with the fold
+  // flattened, by every method. (With the sheets 0.03 apart, lift 1, no valid shell of height
+  // 0.14 fits between them: there the gap bounds the thickness, pinned or not.)
+  for (OffsetMethod m : kMethods) {
+    SCOPED_TRACE(to_string(m));
+    ShellOptions o = options_for(m);
+    o.barrier_poisson_guard = false;
+    const ShellResult folded = generate_shell(folded_fan(150, 10), o);
+    const ShellResult flat = generate_shell(folded_fan(225, 10), o);
+    ASSERT_TRUE(folded.status.ok()) << folded.status.message;
+    ASSERT_TRUE(flat.status.ok()) << flat.status.message;
+    ASSERT_EQ(folded.pinned_vertices, std::vector<int>{0});
+    ASSERT_TRUE(flat.pinned_vertices.empty());
+    EXPECT_GE(ring_thickness(folded), 0.5 * ring_thickness(flat)) << ring_thickness(folded) << " vs " << ring_thickness(flat);
+    EXPECT_TRUE(detect_shell_intersections(folded.shell).valid());
   }
 }
