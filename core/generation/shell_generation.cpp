@@ -3,6 +3,7 @@
 #include <chrono>
 #include <utility>
 
+#include "core/generation/base_crossing.h"
 #include "core/generation/intersection_prevention.h"
 #include "core/generation/pinned_shell.h"
 #include "core/generation/shell_build.h"
@@ -15,7 +16,10 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
   if (options.pinned.empty() && (options.method == OffsetMethod::Barrier || options.prevent_intersections)) {
     ShellOptions o = options;  // spec §10: pinned vertices first (core/generation/pinned_shell.h)
     ShellResult r;
-    return generate_pinned_shell(mesh, o, progress, r) ? r : generate_shell(mesh, o, progress);
+    if (generate_pinned_shell(mesh, o, progress, r)) return r;
+    r = generate_shell(mesh, o, progress);
+    r.status = name_base_crossing(mesh, r.status);  // the obstruction, when the base crosses itself there
+    return r;
   }
   if (options.method == OffsetMethod::Barrier && options.barrier_poisson_guard) {
     // Never worse than the paper's method: the valid Poisson shell too, the lower L2n kept.

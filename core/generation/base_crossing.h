@@ -1,0 +1,27 @@
+#pragma once
+// Where no shell can be valid because the base itself is not embedded (spec §5: the shell's
+// base triangles must not cross): two faces near some vertices that cross each other, and the
+// refusal message that names them. Spec §10: a fan that winds twice around its vertex always
+// crosses itself (its radial image is a closed curve turning twice in an annulus of the sphere,
+// which no simple curve does), so such a crossing is what a "winds twice" refusal meets.
+#include <array>
+#include <vector>
+
+#include "core/base/status.h"
+#include "core/mesh/tri_mesh.h"
+
+namespace shellmaps {
+
+// Two faces within `rings` vertex rings of `vertices` that cross each other (exactly, as the
+// shell detection judges base contact: sharing only corners is not crossing), or {-1, -1};
+// also {-1, -1} when more than max_faces faces are near (a local question).
+std::array<int, 2> base_crossing_near(const TriMesh& mesh, const std::vector<int>& vertices, int rings = 2,
+                                      int max_faces = 2000);
+
+// For an InvalidMesh refusal at a vertex or face: when the base crosses itself near it, the
+// status with "; the base surface crosses itself there (faces a and b[, the fan of vertex v
+// winds w times around it]), so no shell can be valid ... (shellmap repair --self-intersections)"
+// appended; otherwise the status unchanged.
+Status name_base_crossing(const TriMesh& mesh, Status status);
+
+}  // namespace shellmaps

@@ -1,0 +1,93 @@
+// A base that crosses itself near a refusal is named: the crossing pair, and the fan that winds
+// twice (spec §10: no embedded fan winds twice around its vertex, so every lifted wound fan
+// crosses itself and no method can build a valid shell on it).
+#include "core/generation/base_crossing.h"
+
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/generation/shell_generation.h"
+#include "core/geometry/exact_predicates.h"
+#include "core/mesh/procedural_meshes.h"
+
+using namespace shellmaps;
+
+namespace {
+
+// Apex 0 at the origin, rim of m points at angles turns * 2 pi j / m, radius 1 + j / m, lifted
+// along z by lift * j / m (a ramp: the second turn above the first).
+TriMesh wound_fan(int m, int turns, double lift) {
+  TriMesh mesh;
+  mesh.V.resize(m + 1, 3);
+  mesh.V.row(0) << 0, 0, 0;
+  for (int j = 0; j < m; ++j) {
+    const double a = turns * 2 * M_PI * j / m, r = 1 + double(j) / m;
+    mesh.V.row(j + 1) << r * std::cos(a), r * std::sin(a), lift * j / m;
+  }
+  mesh.F.resize(m, 3);
+  for (int j = 0; j < m; ++j) mesh.F.row(j) << 0, 1 + j, 1 + (j + 1) % m;
+  return mesh;
+}
+
+// Every crossing pair, by the exact predicate itself.
+int crossing_pairs(const TriMesh& mesh) {
+  auto points = [&](int f) {
+    return std::array<Eigen::Vector3d, 3>{mesh.V.row(mesh.F(f, 0)).transpose(), mesh.V.row(mesh.F(f, 1)).transpose(),
+                                          mesh.V.row(mesh.F(f, 2)).transpose()};
+  };
+  auto ids = [&](int f) { return std::array<int, 3>{mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)}; };
+  int count = 0;
+  for (int a = 0; a < mesh.num_faces(); ++a)
+    for (int b = a + 1; b < mesh.num_faces(); ++b) count += triangles_intersect_improperly(points(a), ids(a), points(b), ids(b));
+  return count;
+}
+
+}  // namespace
+
+TEST(BaseCrossing, FindsTheCrossingOfAWoundFanAndNothingOnAnEmbeddedOne) {
+  EXPECT_EQ(crossing_pairs(wound_fan(9, 1, 0.5)), 0);
+  EXPECT_EQ(base_crossing_near(wound_fan(9, 1, 0.5), {0})[0], -1);
+  for (double lift : {0.3, 1.0, 3.0}) {  // however far apart the turns, the closing face crosses
+    const TriMesh mesh = wound_fan(16, 2, lift);
+    ASSERT_GT(crossing_pairs(mesh), 0) << lift;
+    const std::array<int, 2> c = base_crossing_near(mesh, {0});
+    ASSERT_GE(c[0], 0);
+    auto points = [&](int f) {
+      return std::array<Eigen::Vector3d, 3>{mesh.V.row(mesh.F(f, 0)).transpose(),
+                                            mesh.V.row(mesh.F(f, 1)).transpose(),
+                                            mesh.V.row(mesh.F(f, 2)).transpose()};
+    };
+    auto ids = [&](int f) { return std::array<int, 3>{mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)}; };
+    EXPECT_TRUE(triangles_intersect_improperly(points(c[0]), ids(c[0]), points(c[1]), ids(c[1])));
+  }
+}
+
+TEST(BaseCrossing, EveryMethodNamesTheObstructionOfAFanWindingTwice) {
+  const TriMesh mesh = wound_fan(16, 2, 1.0);
+  for (OffsetMethod m : {OffsetMethod::Barrier, OffsetMethod::Poisson, OffsetMethod::Normal}) {
+    SCOPED_TRACE(to_string(m));
+    ShellOptions o;
+    o.method = m;
+    o.height = 0.05;
+    o.prevent_intersections = true;
+    o.texture = TextureSpaceKind::Intrinsic;
+    const ShellResult r = generate_shell(mesh, o);
+    ASSERT_FALSE(r.status.ok());
+    EXPECT_EQ(r.status.code, StatusCode::InvalidMesh);
+    EXPECT_NE(r.status.message.find("the base surface crosses itself there (faces "), std::string::npos)
+        << r.status.message;
+    EXPECT_NE(r.status.message.find("the fan of vertex 0 winds 2 times around it"), std::string::npos)
+        << r.status.message;
+    EXPECT_NE(r.status.message.find("shellmap repair --self-intersections"), std::string::npos) << r.status.message;
+  }
+}
+
+TEST(BaseCrossing, OtherRefusalsAreLeftAlone) {
+  const TriMesh sphere = make_icosphere(2, 1.0);
+  Status s = Status::Error(StatusCode::InvalidMesh, "something").at_vertex(0);
+  EXPECT_EQ(name_base_crossing(sphere, s).message, "something");
+  s = Status::Error(StatusCode::InvalidArgument, "bad height").at_vertex(0);
+  EXPECT_EQ(name_base_crossing(wound_fan(16, 2, 1.0), s).message, "bad height");
+}
