@@ -68,7 +68,7 @@ Status grid_surface(vtkUnstructuredGrid* grid, vtkPolyData* out) {
 Status read_text(const std::string& path, std::string& text);
 
 Status read_with_vtk(const std::string& path, const std::string& ext, TriMesh& mesh,
-                     std::vector<std::string>* warnings, InputNumbering& numbering) {
+                     std::vector<std::string>* warnings, InputNumbering& numbering, bool keep_repeated_corners) {
   {
     std::string data;
     Status s = read_text(path, data);
@@ -153,7 +153,7 @@ Status read_with_vtk(const std::string& path, const std::string& ext, TriMesh& m
                                                                            std::to_string(nv) + " vertices)")
                                     .at_face(f));
     }
-    for (int c = 0; c < 3; ++c)
+    for (int c = 0; c < 3 && !keep_repeated_corners; ++c)
       if (mesh.F(f, c) == mesh.F(f, (c + 1) % 3))
         return index_error(Status::Error(StatusCode::InvalidMesh,
                                               "face " + std::to_string(f) + " repeats vertex " +
@@ -198,13 +198,14 @@ Status read_mesh(const std::string& path, TriMesh& mesh, std::vector<std::string
     std::string text;
     s = read_text(path, text);
     if (!s.ok()) return s;
-    s = ext == ".off" ? parse_off(text, mesh, warnings, &ids) : parse_obj(text, mesh, warnings, &ids);
+    s = ext == ".off" ? parse_off(text, mesh, warnings, &ids, options.keep_repeated_corners)
+                      : parse_obj(text, mesh, warnings, &ids, options.keep_repeated_corners);
     if (!s.ok()) {
       mesh = TriMesh();
       return file_error(path, s);
     }
   } else if (ext == ".ply" || ext == ".stl" || ext == ".vtp" || ext == ".vtk") {
-    s = read_with_vtk(path, ext, mesh, warnings, ids);
+    s = read_with_vtk(path, ext, mesh, warnings, ids, options.keep_repeated_corners);
     if (!s.ok()) {
       mesh = TriMesh();
       return s;

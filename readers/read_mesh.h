@@ -20,6 +20,9 @@ struct ReadMeshOptions {
   // Drop vertices no face uses (renumbering faces), with a warning. `shellmap info`
   // turns this off to report the file as it is.
   bool drop_unreferenced_vertices = true;
+  // Keep faces that repeat a vertex (`f 1 1 2`) as collapsed triangles instead of refusing the
+  // file: `shellmap repair` and `generate --repair` remove and count them.
+  bool keep_repeated_corners = false;
 };
 
 // Reads .off .obj .ply .stl .vtp .vtk (case-insensitive) into `mesh`: polygons are

@@ -147,7 +147,9 @@ int run_generate(const Args& args) {
       "height ceiling R >= 1: no shell vertex farther than R h from its base vertex")(
       "compression", po::value<std::string>()->default_value("lz4"), "compressor of the .vtu: lz4 | zlib | none")(
       "no-prevent-intersections", "keep the full height everywhere, even where the shell self-intersects (not barrier: always certified)")(
-      "repair", "repair the mesh first, as `shellmap repair` does (duplicates, non-manifold, zero-area faces, ...)")(
+      "repair", "repair the mesh first, as `shellmap repair --self-intersections` does (duplicates, faces that "
+                "repeat a vertex, non-manifold, zero-area faces, ..., faces that cross others; when CGAL cannot "
+                "remove every crossing, the rest is repaired and the crossing named)")(
       "json", "print a JSON summary on stdout")("quiet,q", "no progress bar or messages");
   po::options_description hidden;
   hidden.add_options()("mesh", po::value<std::string>(), "input mesh");
@@ -212,12 +214,29 @@ int run_generate(const Args& args) {
     shellmaps::TriMesh mesh;
     std::vector<std::string> warnings;
     shellmaps::InputNumbering ids;  // the file's vertex and face ids, for messages and BaseVertexId
-    const shellmaps::Status st = shellmaps::read_mesh(mesh_path, mesh, &warnings, {}, &ids);
+    shellmaps::ReadMeshOptions read;
+    read.keep_repeated_corners = vm.count("repair") > 0;  // removed and counted by the repair
+    const shellmaps::Status st = shellmaps::read_mesh(mesh_path, mesh, &warnings, read, &ids);
+    if (!st.ok() && st.message.find("repeats vertex") != std::string::npos)
+      throw InputError(st.message + "; --repair (or shellmap repair) removes such faces");
     if (!st.ok()) throw InputError(st.message);
     if (!quiet)
       for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
     if (vm.count("repair")) {
-      const shellmaps::MeshRepairReport report = shellmaps::repair_mesh(mesh);
+      // As `repair --self-intersections` (a base that crosses itself has no valid shell); where
+      // CGAL cannot remove every crossing, the rest is repaired and generation names the crossing.
+      shellmaps::MeshRepairOptions full;
+      full.remove_self_intersections = true;
+      shellmaps::TriMesh crossed = mesh;
+      shellmaps::MeshRepairReport report = shellmaps::repair_mesh(crossed, full);
+      if (report.status.ok()) {
+        mesh = std::move(crossed);
+      } else {
+        const std::string crossing = report.status.message;
+        report = shellmaps::repair_mesh(mesh);
+        if (report.status.ok() && !quiet)
+          std::cerr << "warning: " << shellmaps::in_input_numbering(crossing, ids) << "; repaired the rest\n";
+      }
       if (!report.status.ok())
         throw InputError(mesh_path + ": " + shellmaps::in_input_numbering(report.status.message, ids));
       ids = shellmaps::InputNumbering();  // repair renumbers: later ids are the repaired mesh's

@@ -32,7 +32,8 @@ int run_repair(const Args& args) {
   pos.add("mesh", 1);
   ParsedOptions p = parse_options(args, "repair",
                                   "MESH -o OUT [options]\n\nRepairs a triangle mesh so that `shellmap generate` accepts "
-                                  "it: merges coincident vertices, removes collapsed, duplicate and zero-area faces, "
+                                  "it: merges coincident vertices, removes collapsed faces (also those that repeat a vertex, as `f 1 1 2`), "
+                                  "duplicate faces (the same vertices in any order) and zero-area faces, "
                                   "splits non-manifold edges and vertices, reorients faces (majority, closed parts "
                                   "outward), drops unreferenced vertices.",
                                   opts, pos, hidden);
@@ -54,6 +55,7 @@ int run_repair(const Args& args) {
   std::vector<std::string> warnings;
   shellmaps::ReadMeshOptions read;
   read.drop_unreferenced_vertices = false;  // counted by the repair
+  read.keep_repeated_corners = true;        // removed and counted as collapsed faces
   shellmaps::Status st = shellmaps::read_mesh(path, mesh, &warnings, read);
   if (!st.ok()) throw InputError(st.message);
   if (!quiet)

@@ -29,6 +29,11 @@ int64_t resolve(int64_t idx, int64_t count) {
 
 Status parse_obj(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings,
                  InputNumbering* numbering) {
+  return parse_obj(text, mesh, warnings, numbering, false);
+}
+
+Status parse_obj(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings,
+                 InputNumbering* numbering, bool keep_repeated_corners) {
   mesh = TriMesh();
   if (numbering) *numbering = InputNumbering();
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte-order mark
@@ -115,7 +120,7 @@ Status parse_obj(std::string_view text, TriMesh& mesh, std::vector<std::string>*
       const int n = static_cast<int>(ids.size());
       if (n < 3) return fail(ln, "face with " + std::to_string(n) + " corners (at least 3 needed)");
       const int rep = repeated_corner(ids.data(), n);
-      if (rep >= 0)
+      if (rep >= 0 && !keep_repeated_corners)
         return fail(ln, "face " + std::to_string(polygons) + " repeats vertex " + std::to_string(ids[rep] + 1))
             .at_face(static_cast<int>(tris.size() / 3))
             .at_vertex(ids[rep]);
@@ -130,8 +135,12 @@ Status parse_obj(std::string_view text, TriMesh& mesh, std::vector<std::string>*
       if (tris.size() / 3 + static_cast<size_t>(n - 2) > static_cast<size_t>(std::numeric_limits<int>::max()))
         return fail(ln, "too many triangles");
       corners.clear();
-      const Status tri = triangulate_polygon(pos.data(), ids.data(), n, corners);
-      if (!tri.ok()) return fail(ln, "face " + std::to_string(polygons) + ": " + tri.message);
+      if (rep >= 0) {  // kept as written: a fan of (partly) collapsed triangles
+        for (int c = 1; c + 1 < n; ++c) corners.insert(corners.end(), {0, c, c + 1});
+      } else {
+        const Status tri = triangulate_polygon(pos.data(), ids.data(), n, corners);
+        if (!tri.ok()) return fail(ln, "face " + std::to_string(polygons) + ": " + tri.message);
+      }
       for (int c : corners) {
         tris.push_back(ids[static_cast<size_t>(c)]);
         tri_tex.push_back(tids[static_cast<size_t>(c)]);

@@ -19,7 +19,11 @@ namespace shellmaps {
 // the vertex), an index out of range or repeated, a face mixing corners with and without
 // vt, or no faces; `mesh` is then empty.
 // `numbering`, when given, gets each triangle's polygon (face) of the file when polygons were split.
+// keep_repeated_corners: a face that repeats a vertex is kept, fan-split as written (its
+// triangles with a repeated corner are collapsed faces for core/mesh/mesh_repair.h to remove).
 Status parse_obj(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings = nullptr,
                  InputNumbering* numbering = nullptr);
+Status parse_obj(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings, InputNumbering* numbering,
+                 bool keep_repeated_corners);
 
 }  // namespace shellmaps

@@ -30,6 +30,11 @@ bool next_content(LineReader& in, std::string_view& line) {
 
 Status parse_off(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings,
                  InputNumbering* numbering) {
+  return parse_off(text, mesh, warnings, numbering, false);
+}
+
+Status parse_off(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings,
+                 InputNumbering* numbering, bool keep_repeated_corners) {
   mesh = TriMesh();
   if (numbering) *numbering = InputNumbering();
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte-order mark
@@ -158,7 +163,7 @@ Status parse_off(std::string_view text, TriMesh& mesh, std::vector<std::string>*
       ids[static_cast<size_t>(c)] = static_cast<int>(id);
     }
     const int rep = repeated_corner(ids.data(), static_cast<int>(n));
-    if (rep >= 0) {
+    if (rep >= 0 && !keep_repeated_corners) {
       mesh = TriMesh();
       return fail(ln, "face " + std::to_string(f) + " repeats vertex " + std::to_string(ids[static_cast<size_t>(rep)]))
           .at_face(static_cast<int>(tris.size() / 3))
@@ -169,7 +174,10 @@ Status parse_off(std::string_view text, TriMesh& mesh, std::vector<std::string>*
       return fail(ln, "too many triangles");
     }
     corners.clear();
-    const Status tri = triangulate_polygon(mesh.V.data(), ids.data(), static_cast<int>(n), corners);
+    const Status tri = rep >= 0 ? Status::Success()  // kept as written: a fan of (partly) collapsed triangles
+                                : triangulate_polygon(mesh.V.data(), ids.data(), static_cast<int>(n), corners);
+    if (rep >= 0)
+      for (int c = 1; c + 1 < static_cast<int>(n); ++c) corners.insert(corners.end(), {0, c, c + 1});
     if (!tri.ok()) {
       mesh = TriMesh();
       return fail(ln, "face " + std::to_string(f) + ": " + tri.message).at_face(static_cast<int>(f));

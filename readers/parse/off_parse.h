@@ -17,7 +17,10 @@ namespace shellmaps {
 // face index out of range or repeated, or no faces; `mesh` is then empty. Header counts
 // larger than the buffer could hold are rejected before anything is allocated.
 // `numbering`, when given, gets each triangle's polygon (face) of the file when polygons were split.
+// keep_repeated_corners: as parse_obj's (readers/parse/obj_parse.h).
 Status parse_off(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings = nullptr,
                  InputNumbering* numbering = nullptr);
+Status parse_off(std::string_view text, TriMesh& mesh, std::vector<std::string>* warnings, InputNumbering* numbering,
+                 bool keep_repeated_corners);
 
 }  // namespace shellmaps
