@@ -2,6 +2,8 @@
 #include "core/generation/base_crossing.h"
 
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -10,9 +12,10 @@
 #include "core/offset/extrusion_obstruction.h"
 
 namespace shellmaps {
+namespace {
 
-std::array<int, 2> base_crossing_near(const TriMesh& mesh, const std::vector<int>& vertices, int rings,
-                                      int max_faces) {
+// Per vertex: within `rings` vertex rings of `vertices`.
+std::vector<char> near_vertices(const TriMesh& mesh, const std::vector<int>& vertices, int rings) {
   const int n = mesh.num_vertices();
   std::vector<char> near(static_cast<size_t>(n), 0);
   for (int p : vertices)
@@ -24,6 +27,14 @@ std::array<int, 2> base_crossing_near(const TriMesh& mesh, const std::vector<int
         for (int c = 0; c < 3; ++c) grown[mesh.F(f, c)] = 1;
     near.swap(grown);
   }
+  return near;
+}
+
+}  // namespace
+
+std::array<int, 2> base_crossing_near(const TriMesh& mesh, const std::vector<int>& vertices, int rings,
+                                      int max_faces) {
+  const std::vector<char> near = near_vertices(mesh, vertices, rings);
   std::vector<int> faces;
   for (int f = 0; f < mesh.num_faces(); ++f)
     if (near[mesh.F(f, 0)] || near[mesh.F(f, 1)] || near[mesh.F(f, 2)]) faces.push_back(f);
@@ -49,7 +60,26 @@ Status name_base_crossing(const TriMesh& mesh, Status status) {
     for (int c = 0; c < 3; ++c) where.push_back(mesh.F(status.face, c));
   if (where.empty()) return status;
   const std::array<int, 2> crossing = base_crossing_near(mesh, where);
-  if (crossing[0] < 0) return status;
+  if (crossing[0] < 0) {
+    // Two distinct vertices at one point near it (as `repair` leaves the copies of a split
+    // non-manifold vertex or edge): the base touches itself there.
+    const std::vector<char> near = near_vertices(mesh, where, 2);
+    std::map<std::array<double, 3>, int> at;
+    for (int v = 0; v < mesh.num_vertices(); ++v) at.emplace(std::array<double, 3>{mesh.V(v, 0), mesh.V(v, 1), mesh.V(v, 2)}, v);
+    for (int v = 0; v < mesh.num_vertices(); ++v) {
+      if (!near[v]) continue;
+      const int w = at.at({mesh.V(v, 0), mesh.V(v, 1), mesh.V(v, 2)});
+      if (w == v) continue;
+      char text[96];
+      std::snprintf(text, sizeof text, "(%.6g, %.6g, %.6g)", mesh.V(v, 0), mesh.V(v, 1), mesh.V(v, 2));
+      status.message += "; the base surface touches itself there: vertices " + std::to_string(w) + " and " +
+                        std::to_string(v) + " are at the same point " + text +
+                        " (copies of a non-manifold vertex or edge split apart), so no shell can be valid until "
+                        "they are moved apart";
+      return status;
+    }
+    return status;
+  }
   // The fan that winds twice or more around its vertex, among the corners of the pair.
   std::string winds;
   for (int f : crossing)
@@ -69,8 +99,18 @@ Status name_base_crossing(const TriMesh& mesh, Status status) {
         winds = "; the fan of vertex " + std::to_string(v) + " winds " + std::to_string(w) +
                 " times around it, which no embedded fan does";
     }
+  // Two distinct vertices at one point (as `repair` leaves the copies of a split non-manifold
+  // vertex or edge): the faces touch there rather than cross.
+  std::string touch;
+  for (int c = 0; c < 3 && touch.empty(); ++c)
+    for (int d = 0; d < 3 && touch.empty(); ++d) {
+      const int u = mesh.F(crossing[0], c), w = mesh.F(crossing[1], d);
+      if (u != w && mesh.V.row(u) == mesh.V.row(w))
+        touch = "; they touch where vertices " + std::to_string(u) + " and " + std::to_string(w) +
+                " are at the same point (copies of a non-manifold vertex or edge split apart)";
+    }
   status.message += "; the base surface crosses itself there (faces " + std::to_string(crossing[0]) + " and " +
-                    std::to_string(crossing[1]) + winds +
+                    std::to_string(crossing[1]) + winds + touch +
                     "), so no shell can be valid until that is repaired (shellmap repair --self-intersections)";
   return status;
 }

@@ -91,3 +91,40 @@ TEST(BaseCrossing, OtherRefusalsAreLeftAlone) {
   s = Status::Error(StatusCode::InvalidArgument, "bad height").at_vertex(0);
   EXPECT_EQ(name_base_crossing(wound_fan(16, 2, 1.0), s).message, "bad height");
 }
+
+TEST(BaseCrossing, TwoConesTouchingAtAPointAreNamedAsTouching) {
+  // Two closed cones, apex to apex at the origin, with the apex as two distinct vertices (as
+  // repair leaves a split non-manifold vertex): every method refuses, naming the touch.
+  TriMesh m;
+  const int rim = 6;
+  m.V.resize(2 * (rim + 2), 3);
+  m.F.resize(4 * rim, 3);
+  for (int s = 0; s < 2; ++s) {
+    const int o = s * (rim + 2);
+    const double z = s == 0 ? 1.0 : -1.0;
+    m.V.row(o) << 0, 0, 0;          // apex
+    m.V.row(o + 1) << 0, 0, 1.5 * z;  // cap centre
+    for (int j = 0; j < rim; ++j)
+      m.V.row(o + 2 + j) << std::cos(2 * M_PI * j / rim), std::sin(2 * M_PI * j / rim), z;
+    for (int j = 0; j < rim; ++j) {
+      const int a = o + 2 + j, b = o + 2 + (j + 1) % rim;
+      if (s == 0) {
+        m.F.row(2 * rim * s + 2 * j) << o, b, a;
+        m.F.row(2 * rim * s + 2 * j + 1) << o + 1, a, b;
+      } else {
+        m.F.row(2 * rim * s + 2 * j) << o, a, b;
+        m.F.row(2 * rim * s + 2 * j + 1) << o + 1, b, a;
+      }
+    }
+  }
+  ShellOptions o;
+  o.method = OffsetMethod::Normal;
+  o.height = 0.05;
+  o.prevent_intersections = true;
+  o.texture = TextureSpaceKind::Intrinsic;
+  const ShellResult r = generate_shell(m, o);
+  ASSERT_FALSE(r.status.ok());
+  EXPECT_NE(r.status.message.find("the base surface touches itself there: vertices 0 and 8 are at the same point (0, 0, 0)"),
+            std::string::npos)
+      << r.status.message;
+}
