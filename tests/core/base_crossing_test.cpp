@@ -31,16 +31,20 @@ TriMesh wound_fan(int m, int turns, double lift) {
   return mesh;
 }
 
-// Every crossing pair, by the exact predicate itself.
-int crossing_pairs(const TriMesh& mesh) {
+// Faces a and b cross, by the exact predicate itself.
+bool cross(const TriMesh& mesh, int a, int b) {
   auto points = [&](int f) {
     return std::array<Eigen::Vector3d, 3>{mesh.V.row(mesh.F(f, 0)).transpose(), mesh.V.row(mesh.F(f, 1)).transpose(),
                                           mesh.V.row(mesh.F(f, 2)).transpose()};
   };
   auto ids = [&](int f) { return std::array<int, 3>{mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)}; };
+  return triangles_intersect_improperly(points(a), ids(a), points(b), ids(b));
+}
+
+int crossing_pairs(const TriMesh& mesh) {
   int count = 0;
   for (int a = 0; a < mesh.num_faces(); ++a)
-    for (int b = a + 1; b < mesh.num_faces(); ++b) count += triangles_intersect_improperly(points(a), ids(a), points(b), ids(b));
+    for (int b = a + 1; b < mesh.num_faces(); ++b) count += cross(mesh, a, b);
   return count;
 }
 
@@ -54,13 +58,7 @@ TEST(BaseCrossing, FindsTheCrossingOfAWoundFanAndNothingOnAnEmbeddedOne) {
     ASSERT_GT(crossing_pairs(mesh), 0) << lift;
     const std::array<int, 2> c = base_crossing_near(mesh, {0});
     ASSERT_GE(c[0], 0);
-    auto points = [&](int f) {
-      return std::array<Eigen::Vector3d, 3>{mesh.V.row(mesh.F(f, 0)).transpose(),
-                                            mesh.V.row(mesh.F(f, 1)).transpose(),
-                                            mesh.V.row(mesh.F(f, 2)).transpose()};
-    };
-    auto ids = [&](int f) { return std::array<int, 3>{mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)}; };
-    EXPECT_TRUE(triangles_intersect_improperly(points(c[0]), ids(c[0]), points(c[1]), ids(c[1])));
+    EXPECT_TRUE(cross(mesh, c[0], c[1]));
   }
 }
 
