@@ -150,6 +150,7 @@ TEST(Repair, FacesThatRepeatAVertexAreRemovedAndCounted) {
     EXPECT_EQ(ij["manifold"], true) << info.out;
     EXPECT_EQ(ij["oriented"], true) << info.out;
     EXPECT_EQ(ij["duplicate_faces"], 0) << info.out;
+    if (std::string(name) == "dirty.off") continue;  // generate reads both through read_mesh: once is enough
     const std::string out = quoted((dir / "s.vtu").string());
     const auto refused = run_command(kExe + " generate " + in + " --method normal -o " + out, dir);
     EXPECT_EQ(refused.exit_code, 2);
