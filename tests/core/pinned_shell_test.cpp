@@ -21,9 +21,11 @@ namespace {
 
 // A fan around apex 0 at the origin whose rim (unit radius, angles in degrees, heights z) folds
 // back at 150 degrees over the faces before it, stacked above them (embedded: no two faces
-// cross); with the rim point at 225 degrees instead the fold is flattened (a star fan).
-TriMesh folded_fan(double back_angle) {
-  const double a[6] = {0, 100, 200, back_angle, 250, 330}, z[6] = {0, 0, 0, 0.03, 0.05, -0.3};
+// cross); with the rim point at 225 degrees instead the fold is flattened (a star fan). `lift`
+// scales the heights: at 1 the stacked sheets are 0.03 to 0.05 apart at the rim, at 10 they
+// are farther apart than the shell is thick.
+TriMesh folded_fan(double back_angle, double lift = 1) {
+  const double a[6] = {0, 100, 200, back_angle, 250, 330}, z[6] = {0, 0, 0, 0.03 * lift, 0.05 * lift, -0.3 * lift};
   TriMesh m;
   m.V.resize(7, 3);
   m.V.row(0) << 0, 0, 0;
@@ -141,4 +143,66 @@ TEST(PinnedShell, ABaseThatCrossesItselfAtTheFoldIsNamed) {
   EXPECT_NE(r.status.message.find("no valid shell exists at base vertex 0"), std::string::npos) << r.status.message;
   EXPECT_NE(r.status.message.find("the base surface crosses itself there (faces 1 and 3)"), std::string::npos)
       << r.status.message;
+}
+
+namespace {
+
+// Mean offset (layer k) over base vertices 1..6, the old 1-ring of the fan's apex 0.
+double ring_thickness(const ShellResult& r) {
+  const Shell& s = r.shell;
+  double sum = 0;
+  for (int i = 1; i <= 6; ++i) sum += (s.X.row(s.point_id(s.layers, i)) - s.X.row(i)).norm();
+  return sum / 6;
+}
+
+}  // namespace
+
+TEST(PinnedShell, BarrierDescendsWithThePinFixed) {
+  const TriMesh mesh = folded_fan(150);
+  for (int layers : {1, 2}) {
+    SCOPED_TRACE(layers);
+    ShellOptions o = options_for(OffsetMethod::Barrier);
+    o.layers = layers;
+    o.barrier_poisson_guard = false;  // the barrier's own shell
+    if (layers == 2) o.barrier.solver = BarrierSolver::Sobolev;  // both descent directions
+    const ShellResult r = generate_shell(mesh, o);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    EXPECT_FALSE(r.guard_kept_poisson);
+    EXPECT_GT(r.iterations, 0);
+    ASSERT_EQ(r.pinned_vertices, std::vector<int>{0});
+    const int n = r.shell.base_vertices;
+    for (int l = 1; l <= layers; ++l) EXPECT_EQ(r.shell.X.row(l * n), r.shell.X.row(0));
+    const ShellIntersections det = detect_shell_intersections(r.shell);
+    EXPECT_TRUE(det.valid());
+    // Exactly the tet with the zero edge over 0 in every layer of the 6 prisms around it.
+    std::vector<int> expected;
+    for (int t = 0; t < r.shell.num_tets(); ++t)
+      for (int a = 0; a < 4; ++a)
+        for (int b = a + 1; b < 4; ++b)
+          if (r.shell.T(t, a) % n == 0 && r.shell.T(t, b) % n == 0) expected.push_back(t);
+    EXPECT_EQ(det.pinned_tets, expected);
+    EXPECT_EQ(det.pinned_tets.size(), 6u * layers);
+    const GlobalStretch g = finalize_stretch(stretch_sums(compute_tet_stretch(r.shell)));
+    EXPECT_EQ(g.inverted, 0);
+    EXPECT_TRUE(std::isfinite(g.l2) && g.l2 >= 1.0) << g.l2;
+  }
+}
+
+TEST(PinnedShell, TheOldRingKeepsHalfTheFlatThickness) {
+  // The pin costs the old 1-ring little: at least half the mean thickness it gets with the fold
+  // flattened, by every method. (With the sheets 0.03 apart, lift 1, no valid shell of height
+  // 0.14 fits between them: there the gap bounds the thickness, pinned or not.)
+  for (OffsetMethod m : kMethods) {
+    SCOPED_TRACE(to_string(m));
+    ShellOptions o = options_for(m);
+    o.barrier_poisson_guard = false;
+    const ShellResult folded = generate_shell(folded_fan(150, 10), o);
+    const ShellResult flat = generate_shell(folded_fan(225, 10), o);
+    ASSERT_TRUE(folded.status.ok()) << folded.status.message;
+    ASSERT_TRUE(flat.status.ok()) << flat.status.message;
+    ASSERT_EQ(folded.pinned_vertices, std::vector<int>{0});
+    ASSERT_TRUE(flat.pinned_vertices.empty());
+    EXPECT_GE(ring_thickness(folded), 0.5 * ring_thickness(flat)) << ring_thickness(folded) << " vs " << ring_thickness(flat);
+    EXPECT_TRUE(detect_shell_intersections(folded.shell).valid());
+  }
 }
