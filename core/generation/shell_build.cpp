@@ -111,9 +111,7 @@ ShellResult build_shell(const TriMesh& mesh, const ShellOptions& options, const 
       break;
     }
     case OffsetMethod::Barrier: {  // certified valid by its own exact detection
-      BarrierOptions bo = options.barrier;
-      bo.max_height_ratio = options.max_height_ratio;  // the ceiling of every method
-      BarrierResult b = barrier_offset(mesh, h, k, bo, solve_progress);
+      BarrierResult b = barrier_offset(mesh, h, k, options.max_height_ratio, options.barrier, solve_progress);
       res.status = b.status;
       res.time.assemble = b.seconds_start;
       res.time.factor = b.seconds_factor;

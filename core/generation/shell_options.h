@@ -8,7 +8,7 @@
 #include "core/base/eigen_types.h"
 #include "core/generation/prevention_options.h"
 #include "core/mesh/tri_mesh.h"
-#include "core/offset/barrier/barrier_offset.h"
+#include "core/offset/barrier/barrier_options.h"
 #include "core/offset/offset_method.h"
 #include "core/shell/shell.h"
 #include "core/base/status.h"
@@ -29,15 +29,14 @@ struct ShellOptions {
   bool prevent_intersections = false;
   // Spec §5, the prevention loop's bounds and steps (when prevent_intersections is on).
   PreventionOptions prevention;
-  // Method Barrier (core/offset/barrier/barrier_offset.h): energy, solver, descent iterations,
-  // tolerance, Stretch refinement, start and certification. Its max_height_ratio is not read:
-  // the ceiling below holds for every method.
+  // Method Barrier (core/offset/barrier/barrier_options.h): energy, solver, descent iterations,
+  // tolerance, Stretch refinement, start and certification.
   BarrierOptions barrier;
   // The height ceiling (spec §10): every shell vertex within (l / k) R h_i of its base vertex.
   // Method Barrier holds it inside its descent; Poisson's points beyond it are moved back onto
   // it (before the prevention loop's detection, when that runs); normal offsets lie on it; the
   // distance-gradient baseline is left as published (it may exceed h). R >= 1, +inf: none.
-  double max_height_ratio = BarrierOptions{}.max_height_ratio;
+  double max_height_ratio = 1.0;
   // Method Barrier: never worse than the paper's method. The valid Poisson shell (spec §3.4 with
   // §5 prevention, under the same ceiling) is generated too, and returned instead when its L2n
   // (spec §6, each shell against its own texture corners) is lower. Costs the prevention loop.

@@ -27,6 +27,9 @@ using namespace shellmaps;
 
 namespace {
 
+// R of the height ceiling (spec §10) at its one default, ShellOptions'.
+const double kR = ShellOptions{}.max_height_ratio;
+
 double diag(const TriMesh& m) { return (m.V.colwise().maxCoeff() - m.V.colwise().minCoeff()).norm(); }
 
 Shell as_shell(const TriMesh& mesh, const MatrixX3d& layer_points, int k) {
@@ -75,7 +78,7 @@ TEST(BarrierOffset, EveryGeneratedMeshIsValidAtTwoFiveAndTenPercent) {
       const Eigen::VectorXd h = Eigen::VectorXd::Constant(c.mesh.num_vertices(), frac * diag(c.mesh));
       BarrierOptions o;
       o.max_iterations = 20;
-      const BarrierResult r = barrier_offset(c.mesh, h, 1, o);
+      const BarrierResult r = barrier_offset(c.mesh, h, 1, kR, o);
       ASSERT_TRUE(r.status.ok()) << c.name << " " << frac << ": " << r.status.message;
       EXPECT_TRUE(r.certified) << c.name;
       const ShellIntersections found = detect_shell_intersections(as_shell(c.mesh, r.layer_points, 1));
@@ -95,7 +98,7 @@ TEST(BarrierOffset, ANarrowGapIsClearedStepByStep) {
   const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.12);
   BarrierOptions o;
   o.max_iterations = 30;
-  const BarrierResult r = barrier_offset(mesh, h, 1, o);
+  const BarrierResult r = barrier_offset(mesh, h, 1, kR, o);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   EXPECT_GT(r.checked_steps, 0);
   EXPECT_GT(r.held_steps, 0);
@@ -112,7 +115,7 @@ TEST(BarrierOffset, TwoLayersAreValid) {
   const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.1 * diag(mesh));
   BarrierOptions o;
   o.max_iterations = 15;
-  const BarrierResult r = barrier_offset(mesh, h, 2, o);
+  const BarrierResult r = barrier_offset(mesh, h, 2, kR, o);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   EXPECT_TRUE(detect_shell_intersections(as_shell(mesh, r.layer_points, 2)).valid());
 }
@@ -134,7 +137,7 @@ TEST(BarrierOffset, EnergyNeverIncreasesAndNoIterateInverts) {
     o.certify = false;
     o.max_iterations = 6;
     o.tolerance = 0;
-    const BarrierResult full = barrier_offset(mesh, h, 1, o);
+    const BarrierResult full = barrier_offset(mesh, h, 1, kR, o);
     ASSERT_TRUE(full.status.ok()) << full.status.message;
     ASSERT_GE(full.energy_history.size(), 3u);
     // Non-increasing within each stage (the warm start, then the Stretch refinement).
@@ -142,7 +145,7 @@ TEST(BarrierOffset, EnergyNeverIncreasesAndNoIterateInverts) {
     EXPECT_LT(full.energy_end, full.energy_start);
     for (int it = 1; it <= full.iterations; ++it) {
       o.max_iterations = it;
-      const BarrierResult r = barrier_offset(mesh, h, 1, o);
+      const BarrierResult r = barrier_offset(mesh, h, 1, kR, o);
       ASSERT_TRUE(r.status.ok());
       EXPECT_TRUE(all_tets_positive(as_shell(mesh, r.layer_points, 1))) << to_string(e) << " iterate " << it;
     }
@@ -163,7 +166,7 @@ TEST(BarrierOffset, NewtonConvergesWhereTheSobolevGradientStalls) {
   o.certify = false;
   o.max_iterations = 40;
   o.tolerance = 1e-7;
-  const BarrierResult newton = barrier_offset(mesh, h, 1, o);
+  const BarrierResult newton = barrier_offset(mesh, h, 1, kR, o);
   ASSERT_TRUE(newton.status.ok()) << newton.status.message;
   EXPECT_EQ(newton.stop_reason.rfind("converged", 0), 0u) << newton.stop_reason;
   EXPECT_LT(newton.iterations, 40);
@@ -172,7 +175,7 @@ TEST(BarrierOffset, NewtonConvergesWhereTheSobolevGradientStalls) {
   EXPECT_EQ(newton.step_history.back(), 1.0);
   o.solver = BarrierSolver::Sobolev;
   o.max_iterations = newton.iterations;
-  const BarrierResult sobolev = barrier_offset(mesh, h, 1, o);
+  const BarrierResult sobolev = barrier_offset(mesh, h, 1, kR, o);
   ASSERT_TRUE(sobolev.status.ok()) << sobolev.status.message;
   EXPECT_LT(newton.energy_end, sobolev.energy_end);
   EXPECT_DOUBLE_EQ(newton.energy_start, sobolev.energy_start);
@@ -194,9 +197,9 @@ TEST(BarrierOffset, ConformalEnergyIsValidAndKeepsMoreThicknessThanArap) {
   BarrierOptions o;
   o.stretch_refinement = false;  // the energies themselves
   o.max_iterations = 30;
-  const BarrierResult arap = barrier_offset(mesh, h, 1, o);
+  const BarrierResult arap = barrier_offset(mesh, h, 1, kR, o);
   o.energy = BarrierEnergy::Conformal;
-  const BarrierResult conf = barrier_offset(mesh, h, 1, o);
+  const BarrierResult conf = barrier_offset(mesh, h, 1, kR, o);
   ASSERT_TRUE(arap.status.ok() && conf.status.ok());
   EXPECT_TRUE(conf.certified);
   EXPECT_TRUE(detect_shell_intersections(as_shell(mesh, conf.layer_points, 1)).valid());
@@ -218,9 +221,9 @@ TEST(BarrierOffset, StretchRefinementLowersL2nAndKeepsMoreThicknessThanArapAlone
     for (int i = 0; i < n; ++i) offset += (b.layer_points.row(i) - mesh.V.row(i)).norm() / h[i] / n;
   };
   BarrierOptions o;
-  const BarrierResult both = barrier_offset(mesh, h, 1, o);
+  const BarrierResult both = barrier_offset(mesh, h, 1, kR, o);
   o.stretch_refinement = false;
-  const BarrierResult arap = barrier_offset(mesh, h, 1, o);
+  const BarrierResult arap = barrier_offset(mesh, h, 1, kR, o);
   ASSERT_TRUE(both.status.ok() && arap.status.ok());
   ASSERT_TRUE(both.certified && arap.certified);
   EXPECT_TRUE(detect_shell_intersections(as_shell(mesh, both.layer_points, 1)).valid());
@@ -239,12 +242,12 @@ TEST(BarrierOffset, EnergiesAreReportedInTheLastStagesUnits) {
   const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.1 * diag(mesh));
   BarrierOptions o;
   o.max_iterations = 0;
-  const BarrierResult r = barrier_offset(mesh, h, 1, o);
+  const BarrierResult r = barrier_offset(mesh, h, 1, kR, o);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   EXPECT_EQ(r.iterations, 0);
   EXPECT_DOUBLE_EQ(r.energy_end, r.energy_start);
   o.energy = BarrierEnergy::Stretch;  // the same shell measured by a Stretch-only run
-  const BarrierResult s = barrier_offset(mesh, h, 1, o);
+  const BarrierResult s = barrier_offset(mesh, h, 1, kR, o);
   ASSERT_TRUE(s.status.ok());
   EXPECT_DOUBLE_EQ(r.energy_start, s.energy_start);
 }
@@ -259,9 +262,9 @@ TEST(BarrierOffset, StretchEnergyIsTheMetricAndLowersIt) {
   BarrierOptions o;
   o.energy = BarrierEnergy::Stretch;
   o.max_iterations = 0;
-  const BarrierResult start = barrier_offset(mesh, h, 1, o);
+  const BarrierResult start = barrier_offset(mesh, h, 1, kR, o);
   o.max_iterations = 30;
-  const BarrierResult r = barrier_offset(mesh, h, 1, o);
+  const BarrierResult r = barrier_offset(mesh, h, 1, kR, o);
   ASSERT_TRUE(start.status.ok() && r.status.ok()) << r.status.message;
   auto l2n = [&](const BarrierResult& b) {
     const Shell s = as_shell(mesh, b.layer_points, 1);
@@ -281,7 +284,7 @@ TEST(BarrierOffset, PlanarPatchGivesTheExactOffset) {
   const double hh = 0.1;
   const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), hh);
   for (int k : {1, 3}) {
-    const BarrierResult r = barrier_offset(mesh, h, k, {});
+    const BarrierResult r = barrier_offset(mesh, h, k, kR, {});
     ASSERT_TRUE(r.status.ok()) << r.status.message;
     EXPECT_LE(r.iterations, 1);
     const int n = mesh.num_vertices();
@@ -302,8 +305,8 @@ TEST(BarrierOffset, RigidMotionsCommute) {
   moved.V = (mesh.V * R.transpose()).rowwise() + tr;
   BarrierOptions o;
   o.max_iterations = 10;
-  const BarrierResult a = barrier_offset(mesh, h, 1, o);
-  const BarrierResult b = barrier_offset(moved, h, 1, o);
+  const BarrierResult a = barrier_offset(mesh, h, 1, kR, o);
+  const BarrierResult b = barrier_offset(moved, h, 1, kR, o);
   ASSERT_TRUE(a.status.ok() && b.status.ok());
   EXPECT_EQ(a.iterations, b.iterations);
   const MatrixX3d back = ((b.layer_points.rowwise() - tr) * R);
@@ -314,9 +317,9 @@ TEST(BarrierOffset, RigidMotionsCommute) {
 TEST(BarrierOffset, RejectsBadInput) {
   const TriMesh mesh = make_icosphere(1);
   Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.1);
-  EXPECT_EQ(barrier_offset(mesh, h, 0).status.code, StatusCode::InvalidArgument);
+  EXPECT_EQ(barrier_offset(mesh, h, 0, kR).status.code, StatusCode::InvalidArgument);
   h[5] = -1;
-  const BarrierResult r = barrier_offset(mesh, h, 1);
+  const BarrierResult r = barrier_offset(mesh, h, 1, kR);
   EXPECT_EQ(r.status.code, StatusCode::InvalidArgument);
   EXPECT_EQ(r.status.vertex, 5);
 }
@@ -355,7 +358,7 @@ TEST(BarrierOffset, EveryShellVertexStaysUnderItsHeightCeiling) {
   for (const Run& run : runs) {
     BarrierOptions o;
     o.max_iterations = 20;
-    const BarrierResult r = barrier_offset(mesh, run.h, run.k, o);
+    const BarrierResult r = barrier_offset(mesh, run.h, run.k, kR, o);
     ASSERT_TRUE(r.status.ok()) << r.status.message;
     EXPECT_LE(largest_offset_over_ceiling(mesh, r.layer_points, run.h, run.k), 1 + 1e-6) << run.h.mean() / d;
     const Shell s = as_shell(mesh, r.layer_points, run.k);
@@ -365,8 +368,7 @@ TEST(BarrierOffset, EveryShellVertexStaysUnderItsHeightCeiling) {
   }
   BarrierOptions free;
   free.max_iterations = 20;
-  free.max_height_ratio = std::numeric_limits<double>::infinity();
-  const BarrierResult r = barrier_offset(mesh, runs[2].h, 1, free);
+  const BarrierResult r = barrier_offset(mesh, runs[2].h, 1, std::numeric_limits<double>::infinity(), free);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   EXPECT_GT(largest_offset_over_ceiling(mesh, r.layer_points, runs[2].h, 1), 1.0);  // the ceiling matters here
 }
@@ -376,12 +378,10 @@ TEST(BarrierOffset, ARatioAboveOneLetsTheOffsetAboveHButNeverAboveRh) {
   const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.1 * diag(mesh));
   BarrierOptions o;
   o.max_iterations = 20;
-  o.max_height_ratio = 1.5;
-  const BarrierResult r = barrier_offset(mesh, h, 1, o);
+  const BarrierResult r = barrier_offset(mesh, h, 1, 1.5, o);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   const double m = largest_offset_over_ceiling(mesh, r.layer_points, h, 1);
   EXPECT_GT(m, 1.0);
   EXPECT_LE(m, 1.5 * (1 + 1e-6));
-  o.max_height_ratio = 0.9;
-  EXPECT_EQ(barrier_offset(mesh, h, 1, o).status.code, StatusCode::InvalidArgument);
+  EXPECT_EQ(barrier_offset(mesh, h, 1, 0.9, o).status.code, StatusCode::InvalidArgument);
 }

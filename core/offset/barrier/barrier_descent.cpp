@@ -15,8 +15,8 @@ namespace barrier_detail {
 
 using Clock = SteadyClock;
 
-BarrierDescent::BarrierDescent(const TriMesh& mesh, const Eigen::VectorXd& h, int layers, const BarrierOptions& o,
-                               int threads, int detect_threads, const SparseCholesky& sobolev, Shell& shell,
+BarrierDescent::BarrierDescent(const TriMesh& mesh, const Eigen::VectorXd& h, int layers, double max_height_ratio,
+                               const BarrierOptions& o, int threads, int detect_threads, const SparseCholesky& sobolev, Shell& shell,
                                BarrierResult& res, const Progress& progress)
     : mesh_(mesh),
       h_(h),
@@ -31,7 +31,7 @@ BarrierDescent::BarrierDescent(const TriMesh& mesh, const Eigen::VectorXd& h, in
       res_(res),
       progress_(progress),
       fn_(face_normals(mesh)),
-      radii_(ceiling_radii(h, layers, o.max_height_ratio)),
+      radii_(ceiling_radii(h, layers, max_height_ratio)),
       ceiling_{mesh.V, radii_, radii_.array().isFinite().any()},
       stages_{o.energy},
       target_(Eigen::VectorXd::Ones(mesh.num_vertices())),

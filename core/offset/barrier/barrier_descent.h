@@ -23,11 +23,12 @@ namespace barrier_detail {
 
 // One descent over `shell` (its points are the valid start; they end as the last certified
 // iterate). Fills the descent's parts of `res` (histories, counts, energies, targets, stop
-// reason, layer points); `sobolev` is the factored preconditioner L_UU (unused by Newton).
+// reason, layer points); `sobolev` is the factored preconditioner L_UU (unused by Newton);
+// max_height_ratio is R of the height ceiling (spec §10) the descent holds.
 class BarrierDescent {
  public:
-  BarrierDescent(const TriMesh& mesh, const Eigen::VectorXd& h, int layers, const BarrierOptions& o, int threads,
-                 int detect_threads, const SparseCholesky& sobolev, Shell& shell, BarrierResult& res,
+  BarrierDescent(const TriMesh& mesh, const Eigen::VectorXd& h, int layers, double max_height_ratio,
+                 const BarrierOptions& o, int threads, int detect_threads, const SparseCholesky& sobolev, Shell& shell, BarrierResult& res,
                  const Progress& progress);
 
   // Runs every stage; false when res.status holds an error (or the abort).

@@ -9,7 +9,7 @@
 #include <Eigen/Dense>
 
 #include "core/base/eigen_types.h"
-#include "core/offset/barrier/barrier_offset.h"
+#include "core/offset/barrier/barrier_options.h"
 
 namespace shellmaps {
 namespace barrier_detail {

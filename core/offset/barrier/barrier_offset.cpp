@@ -11,7 +11,6 @@
 #include "core/offset/barrier/barrier_descent.h"
 #include "core/offset/barrier/barrier_start.h"
 #include "core/base/blas_threads.h"
-#include "core/base/enum_names.h"
 #include "core/base/parallel_for.h"
 #include "core/base/stopwatch.h"
 #include "core/shell/shell.h"
@@ -22,24 +21,12 @@ namespace shellmaps {
 
 namespace {
 
-const EnumName<BarrierEnergy> kEnergyNames[] = {{BarrierEnergy::ArapInverse, "arap"},
-                                                {BarrierEnergy::SymmetricDirichlet, "symmetric-dirichlet"},
-                                                {BarrierEnergy::Conformal, "conformal"},
-                                                {BarrierEnergy::Stretch, "stretch"}};
-
-}  // namespace
-
-const char* to_string(BarrierEnergy e) { return enum_name(kEnergyNames, e); }
-bool parse_barrier_energy(const std::string& s, BarrierEnergy& e) { return parse_enum_name(kEnergyNames, s, e); }
-
-namespace {
-
 using Clock = SteadyClock;
 
 }  // namespace
 
-BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int layers, const BarrierOptions& o,
-                             const Progress& progress) {
+BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int layers, double max_height_ratio,
+                             const BarrierOptions& o, const Progress& progress) {
   BarrierResult res;
   const int n = mesh.num_vertices(), k = layers;
   if (k < 1) {
@@ -59,9 +46,9 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
                        .at_vertex(i);
       return res;
     }
-  if (!(o.max_height_ratio >= 1)) {
+  if (!(max_height_ratio >= 1)) {
     res.status = Status::Error(StatusCode::InvalidArgument, "the maximum height ratio must be >= 1 (got " +
-                                                                std::to_string(o.max_height_ratio) + ")");
+                                                                std::to_string(max_height_ratio) + ")");
     return res;
   }
   const int threads = o.threads > 0 ? o.threads : default_thread_count();
@@ -104,7 +91,7 @@ BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int 
   //    (core/offset/barrier/barrier_descent.h).
   t0 = Clock::now();
   const double detect_before = res.seconds_detect;
-  barrier_detail::BarrierDescent descent(mesh, h, k, o, threads, detect_threads, chol, shell, res, progress);
+  barrier_detail::BarrierDescent descent(mesh, h, k, max_height_ratio, o, threads, detect_threads, chol, shell, res, progress);
   if (!descent.run()) return res;
   res.seconds_descent = seconds_since(t0) - (res.seconds_detect - detect_before);
   res.status = Status::Success();

@@ -6,7 +6,7 @@
 #include "core/base/progress.h"
 #include "core/base/status.h"
 #include "core/mesh/tri_mesh.h"
-#include "core/offset/barrier/barrier_offset.h"
+#include "core/offset/barrier/barrier_options.h"
 #include "core/shell/shell.h"
 
 namespace shellmaps {
