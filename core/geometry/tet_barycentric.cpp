@@ -3,27 +3,18 @@
 
 #include <cmath>
 
+#include "core/geometry/tet_volume.h"
+
 namespace shellmaps {
-
-namespace {
-
-double vol6(const double* a, const double* b, const double* c, const double* d) {
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
-}
-
-}  // namespace
 
 bool tet_barycentric(const double c[12], const double p[3], double lambda[4]) {
   const double* q[4] = {c, c + 3, c + 6, c + 9};
-  const double v = vol6(q[0], q[1], q[2], q[3]);
+  const double v = tet_volume6(q[0], q[1], q[2], q[3]);
   if (v == 0.0 || !std::isfinite(v)) return false;
   for (int j = 0; j < 4; ++j) {
     const double* r[4] = {q[0], q[1], q[2], q[3]};
     r[j] = p;
-    lambda[j] = vol6(r[0], r[1], r[2], r[3]) / v;
+    lambda[j] = tet_volume6(r[0], r[1], r[2], r[3]) / v;
   }
   return true;
 }

@@ -7,17 +7,9 @@
 #include <limits>
 #include <vector>
 
+#include "core/geometry/tet_volume.h"
+
 namespace shellmaps {
-namespace {
-
-double vol6(const double* a, const double* b, const double* c, const double* d) {
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
-}
-
-}  // namespace
 
 std::vector<SlabBox> slab_boxes(const double* c, double eps) {
   SlabBox whole;
@@ -32,7 +24,7 @@ std::vector<SlabBox> slab_boxes(const double* c, double eps) {
   // A point with coordinates >= -eps is within 4 eps diameter < 8 eps extent of the tet.
   const double pad = 8.0 * std::max(eps, 1e-12) * extent;
   // Smallest height 3 V / A_max of the tet.
-  const double v6 = std::abs(vol6(c, c + 3, c + 6, c + 9));
+  const double v6 = std::abs(tet_volume6(c, c + 3, c + 6, c + 9));
   double amax = 0;
   static const int faces[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
   for (const auto& f : faces) {

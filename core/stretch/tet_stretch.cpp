@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/base/parallel_for.h"
+#include "core/geometry/tet_volume.h"
 #include "core/shell/pinned_corners.h"
 #include "core/shell/shell.h"
 
@@ -16,11 +17,6 @@ namespace shellmaps {
 namespace {
 
 constexpr long long kBlock = 4096;  // fixed block: partition independent of thread count
-
-inline double det3(const double m[9]) {
-  return m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) +
-         m[2] * (m[3] * m[7] - m[4] * m[6]);
-}
 
 // J = Q P^-1 with P^-1 = adj(P) / det P (3x3, row-major), for det P != 0.
 inline void jacobian(const double P[9], const double Q[9], double detP, double J[9]) {
@@ -75,6 +71,15 @@ void jacobi_eigenvalues(double a00, double a01, double a02, double a11, double a
   ev[2] = A[2][2];
 }
 
+// r = det(B / p) / 2 of B = A - q I (diagonal b00 b11 b22, off-diagonal a01 a02 a12) for p > 0,
+// the cos(3 phi) of the trigonometric eigenvalue form (Smith 1961): eigenvalues q + 2 p cos(phi + ...).
+inline double half_det_normalized(double b00, double b11, double b22, double a01, double a02, double a12, double p) {
+  const double ip = 1.0 / p;
+  const double c00 = b00 * ip, c11 = b11 * ip, c22 = b22 * ip;
+  const double c01 = a01 * ip, c02 = a02 * ip, c12 = a12 * ip;
+  return 0.5 * (c00 * (c11 * c22 - c12 * c12) - c01 * (c01 * c22 - c12 * c02) + c02 * (c01 * c12 - c11 * c02));
+}
+
 // Eigenvalues of the symmetric PSD 3x3 matrix by the trigonometric closed form (Smith
 // 1961); falls back to Jacobi where acos is ill-conditioned (|r| near 1, where rounding
 // in r would cost about half the digits). Sorted descending.
@@ -89,11 +94,7 @@ void symmetric_eigenvalues(double a00, double a01, double a02, double a11, doubl
     return;
   }
   const double p = std::sqrt(p2 / 6.0);
-  const double ip = 1.0 / p;
-  const double c00 = b00 * ip, c11 = b11 * ip, c22 = b22 * ip;
-  const double c01 = a01 * ip, c02 = a02 * ip, c12 = a12 * ip;
-  const double r = 0.5 * (c00 * (c11 * c22 - c12 * c12) - c01 * (c01 * c22 - c12 * c02) +
-                          c02 * (c01 * c12 - c11 * c02));
+  const double r = half_det_normalized(b00, b11, b22, a01, a02, a12, p);
   if (!(std::abs(r) < 1.0 - 2e-3)) {
     jacobi_eigenvalues(a00, a01, a02, a11, a12, a22, ev);
     std::sort(ev, ev + 3, [](double x, double y) { return x > y; });
@@ -212,11 +213,7 @@ void stretch_lanes(Lanes& L, int n) {
     const double b00 = a00 - qv, b11 = a11 - qv, b22 = a22 - qv;
     const double p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (a01 * a01 + a02 * a02 + a12 * a12);
     const double pv = std::sqrt(p2 / 6.0);
-    const double ip = 1.0 / pv;
-    const double c00 = b00 * ip, c11 = b11 * ip, c22 = b22 * ip;
-    const double c01 = a01 * ip, c02 = a02 * ip, c12 = a12 * ip;
-    const double r = 0.5 * (c00 * (c11 * c22 - c12 * c12) - c01 * (c01 * c22 - c12 * c02) +
-                            c02 * (c01 * c12 - c11 * c02));
+    const double r = half_det_normalized(b00, b11, b22, a01, a02, a12, pv);
     const double t = std::sqrt(r > -1.0 ? 1.0 + r : 0.0);
     // beta(t) to about 8e-07 on [0, sqrt 2] (least-squares fit of 2 cos(acos(t^2 - 1) / 3)).
     double beta = -5.3050941482e-04;

@@ -13,6 +13,7 @@
 #include <unordered_set>
 
 #include "core/base/disjoint_sets.h"
+#include "core/geometry/tet_volume.h"
 #include "core/shell/face_of_tet.h"
 
 namespace shellmaps {
@@ -268,10 +269,7 @@ TextureOptimizerResult optimize_texture_space(const Shell& shell, const TextureO
   for (int t = 0; t < nt; ++t) {
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) Q[t][3 * r + c] = shell.X(shell.T(t, c + 1), r) - shell.X(shell.T(t, 0), r);
-    const double* m = Q[t].data();
-    const double det =
-        m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) + m[2] * (m[3] * m[7] - m[4] * m[6]);
-    vol[t] = std::abs(det) / 6.0;  // V(T)
+    vol[t] = std::abs(det3(Q[t].data())) / 6.0;  // V(T)
   }
   std::vector<TetTerm> term(nt);
   double s1 = 0, s2 = 0, s3 = 0;
