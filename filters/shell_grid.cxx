@@ -82,8 +82,10 @@ vtkSmartPointer<vtkUnstructuredGrid> shell_to_grid(const Shell& shell, const She
 
   if (n > 0) {
     Eigen::VectorXi base_id(np), layer(np);
+    const Eigen::VectorXi* input_id = labels.input && labels.input->vertex.size() > 0 ? &labels.input->vertex : nullptr;
     for (vtkIdType i = 0; i < np; ++i) {
-      base_id[i] = static_cast<int>(i % n);
+      const int v = static_cast<int>(i % n);
+      base_id[i] = !input_id ? v : v < input_id->size() ? (*input_id)[v] : -1;
       layer[i] = static_cast<int>(i / n);
     }
     grid->GetPointData()->AddArray(int_array(arrays::BaseVertexId, base_id));

@@ -3,6 +3,7 @@
 // contract (filters/shell_array_names.h). Used by every filter that reads or writes shells.
 #include <string>
 
+#include "core/mesh/input_numbering.h"
 #include "core/shell/shell.h"
 #include "core/base/status.h"
 #include "shellmapsFiltersModule.h"
@@ -15,9 +16,14 @@ namespace shellmaps {
 struct ShellGridLabels {
   std::string method;         // field data Method, e.g. "poisson"
   std::string texture_space;  // field data TextureSpace, "intrinsic" or "uv"
+  // The numbering of the file the base mesh came from (core/mesh/input_numbering.h): point array
+  // BaseVertexId then names input ids, -1 for a base vertex the input does not have (added by the
+  // refinement around a pinned vertex, spec §10). Null or identity: the shell's base vertex ids.
+  const InputNumbering* input = nullptr;
 };
 
-// The tet grid of `shell`: points, VTK_TETRA cells, and the contract's arrays.
+// The tet grid of `shell`: points, VTK_TETRA cells, and the contract's arrays (BaseVertexId in
+// the input's numbering when labels.input is given).
 SHELLMAPSFILTERS_EXPORT vtkSmartPointer<vtkUnstructuredGrid> shell_to_grid(const Shell& shell,
                                                                           const ShellGridLabels& labels);
 

@@ -202,16 +202,8 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   shellmaps::ShellGridLabels labels;
   labels.method = shellmaps::to_string(options.method);
   labels.texture_space = shellmaps::to_string(options.texture);
+  labels.input = &numbering;  // BaseVertexId in the input's numbering
   vtkSmartPointer<vtkUnstructuredGrid> grid = shellmaps::shell_to_grid(result.shell, labels);
-  // BaseVertexId in the input's numbering; a vertex the refinement around a pinned vertex added
-  // (spec §10) has no input id: -1.
-  if (vtkDataArray* base_id = numbering.vertex.size() == mesh.num_vertices()
-                                  ? grid->GetPointData()->GetArray(shellmaps::arrays::BaseVertexId)
-                                  : nullptr)
-    for (vtkIdType i = 0; i < base_id->GetNumberOfTuples(); ++i) {
-      const int v = static_cast<int>(base_id->GetTuple1(i));
-      base_id->SetTuple1(i, v < numbering.vertex.size() ? numbering.vertex[v] : -1);
-    }
   vtkFieldData* fd = grid->GetFieldData();
   shellmaps::set_field_value(fd, "TimeAssemble", result.time.assemble);
   shellmaps::set_field_value(fd, "TimeFactor", result.time.factor);
