@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 using namespace shellmaps;
@@ -14,17 +15,12 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// The area of the axis-aligned box of the points turned by -a (an Eigen rotation here).
 double box_area_at(const std::vector<Eigen::Vector2d>& pts, double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
-  for (const auto& q : pts) {
-    const double x = c * q[0] + s * q[1], y = -s * q[0] + c * q[1];
-    x0 = std::min(x0, x);
-    x1 = std::max(x1, x);
-    y0 = std::min(y0, y);
-    y1 = std::max(y1, y);
-  }
-  return (x1 - x0) * (y1 - y0);
+  Eigen::Matrix2Xd P(2, static_cast<Eigen::Index>(pts.size()));
+  for (size_t i = 0; i < pts.size(); ++i) P.col(static_cast<Eigen::Index>(i)) = pts[i];
+  const Eigen::Matrix2Xd Q = Eigen::Rotation2Dd(-a).toRotationMatrix() * P;
+  return (Q.rowwise().maxCoeff() - Q.rowwise().minCoeff()).prod();
 }
 
 }  // namespace

@@ -15,15 +15,7 @@ using namespace shellmaps;
 
 namespace {
 
-Shell patch_shell(int nx, int layers, TextureSpaceKind texture, bool seam) {
-  TriMesh mesh = make_planar_patch(nx, nx);
-  if (seam)  // faces right of x = 1/2 get UVs shifted by (2, 0): a second chart, cut at the seam
-    for (int f = 0; f < mesh.num_faces(); ++f) {
-      double cx = 0;
-      for (int c = 0; c < 3; ++c) cx += mesh.V(mesh.F(f, c), 0) / 3;
-      if (cx > 0.5)
-        for (int c = 0; c < 3; ++c) mesh.UV(f, 2 * c) += 2.0;
-    }
+Shell shell_of(const TriMesh& mesh, int layers, TextureSpaceKind texture) {
   ShellOptions o;
   o.method = OffsetMethod::Normal;
   o.height = 0.1;
@@ -33,6 +25,18 @@ Shell patch_shell(int nx, int layers, TextureSpaceKind texture, bool seam) {
   ShellResult r = generate_shell(mesh, o);
   EXPECT_TRUE(r.status.ok()) << r.status.message;
   return r.shell;
+}
+
+Shell patch_shell(int nx, int layers, TextureSpaceKind texture, bool seam) {
+  TriMesh mesh = make_planar_patch(nx, nx);
+  if (seam)  // faces right of x = 1/2 get UVs shifted by (2, 0): a second chart, cut at the seam
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+      double cx = 0;
+      for (int c = 0; c < 3; ++c) cx += mesh.V(mesh.F(f, c), 0) / 3;
+      if (cx > 0.5)
+        for (int c = 0; c < 3; ++c) mesh.UV(f, 2 * c) += 2.0;
+    }
+  return shell_of(mesh, layers, texture);
 }
 
 }  // namespace
@@ -78,13 +82,8 @@ TEST(TextureVertices, ASeamMakesTwoChartsAndIsHeld) {
 
 TEST(TextureVertices, AnIntrinsicTextureSpaceIsNotLayered) {
   // Curved: the intrinsic texture space follows each prism, its top corners leave the plane.
-  ShellOptions o;
-  o.method = OffsetMethod::Normal;
-  o.texture = TextureSpaceKind::Intrinsic;
-  const ShellResult r = generate_shell(make_icosphere(1), o);
-  ASSERT_TRUE(r.status.ok());
   EXPECT_TRUE(check_layered_texture(patch_shell(4, 1, TextureSpaceKind::UV, false)).ok());
-  const Status st = check_layered_texture(r.shell);
+  const Status st = check_layered_texture(shell_of(make_icosphere(1), 1, TextureSpaceKind::Intrinsic));
   EXPECT_EQ(st.code, StatusCode::InvalidArgument);
   EXPECT_NE(st.message.find("layered"), std::string::npos) << st.message;
 }
