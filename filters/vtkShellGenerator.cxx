@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/shell/face_of_tet.h"
 #include "core/mesh/mesh_checks.h"
 #include "core/mesh/mesh_orientation.h"
 #include "core/generation/shell_generation.h"
@@ -234,7 +235,7 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
     ch->SetName("AchievedHeight");
     ch->SetNumberOfTuples(grid->GetNumberOfCells());
     for (vtkIdType t = 0; t < grid->GetNumberOfCells(); ++t)
-      ch->SetValue(t, result.achieved_face_height.size() == nf ? result.achieved_face_height[(t / 3) % nf] : 0.0);
+      ch->SetValue(t, result.achieved_face_height.size() == nf ? result.achieved_face_height[shellmaps::face_of_tet(result.shell, static_cast<int>(t))] : 0.0);
     grid->GetPointData()->AddArray(ph);
     grid->GetCellData()->AddArray(ch);
     shellmaps::set_field_value(fd, "MinAchievedHeightFraction", result.min_achieved_height_fraction);

@@ -1,6 +1,6 @@
 #ifndef vtkTextureAtlas_h
 #define vtkTextureAtlas_h
-// vtkTextureAtlas: a texture atlas for any triangle mesh (issue 10, core/texture/texture_atlas.h):
+// vtkTextureAtlas: a texture atlas for any triangle mesh (spec §1 texture space, core/texture/texture_atlas.h):
 // disk charts flattened by LSCM, split while their normalized 2D L2 stretch (Sander 2001)
 // exceeds MaxStretch (up to MaxCharts), scaled to one texel density and packed into [0, 1]^2.
 // Input: vtkPolyData of triangles (polygons are fan-triangulated). Output: the same points

@@ -1,5 +1,5 @@
 // shellmap atlas MESH -o OUT.obj [--max-stretch S] [--max-charts N] [--json]: a texture
-// atlas for any mesh (issue 10, core/texture/texture_atlas.h): disk charts flattened by LSCM,
+// atlas for any mesh (spec §1 texture space, core/texture/texture_atlas.h): disk charts flattened by LSCM,
 // split until their normalized 2D L2 stretch meets S, packed into [0, 1]^2 with a gutter;
 // the mesh is written with per-corner UVs (seams kept), atomically.
 #include <nlohmann/json.hpp>

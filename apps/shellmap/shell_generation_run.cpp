@@ -154,7 +154,7 @@ nlohmann::json shell_summary(vtkShellGenerator* generator) {
     j["refined_faces"] = static_cast<long long>(field(fd, "RefinedFaces"));
   }
   if (fd && fd->GetArray("ReorientedFaces")) j["reoriented_faces"] = static_cast<long long>(field(fd, "ReorientedFaces"));
-  if (fd && fd->GetArray("BarrierIterations")) {  // issue 9
+  if (fd && fd->GetArray("BarrierIterations")) {  // method barrier
     j["iterations"] = static_cast<long long>(field(fd, "BarrierIterations"));
     j["energy_start"] = field(fd, "EnergyStart");
     j["energy_end"] = field(fd, "EnergyEnd");
