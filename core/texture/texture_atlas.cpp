@@ -3,13 +3,13 @@
 #include "core/texture/texture_atlas.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <queue>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "core/base/stopwatch.h"
 #include "core/stretch/chart_stretch.h"
 #include "core/texture/chart_packing.h"
 #include "core/texture/chart_segmentation.h"
@@ -155,7 +155,7 @@ void write_atlas(const TriMesh& mesh, const std::vector<FlatChart>& charts, cons
 }  // namespace
 
 TextureAtlas compute_texture_atlas(const TriMesh& mesh, const TextureAtlasOptions& options, const Progress& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = SteadyClock::now();
   TextureAtlas out;
   out.status = check_options(options);
   if (!out.status.ok()) return out;
@@ -194,7 +194,7 @@ TextureAtlas compute_texture_atlas(const TriMesh& mesh, const TextureAtlasOption
   }
   write_atlas(mesh, charts, packing, out);
   progress(1.0, "atlas");
-  out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.time_s = seconds_since(t0);
   return out;
 }
 

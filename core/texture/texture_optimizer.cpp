@@ -4,11 +4,11 @@
 #include "core/texture/texture_optimizer.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <random>
 
+#include "core/base/stopwatch.h"
 #include "core/texture/incremental_stretch.h"
 #include "core/texture/texture_vertices.h"
 
@@ -74,8 +74,7 @@ double line_search(IncrementalStretch& sums, const std::vector<TetCorner>& corne
 
 TextureOptimizerResult optimize_texture_space(const Shell& shell, const TextureOptimizerOptions& options,
                                               const Progress& progress) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
+  const auto t0 = SteadyClock::now();
   TextureOptimizerResult res;
   res.status = check_options_and_shell(shell, options);
   if (!res.status.ok()) return res;
@@ -157,7 +156,7 @@ TextureOptimizerResult optimize_texture_space(const Shell& shell, const TextureO
   res.texture_corners = std::move(TC);
   if (res.aborted) res.status = Status::Error(StatusCode::Aborted, "texture optimizer: aborted");
   progress(1.0, "optimize texture");
-  res.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  res.time_s = seconds_since(t0);
   return res;
 }
 

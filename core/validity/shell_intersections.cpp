@@ -3,10 +3,10 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <string>
 #include <thread>
 
+#include "core/base/stopwatch.h"
 #include "core/geometry/exact_predicates.h"
 #include "core/shell/pinned_corners.h"
 #include "core/geometry/triangle_box_pairs.h"
@@ -167,7 +167,7 @@ Status shell_triangles(const Shell& shell, MatrixX3i& base, MatrixX3i& off) {
 }  // namespace
 
 ShellIntersections detect_shell_intersections(const Shell& shell, int threads, const Progress& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = SteadyClock::now();
   ShellIntersections r;
   if (threads <= 0) threads = 2;
   MatrixX3i base, off;
@@ -212,7 +212,7 @@ ShellIntersections detect_shell_intersections(const Shell& shell, int threads, c
   progress(0.8, "testing tets");
   detect_faces_and_tets(shell, off, threads, r);
   collect_offending(shell, r);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.seconds = seconds_since(t0);
   progress(1.0, "done");
   return r;
 }
