@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/shell/face_of_tet.h"
 #include "core/mesh/mesh_checks.h"
 #include "core/mesh/mesh_orientation.h"
 #include "core/generation/shell_generation.h"
@@ -202,16 +203,8 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
   shellmaps::ShellGridLabels labels;
   labels.method = shellmaps::to_string(options.method);
   labels.texture_space = shellmaps::to_string(options.texture);
+  labels.input = &numbering;  // BaseVertexId in the input's numbering
   vtkSmartPointer<vtkUnstructuredGrid> grid = shellmaps::shell_to_grid(result.shell, labels);
-  // BaseVertexId in the input's numbering; a vertex the refinement around a pinned vertex added
-  // (spec §10) has no input id: -1.
-  if (vtkDataArray* base_id = numbering.vertex.size() == mesh.num_vertices()
-                                  ? grid->GetPointData()->GetArray(shellmaps::arrays::BaseVertexId)
-                                  : nullptr)
-    for (vtkIdType i = 0; i < base_id->GetNumberOfTuples(); ++i) {
-      const int v = static_cast<int>(base_id->GetTuple1(i));
-      base_id->SetTuple1(i, v < numbering.vertex.size() ? numbering.vertex[v] : -1);
-    }
   vtkFieldData* fd = grid->GetFieldData();
   shellmaps::set_field_value(fd, "TimeAssemble", result.time.assemble);
   shellmaps::set_field_value(fd, "TimeFactor", result.time.factor);
@@ -242,7 +235,7 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
     ch->SetName("AchievedHeight");
     ch->SetNumberOfTuples(grid->GetNumberOfCells());
     for (vtkIdType t = 0; t < grid->GetNumberOfCells(); ++t)
-      ch->SetValue(t, result.achieved_face_height.size() == nf ? result.achieved_face_height[(t / 3) % nf] : 0.0);
+      ch->SetValue(t, result.achieved_face_height.size() == nf ? result.achieved_face_height[shellmaps::face_of_tet(result.shell, static_cast<int>(t))] : 0.0);
     grid->GetPointData()->AddArray(ph);
     grid->GetCellData()->AddArray(ch);
     shellmaps::set_field_value(fd, "MinAchievedHeightFraction", result.min_achieved_height_fraction);
