@@ -16,6 +16,7 @@
 #include "core/mapping/shell_map.h"
 #include "core/texture/texture_charts.h"
 #include "core/mapping/tile_fit.h"
+#include "core/shell/face_of_tet.h"
 #include "shell_grid.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -338,7 +339,7 @@ int vtkShellMapper::RequestData(vtkInformation*, vtkInformationVector** inputVec
         int c[3];
         for (int k = 0; k < 3; ++k) {
           const int t = plain.tet[g.F(f, k)];
-          c[k] = t < 0 || chart.size() == 0 ? -1 : chart[(t / 3) % shell.base_faces];  // tet -> base face
+          c[k] = t < 0 || chart.size() == 0 ? -1 : chart[shellmaps::face_of_tet(shell, t)];
         }
         const bool torn = c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] != c[1] || c[1] != c[2];
         const bool none = c[0] < 0 && c[1] < 0 && c[2] < 0;

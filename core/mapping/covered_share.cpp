@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include "core/shell/face_of_tet.h"
+
 namespace shellmaps {
 
 double covered_share(const Shell& shell, const Eigen::VectorXi& tet) {
@@ -11,7 +13,7 @@ double covered_share(const Shell& shell, const Eigen::VectorXi& tet) {
   if (nf <= 0 || shell.num_tets() < 3 * nf) return 0.0;
   std::vector<char> covered(static_cast<size_t>(nf), 0);
   for (Eigen::Index i = 0; i < tet.size(); ++i)
-    if (tet[i] >= 0 && tet[i] < shell.num_tets()) covered[static_cast<size_t>((tet[i] / 3) % nf)] = 1;
+    if (tet[i] >= 0 && tet[i] < shell.num_tets()) covered[static_cast<size_t>(face_of_tet(shell, tet[i]))] = 1;
   double total = 0, hit = 0;
   for (int f = 0; f < nf; ++f) {
     // The base triangle of prism (f, 0): the layer-0 corners of its three tets.
