@@ -41,7 +41,15 @@ bool is_value(std::string_view token, bool floating) {
 // NumberOfTuples (field data).
 Status check_section(std::string_view section, uint64_t section_tuples, const std::string& what, const char* unit,
                      const std::string& piece, const VtkXmlEncoding& encoding) {
-  for (size_t p = section.find("<DataArray"); p != std::string_view::npos; p = section.find("<DataArray", p + 1)) {
+  for (size_t p = section.find('<'); p != std::string_view::npos; p = section.find('<', p + 1)) {
+    // <DataArray ...> or <Array ...> (field data's string arrays)
+    const std::string_view element = section.substr(p + 1, 9) == "DataArray" ? "DataArray"
+                                     : section.substr(p + 1, 5) == "Array"    ? "Array"
+                                                                               : "";
+    const size_t after = p + 1 + element.size();
+    if (element.empty() || after >= section.size() ||
+        (!std::isspace(static_cast<unsigned char>(section[after])) && section[after] != '>' && section[after] != '/'))
+      continue;
     const size_t close = section.find('>', p);
     if (close == std::string_view::npos) return Status::Success();  // VTK's XML parser refuses it
     const std::string_view tag = section.substr(p, close - p);
@@ -51,7 +59,8 @@ Status check_section(std::string_view section, uint64_t section_tuples, const st
     if (array_name == "connectivity" || array_name == "faces" || array_name == "faceoffsets")
       continue;  // not one value per cell: check_cell_offsets bounds the connectivity
     const std::string_view type = xml_attribute(tag, "type");
-    if (vtk_xml_word_size(type) == 0) continue;  // String, Bit, or a tag that only begins like <DataArray
+    const bool strings = type == "String";  // each value a string ended by a 0 byte
+    if (vtk_xml_word_size(type) == 0 && !strings) continue;  // Bit
     const bool floating = type.substr(0, 5) == "Float";
     const std::string comps_text(xml_attribute(tag, "NumberOfComponents"));
     const uint64_t comps = comps_text.empty() ? 1 : std::strtoull(comps_text.c_str(), nullptr, 10);
@@ -59,12 +68,19 @@ Status check_section(std::string_view section, uint64_t section_tuples, const st
                              std::string(xml_attribute(tag, "Name")) + "'";
     std::string_view body;
     if (tag.back() != '/') {
-      const size_t end = section.find("</DataArray>", close);
+      const size_t end = section.find(element == "Array" ? "</Array>" : "</DataArray>", close);
       body = section.substr(close + 1, end == std::string_view::npos ? std::string_view::npos : end - close - 1);
     }
     uint64_t values = 0;
     const uint64_t needed = comps != 0 && tuples > UINT64_MAX / comps ? UINT64_MAX : tuples * comps;
-    if (!ascii) {
+    if (!ascii && strings) {
+      uint64_t bytes = 0;
+      const Status s = decode_vtk_xml_binary(tag, body, encoding, bytes, [&](const uint8_t* data, size_t n) {
+        for (size_t i = 0; i < n; ++i) values += data[i] == 0;
+        return true;  // every string: VTK writes each one it finds, past the array's end too
+      });
+      if (!s.ok()) return Status::Error(StatusCode::InvalidMesh, name + ": " + s.message);
+    } else if (!ascii) {
       const uint64_t size = static_cast<uint64_t>(vtk_xml_word_size(type));
       uint64_t bytes = 0;
       const uint64_t want = needed > UINT64_MAX / size ? UINT64_MAX : needed * size;
@@ -74,7 +90,7 @@ Status check_section(std::string_view section, uint64_t section_tuples, const st
       if (!s.ok()) return Status::Error(StatusCode::InvalidMesh, name + ": " + s.message);
       values = bytes / size;
     }
-    for (size_t i = 0; ascii && i < body.size() && values < needed;) {
+    for (size_t i = 0; ascii && i < body.size() && (strings || values < needed);) {
       while (i < body.size() && std::isspace(static_cast<unsigned char>(body[i]))) ++i;
       size_t j = i;
       while (j < body.size() && !std::isspace(static_cast<unsigned char>(body[j]))) ++j;
@@ -84,9 +100,12 @@ Status check_section(std::string_view section, uint64_t section_tuples, const st
         return Status::Error(StatusCode::InvalidMesh,
                              name + ": value " + std::to_string(values) + " ('" + std::string(token.substr(0, 32)) +
                                  "') is not a number of type " + std::string(type));
-      ++values;
+      values += !strings || token == "0";  // a string array's ASCII values are its bytes
       i = j;
     }
+    if (strings && values != needed)
+      return Status::Error(StatusCode::InvalidMesh, name + " holds " + std::to_string(values) + " strings where " +
+                                                        std::to_string(needed) + " are stated");
     if (values < needed)
       return Status::Error(StatusCode::InvalidMesh,
                            name + " holds " + std::to_string(values) + " values where " + std::to_string(tuples) +
