@@ -84,6 +84,24 @@ TEST(VtkXmlArrays, RefusesWordsVtkActsOnWithoutChecking) {
   EXPECT_TRUE(check_vtk_xml_arrays("<ArrayOfThings type=\"x\"/>").ok());
 }
 
+TEST(VtkXmlArrays, AttributesAsXmlWritesThemAndStringArraysHoldExactlyTheirStrings) {
+  // Space around '=' and single quotes are XML too: VTK reads them, so the counts must be read.
+  EXPECT_EQ(check_vtk_xml_arrays(
+                "<Piece NumberOfPoints = '4' NumberOfCells ='2'><CellData><DataArray type='Float32' Name='c' "
+                "format='ascii'>1</DataArray></CellData></Piece>")
+                .message,
+            "piece 0: cell data array 'c' holds 1 values where 2 cells x 1 components need 2");
+  // "ab", "c" as ASCII bytes, each ended by 0; VTK writes every string it finds, even past the end.
+  const std::string two = "97 98 0 99 0";
+  auto field = [](const std::string& tuples, const std::string& values) {
+    return "<FieldData><Array type=\"String\" Name=\"s\" NumberOfTuples=\"" + tuples +
+           "\" format=\"ascii\">" + values + "</Array></FieldData>";
+  };
+  EXPECT_TRUE(check_vtk_xml_arrays(field("2", two)).ok());
+  EXPECT_EQ(check_vtk_xml_arrays(field("1", two)).message, "field data array 's' holds 2 strings where 1 are stated");
+  EXPECT_EQ(check_vtk_xml_arrays(field("3", two)).message, "field data array 's' holds 2 strings where 3 are stated");
+}
+
 TEST(VtkXmlArrays, PolyDataCellsAreEveryKindOfCellAndPointDataIsChecked) {
   const std::string vtp =
       "<VTKFile type=\"PolyData\"><PolyData><Piece NumberOfPoints=\"3\" NumberOfVerts=\"1\" NumberOfPolys=\"2\">"
