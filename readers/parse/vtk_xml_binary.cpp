@@ -37,7 +37,7 @@ class ByteSource {
   size_t read_some(uint8_t* out, size_t n) {
     if (!base64_) {
       const size_t k = std::min(n, data_.size() - pos_);
-      std::memcpy(out, data_.data() + pos_, k);
+      if (k > 0) std::memcpy(out, data_.data() + pos_, k);
       pos_ += k;
       return k;
     }
@@ -52,7 +52,7 @@ class ByteSource {
   bool read(uint8_t* out, size_t n) {
     if (!base64_) {
       if (data_.size() - pos_ < n) return false;
-      std::memcpy(out, data_.data() + pos_, n);
+      if (n > 0) std::memcpy(out, data_.data() + pos_, n);  // an empty block may come with no buffer
       pos_ += n;
       return true;
     }
