@@ -49,19 +49,7 @@ class ByteSource {
     return i;
   }
 
-  bool read(uint8_t* out, size_t n) {
-    if (!base64_) {
-      if (data_.size() - pos_ < n) return false;
-      if (n > 0) std::memcpy(out, data_.data() + pos_, n);  // an empty block may come with no buffer
-      pos_ += n;
-      return true;
-    }
-    for (size_t i = 0; i < n; ++i) {
-      if (taken_ == pending_size_ && !decode_quantum()) return false;
-      out[i] = pending_[taken_++];
-    }
-    return true;
-  }
+  bool read(uint8_t* out, size_t n) { return read_some(out, n) == n; }
 
  private:
   bool decode_quantum() {
