@@ -90,18 +90,13 @@ Status check_section(std::string_view section, uint64_t section_tuples, const st
       if (!s.ok()) return Status::Error(StatusCode::InvalidMesh, name + ": " + s.message);
       values = bytes / size;
     }
-    for (size_t i = 0; ascii && i < body.size() && (strings || values < needed);) {
-      while (i < body.size() && std::isspace(static_cast<unsigned char>(body[i]))) ++i;
-      size_t j = i;
-      while (j < body.size() && !std::isspace(static_cast<unsigned char>(body[j]))) ++j;
-      if (j == i) break;
-      const std::string_view token = body.substr(i, j - i);
+    std::string_view token;
+    for (size_t i = 0; ascii && (strings || values < needed) && next_vtk_xml_token(body, i, token);) {
       if (!is_value(token, floating))
         return Status::Error(StatusCode::InvalidMesh,
                              name + ": value " + std::to_string(values) + " ('" + std::string(token.substr(0, 32)) +
                                  "') is not a number of type " + std::string(type));
       values += !strings || token == "0";  // a string array's ASCII values are its bytes
-      i = j;
     }
     if (strings && values != needed)
       return Status::Error(StatusCode::InvalidMesh, name + " holds " + std::to_string(values) + " strings where " +

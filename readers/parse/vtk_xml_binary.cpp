@@ -243,13 +243,10 @@ Status visit_vtk_xml_integers(std::string_view tag, std::string_view body, const
 
   if (xml_attribute(tag, "format") == "ascii") {
     bool going = true;
-    for (size_t i = 0; i < body.size();) {
-      while (i < body.size() && std::isspace(static_cast<unsigned char>(body[i]))) ++i;
-      size_t j = i;
-      while (j < body.size() && !std::isspace(static_cast<unsigned char>(body[j]))) ++j;
-      if (j == i) break;
+    std::string_view word;
+    for (size_t i = 0; next_vtk_xml_token(body, i, word);) {
       if (going && count < limit) {
-        const std::string token(body.substr(i, std::min<size_t>(j - i, 64)));
+        const std::string token(word.substr(0, 64));
         char* end = nullptr;
         const long long v = std::strtoll(token.c_str(), &end, 10);
         if (end == token.c_str() || *end != '\0')
@@ -257,7 +254,6 @@ Status visit_vtk_xml_integers(std::string_view tag, std::string_view body, const
         going = visit(count, v);
       }
       ++count;
-      i = j;
     }
     return Status::Success();
   }
@@ -277,6 +273,15 @@ Status visit_vtk_xml_integers(std::string_view tag, std::string_view body, const
   });
   count = bytes / static_cast<uint64_t>(size);
   return s;
+}
+
+bool next_vtk_xml_token(std::string_view body, size_t& at, std::string_view& token) {
+  while (at < body.size() && std::isspace(static_cast<unsigned char>(body[at]))) ++at;
+  size_t end = at;
+  while (end < body.size() && !std::isspace(static_cast<unsigned char>(body[end]))) ++end;
+  token = body.substr(at, end - at);
+  at = end;
+  return !token.empty();
 }
 
 int vtk_xml_word_size(std::string_view type) {

@@ -44,6 +44,10 @@ Status visit_vtk_xml_integers(std::string_view tag, std::string_view body, const
                               uint64_t limit, uint64_t& count,
                               const std::function<bool(uint64_t, int64_t)>& visit);
 
+// The next whitespace-separated token of an ASCII array's text from `at` (advanced past it);
+// false at the end.
+bool next_vtk_xml_token(std::string_view body, size_t& at, std::string_view& token);
+
 // Bytes per value of a VTK XML word type (Int8 ... Float64), 0 for String, Bit or an unknown word.
 int vtk_xml_word_size(std::string_view type);
 
