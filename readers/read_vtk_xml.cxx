@@ -18,18 +18,20 @@ Status read_vtk_xml(const std::string& path, vtkXMLReader* reader, const std::st
   std::error_code ec;
   if (!fs::exists(path, ec)) return fail("no such file");
   if (!fs::is_regular_file(path, ec)) return fail("not a regular file");
-  std::string data;
-  {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return fail("cannot open the file");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    data = ss.str();
+  {  // the checks hold the whole file; it is released before VTK reads it
+    std::string data;
+    {
+      std::ifstream in(path, std::ios::binary);
+      if (!in) return fail("cannot open the file");
+      std::ostringstream ss;
+      ss << in.rdbuf();
+      data = ss.str();
+    }
+    if (data.empty()) return fail("empty file");
+    Status s = check_vtk_xml_counts(data);
+    if (s.ok()) s = check_vtk_xml_arrays(data);
+    if (!s.ok()) return fail(s.message);
   }
-  if (data.empty()) return fail("empty file");
-  Status s = check_vtk_xml_counts(data);
-  if (s.ok()) s = check_vtk_xml_arrays(data);
-  if (!s.ok()) return fail(s.message);
   CaptureScope capture;
   VTKMessages messages(reader);
   if (!reader->CanReadFile(path.c_str())) return fail("not a " + kind);

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <string_view>
 
+#include "readers/parse/xml_attribute.h"
+
 namespace shellmaps {
 
 Status check_stl_counts(const std::string& data) {
@@ -84,40 +86,41 @@ void vtk_xml_extent_counts(std::string_view extent, uint64_t& points, uint64_t& 
   }
 }
 
-// VTK XML: the Number* attributes of pieces and arrays. Compressed data may be far
-// smaller than what it holds (zlib stays under ~1:1032, and every item is at least 1
-// byte), hence the generous factor.
+// VTK XML: the Number* attributes of pieces and arrays, and the extents of structured pieces, read
+// from every start tag before the appended data (whose raw bytes are no markup) as XML reads them:
+// with any spacing around '=' and either quote. Compressed data may be far smaller than what it
+// holds (zlib stays under ~1:1032, and every item is at least 1 byte), hence the generous factor.
 Status check_vtk_xml_counts(const std::string& data) {
   const unsigned long long cap = 2048ull * data.size() + 4096;
-  for (const char* key : {"NumberOfPoints=\"", "NumberOfPolys=\"", "NumberOfStrips=\"", "NumberOfVerts=\"",
-                          "NumberOfLines=\"", "NumberOfCells=\"", "NumberOfTuples=\"", "NumberOfComponents=\""}) {
-    const std::string k = key;
-    for (size_t p = data.find(k); p != std::string::npos; p = data.find(k, p + 1)) {
-      const char* b = data.c_str() + p + k.size();
+  std::string_view text(data);
+  text = text.substr(0, text.find("<AppendedData"));
+  for (size_t p = text.find('<'); p != std::string_view::npos; p = text.find('<', p + 1)) {
+    const size_t close = text.find('>', p);
+    if (close == std::string_view::npos) break;  // VTK's XML parser refuses it
+    const std::string_view tag = text.substr(p, close - p);
+    for (const char* key : {"NumberOfPoints", "NumberOfPolys", "NumberOfStrips", "NumberOfVerts", "NumberOfLines",
+                            "NumberOfCells", "NumberOfTuples", "NumberOfComponents"}) {
+      const std::string value(xml_attribute(tag, key));
       char* e = nullptr;
-      const unsigned long long n = std::strtoull(b, &e, 10);
-      if (e != b && n > cap)
-        return Status::Error(StatusCode::InvalidMesh,
-                          k.substr(0, k.size() - 2) + " " + std::to_string(n) + " is more than the " +
-                              std::to_string(data.size()) + "-byte file can hold");
+      const unsigned long long n = std::strtoull(value.c_str(), &e, 10);
+      if (e != value.c_str() && n > cap)
+        return Status::Error(StatusCode::InvalidMesh, std::string(key) + " " + std::to_string(n) +
+                                                          " is more than the " + std::to_string(data.size()) +
+                                                          "-byte file can hold");
     }
-  }
-  // Structured pieces (.vti and the like) state their size as extents.
-  for (const char* key : {"WholeExtent=\"", " Extent=\""}) {
-    const std::string k = key;
-    for (size_t p = data.find(k); p != std::string::npos; p = data.find(k, p + 1)) {
-      const size_t b = p + k.size();
-      const size_t e = data.find('"', b);
-      if (e == std::string::npos) break;
+    // Structured pieces (.vti and the like) state their size as extents.
+    for (const char* key : {"WholeExtent", "Extent"}) {
+      const std::string_view extent = xml_attribute(tag, key);
+      if (extent.empty()) continue;
       uint64_t points = 0, cells = 0;
-      vtk_xml_extent_counts(std::string_view(data).substr(b, e - b), points, cells);
+      vtk_xml_extent_counts(extent, points, cells);
       if (points > cap)
         return Status::Error(StatusCode::InvalidMesh,
-                             k.substr(k[0] == ' ' ? 1 : 0, k.size() - (k[0] == ' ' ? 3 : 2)) + " \"" +
-                                 data.substr(b, std::min<size_t>(e - b, 80)) + "\" spans " +
+                             std::string(key) + " \"" + std::string(extent.substr(0, 80)) + "\" spans " +
                                  (points == UINT64_MAX ? std::string("more than 2^64") : std::to_string(points)) +
                                  " points, more than the " + std::to_string(data.size()) + "-byte file can hold");
     }
+    p = close;
   }
   return Status::Success();
 }

@@ -144,5 +144,21 @@ TEST(VtkXmlCounts, RefusesAnExtentTheFileCannotHold) {
   EXPECT_TRUE(check_vtk_xml_counts("<ImageData WholeExtent=\"0 1 0 1 0 1\"><Piece Extent=\"0 1 0 1 0 1\">").ok());
 }
 
+// XML allows space around '=' and single quotes: the counts are read as VTK's parser reads them,
+// and the bytes after <AppendedData> (raw data, no markup) are not read as tags.
+TEST(VtkXmlCounts, ReadsCountsWrittenWithSpacesOrSingleQuotes) {
+  for (const std::string piece : {"<Piece NumberOfPoints = '4000000000' NumberOfPolys='1'>",
+                                  "<Piece NumberOfPolys=\"1\" NumberOfPoints\n=\t\"4000000000\">"}) {
+    const Status s = check_vtk_xml_counts("<VTKFile type=\"PolyData\"><PolyData>" + piece);
+    ASSERT_FALSE(s.ok()) << piece;
+    EXPECT_NE(s.message.find("NumberOfPoints 4000000000 is more than"), std::string::npos) << s.message;
+  }
+  const std::string extent = "<ImageData WholeExtent = '0 100000 0 100000 0 100000'>";
+  EXPECT_NE(check_vtk_xml_counts(extent).message.find("WholeExtent \"0 100000"), std::string::npos);
+  EXPECT_TRUE(check_vtk_xml_counts("<Piece NumberOfPoints=\"4\"><AppendedData encoding=\"raw\">_"
+                                   "<x NumberOfPoints=\"4000000000\">")
+                  .ok());
+}
+
 }  // namespace
 }  // namespace shellmaps
