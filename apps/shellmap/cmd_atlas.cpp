@@ -34,8 +34,10 @@ int run_atlas(const Args& args) {
       "gutter", po::value<double>()->default_value(defaults.gutter), "gap between charts, fraction of the square's side")(
       "no-rotate", "do not rotate charts to their minimal bounding box")(
       "seamless", po::value<double>(),
-      "TILE_SIZE: move each chart rigidly (and all by one scale) so seam transitions come near symmetries of the "
-      "tiling by tiles of this side (quarter turns, whole tiles; map with the same --tile-size); JSON seam_residual")(
+      "TILE_SIZE: re-solve the UVs so every seam transition is a symmetry of the tiling by tiles of this side "
+      "(quarter turns, whole tiles; map with the same --tile-size), after moving each chart rigidly; where the re-solve "
+      "would flip UV triangles the rigid layout is kept with a warning; JSON seam_residual")(
+      "seamless-rigid", "with --seamless: rigid chart moves only (no re-solve; undistorted, seamless only on isometric seams)")(
       "json", "print one JSON object instead of text");
   po::options_description hidden;
   hidden.add_options()("mesh", po::value<std::string>(), "input mesh");
@@ -80,9 +82,12 @@ int run_atlas(const Args& args) {
   mesh.UV = a.uv;
   shellmaps::SeamlessAtlas sa;
   if (seamless > 0) {  // spec §10: seam transitions near symmetries of the tiling
-    sa = shellmaps::seamless_atlas(mesh, seamless);
+    shellmaps::SeamlessOptions so;
+    so.solve = p.vm.count("seamless-rigid") == 0;
+    sa = shellmaps::seamless_atlas(mesh, seamless, so);
     if (!sa.status.ok()) throw InputError(path + ": " + sa.status.message);
     mesh.UV = sa.uv;
+    if (!sa.warning.empty()) std::cerr << "warning: " << path << ": " << sa.warning << "\n";
   }
   files.write_mesh(out, mesh);
   files.commit();
@@ -104,7 +109,13 @@ int run_atlas(const Args& args) {
       auto residual = [](const shellmaps::SeamResidual& r) {
         return nlohmann::json{{"max", r.max}, {"mean", r.mean}, {"seam_edges", r.seam_edges}};
       };
-      j["seamless"] = {{"tile_size", seamless}, {"scale", sa.scale}};
+      j["seamless"] = {{"tile_size", seamless},       {"scale", sa.scale},
+                       {"solved", sa.solved},          {"cones", sa.cones},
+                       {"seam_curves", sa.seam_curves}, {"translations", sa.translations},
+                       {"solves", sa.solves},          {"flipped_faces", sa.flipped_faces},
+                       {"stiffening_rounds", sa.stiffening_rounds},
+                       {"L2_stretch_2d_before", sa.l2_stretch_before}, {"L2_stretch_2d_after", sa.l2_stretch_after}};
+      if (!sa.warning.empty()) j["seamless"]["warning"] = sa.warning;
       j["seam_residual"] = residual(sa.after);  // in tile units (core/texture/seam_residual.h)
       j["seam_residual_before"] = residual(sa.before);
     }
@@ -121,6 +132,9 @@ int run_atlas(const Args& args) {
     if (seamless > 0) {
       std::snprintf(line, sizeof line, "  seam residual       max %.4f mean %.4f tiles (before: %.4f, %.4f)\n", sa.after.max,
                     sa.after.mean, sa.before.max, sa.before.mean);
+      std::cout << line;
+      std::snprintf(line, sizeof line, "  seamless            %s, %d cones, %d flipped, L2 stretch 2D %.4f -> %.4f\n",
+                    sa.solved ? "re-solved" : "rigid", sa.cones, sa.flipped_faces, sa.l2_stretch_before, sa.l2_stretch_after);
       std::cout << line;
     }
   }

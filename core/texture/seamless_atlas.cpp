@@ -4,11 +4,15 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <numeric>
 #include <queue>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/mesh/uv_charts.h"
+#include "core/stretch/chart_stretch.h"
+#include "core/texture/seamless_solve.h"
+#include "core/texture/whole_tile_packing.h"
 
 namespace shellmaps {
 namespace {
@@ -24,9 +28,38 @@ struct Seam {
   double length;
 };
 
+// Replaces r.uv (the rigid layout) by the seamless re-solve unless it flips UV triangles.
+void solve_seamless(const TriMesh& mesh, double tile, const SeamlessOptions& options, SeamlessAtlas& r) {
+  const MatrixX6d reference = r.uv / tile;
+  SeamlessSolveOptions so;
+  so.rounding_batch = options.rounding_batch;
+  SeamlessSolve s = seamless_solve(mesh, reference, so);
+  if (s.status.ok() && s.flipped_faces > 0 && so.rounding_batch > 0 && s.translations <= options.retry_translations) {
+    so.rounding_batch = 0;  // more conservative: one translation per re-solve
+    SeamlessSolve again = seamless_solve(mesh, reference, so);
+    again.solves += s.solves;
+    if (again.status.ok() && again.flipped_faces < s.flipped_faces) s = std::move(again);
+  }
+  r.cones = s.cones;
+  r.seam_curves = s.seam_curves;
+  r.translations = s.translations;
+  r.solves = s.solves;
+  r.flipped_faces = s.flipped_faces;
+  r.stiffening_rounds = s.stiffening_rounds;
+  if (!s.status.ok()) {
+    r.warning = "the seamless re-solve failed (" + s.status.message + "); kept the rigid layout";
+  } else if (s.flipped_faces > 0) {
+    r.warning = "the seamless re-solve flipped " + std::to_string(s.flipped_faces) +
+                " UV triangles; kept the rigid layout (not seamless)";
+  } else {
+    r.uv = tile * s.uv;
+    r.solved = true;
+  }
+}
+
 }  // namespace
 
-SeamlessAtlas seamless_atlas(const TriMesh& mesh, double tile) {
+SeamlessAtlas seamless_atlas(const TriMesh& mesh, double tile, const SeamlessOptions& options) {
   SeamlessAtlas r;
   if (!mesh.has_uv()) {
     r.status = Status::Error(StatusCode::InvalidArgument, "the mesh has no UVs: build an atlas first");
@@ -138,56 +171,23 @@ SeamlessAtlas seamless_atlas(const TriMesh& mesh, double tile) {
       }
     tau[static_cast<size_t>(d)] = weight > 0 ? shift / weight : C(0, 0);
   }
-  // 4. Whole-tile shifts into a shelf layout of cells (in tiles), one chart per cell.
-  std::vector<Eigen::Vector2d> lo(static_cast<size_t>(n), Eigen::Vector2d::Constant(1e300)),
-      hi(static_cast<size_t>(n), Eigen::Vector2d::Constant(-1e300));
   for (int f = 0; f < mesh.num_faces(); ++f) {
     const int c = charts.face_chart[f];
     for (int k = 0; k < 3; ++k) {
       const C p = turn[static_cast<size_t>(c)] * C(mesh.UV(f, 2 * k), mesh.UV(f, 2 * k + 1)) + tau[static_cast<size_t>(c)];
       r.uv(f, 2 * k) = p.real();
       r.uv(f, 2 * k + 1) = p.imag();
-      lo[static_cast<size_t>(c)] = lo[static_cast<size_t>(c)].cwiseMin(Eigen::Vector2d(p.real(), p.imag()));
-      hi[static_cast<size_t>(c)] = hi[static_cast<size_t>(c)].cwiseMax(Eigen::Vector2d(p.real(), p.imag()));
     }
   }
-  std::vector<Eigen::Vector2i> cells(static_cast<size_t>(n));
-  double area = 0;
-  for (int c = 0; c < n; ++c) {
-    const Eigen::Vector2d start = lo[static_cast<size_t>(c)] / tile;
-    const Eigen::Vector2d frac = start - start.array().floor().matrix();
-    for (int a = 0; a < 2; ++a)
-      cells[static_cast<size_t>(c)][a] =
-          static_cast<int>(std::ceil(frac[a] + (hi[static_cast<size_t>(c)][a] - lo[static_cast<size_t>(c)][a]) / tile + 1e-6));
-    area += cells[static_cast<size_t>(c)].cast<double>().prod();
-  }
-  std::vector<int> by_height(static_cast<size_t>(n));
-  std::iota(by_height.begin(), by_height.end(), 0);
-  std::sort(by_height.begin(), by_height.end(),
-            [&](int a, int b) { return cells[static_cast<size_t>(a)].y() > cells[static_cast<size_t>(b)].y(); });
-  const int row_width = std::max(1, static_cast<int>(std::ceil(1.2 * std::sqrt(area))));
-  std::vector<Eigen::Vector2i> shift(static_cast<size_t>(n));
-  int x = 0, y = 0, row_height = 0;
-  for (int c : by_height) {
-    const Eigen::Vector2i size = cells[static_cast<size_t>(c)];
-    if (x > 0 && x + size.x() > row_width) {
-      x = 0;
-      y += row_height;
-      row_height = 0;
-    }
-    const Eigen::Vector2d start = (lo[static_cast<size_t>(c)] / tile).array().floor().matrix();
-    shift[static_cast<size_t>(c)] = Eigen::Vector2i(x, y) - start.cast<int>();
-    x += size.x();
-    row_height = std::max(row_height, size.y());
-  }
-  for (int f = 0; f < mesh.num_faces(); ++f) {
-    const Eigen::Vector2i s = shift[static_cast<size_t>(charts.face_chart[f])];
-    for (int k = 0; k < 3; ++k) {
-      r.uv(f, 2 * k) += tile * s.x();
-      r.uv(f, 2 * k + 1) += tile * s.y();
-    }
-  }
+  // 4. The seamless re-solve from there (spec §10), kept when it flips nothing.
+  if (options.solve) solve_seamless(mesh, tile, options, r);
+  // 5. Whole-tile shifts into a shelf layout of cells (in tiles), one chart per cell.
+  pack_by_whole_tiles(charts.face_chart, n, tile, r.uv);
   r.after = seam_residual(mesh.F, r.uv, tile);
+  TriMesh out = mesh;
+  r.l2_stretch_before = compute_chart_stretch(out).l2;
+  out.UV = r.uv;
+  r.l2_stretch_after = compute_chart_stretch(out).l2;
   return r;
 }
 

@@ -10,6 +10,12 @@
 // down the same tree so each tree seam becomes a symmetry, and every chart is then shifted by
 // whole tiles into its own cell of a shelf layout (no overlaps). Seams off the tree and seams
 // of charts whose corners do not add up (cones) keep a residual, which is measured.
+// With `solve` (the default) that rigid layout is only the start: the UVs are re-solved with
+// every seam transition a tiling symmetry (core/texture/seamless_solve.h), which exact up to
+// round-off, at the price of some distortion; if the re-solve flips UV triangles (after a
+// second, one-at-a-time rounding where that is affordable) the rigid layout is kept, with a warning.
+#include <string>
+
 #include "core/base/eigen_types.h"
 #include "core/base/status.h"
 #include "core/mesh/tri_mesh.h"
@@ -17,16 +23,28 @@
 
 namespace shellmaps {
 
+struct SeamlessOptions {
+  bool solve = true;             // re-solve the UVs with the seam constraints (false: rigid moves only)
+  double rounding_batch = 0.125; // share of the free translations rounded per re-solve
+  int retry_translations = 400;  // on flips, round one at a time again when at most this many
+};
+
 struct SeamlessAtlas {
   Status status;
   MatrixX6d uv;          // the new per-corner UVs (UV units: tiles of side `tile`)
   int charts = 0;
   double scale = 1;      // the one scale applied to every chart
   SeamResidual before, after;  // seam residuals in tile units, of the input UVs and of uv
+  bool solved = false;   // uv is the re-solve (false: the rigid layout)
+  std::string warning;   // why the re-solve was not kept (empty when it was, or not asked for)
+  int cones = 0, seam_curves = 0, translations = 0, solves = 0;  // of the re-solve
+  int flipped_faces = 0;       // flipped UV triangles of the re-solve (kept only when 0)
+  int stiffening_rounds = 0;   // its re-solves with stiffened faces around flips
+  double l2_stretch_before = 0, l2_stretch_after = 0;  // normalized Sander 2D L2 of the input and of uv
 };
 
 // `mesh` must carry per-corner UVs; tile > 0 is the tile side of the later map (--tile-size).
 // Fails (InvalidArgument) without UVs or with a bad tile size.
-SeamlessAtlas seamless_atlas(const TriMesh& mesh, double tile);
+SeamlessAtlas seamless_atlas(const TriMesh& mesh, double tile, const SeamlessOptions& options = {});
 
 }  // namespace shellmaps
