@@ -111,7 +111,8 @@ TEST(atlas, TorusAtlasReadsBackValid) {
 
 TEST(atlas, SeamlessReportsTheSeamResidualOfWhatItWrites) {
   // --seamless S: the written UVs' seam residual (recomputed here from the file) is what the
-  // JSON reports, over the same seam edges as before; charts do not overlap.
+  // JSON reports, over the same seam edges as before, ~0; charts do not overlap; a tile mapped
+  // through a shell over them is whole across the seams.
   const fs::path dir = shellmaps::test::scratch_dir("atlas_seamless");
   const fs::path in = make_mesh("torus", dir), out = dir / "seamless.obj";
   const auto r = run_command(kExe + " atlas " + quoted(in.string()) + " -o " + quoted(out.string()) +
@@ -128,6 +129,25 @@ TEST(atlas, SeamlessReportsTheSeamResidualOfWhatItWrites) {
   EXPECT_NEAR(j["seam_residual"]["max"].get<double>(), sr.max, 1e-9);
   EXPECT_NEAR(j["seam_residual"]["mean"].get<double>(), sr.mean, 1e-9);
   EXPECT_TRUE(shellmaps::find_uv_overlaps(m, 1).pairs.empty());
+  // The re-solve made every seam a tiling symmetry (the LSCM atlas' seams are not isometric).
+  EXPECT_TRUE(j["seamless"]["solved"].get<bool>()) << r.out;
+  EXPECT_EQ(j["seamless"]["flipped_faces"].get<int>(), 0);
+  EXPECT_GT(j["seam_residual_before"]["max"].get<double>(), 0.1);
+  EXPECT_LT(sr.max, 1e-9);
+  // So a tile mapped over it continues across every seam: nothing torn, no residual.
+  const fs::path shell = dir / "shell.vtu", tile = make_mesh("tile-spikes", dir), mapped = dir / "mapped.vtp";
+  auto g = run_command(kExe + " generate " + quoted(out.string()) + " -o " + quoted(shell.string()) +
+                           " --texture uv --height-fraction 0.02 -q",
+                       dir);
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  g = run_command(kExe + " map " + quoted(shell.string()) + " " + quoted(tile.string()) + " -o " + quoted(mapped.string()) +
+                      " --tile-size 0.1 --json",
+                  dir);
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  const auto jm = nlohmann::json::parse(g.out);
+  EXPECT_GT(jm["mapped"].get<long long>(), 0);
+  EXPECT_EQ(jm["torn_triangles"].get<long long>(), 0);
+  EXPECT_LT(jm["seam_residual"]["max"].get<double>(), 1e-9);
 }
 
 TEST(atlas, MaxChartsAndMaxStretchSteerTheSplitting) {

@@ -4,7 +4,7 @@
 // form (3 tiles of 0.3 per period), every face congruent to its input times that scale, and
 // the tile pattern continuing across the seam (the two copies of each seam vertex at the same
 // place within their tile); so do two charts related by any rigid motion. On an LSCM atlas of a
-// bumpy sphere (seams not isometric) the charts stay apart and undistorted.
+// bumpy sphere (seams not isometric) the rigid moves alone keep the charts apart and undistorted.
 #include "core/texture/seamless_atlas.h"
 
 #include <gtest/gtest.h>
@@ -81,8 +81,11 @@ TEST(SeamlessAtlas, AnAtlasKeepsItsChartsApartAndUndistorted) {
   TriMesh m = make_bumpy_sphere(2);
   ASSERT_TRUE(apply_texture_atlas(m).ok());
   const double tile = 0.05;
-  const SeamlessAtlas s = seamless_atlas(m, tile);
+  SeamlessOptions rigid;  // rigid moves only (the re-solve: seamless_solve_test.cpp)
+  rigid.solve = false;
+  const SeamlessAtlas s = seamless_atlas(m, tile, rigid);
   ASSERT_TRUE(s.status.ok()) << s.status.message;
+  EXPECT_FALSE(s.solved);
   EXPECT_GT(s.charts, 1);
   EXPECT_GT(s.before.seam_edges, 0);
   EXPECT_EQ(s.after.seam_edges, s.before.seam_edges);
