@@ -10,10 +10,11 @@
 // down the same tree so each tree seam becomes a symmetry, and every chart is then shifted by
 // whole tiles into its own cell of a shelf layout (no overlaps). Seams off the tree and seams
 // of charts whose corners do not add up (cones) keep a residual, which is measured.
-// With `solve` (the default) that rigid layout is only the start: the UVs are re-solved with
-// every seam transition a tiling symmetry (core/texture/seamless_solve.h), which exact up to
-// round-off, at the price of some distortion; if the re-solve flips UV triangles (after a
-// second, one-at-a-time rounding where that is affordable) the rigid layout is kept, with a warning.
+// With `solve` (the default) that rigid layout is only the start: the UVs are re-solved so that
+// every seam transition is a tiling symmetry up to round-off (core/texture/seamless_solve.h),
+// at the price of some distortion, before the packing; if the re-solve flips UV triangles (also
+// after a second, one-at-a-time rounding where that is affordable) the rigid layout is kept and
+// `warning` says so.
 #include <string>
 
 #include "core/base/eigen_types.h"

@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
 
+#include "core/base/blas_threads.h"
 #include "core/geometry/exact_predicates.h"
 #include "core/solve/sparse_cholesky.h"
 #include "core/texture/seam_constraints.h"
@@ -124,6 +125,7 @@ int flipped_uv_faces(const MatrixX6d& uv) {
 
 SeamlessSolve seamless_solve(const TriMesh& mesh, const MatrixX6d& reference, const SeamlessSolveOptions& options) {
   SeamlessSolve r;
+  const ScopedBlasThreads one_blas_thread(1);  // many small factorizations: idle BLAS threads only spin
   const SeamConstraints s = seam_constraints(mesh, reference);
   r.cones = s.cones;
   r.seam_curves = s.seam_curves;
