@@ -113,7 +113,7 @@ int run_atlas(const Args& args) {
                        {"solved", sa.solved},          {"cones", sa.cones},
                        {"seam_curves", sa.seam_curves}, {"translations", sa.translations},
                        {"solves", sa.solves},          {"flipped_faces", sa.flipped_faces},
-                       {"stiffening_rounds", sa.stiffening_rounds},
+                       {"arap_rounds", sa.arap_rounds},  {"stiffening_rounds", sa.stiffening_rounds},
                        {"L2_stretch_2d_before", sa.l2_stretch_before}, {"L2_stretch_2d_after", sa.l2_stretch_after}};
       if (!sa.warning.empty()) j["seamless"]["warning"] = sa.warning;
       j["seam_residual"] = residual(sa.after);  // in tile units (core/texture/seam_residual.h)

@@ -46,6 +46,7 @@ void solve_seamless(const TriMesh& mesh, double tile, const SeamlessOptions& opt
   r.solves = s.solves;
   r.flipped_faces = s.flipped_faces;
   r.stiffening_rounds = s.stiffening_rounds;
+  r.arap_rounds = s.arap_rounds;
   if (!s.status.ok()) {
     r.warning = "the seamless re-solve failed (" + s.status.message + "); kept the rigid layout";
   } else if (s.flipped_faces > 0) {

@@ -40,6 +40,7 @@ struct SeamlessAtlas {
   std::string warning;   // why the re-solve was not kept (empty when it was, or not asked for)
   int cones = 0, seam_curves = 0, translations = 0, solves = 0;  // of the re-solve
   int flipped_faces = 0;       // flipped UV triangles of the re-solve (kept only when 0)
+  int arap_rounds = 0;         // its as-rigid-as-possible re-solves (0: the references kept as they are)
   int stiffening_rounds = 0;   // its re-solves with stiffened faces around flips
   double l2_stretch_before = 0, l2_stretch_after = 0;  // normalized Sander 2D L2 of the input and of uv
 };

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <Eigen/SparseCore>
 
 #include "core/base/blas_threads.h"
@@ -156,31 +157,73 @@ SeamlessSolve seamless_solve(const TriMesh& mesh, const MatrixX6d& reference, co
     r.status = solve();
   }
   if (!r.status.ok()) return r;
-  r.uv = corner_uvs(s, values);
-  r.flipped_faces = flipped_uv_faces(r.uv);
-  // Local stiffening (Bommes 2009, section 5): the faces around a flipped one weigh more, so
-  // the region moves more rigidly and spreads the pull of a whole-tile translation or a cone.
-  std::vector<double> weight(K.size(), 1.0);
+  // As-rigid-as-possible rounds (local: each face's reference turned by the rotation that best
+  // matches its current gradients; global: the re-solve with the translations held), then local
+  // stiffening (Bommes 2009, section 5) while UV triangles are flipped: the faces around a
+  // flipped one weigh more, so the region moves more rigidly and spreads the pull of a
+  // whole-tile translation or a cone. Where that leaves flips, the same stiffening without the
+  // turns (the references as they are) is tried from the rounded solution, and the layout with
+  // fewer flips kept.
   const std::vector<Eigen::Matrix3d> K0 = K;
-  for (int round = 0; round < options.stiffening_rounds && r.flipped_faces > 0; ++round) {
-    std::vector<char> near(static_cast<size_t>(mesh.num_vertices()), 0);
-    for (int f = 0; f < mesh.num_faces(); ++f)
-      if (uv_face_flipped(r.uv, f))
-        for (int j = 0; j < 3; ++j) near[static_cast<size_t>(mesh.F(f, j))] = 1;
-    for (int f = 0; f < mesh.num_faces(); ++f)
-      if (near[static_cast<size_t>(mesh.F(f, 0))] || near[static_cast<size_t>(mesh.F(f, 1))] ||
-          near[static_cast<size_t>(mesh.F(f, 2))]) {
-        weight[static_cast<size_t>(f)] *= options.stiffening_factor;
-        K[static_cast<size_t>(f)] = weight[static_cast<size_t>(f)] * K0[static_cast<size_t>(f)];
+  const Eigen::VectorXd rounded = values;
+  auto refine = [&](int arap_rounds, SeamlessSolve& out) {
+    K = K0;
+    values = rounded;
+    out.uv = corner_uvs(s, values);
+    std::vector<double> weight(K.size(), 1.0);
+    MatrixX6d turned = reference;
+    for (int round = 0;; ++round) {
+      out.flipped_faces = flipped_uv_faces(out.uv);
+      const bool stiffen = round >= arap_rounds;
+      if (stiffen && (out.flipped_faces == 0 || out.stiffening_rounds >= options.stiffening_rounds)) break;
+      if (stiffen) {
+        std::vector<char> near(static_cast<size_t>(mesh.num_vertices()), 0);
+        for (int f = 0; f < mesh.num_faces(); ++f)
+          if (uv_face_flipped(out.uv, f))
+            for (int j = 0; j < 3; ++j) near[static_cast<size_t>(mesh.F(f, j))] = 1;
+        for (int f = 0; f < mesh.num_faces(); ++f)
+          if (near[static_cast<size_t>(mesh.F(f, 0))] || near[static_cast<size_t>(mesh.F(f, 1))] ||
+              near[static_cast<size_t>(mesh.F(f, 2))]) {
+            weight[static_cast<size_t>(f)] *= options.stiffening_factor;
+            K[static_cast<size_t>(f)] = weight[static_cast<size_t>(f)] * K0[static_cast<size_t>(f)];
+          }
+        ++out.stiffening_rounds;
+      } else {
+        ++out.arap_rounds;
       }
-    system.assemble(K, reference);
-    r.status = solve();
-    if (!r.status.ok()) return r;
-    ++r.stiffening_rounds;
-    MatrixX6d uv = corner_uvs(s, values);
-    const int flipped = flipped_uv_faces(uv);
-    r.uv = std::move(uv);
-    r.flipped_faces = flipped;
+      for (int f = 0; f < mesh.num_faces() && arap_rounds > 0; ++f) {
+        // M_ab = integral of grad x_a . grad ref_b; the best turn of ref is atan2(M10 - M01, M00 + M11).
+        Eigen::Matrix<double, 3, 2> x, q;
+        for (int j = 0; j < 3; ++j) {
+          x.row(j) << out.uv(f, 2 * j), out.uv(f, 2 * j + 1);
+          q.row(j) << reference(f, 2 * j), reference(f, 2 * j + 1);
+        }
+        const Eigen::Matrix2d M = x.transpose() * K0[static_cast<size_t>(f)] * q;
+        const Eigen::Matrix2d R = Eigen::Rotation2Dd(std::atan2(M(1, 0) - M(0, 1), M(0, 0) + M(1, 1))).toRotationMatrix();
+        for (int j = 0; j < 3; ++j) {
+          const Eigen::Vector2d p = R * q.row(j).transpose();
+          turned(f, 2 * j) = p.x();
+          turned(f, 2 * j + 1) = p.y();
+        }
+      }
+      system.assemble(K, turned);
+      ++out.solves;
+      out.status = system.solve(held, values);
+      if (!out.status.ok()) return;
+      out.uv = corner_uvs(s, values);
+    }
+  };
+  refine(options.arap_rounds, r);
+  if (r.status.ok() && r.flipped_faces > 0 && options.arap_rounds > 0) {
+    SeamlessSolve plain;
+    refine(0, plain);
+    r.solves += plain.solves;
+    if (plain.status.ok() && plain.flipped_faces < r.flipped_faces) {
+      r.uv = std::move(plain.uv);
+      r.flipped_faces = plain.flipped_faces;
+      r.arap_rounds = 0;
+      r.stiffening_rounds = plain.stiffening_rounds;
+    }
   }
   return r;
 }

@@ -3,8 +3,9 @@
 // quadrangulation): keep the charts and the seams' quarter turns, and find per-corner UVs and
 // per-seam translations with u_b = i^k u_a + t at both ends of every seam edge
 // (core/texture/seam_constraints.h) that stay closest to the reference layout in the Dirichlet
-// sense, sum over faces of the 3D triangle's integral |grad u - grad u_ref|^2 (cotangent
-// stiffness; one sparse Cholesky solve over the free unknowns), with every translation a whole
+// sense, sum over faces of the 3D triangle's integral |grad u - R_f grad u_ref|^2 (cotangent
+// stiffness; one sparse Cholesky solve over the free unknowns; R_f = I, then as rigid as
+// possible: each face's best rotation, Sorkine & Alexa 2007), with every translation a whole
 // number of tiles: the free translations are rounded greedily, the ones nearest an integer first,
 // a share of them per re-solve (Bommes 2009 rounds one at a time), then all held. Exact where the
 // elimination pivots are +-1 (the usual case): every seam transition is then a tiling symmetry
@@ -18,6 +19,8 @@ namespace shellmaps {
 struct SeamlessSolveOptions {
   // Share of the translations still free rounded before each re-solve (0: one at a time).
   double rounding_batch = 0.125;
+  // Then as-rigid-as-possible rounds: each face's reference turned to fit, re-solved.
+  int arap_rounds = 6;
   // Then, while UV triangles are flipped: re-solves with the faces around them weighed
   // stiffening_factor times more (Bommes 2009's local stiffening), at most this many.
   int stiffening_rounds = 20;
@@ -31,6 +34,7 @@ struct SeamlessSolve {
   int solves = 0;          // sparse solves (one per rounding step, and the first)
   int cones = 0;           // interior base vertices whose seam turns do not close
   int seam_curves = 0;
+  int arap_rounds = 0;        // re-solves with the references turned (as rigid as possible)
   int stiffening_rounds = 0;  // re-solves with stiffened faces
   int flipped_faces = 0;   // faces whose UV triangle is not positively oriented (exact orientation)
   double rounding_max = 0; // the largest distance to an integer a translation was rounded by, in tiles

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/mesh/procedural_meshes.h"
 #include "core/mesh/uv_charts.h"
 #include "core/stretch/chart_stretch.h"
@@ -65,7 +67,15 @@ TEST(SeamlessSolve, ASeamlessLayoutComesBackUnchanged) {
   EXPECT_EQ(s.cones, 0);
   EXPECT_EQ(s.flipped_faces, 0);
   EXPECT_LT(s.rounding_max, 1e-9);
-  EXPECT_LT((s.uv - reference).cwiseAbs().maxCoeff(), 1e-7);
+  // Unchanged up to a global translation (the one motion the energy does not see).
+  MatrixX6d d = s.uv - reference;
+  const double du = d(0, 0), dv = d(0, 1);
+  for (int c = 0; c < 3; ++c) {
+    d.col(2 * c).array() -= du;
+    d.col(2 * c + 1).array() -= dv;
+  }
+  EXPECT_LT(d.cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT(std::hypot(du, dv), 1e-6);
 }
 
 }  // namespace
