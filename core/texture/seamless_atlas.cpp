@@ -51,7 +51,8 @@ void solve_seamless(const TriMesh& mesh, double tile, const SeamlessOptions& opt
     r.warning = "the seamless re-solve failed (" + s.status.message + "); kept the rigid layout";
   } else if (s.flipped_faces > 0) {
     r.warning = "the seamless re-solve flipped " + std::to_string(s.flipped_faces) +
-                " UV triangles; kept the rigid layout (not seamless)";
+                " UV triangles near its " + std::to_string(s.cones) +
+                " cones; kept the rigid layout (not seamless; a smaller tile leaves the cones more room)";
   } else {
     r.uv = tile * s.uv;
     r.solved = true;
