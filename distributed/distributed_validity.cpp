@@ -8,6 +8,7 @@
 
 #include "core/shell/prism_split.h"
 #include "distributed/collective_status.h"
+#include "distributed/rank_exchange.h"
 
 namespace shellmaps {
 
@@ -81,22 +82,14 @@ DistributedValidity distributed_shell_validity(MPI_Comm comm, const Shell& local
           for (int d = 0; d < 3; ++d) b.push_back(local.X(static_cast<Eigen::Index>(l) * n + faces(f, c), d));
       ++out.prisms_sent;
     }
-  std::vector<int> scount(ranks), rcount(ranks), sdispl(ranks, 0), rdispl(ranks, 0);
-  for (int q = 0; q < ranks; ++q) scount[q] = static_cast<int>(send[q].size());
-  MPI_Alltoall(scount.data(), 1, MPI_INT, rcount.data(), 1, MPI_INT, comm);
-  std::vector<double> sbuf, rbuf;
+  const std::vector<std::vector<double>> recv = exchange_with_ranks(comm, send);
+  std::vector<int> rcount(static_cast<size_t>(ranks));
+  std::vector<double> rbuf;
   for (int q = 0; q < ranks; ++q) {
-    sdispl[q] = static_cast<int>(sbuf.size());
-    sbuf.insert(sbuf.end(), send[q].begin(), send[q].end());
+    rcount[q] = static_cast<int>(recv[q].size());
+    rbuf.insert(rbuf.end(), recv[q].begin(), recv[q].end());
   }
-  int total = 0;
-  for (int q = 0; q < ranks; ++q) {
-    rdispl[q] = total;
-    total += rcount[q];
-  }
-  rbuf.resize(static_cast<size_t>(total));
-  MPI_Alltoallv(sbuf.data(), scount.data(), sdispl.data(), MPI_DOUBLE, rbuf.data(), rcount.data(), rdispl.data(),
-                MPI_DOUBLE, comm);
+  const int total = static_cast<int>(rbuf.size());
 
   // 3. The augmented shell: own prisms, then received ones; vertices merged by global id and
   // numbered in ascending global id, so that the split (spec §2) is the serial one.
@@ -157,15 +150,15 @@ DistributedValidity distributed_shell_validity(MPI_Comm comm, const Shell& local
   long long cross = 0;
   for (const FacePair& p : found.offset_pairs) keep(p, out.offset_pairs, cross);
   for (const FacePair& p : found.base_pairs) keep(p, out.base_pairs, cross);
-  long long degenerate = 0;
   for (int g : found.degenerate_faces)
-    if (owner[g % fa] == rank) ++degenerate;
+    if (owner[g % fa] == rank) out.degenerate_faces.push_back((g / fa) * global_faces + fgid[g % fa]);
   for (int t : found.inverted_tets) {
     const int f = aug.prism_id[t];
     if (owner[f] == rank) out.inverted_tets.push_back(3 * (aug.layer[t] * global_faces + fgid[f]) + t % 3);
   }
   long long counts[5] = {static_cast<long long>(out.offset_pairs.size()), static_cast<long long>(out.base_pairs.size()),
-                         static_cast<long long>(out.inverted_tets.size()), degenerate, cross};
+                         static_cast<long long>(out.inverted_tets.size()),
+                         static_cast<long long>(out.degenerate_faces.size()), cross};
   long long sums[5];
   MPI_Allreduce(counts, sums, 5, MPI_LONG_LONG, MPI_SUM, comm);
   out.offset_self_intersections = sums[0];

@@ -30,6 +30,7 @@ struct DistributedValidity {
   // This rank's share of the findings (faces by global id).
   std::vector<GlobalFacePair> offset_pairs, base_pairs;
   std::vector<long long> inverted_tets;  // global tet ids 3 (l F + f) + j
+  std::vector<long long> degenerate_faces;  // zero-area offset faces l F + f (l >= 1), global f
   // Summed over the ranks (the same on every rank).
   long long offset_self_intersections = 0, offset_base_intersections = 0, inverted = 0, degenerate = 0;
   long long cross_rank_pairs = 0;  // pairs whose faces live on two ranks

@@ -11,7 +11,7 @@ namespace shellmaps {
 bool distributed_solver_available() { return false; }
 
 Status distributed_shell(vtkPolyData*, vtkMultiProcessController*, const DistributedShellSettings&, vtkUnstructuredGrid*,
-                         vtkPolyData*, DistributedShellFigures&) {
+                         vtkPolyData*, DistributedShellFigures&, const Progress&) {
   return Status::Error(StatusCode::Unsupported,
                        "Solver 'distributed' is unavailable: this build has no PETSc (install petsc-dev and rebuild)");
 }
@@ -27,12 +27,16 @@ Status distributed_shell(vtkPolyData*, vtkMultiProcessController*, const Distrib
 #include <numeric>
 #include <vector>
 
+#include "core/generation/achieved_height.h"
 #include "core/mesh/mesh_checks.h"
+#include "core/shell/face_of_tet.h"
+#include "core/shell/height_ceiling.h"
 #include "core/shell/prism_split.h"
 #include "core/shell/shell.h"
 #include "core/texture/texture_space.h"
 #include "distributed/collective_status.h"
 #include "distributed/distributed_poisson.h"
+#include "distributed/distributed_prevention.h"
 #include "distributed/distributed_validity.h"
 #include "distributed/petsc_session.h"
 #include "field_data.h"
@@ -41,6 +45,7 @@ Status distributed_shell(vtkPolyData*, vtkMultiProcessController*, const Distrib
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMPI.h"
@@ -144,7 +149,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 Status distributed_shell(vtkPolyData* input, vtkMultiProcessController* controller,
                          const DistributedShellSettings& settings, vtkUnstructuredGrid* grid_out,
-                         vtkPolyData* surface_out, DistributedShellFigures& figures) {
+                         vtkPolyData* surface_out, DistributedShellFigures& figures, const Progress& progress) {
   const auto t_start = std::chrono::steady_clock::now();
   MPI_Comm comm = communicator_of(controller);
   int rank = 0, ranks = 1;
@@ -177,20 +182,48 @@ Status distributed_shell(vtkPolyData* input, vtkMultiProcessController* controll
                                                            : Eigen::VectorXd::Constant(n, height);
   figures.height_absolute = height;
 
-  // 3. The solve (collective; fails on every rank together).
-  const DistributedPoissonResult res = distributed_poisson_offset(comm, piece.mesh, piece.point_gid, h, k);
-  if (!res.status.ok()) return res.status;
-  figures.cg_iterations = res.iterations;
-  figures.seconds_assemble = res.seconds_number + res.seconds_assemble;
-  figures.seconds_setup = res.seconds_setup;
-  figures.seconds_solve = res.seconds_solve;
-  figures.unknowns = res.unknowns;
-  figures.ghost_values_all_ranks = res.ghost_values_all_ranks;
-  const long long N = res.unknowns / k;
+  // 3. The whole mesh's face numbering, then the solve (collective; fails on every rank together):
+  // one, or the prevention loop's rounds (spec §5); points beyond the ceiling moved onto it.
   long long faces_here = nf, F = 0, first_face = 0;
   MPI_Allreduce(&faces_here, &F, 1, MPI_LONG_LONG, MPI_SUM, comm);
   MPI_Exscan(&faces_here, &first_face, 1, MPI_LONG_LONG, MPI_SUM, comm);
   if (rank == 0) first_face = 0;
+  std::vector<long long> face_gid(static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f) face_gid[f] = piece.face_gid[f] >= 0 ? piece.face_gid[f] : first_face + f;
+  MatrixX3d layer_points;
+  Eigen::VectorXd texture_h = h;  // the heights reached (spec §5)
+  DistributedPreventionResult prevention;
+  long long N = 0;
+  if (settings.prevent_intersections) {
+    DistributedPreventionOptions po;
+    po.max_height_ratio = settings.max_height_ratio;
+    prevention = distributed_valid_shell(comm, piece.mesh, piece.point_gid, face_gid, F, h, k, po, progress);
+    if (!prevention.status.ok()) return prevention.status;
+    layer_points = std::move(prevention.layer_points);
+    texture_h = h.cwiseProduct(prevention.fraction);
+    figures.cg_iterations_total = prevention.cg_iterations;
+    figures.seconds_assemble = prevention.seconds_assemble;
+    figures.seconds_setup = prevention.seconds_setup;
+    figures.seconds_solve = prevention.seconds_solve;
+    figures.unknowns = prevention.unknowns;
+    figures.seconds_detect = prevention.seconds_detect;
+    figures.prevention_iterations = prevention.iterations;
+    figures.lowered_vertices = prevention.lowered_vertices;
+    N = prevention.unknowns / k;
+  } else {
+    DistributedPoissonResult res = distributed_poisson_offset(comm, piece.mesh, piece.point_gid, h, k);
+    if (!res.status.ok()) return res.status;
+    figures.cg_iterations = res.iterations;
+    figures.cg_iterations_total = res.iterations[0] + res.iterations[1] + res.iterations[2];
+    figures.seconds_assemble = res.seconds_number + res.seconds_assemble;
+    figures.seconds_setup = res.seconds_setup;
+    figures.seconds_solve = res.seconds_solve;
+    figures.unknowns = res.unknowns;
+    figures.ghost_values_all_ranks = res.ghost_values_all_ranks;
+    N = res.unknowns / k;
+    layer_points = std::move(res.layer_points);
+    clamp_to_ceiling(piece.mesh.V, layer_points, ceiling_radii(h, k, settings.max_height_ratio));  // spec §10
+  }
 
   // 4. This rank's tets (spec §2 split on ids ordered as the global ones), intrinsic texture.
   Shell s;
@@ -201,21 +234,22 @@ Status distributed_shell(vtkPolyData* input, vtkMultiProcessController* controll
   s.X.resize(static_cast<Eigen::Index>(k + 1) * n, 3);
   if (n) {
     s.X.topRows(n) = piece.mesh.V;
-    s.X.bottomRows(static_cast<Eigen::Index>(k) * n) = res.layer_points;
+    s.X.bottomRows(static_cast<Eigen::Index>(k) * n) = layer_points;
   }
   s.T = split_prisms(piece.mesh.F, n, k, &s.prism_id, &s.layer);
   TextureCorners tc;
-  st = texture_corners(piece.mesh, h, height, k, TextureSpaceKind::Intrinsic, s.T, s.prism_id, tc);
+  st = texture_corners(piece.mesh, texture_h, height, k, TextureSpaceKind::Intrinsic, s.T, s.prism_id, tc);
   st = agree_across_ranks(comm, st);
   if (!st.ok()) return st;
   s.texture_corners = std::move(tc.corners);
   s.texture_orientation = std::move(tc.orientation);
   vtkSmartPointer<vtkUnstructuredGrid> grid = shell_to_grid(s, {"poisson", "intrinsic"});
-  std::vector<long long> face_gid(static_cast<size_t>(nf));
-  for (int f = 0; f < nf; ++f) face_gid[f] = piece.face_gid[f] >= 0 ? piece.face_gid[f] : first_face + f;
 
-  // 5. Validity across the ranks (spec §5; prisms near other pieces exchanged), reduced.
-  const DistributedValidity valid = distributed_shell_validity(comm, s, piece.mesh.F, piece.point_gid, face_gid, F);
+  // 5. Validity across the ranks (spec §5; prisms near other pieces exchanged), reduced; the
+  // prevention loop has checked its shell already.
+  const DistributedValidity valid = settings.prevent_intersections
+                                        ? prevention.final_check
+                                        : distributed_shell_validity(comm, s, piece.mesh.F, piece.point_gid, face_gid, F);
   if (!valid.status.ok()) return valid.status;
 
   // 6. The whole shell's numbering: point (l, g) is l N + g, tet j of prism (f, l) is 3 (l F + f) + j.
@@ -237,8 +271,8 @@ Status distributed_shell(vtkPolyData* input, vtkMultiProcessController* controll
   set_field_count(fd, "SolverRanks", ranks);
   set_field_count(fd, "GlobalBaseVertices", N);
   set_field_count(fd, "GlobalBaseFaces", F);
-  set_field_count(fd, "CGIterations", res.iterations[0] + res.iterations[1] + res.iterations[2]);
-  set_field_count(fd, "GhostValuesPerMatVec", res.ghost_values_all_ranks);
+  set_field_count(fd, "CGIterations", figures.cg_iterations_total);
+  if (!settings.prevent_intersections) set_field_count(fd, "GhostValuesPerMatVec", figures.ghost_values_all_ranks);
   set_field_value(fd, "TimeAssemble", figures.seconds_assemble);
   set_field_value(fd, "TimeFactor", figures.seconds_setup);  // the multigrid set-up
   set_field_value(fd, "TimeSolve", figures.seconds_solve);
@@ -251,11 +285,32 @@ Status distributed_shell(vtkPolyData* input, vtkMultiProcessController* controll
   set_field_count(fd, "DegenerateFaces", valid.degenerate);
   set_field_count(fd, "CrossRankPairs", valid.cross_rank_pairs);
   set_field_flag(fd, "Valid", valid.valid());
-  set_field_value(fd, "DetectionSeconds", valid.seconds);
+  set_field_value(fd, "DetectionSeconds", settings.prevent_intersections ? figures.seconds_detect : valid.seconds);
+  if (settings.prevent_intersections) {  // spec §5: the height each point and prism reached
+    const AchievedHeight achieved = summarize_achieved_height(piece.mesh, h, prevention.fraction);
+    vtkNew<vtkDoubleArray> ph, ch;
+    ph->SetName("AchievedHeight");
+    ph->SetNumberOfTuples(grid->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i) ph->SetValue(i, achieved.vertex[i % n]);
+    ch->SetName("AchievedHeight");
+    ch->SetNumberOfTuples(grid->GetNumberOfCells());
+    for (vtkIdType t = 0; t < grid->GetNumberOfCells(); ++t) ch->SetValue(t, achieved.face[face_of_tet(s, static_cast<int>(t))]);
+    grid->GetPointData()->AddArray(ph);
+    grid->GetCellData()->AddArray(ch);
+    double lowest = n ? achieved.min_fraction : 1.0, all_lowest = 1.0;
+    MPI_Allreduce(&lowest, &all_lowest, 1, MPI_DOUBLE, MPI_MIN, comm);
+    set_field_value(fd, "MinAchievedHeightFraction", all_lowest);
+    set_field_value(fd, "PreventionIterations", prevention.iterations);
+    set_field_text(fd, "PreventionStop", prevention.stop_reason);
+    set_field_value(fd, "RedirectedVertices", prevention.redirected_vertices);
+    set_field_count(fd, "LoweredVertices", prevention.lowered_vertices);
+    set_field_count(fd, "InitialOffsetSelfIntersections", prevention.initial.offset_self_intersections);
+    set_field_count(fd, "InitialInvertedTets", prevention.initial.inverted);
+  }
   grid_out->ShallowCopy(grid);
 
   TriMesh top;
-  top.V = n ? MatrixX3d(res.layer_points.bottomRows(n)) : MatrixX3d(0, 3);
+  top.V = n ? MatrixX3d(layer_points.bottomRows(n)) : MatrixX3d(0, 3);
   top.F = piece.mesh.F;
   vtkSmartPointer<vtkPolyData> surface = trimesh_to_polydata(top);
   vtkNew<vtkIdTypeArray> sid;

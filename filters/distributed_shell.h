@@ -7,6 +7,7 @@
 #include <array>
 #include <string>
 
+#include "core/base/progress.h"
 #include "core/base/status.h"
 
 class vtkMultiProcessController;
@@ -20,6 +21,10 @@ struct DistributedShellSettings {
   bool height_is_fraction = true;  // the whole mesh's bounding-box diagonal, over all ranks)
   std::string height_array;     // optional per-point height (read like height)
   int layers = 1;
+  double max_height_ratio = 1.0;  // the height ceiling R (spec §10), as MaxHeightRatio
+  // Spec §5 across the ranks (distributed/distributed_prevention.h): the serial loop's rounds
+  // and lowered vertices, with AchievedHeight arrays and the prevention field data.
+  bool prevent_intersections = false;
 };
 
 struct DistributedShellFigures {
@@ -28,6 +33,10 @@ struct DistributedShellFigures {
   double seconds_assemble = 0, seconds_setup = 0, seconds_solve = 0, seconds_total = 0;
   long long unknowns = 0, ghost_values_all_ranks = 0;
   double height_absolute = 0;
+  long long cg_iterations_total = 0;  // over every solve (the prevention loop's rounds)
+  int prevention_iterations = 0;
+  long long lowered_vertices = 0;
+  double seconds_detect = 0;
 };
 
 // True when this build has the distributed solve (PETSc and VTK's MPI).
@@ -40,11 +49,14 @@ bool distributed_solver_available();
 // surface, and field data reduced over the ranks: the exact validity of the whole shell
 // (distributed/distributed_validity.h: OffsetSelfIntersections, OffsetBaseIntersections,
 // InvertedTets, DegenerateFaces, Valid, CrossRankPairs) and the solve's figures. Needs
-// triangles and, on more than one rank, point global ids. On failure every rank returns an
-// error and writes nothing.
+// triangles and, on more than one rank, point global ids. With prevent_intersections, also
+// the heights reached (point and cell AchievedHeight, MinAchievedHeightFraction,
+// PreventionIterations, PreventionStop, RedirectedVertices, LoweredVertices), as the serial
+// generator outputs them. On failure every rank returns an error and writes nothing;
+// progress.aborted on any rank ends every rank's loop (status Aborted).
 Status distributed_shell(vtkPolyData* piece, vtkMultiProcessController* controller,
                          const DistributedShellSettings& settings, vtkUnstructuredGrid* grid_out,
-                         vtkPolyData* surface_out, DistributedShellFigures& figures);
+                         vtkPolyData* surface_out, DistributedShellFigures& figures, const Progress& progress = {});
 
 }  // namespace shellmaps
 

@@ -278,9 +278,6 @@ int vtkShellGenerator::RequestDistributed(vtkPolyData* input, vtkUnstructuredGri
   };
   if (!shellmaps::distributed_solver_available())
     return fail("Solver 'distributed' is unavailable: this build has no PETSc (install petsc-dev and rebuild)");
-  if (this->PreventIntersections)
-    return fail("Solver 'distributed' does not prevent intersections yet (spec §5 runs on one rank): turn "
-                "PreventIntersections off, or use Solver 'direct'");
   if (this->TextureSpace > TEXTURE_INTRINSIC)
     return fail("Solver 'distributed' builds the intrinsic texture space only (TextureSpace auto or intrinsic)");
   const std::string height_array = this->HeightArrayName == "None" ? std::string() : this->HeightArrayName;
@@ -291,10 +288,16 @@ int vtkShellGenerator::RequestDistributed(vtkPolyData* input, vtkUnstructuredGri
   settings.height_is_fraction = this->HeightIsFraction;
   settings.height_array = height_array;
   settings.layers = this->Layers;
+  settings.max_height_ratio = this->MaxHeightRatio;
+  settings.prevent_intersections = this->PreventIntersections;  // spec §5 across the ranks
   this->UpdateProgress(0.05);
+  shellmaps::Progress progress;  // the loop reduces the abort flag over the ranks
+  progress.report = [this](double f, const std::string&) { this->UpdateProgress(0.05 + 0.9 * f); };
+  progress.aborted = [this]() { return this->CheckAbort(); };
   shellmaps::DistributedShellFigures figures;
   const shellmaps::Status st = shellmaps::distributed_shell(
-      input, vtkMultiProcessController::GetGlobalController(), settings, grid_out, surface_out, figures);
+      input, vtkMultiProcessController::GetGlobalController(), settings, grid_out, surface_out, figures, progress);
+  if (st.code == shellmaps::StatusCode::Aborted) return 1;
   if (!st.ok()) return fail(st.message);
   this->UpdateProgress(1.0);
   return 1;

@@ -100,8 +100,12 @@ class SHELLMAPSFILTERS_EXPORT vtkShellGenerator : public vtkUnstructuredGridAlgo
   // Solver, SolverRanks, CGIterations, GhostValuesPerMatVec, GlobalBaseVertices/Faces, and the
   // exact validity of the whole shell across ranks: OffsetSelfIntersections, OffsetBaseIntersections,
   // InvertedTets, DegenerateFaces, Valid, CrossRankPairs).
-  // Distributed serves Method poisson with the intrinsic texture space and without
-  // PreventIntersections (refused otherwise, naming the setting); the other methods stay
+  // With PreventIntersections the serial loop of spec §5 runs across the ranks
+  // (distributed/distributed_prevention.h: the same rounds and lowered vertices, AchievedHeight
+  // arrays and field data as above, plus PreventionStop and LoweredVertices); a vertex without
+  // a valid extrusion direction, which the direct path pins on a refined mesh (spec §10), is
+  // refused. Distributed serves Method poisson with the intrinsic texture space (refused
+  // otherwise, naming the setting); the other methods stay
   // gathered on rank 0 (field data Solver "direct (gathered on rank 0)"), refused above
   // MaxGatheredFaces base faces times layers. Unavailable (an error) in builds without PETSc.
   enum SolverType { SOLVER_DIRECT = 0, SOLVER_DISTRIBUTED = 1 };

@@ -2,15 +2,15 @@
 Solver distributed: PETSc CG + algebraic multigrid), written as one parallel .pvtu.
 
 usage: mpiexec -np N pvbatch --symmetric python/generate_distributed.py MESH -o OUT.pvtu
-           [--height-fraction F] [--layers K] [--preconditioner gamg|boomeramg] [--json FIGURES.json]
-           [--plugin PATH]
+           [--height-fraction F] [--layers K] [--prevent] [--json FIGURES.json] [--plugin PATH]
 Pipeline on every rank: read -> Triangulate -> Generate Global Ids -> Redistribute DataSet ->
 Extract Surface -> Shell Generator (poisson, distributed) -> Tet Stretch (figures reduced over
 the ranks) -> the rank's piece of OUT.pvtu. Points and tets carry GlobalIds numbering the serial
 shell. Rank 0 prints the figures (and writes them to --json): stretch, inverted tets, the exact
 validity of the whole shell across ranks (offset self- and base intersections, also between
 triangles of different ranks), CG iterations, times, and per rank its tets and peak memory.
-Prevent Intersections is off: the heights are not lowered where the check finds a problem."""
+--prevent turns Prevent Intersections on (spec §5 across the ranks: the serial loop's rounds and
+lowered vertices); without it the heights are not lowered where the check finds a problem."""
 import argparse
 import json
 import os
@@ -39,6 +39,7 @@ def main():
     ap.add_argument("-o", "--output", required=True, help="the parallel unstructured grid to write (.pvtu)")
     ap.add_argument("--height-fraction", type=float, default=0.1, help="h as a fraction of the bounding-box diagonal")
     ap.add_argument("--layers", type=int, default=1)
+    ap.add_argument("--prevent", action="store_true", help="lower the heights where the shell would intersect itself")
     ap.add_argument("--json", help="write the figures here (rank 0)")
     ap.add_argument("--plugin")
     args = ap.parse_args()
@@ -60,7 +61,7 @@ def main():
     gen = ShellGenerator(Input=spread)
     gen.Method = 0  # poisson
     gen.Solver = 1  # distributed
-    gen.PreventIntersections = 0
+    gen.PreventIntersections = 1 if args.prevent else 0
     gen.TextureSpace = 0  # intrinsic
     gen.Height = args.height_fraction
     gen.Layers = args.layers
@@ -82,7 +83,9 @@ def main():
     out.update({name: field(shell, name) for name in
                 ["SolverRanks", "CGIterations", "GhostValuesPerMatVec", "GlobalBaseVertices", "GlobalBaseFaces",
                  "HeightAbsolute", "OffsetSelfIntersections", "OffsetBaseIntersections", "InvertedTets",
-                 "DegenerateFaces", "Valid", "CrossRankPairs", "DetectionSeconds"]})
+                 "DegenerateFaces", "Valid", "CrossRankPairs", "DetectionSeconds", "PreventionIterations",
+                 "PreventionStop", "LoweredVertices", "MinAchievedHeightFraction", "RedirectedVertices",
+                 "InitialOffsetSelfIntersections", "InitialInvertedTets"] + TIMES})
     out["ranks"] = ranks
     print(json.dumps(out, indent=1))
     if args.json:

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/generation/prevention_brackets.h"
 #include "core/generation/shell_build.h"
 #include "core/solve/sparse_cholesky.h"
 #include "core/shell/tet_laplacian.h"
@@ -24,32 +25,12 @@ namespace {
 // Re-solves the offset layers for new absolute heights. The Poisson energy reading keeps
 // one CHOLMOD symbolic analysis (the pattern of L_UU does not depend on h, spec §3.3) and
 // refactorizes numerically; the other methods go through build_shell.
-// Redirects the vertices whose displacement is invalid at every height: where the lifted
-// vertex's corner tet over an incident face t (base triangle plus the vertex moved by u_i) has
-// u_i . n_t <= 0, no lowering of h_i can make it positive. Those vertices keep the length of
-// their displacement in every layer but move along a valid extrusion direction d_i
-// (d_i . n_t > 0 for every incident face, core/offset/extrusion_directions.h). Returns how many.
+// Vertices whose displacement is invalid at every height (u_i . n_t <= 0 for an incident face)
+// keep its length but move along a valid extrusion direction (core/generation/prevention_brackets.h).
 int redirect_invalid_displacements(const TriMesh& mesh, const MatrixX3d& unit_face_normals,
                                    const ExtrusionDirections& directions, int layers, MatrixX3d& layer_points) {
-  const int n = mesh.num_vertices();
-  std::vector<char> bad(static_cast<size_t>(n), 0);
-  for (int f = 0; f < mesh.num_faces(); ++f)
-    for (int c = 0; c < 3; ++c) {
-      const int i = mesh.F(f, c);
-      const Eigen::RowVector3d u = layer_points.row(static_cast<Eigen::Index>(layers - 1) * n + i) - mesh.V.row(i);
-      if (u.dot(unit_face_normals.row(f)) <= 0) bad[i] = 1;
-    }
-  int count = 0;
-  for (int i = 0; i < n; ++i) {
-    if (!bad[i] || !(directions.min_dot.size() == n && directions.min_dot[i] > 0)) continue;
-    ++count;
-    for (int l = 1; l <= layers; ++l) {
-      const Eigen::Index row = static_cast<Eigen::Index>(l - 1) * n + i;
-      const double length = (layer_points.row(row) - mesh.V.row(i)).norm();
-      layer_points.row(row) = mesh.V.row(i) + length * directions.d.row(i);
-    }
-  }
-  return count;
+  return redirect_displacements(mesh.V, invalid_displacement_vertices(mesh, unit_face_normals, layers, layer_points),
+                                directions, layers, layer_points);
 }
 
 class OffsetResolver {
@@ -164,9 +145,8 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
     return out;
   }
 
-  // Per-vertex bracket: lo = highest fraction known valid (0 = none yet), hi = lowest seen
-  // invalid (2 = never seen invalid).
-  Eigen::VectorXd lo = Eigen::VectorXd::Zero(n), hi = Eigen::VectorXd::Constant(n, 2.0);
+  // Per-vertex brackets of the height fraction (core/generation/prevention_brackets.h).
+  PreventionBrackets brackets(n);
   bool have_valid = false;
   Eigen::VectorXd valid_phi;
   MatrixX3d valid_points;
@@ -181,21 +161,13 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
       have_valid = true;
       valid_phi = phi;
       valid_points = probe.X.bottomRows(probe.X.rows() - n);
-      for (int i = 0; i < n; ++i) lo[i] = std::max(lo[i], phi[i]);
+      record_valid_fractions(phi, brackets);
     } else {
       const std::vector<char> bad = offending_vertices(mesh, det, prevention.ring);
-      bool any = false;
-      for (int i = 0; i < n; ++i)
-        if (bad[i] && phi[i] > lo[i]) {
-          hi[i] = std::min(hi[i], phi[i]);
-          any = true;
-        }
-      if (!any) {
-        // Findings away from any vertex still above its valid level (the solve couples
-        // vertices): every vertex that was raised in this step takes the blame.
-        for (int i = 0; i < n; ++i)
-          if (phi[i] > lo[i]) hi[i] = std::min(hi[i], phi[i]), any = true;
-      }
+      bool any = blame_offending_vertices(bad, phi, brackets) > 0;
+      // Findings away from any vertex still above its valid level (the solve couples
+      // vertices): every vertex that was raised in this step takes the blame.
+      if (!any) any = blame_raised_vertices(phi, brackets) > 0;
       if (!any) {
         const int f = first_offending_face(det);
         out.result.status = Status::Error(StatusCode::InvalidMesh,
@@ -207,25 +179,9 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
       }
     }
     // Next proposal: bisect every open bracket; where nothing valid is known yet, halve.
-    bool moved = false, stuck = false;
-    int stuck_vertex = -1;
-    for (int i = 0; i < n; ++i) {
-      double next = phi[i];
-      if (lo[i] > 0) {  // a valid level is known: bisect [lo, min(hi, 1)] until it is narrow
-        const double top = std::min(hi[i], 1.0);
-        next = top - lo[i] > prevention.tolerance ? 0.5 * (lo[i] + top) : lo[i];
-      } else if (hi[i] <= 1) {  // still descending: halve below the lowest invalid level,
-        // then quarter below 1/16 (sliver faces need ~1e-4; 11 solves reach 1/65536)
-        next = std::min(phi[i], (hi[i] > 1.0 / 16 ? 0.5 : 0.25) * hi[i]);
-        const bool pinned = i < static_cast<int>(base_options.pinned.size()) && base_options.pinned[i];
-        if (next < prevention.min_fraction && !pinned) {  // a pinned vertex is at 0 anyway (spec §10)
-          stuck = true;
-          stuck_vertex = i;
-        }
-      }
-      if (next != phi[i]) moved = true;
-      phi[i] = next;
-    }
+    const FractionStep step = next_fractions(brackets, prevention, base_options.pinned, phi);
+    const bool moved = step.moved, stuck = step.stuck_vertex >= 0;
+    const int stuck_vertex = step.stuck_vertex;
     if (stuck) {
       out.result.status = Status::Error(StatusCode::InvalidMesh,
                                         "the shell is still invalid at " + std::to_string(prevention.min_fraction) +

@@ -12,4 +12,8 @@ namespace shellmaps {
 // face within `ring` face rings of one; 0 otherwise.
 std::vector<char> offending_vertices(const TriMesh& mesh, const ShellIntersections& found, int ring);
 
+// One ring of that growth, in place: every vertex of a face of `mesh` with a flagged vertex is
+// flagged (a mesh spread over ranks grows piece by piece, then agrees on shared vertices).
+void grow_by_face_ring(const TriMesh& mesh, std::vector<char>& mark);
+
 }  // namespace shellmaps

@@ -2,7 +2,9 @@
 `mpiexec -np 2 pvbatch --symmetric`) gives the serial direct shell: every point within 1e-8 h
 of the serial point of the same global id, the same tets (cell GlobalIds -> the serial tet's
 points, in order, each serial tet exactly once), the same reduced Tet Stretch figures, and
-both ranks hold part of it; its validity checked across the ranks equals Shell Validity's."""
+both ranks hold part of it; its validity checked across the ranks equals Shell Validity's. With
+Prevent Intersections (the U-channel, whose plain offset crosses itself): the same rounds, lowered
+vertices and heights as the direct loop, points within 1e-8 h, valid."""
 import json
 import math
 import os
@@ -73,3 +75,50 @@ for t in range(dist.GetNumberOfCells()):
 u.check(same, "every tet has the serial tet's points, in order")
 u.check(len(seen) == dist.GetNumberOfCells() == serial.GetNumberOfCells(),
         "each of the %d serial tets appears exactly once" % serial.GetNumberOfCells())
+
+# Prevent Intersections across the ranks (spec §5): the U-channel's walls, closer than 2h, make
+# the plain Poisson offset cross itself; the distributed loop lowers the same vertices to the
+# same heights in the same rounds as the direct one, and its shell is valid.
+channel = os.path.join(scratch, "channel.off")
+out = os.path.join(scratch, "channel.pvtu")
+for f in (channel, out, figures_path):
+    if os.path.exists(f):
+        os.remove(f)
+subprocess.run([os.environ["SHELLMAP_EXE"], "make-mesh", "u-channel", "-o", channel], check=True)
+run = u.run_mpi([os.environ["SHELLMAPS_PVBATCH"], "--symmetric", script, channel, "-o", out, "--height-fraction", "0.05",
+                 "--prevent", "--json", figures_path, "--plugin", os.environ["SHELLMAPS_PLUGIN"]])
+u.check(run.returncode == 0, "mpiexec -np 2 pvbatch generate_distributed.py --prevent exits 0")
+with open(figures_path) as f:
+    mpi = json.load(f)
+u.check(all(r["tets"] > 0 for r in mpi["ranks"]), "every rank's piece is non-empty: %s" % [r["tets"] for r in mpi["ranks"]])
+gen = ShellGenerator(Input=ShellMapsOFFMeshReader(FileName=channel))
+gen.Method = 0
+gen.Solver = 0
+gen.PreventIntersections = 1
+gen.TextureSpace = 0
+gen.Height = 0.05
+serial = servermanager.Fetch(gen)
+h = u.field_value(serial, "HeightAbsolute")
+n = serial.GetNumberOfPoints() // 2
+achieved = serial.GetPointData().GetArray("AchievedHeight")
+lowered = sum(1 for i in range(n) if achieved.GetValue(i) < h)
+u.check(mpi["InitialOffsetSelfIntersections"] > 0 and lowered > 0, "the plain offset crosses itself (%d pairs), %d vertices lowered"
+        % (mpi["InitialOffsetSelfIntersections"], lowered))
+u.check(mpi["Valid"] == 1, "the distributed shell with prevention is valid across the ranks")
+u.check(mpi["LoweredVertices"] == lowered, "lowered vertices: distributed %d, direct %d" % (mpi["LoweredVertices"], lowered))
+for name in ["PreventionIterations", "MinAchievedHeightFraction", "RedirectedVertices"]:
+    u.check(mpi[name] == u.field_value(serial, name), "%s: distributed %s, direct %s" % (name, mpi[name], u.field_value(serial, name)))
+u.check(mpi["PreventionStop"] == "converged", "the loop converged (%s)" % mpi["PreventionStop"])
+dist = servermanager.Fetch(XMLPartitionedUnstructuredGridReader(FileName=out))
+pg = dist.GetPointData().GetGlobalIds()
+dach = dist.GetPointData().GetArray("AchievedHeight")
+worst, same_height = 0.0, True
+for p in range(dist.GetNumberOfPoints()):
+    g = int(pg.GetValue(p))
+    a, b = dist.GetPoint(p), serial.GetPoint(g)
+    worst = max(worst, math.sqrt(sum((a[c] - b[c]) ** 2 for c in range(3))))
+    same_height = same_height and dach.GetValue(p) == achieved.GetValue(g)
+u.check(worst <= 1e-8 * h, "with prevention, every point within 1e-8 h of the direct one (%.3g h)" % (worst / h))
+u.check(same_height, "every point's AchievedHeight equals the direct one")
+validity = servermanager.Fetch(ShellValidity(Input=gen))
+u.check(u.field_value(validity, "Valid") == 1, "Shell Validity finds the direct shell, which the distributed one equals, valid")

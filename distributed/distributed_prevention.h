@@ -1,0 +1,63 @@
+#pragma once
+// Preventing self-intersection (spec §5) for the distributed Poisson shell: the serial loop of
+// core/generation/intersection_prevention.h, collective over MPI ranks. Each round solves the
+// offset over all ranks (distributed/distributed_poisson.h), moves points beyond the height
+// ceiling back onto it (spec §10), redirects displacements no height can fix, and detects
+// across the ranks (distributed/distributed_validity.h); the offending faces (by global id) go
+// to the ranks that own them, their vertices and rings agree on every rank that holds them
+// (distributed/shared_vertices.h), and the heights follow the serial per-vertex rule
+// (core/generation/prevention_brackets.h), so the lowered vertices, the rounds and the shell
+// are the serial ones.
+#include <string>
+#include <vector>
+
+#include <mpi.h>
+
+#include "core/base/eigen_types.h"
+#include "core/base/progress.h"
+#include "core/base/status.h"
+#include "core/generation/prevention_options.h"
+#include "core/mesh/tri_mesh.h"
+#include "distributed/distributed_poisson.h"
+#include "distributed/distributed_validity.h"
+
+namespace shellmaps {
+
+struct DistributedPreventionOptions {
+  PreventionOptions prevention;   // the serial loop's bounds and steps (its threads are unused)
+  double max_height_ratio = 1.0;  // R of the height ceiling (spec §10), >= 1, +inf: none
+  DistributedPoissonOptions solve;
+};
+
+struct DistributedPreventionResult {
+  Status status;                // not ok (on every rank) when no valid shell was found
+  MatrixX3d layer_points;       // the valid shell's layers 1..k of this piece (k n x 3)
+  Eigen::VectorXd fraction;     // per piece vertex: achieved / requested height, in (0, 1]
+  DistributedValidity initial;  // findings at the full height
+  DistributedValidity final_check;  // findings on the returned shell (valid)
+  int iterations = 0;           // offset solves, the first (full height) included
+  int redirected_vertices = 0;  // over all ranks, most in one solve
+  long long lowered_vertices = 0;  // distinct vertices below the full height, over all ranks
+  int ceiling_clamped = 0;      // this piece's points moved back onto the ceiling (last solve)
+  long long cg_iterations = 0;  // summed over the solves and x, y, z
+  long long unknowns = 0;       // k times the distinct vertices over all ranks
+  // Wall-clock seconds: all, and summed over the rounds per phase (numbering and assembly,
+  // multigrid set-up, CG, detection across the ranks).
+  double seconds = 0, seconds_assemble = 0, seconds_setup = 0, seconds_solve = 0, seconds_detect = 0;
+  std::string stop_reason;      // as the serial loop's: "valid at full height", "converged", ...
+};
+
+// Collective over comm. piece, global_ids: as distributed_poisson_offset takes them, with the
+// piece's vertices in ascending global id (the serial split, spec §2); face_gid: per piece
+// face, its id in the whole mesh (global_faces in all); requested: absolute heights per piece
+// vertex. Fails on every rank as the serial loop does (InvalidMesh naming the global vertex or
+// face), when a vertex has no valid extrusion direction (the serial path pins it on a refined
+// mesh, spec §10, which this one does not), or when the solve or the detection fails.
+DistributedPreventionResult distributed_valid_shell(MPI_Comm comm, const TriMesh& piece,
+                                                    const std::vector<long long>& global_ids,
+                                                    const std::vector<long long>& face_gid, long long global_faces,
+                                                    const Eigen::VectorXd& requested, int layers,
+                                                    const DistributedPreventionOptions& options = {},
+                                                    const Progress& progress = {});
+
+}  // namespace shellmaps
