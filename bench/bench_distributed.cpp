@@ -8,7 +8,12 @@
 // rank's peak. Not a test: prints figures only. PETSC_OPTIONS=-log_view adds PETSc's
 // message counts and lengths (communication volume) per stage.
 //
+// --prevent F: spec §5 instead, at h = F of the diagonal: the serial loop (generate_valid_shell,
+// CHOLMOD re-solves) against the distributed one (distributed_valid_shell): rounds, lowered
+// vertices, time per phase summed over the rounds, peaks.
+//
 // usage: mpiexec -np N bench_distributed [mesh] [loop_levels (default 0)] [layers (default 1)] [--no-serial]
+//        [--prevent F]
 #include <mpi.h>
 
 #include <chrono>
@@ -18,10 +23,12 @@
 #include <string>
 #include <vector>
 
+#include "core/generation/intersection_prevention.h"
 #include "core/mesh/loop_subdivision.h"
 #include "core/offset/poisson_offset.h"
 #include "core/mesh/procedural_meshes.h"
 #include "distributed/distributed_poisson.h"
+#include "distributed/distributed_prevention.h"
 #include "distributed/mesh_partition.h"
 #include "distributed/petsc_session.h"
 #include "readers/read_mesh.h"
@@ -37,6 +44,62 @@ double now() { return std::chrono::duration<double>(std::chrono::steady_clock::n
 
 double diagonal(const TriMesh& m) { return (m.V.colwise().maxCoeff() - m.V.colwise().minCoeff()).norm(); }
 
+// Spec §5, serial then distributed (see the header); the whole mesh is dropped before the
+// distributed loop.
+void prevention_figures(TriMesh& mesh, double fraction, int k, bool serial, int rank, int ranks) {
+  const double h = fraction * diagonal(mesh);
+  double serial_total = 0, serial_peak = 0;
+  if (serial && rank == 0) {
+    reset_peak();
+    ShellOptions o;
+    o.method = OffsetMethod::Poisson;
+    o.height = h;
+    o.height_is_fraction = false;
+    o.layers = k;
+    const double t0 = now();
+    const PreventionResult p = generate_valid_shell(mesh, o);
+    serial_total = now() - t0;
+    serial_peak = peak_mb();
+    int lowered = 0;
+    for (Eigen::Index i = 0; i < p.achieved.vertex_fraction.size(); ++i) lowered += p.achieved.vertex_fraction[i] < 1;
+    std::printf("serial loop (CHOLMOD): %d rounds (%s), %d lowered, initial: %d self-, %d base intersections, %d "
+                "inverted; total %.2fs, peak %.0f MB%s\n",
+                p.iterations, p.stop_reason.c_str(), lowered, p.initial.offset_self_intersections(),
+                p.initial.offset_base_intersections(), p.initial.num_inverted_tets(), serial_total, serial_peak,
+                p.result.status.ok() ? "" : (" FAILED: " + p.result.status.message).c_str());
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  MeshPiece piece = extract_piece(mesh, slab_partition(mesh, ranks), rank);
+  const long long F = mesh.num_faces();
+  mesh = TriMesh{};
+  reset_peak();
+  const double t0 = now();
+  const std::vector<long long> face_gid(piece.faces.begin(), piece.faces.end());
+  const DistributedPreventionResult r =
+      distributed_valid_shell(MPI_COMM_WORLD, piece.mesh, piece.global_ids, face_gid, F,
+                              Eigen::VectorXd::Constant(piece.mesh.num_vertices(), h), k);
+  const double total = now() - t0;
+  double row[6] = {r.seconds_assemble, r.seconds_setup, r.seconds_solve, r.seconds_detect, total, peak_mb()};
+  std::vector<double> all(static_cast<size_t>(6) * ranks);
+  MPI_Gather(row, 6, MPI_DOUBLE, all.data(), 6, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  if (rank != 0) return;
+  std::printf("distributed loop: %d rounds (%s), %lld lowered, initial: %lld self-, %lld base intersections, %lld "
+              "inverted, %lld cross-rank pairs; CG iterations %lld%s\n",
+              r.iterations, r.stop_reason.c_str(), r.lowered_vertices, r.initial.offset_self_intersections,
+              r.initial.offset_base_intersections, r.initial.inverted, r.initial.cross_rank_pairs, r.cg_iterations,
+              r.status.ok() ? "" : (" FAILED: " + r.status.message).c_str());
+  double largest = 0;
+  for (int q = 0; q < ranks; ++q) {
+    const double* v = &all[static_cast<size_t>(6) * q];
+    largest = std::max(largest, v[5]);
+    std::printf("  rank %d: assemble %.2fs setup %.2fs solve %.2fs detect %.2fs total %.2fs, peak %.0f MB\n", q, v[0],
+                v[1], v[2], v[3], v[4], v[5]);
+  }
+  if (serial)
+    std::printf("ratios distributed / serial: rank 0 time %.2f, largest rank's peak %.2f\n", total / serial_total,
+                largest / serial_peak);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -46,8 +109,10 @@ int main(int argc, char** argv) {
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   std::vector<std::string> pos;
   bool serial = true;
+  double prevent = 0;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--no-serial")) serial = false;
+    else if (!std::strcmp(argv[i], "--prevent") && i + 1 < argc) prevent = std::stod(argv[++i]);
     else pos.push_back(argv[i]);
   }
   const std::string path = pos.size() > 0 ? pos[0] : std::string(SHELLMAPS_SHARED_MESHES) + "/bunny_closed_30k.obj";
@@ -65,6 +130,12 @@ int main(int argc, char** argv) {
   if (rank == 0)
     std::printf("%s, Loop x%d: %d vertices, %d faces, k = %d, %d rank(s) (shared machine: times are noisy)\n",
                 path.c_str(), levels, mesh.num_vertices(), mesh.num_faces(), k, ranks);
+  if (prevent > 0) {
+    prevention_figures(mesh, prevent, k, serial, rank, ranks);
+    finish_petsc();
+    MPI_Finalize();
+    return 0;
+  }
 
   double serial_total = 0, serial_peak = 0;
   if (serial && rank == 0) {

@@ -107,9 +107,9 @@ std::vector<char> offending_piece_vertices(const PieceContext& c, const Distribu
   std::vector<std::vector<long long>> send(static_cast<size_t>(ranks));
   std::vector<long long> own;
   for (const auto* pairs : {&det.offset_pairs, &det.base_pairs})
-    for (const GlobalFacePair& p : *pairs) {
-      own.push_back(p.face_a);
-      send[p.rank_b].push_back(p.face_b);
+    for (const GlobalFacePair& p : *pairs) {  // offset faces only (layer >= 1), as offending_vertices
+      if (p.layer_a >= 1) own.push_back(p.face_a);
+      if (p.layer_b >= 1) send[p.rank_b].push_back(p.face_b);
     }
   for (long long t : det.inverted_tets) own.push_back((t / 3) % F);
   for (long long g : det.degenerate_faces) own.push_back(g % F);

@@ -105,11 +105,12 @@ TEST(DistributedPrevention, BlobEqualsTheSerialLoop) {
                 c.dist.lowered_vertices, c.dist.initial.inverted, c.dist.stop_reason.c_str());
 }
 
-// The walls of a U-channel narrower than 2h, on two ranks (split at x = 0): every crossing is a
-// pair across the partition, and lowering it needs the marks of the other rank's faces.
+// The walls of a U-channel narrower than 2h, on two ranks (split at x = 0): the offsets cross each
+// other and the opposite wall's base, pairs across the partition, and lowering them needs the
+// marks of the other rank's faces.
 TEST(DistributedPrevention, UChannelWallsOnTwoRanksEqualTheSerialLoop) {
   const TriMesh mesh = make_u_channel(0.1, 0.5, 0.5, 6, 6, 6);
-  const double h = 0.08;
+  const double h = 0.15;
   std::vector<int> part(static_cast<size_t>(mesh.num_faces()), 0);
   for (int f = 0; f < mesh.num_faces(); ++f) {
     const double x = mesh.V(mesh.F(f, 0), 0) + mesh.V(mesh.F(f, 1), 0) + mesh.V(mesh.F(f, 2), 0);
@@ -118,13 +119,15 @@ TEST(DistributedPrevention, UChannelWallsOnTwoRanksEqualTheSerialLoop) {
   const Comparison c = prevent_both_ways(mesh, h, 2, part);
   ASSERT_FALSE(c.serial.initial.valid());
   expect_equal_to_serial(c, h, 2);
+  EXPECT_GT(c.dist.initial.offset_base_intersections, 0);
   if (comm_size() > 1) {
     EXPECT_GT(c.dist.initial.cross_rank_pairs, 0);
   }
   if (comm_rank() == 0)
-    std::printf("u-channel: %d rounds, %lld lowered, %lld initial self-intersections, %lld cross-rank, stop %s\n",
+    std::printf("u-channel: %d rounds, %lld lowered, initial %lld self-, %lld base intersections, %lld cross-rank, "
+                "stop %s\n",
                 c.dist.iterations, c.dist.lowered_vertices, c.dist.initial.offset_self_intersections,
-                c.dist.initial.cross_rank_pairs, c.dist.stop_reason.c_str());
+                c.dist.initial.offset_base_intersections, c.dist.initial.cross_rank_pairs, c.dist.stop_reason.c_str());
 }
 
 }  // namespace
