@@ -18,29 +18,40 @@ import shellmaps_test_util as u
 
 script = os.path.join(os.environ["SHELLMAPS_SOURCE_DIR"], "python", "generate_distributed.py")
 scratch = u.scratch("mpi_distributed")
-mesh = os.path.join(scratch, "blob.off")
-out = os.path.join(scratch, "blob.pvtu")
 figures_path = os.path.join(scratch, "figures.json")
-for f in (mesh, out, figures_path):
-    if os.path.exists(f):
-        os.remove(f)
-subprocess.run([os.environ["SHELLMAP_EXE"], "make-mesh", "blob", "-o", mesh], check=True)
-run = u.run_mpi([os.environ["SHELLMAPS_PVBATCH"], "--symmetric", script, mesh, "-o", out, "--height-fraction", "0.05",
-                 "--layers", "2", "--json", figures_path, "--plugin", os.environ["SHELLMAPS_PLUGIN"]])
-u.check(run.returncode == 0, "mpiexec -np 2 pvbatch generate_distributed.py exits 0")
-with open(figures_path) as f:
-    mpi = json.load(f)
-u.check(mpi["SolverRanks"] == 2 and len(mpi["ranks"]) == 2, "the distributed solve ran on 2 ranks")
-u.check(all(r["tets"] > 0 for r in mpi["ranks"]), "every rank's piece is non-empty: %s" % [r["tets"] for r in mpi["ranks"]])
+
+
+def run_distributed(name, *options):
+    """Makes built-in mesh `name`, runs generate_distributed.py on 2 ranks, checks that every
+    rank's piece is non-empty; returns the mesh path, the .pvtu path and the figures."""
+    mesh, out = os.path.join(scratch, name + ".off"), os.path.join(scratch, name + ".pvtu")
+    for f in (mesh, out, figures_path):
+        if os.path.exists(f):
+            os.remove(f)
+    subprocess.run([os.environ["SHELLMAP_EXE"], "make-mesh", name, "-o", mesh], check=True)
+    run = u.run_mpi([os.environ["SHELLMAPS_PVBATCH"], "--symmetric", script, mesh, "-o", out, "--json", figures_path,
+                     "--plugin", os.environ["SHELLMAPS_PLUGIN"]] + list(options))
+    u.check(run.returncode == 0, "mpiexec -np 2 pvbatch generate_distributed.py %s %s exits 0" % (name, " ".join(options)))
+    with open(figures_path) as f:
+        figures = json.load(f)
+    u.check(figures["SolverRanks"] == 2 and len(figures["ranks"]) == 2, "the distributed solve ran on 2 ranks")
+    u.check(all(r["tets"] > 0 for r in figures["ranks"]),
+            "every rank's piece is non-empty: %s" % [r["tets"] for r in figures["ranks"]])
+    return mesh, out, figures
+
+
+mesh, out, mpi = run_distributed("blob", "--height-fraction", "0.05", "--layers", "2")
 
 u.load_plugin(globals())
-gen = ShellGenerator(Input=ShellMapsOFFMeshReader(FileName=mesh))
-gen.Method = 0
-gen.Solver = 0
-gen.PreventIntersections = 0
-gen.TextureSpace = 0
-gen.Height = 0.05
-gen.Layers = 2
+
+
+def direct_generator(mesh, prevent, layers):
+    """Shell Generator of the direct serial run the distributed one must equal: poisson, intrinsic, h 0.05."""
+    return ShellGenerator(Input=ShellMapsOFFMeshReader(FileName=mesh), Method=0, Solver=0, PreventIntersections=prevent,
+                          TextureSpace=0, Height=0.05, Layers=layers)
+
+
+gen = direct_generator(mesh, 0, 2)
 serial_stretch = servermanager.Fetch(TetStretch(Input=gen))
 serial = servermanager.Fetch(gen)
 h = u.field_value(serial, "HeightAbsolute")
@@ -79,24 +90,8 @@ u.check(len(seen) == dist.GetNumberOfCells() == serial.GetNumberOfCells(),
 # Prevent Intersections across the ranks (spec §5): the U-channel's walls, closer than 2h, make
 # the plain Poisson offset cross itself; the distributed loop lowers the same vertices to the
 # same heights in the same rounds as the direct one, and its shell is valid.
-channel = os.path.join(scratch, "channel.off")
-out = os.path.join(scratch, "channel.pvtu")
-for f in (channel, out, figures_path):
-    if os.path.exists(f):
-        os.remove(f)
-subprocess.run([os.environ["SHELLMAP_EXE"], "make-mesh", "u-channel", "-o", channel], check=True)
-run = u.run_mpi([os.environ["SHELLMAPS_PVBATCH"], "--symmetric", script, channel, "-o", out, "--height-fraction", "0.05",
-                 "--prevent", "--json", figures_path, "--plugin", os.environ["SHELLMAPS_PLUGIN"]])
-u.check(run.returncode == 0, "mpiexec -np 2 pvbatch generate_distributed.py --prevent exits 0")
-with open(figures_path) as f:
-    mpi = json.load(f)
-u.check(all(r["tets"] > 0 for r in mpi["ranks"]), "every rank's piece is non-empty: %s" % [r["tets"] for r in mpi["ranks"]])
-gen = ShellGenerator(Input=ShellMapsOFFMeshReader(FileName=channel))
-gen.Method = 0
-gen.Solver = 0
-gen.PreventIntersections = 1
-gen.TextureSpace = 0
-gen.Height = 0.05
+channel, out, mpi = run_distributed("u-channel", "--height-fraction", "0.05", "--prevent")
+gen = direct_generator(channel, 1, 1)
 serial = servermanager.Fetch(gen)
 h = u.field_value(serial, "HeightAbsolute")
 n = serial.GetNumberOfPoints() // 2
