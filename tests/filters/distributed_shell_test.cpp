@@ -1,7 +1,8 @@
 // Tests of filters/distributed_shell.h through vtkShellGenerator's Solver property, in one
 // process (the 2-rank runs are tests/python/test_mpi_distributed_shell.py and
 // tests/distributed/): the distributed solve equals the direct one, the output numbers the
-// serial shell, and the settings it does not serve are refused by name.
+// serial shell, prevention (spec §5) reaches the direct run's heights, and the settings it does
+// not serve are refused by name.
 #include "filters/distributed_shell.h"
 
 #include <gtest/gtest.h>
@@ -44,6 +45,21 @@ vtkSmartPointer<vtkShellGenerator> poisson(const TriMesh& m, int solver, int lay
   return gen;
 }
 
+// The largest distance from a point of `b` (the distributed output) to the point of `a` (the
+// direct one) that its GlobalIds names.
+double worst_point_distance(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b) {
+  vtkDataArray* pid = b->GetPointData()->GetGlobalIds();
+  double worst = 0;
+  for (vtkIdType p = 0; p < b->GetNumberOfPoints(); ++p) {
+    double x[3], y[3];
+    a->GetPoint(static_cast<vtkIdType>(pid->GetTuple1(p)), x);
+    b->GetPoint(p, y);
+    worst = std::max(worst, std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
+                                      (x[2] - y[2]) * (x[2] - y[2])));
+  }
+  return worst;
+}
+
 TEST(DistributedShell, OneProcessEqualsTheDirectSolve) {
   if (!distributed_solver_available()) GTEST_SKIP() << "built without PETSc";
   const TriMesh m = make_bumpy_sphere(3);
@@ -63,16 +79,7 @@ TEST(DistributedShell, OneProcessEqualsTheDirectSolve) {
   vtkDataArray* cid = b->GetCellData()->GetGlobalIds();
   ASSERT_TRUE(pid && cid);
   const double h = b->GetFieldData()->GetArray("HeightAbsolute")->GetTuple1(0);
-  double worst = 0;
-  for (vtkIdType p = 0; p < b->GetNumberOfPoints(); ++p) {
-    const vtkIdType g = static_cast<vtkIdType>(pid->GetTuple1(p));
-    double x[3], y[3];
-    a->GetPoint(g, x);
-    b->GetPoint(p, y);
-    worst = std::max(worst, std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
-                                      (x[2] - y[2]) * (x[2] - y[2])));
-  }
-  EXPECT_LT(worst, 1e-8 * h);
+  EXPECT_LT(worst_point_distance(a, b), 1e-8 * h);
   for (vtkIdType t = 0; t < b->GetNumberOfCells(); ++t) {
     const vtkIdType c = static_cast<vtkIdType>(cid->GetTuple1(t));
     for (int j = 0; j < 4; ++j)
@@ -84,21 +91,52 @@ TEST(DistributedShell, OneProcessEqualsTheDirectSolve) {
 TEST(DistributedShell, RefusesWhatItDoesNotServeByName) {
   const TriMesh m = make_icosphere(2);
   auto gen = poisson(m, vtkShellGenerator::SOLVER_DISTRIBUTED, 1);
-  gen->SetPreventIntersections(true);
+  gen->SetTextureSpace(vtkShellGenerator::TEXTURE_LSCM);
   Recorder rec(gen);
   gen->Update();
   ASSERT_FALSE(rec.errors.empty());
   const std::string msg = gen->GetLastErrorMessage();
   if (distributed_solver_available()) {
-    EXPECT_NE(msg.find("PreventIntersections"), std::string::npos) << msg;
-    gen->SetPreventIntersections(false);
-    gen->SetTextureSpace(vtkShellGenerator::TEXTURE_LSCM);
-    gen->Update();
-    EXPECT_NE(std::string(gen->GetLastErrorMessage()).find("intrinsic texture space only"), std::string::npos);
+    EXPECT_NE(msg.find("intrinsic texture space only"), std::string::npos) << msg;
   } else {
     EXPECT_NE(msg.find("unavailable"), std::string::npos) << msg;
   }
   EXPECT_EQ(gen->GetOutput()->GetNumberOfCells(), 0);
+}
+
+// Spec §5 through the filter: a U-channel whose walls are closer than 2h; the distributed
+// generator with PreventIntersections reaches the direct one's heights in as many rounds.
+TEST(DistributedShell, PreventionEqualsTheDirectRun) {
+  if (!distributed_solver_available()) GTEST_SKIP() << "built without PETSc";
+  const TriMesh m = make_u_channel(0.1, 0.5, 0.5, 6, 6, 6);
+  vtkSmartPointer<vtkShellGenerator> gens[2] = {poisson(m, vtkShellGenerator::SOLVER_DIRECT, 2),
+                                                poisson(m, vtkShellGenerator::SOLVER_DISTRIBUTED, 2)};
+  for (auto& g : gens) {
+    g->SetPreventIntersections(true);
+    g->SetHeightIsFraction(false);
+    g->SetHeight(0.15);
+    g->SetTextureSpace(vtkShellGenerator::TEXTURE_INTRINSIC);
+    Recorder rec(g);
+    g->Update();
+    ASSERT_TRUE(rec.errors.empty()) << rec.all();
+  }
+  vtkUnstructuredGrid* a = gens[0]->GetOutput();
+  vtkUnstructuredGrid* b = gens[1]->GetOutput();
+  for (const char* name : {"PreventionIterations", "MinAchievedHeightFraction", "RedirectedVertices"})
+    EXPECT_EQ(a->GetFieldData()->GetArray(name)->GetTuple1(0), b->GetFieldData()->GetArray(name)->GetTuple1(0)) << name;
+  EXPECT_EQ(field_text(b->GetFieldData(), "PreventionStop"), "converged");
+  EXPECT_GT(b->GetFieldData()->GetArray("LoweredVertices")->GetTuple1(0), 0);
+  EXPECT_EQ(b->GetFieldData()->GetArray("Valid")->GetTuple1(0), 1);
+  vtkDataArray* pid = b->GetPointData()->GetGlobalIds();
+  vtkDataArray* ha = a->GetPointData()->GetArray("AchievedHeight");
+  vtkDataArray* hb = b->GetPointData()->GetArray("AchievedHeight");
+  ASSERT_TRUE(pid && ha && hb);
+  ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+  int height_mismatch = 0;
+  for (vtkIdType p = 0; p < b->GetNumberOfPoints(); ++p)
+    height_mismatch += ha->GetTuple1(static_cast<vtkIdType>(pid->GetTuple1(p))) != hb->GetTuple1(p);
+  EXPECT_EQ(height_mismatch, 0);
+  EXPECT_LT(worst_point_distance(a, b), 1e-8 * 0.15);
 }
 
 // Methods other than poisson stay gathered on rank 0, say so, and refuse meshes above the limit.
