@@ -130,5 +130,22 @@ TEST(DistributedPrevention, UChannelWallsOnTwoRanksEqualTheSerialLoop) {
                 c.dist.initial.offset_base_intersections, c.dist.initial.cross_rank_pairs, c.dist.stop_reason.c_str());
 }
 
+// One rank's abort (the last rank's flag, as vtkAlgorithm::CheckAbort there) ends every rank's
+// loop before its next solve, with status Aborted everywhere.
+TEST(DistributedPrevention, OneRanksAbortEndsEveryRank) {
+  const TriMesh mesh = make_u_channel(0.1, 0.5, 0.5, 6, 6, 6);
+  const MeshPiece piece = extract_piece(mesh, slab_partition(mesh, comm_size()), comm_rank());
+  const std::vector<long long> face_gid(piece.faces.begin(), piece.faces.end());
+  Progress progress;
+  progress.aborted = [] { return comm_rank() == comm_size() - 1; };
+  const DistributedPreventionResult r =
+      distributed_valid_shell(MPI_COMM_WORLD, piece.mesh, piece.global_ids, face_gid, mesh.num_faces(),
+                              Eigen::VectorXd::Constant(piece.mesh.num_vertices(), 0.08), 1, {}, progress);
+  EXPECT_EQ(r.status.code, StatusCode::Aborted) << r.status.message;
+  EXPECT_EQ(r.stop_reason, "aborted");
+  EXPECT_EQ(r.iterations, 1);  // the full-height solve only
+  EXPECT_EQ(r.layer_points.rows(), 0);
+}
+
 }  // namespace
 }  // namespace shellmaps
