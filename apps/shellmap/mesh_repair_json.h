@@ -17,6 +17,10 @@ inline nlohmann::json repair_json(const shellmaps::MeshRepairReport& r) {
           {"reoriented_faces", r.reoriented_faces},
           {"zero_area_faces", r.zero_area_faces},
           {"self_intersecting_faces", r.self_intersecting_faces},
+          {"cut_faces", r.cut_faces},
+          {"fill_faces", r.fill_faces},
+          {"open_holes", r.open_holes},
+          {"cut_rounds", r.cut_rounds},
           {"unreferenced_vertices", r.unreferenced_vertices},
           {"dropped_uv", r.dropped_uv}};
 }

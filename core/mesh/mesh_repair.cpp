@@ -219,6 +219,10 @@ MeshRepairReport repair_mesh(TriMesh& mesh, const MeshRepairOptions& options) {
       return r;
     }
     r.self_intersecting_faces = crossing.intersecting_faces;
+    r.cut_faces = crossing.cut_faces;
+    r.fill_faces = crossing.fill_faces;
+    r.open_holes = crossing.open_holes;
+    r.cut_rounds = crossing.rounds;
     r.dropped_uv = r.dropped_uv || (crossing.changed && had_uv);
   }
   // 8. Unreferenced vertices.
@@ -246,7 +250,12 @@ std::string describe(const MeshRepairReport& r) {
   add(r.non_manifold_vertices, "non-manifold vertices split");
   add(r.reoriented_faces, "faces reoriented");
   add(r.zero_area_faces, "zero-area faces removed");
-  add(r.self_intersecting_faces, "self-intersecting faces remeshed");
+  if (r.cut_rounds == 0) add(r.self_intersecting_faces, "self-intersecting faces remeshed");
+  else add(r.self_intersecting_faces, "self-intersecting faces removed (CGAL's remeshing left crossings: " +
+                                          std::to_string(r.cut_faces) + " faces cut out, " +
+                                          std::to_string(r.fill_faces) + " filling faces added, " +
+                                          std::to_string(r.open_holes) + " holes left open, rounds: " +
+                                          std::to_string(r.cut_rounds) + ")");
   add(r.unreferenced_vertices, "unreferenced vertices dropped");
   if (r.dropped_uv) s += ", texture coordinates dropped";
   return s.empty() ? "nothing to repair" : s;

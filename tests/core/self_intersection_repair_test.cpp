@@ -1,10 +1,13 @@
 // Self-intersection removal (CGAL PMP): a patch with a vertex pushed through its neighbours
 // crosses itself (checked by the shell detection's own exact predicates); after the repair no
-// two faces cross, the mesh passes validate_for_shell, and a clean mesh is left untouched.
+// two faces cross, the mesh passes validate_for_shell, and a clean mesh is left untouched. Two
+// sheets that truly cross, and two that touch at a split vertex, are cut out and filled.
 #include "core/mesh/self_intersection_repair.h"
 
 #include <array>
+#include <cmath>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "core/geometry/exact_predicates.h"
@@ -28,6 +31,24 @@ int crossing_pairs(const TriMesh& m) {  // O(F^2), independent of CGAL
   return count;
 }
 
+// Two sheets that truly cross, as the scans' flaps do: a 10 x 10 patch in z = 0 and a 4 x 4
+// patch tilted 30 degrees about x, passing through it along y = 0.51 (inside the big one).
+TriMesh crossing_sheets() {
+  TriMesh big = make_planar_patch(10, 10);
+  TriMesh small = make_planar_patch(4, 4, 0.4, 0.4);
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  for (int i = 0; i < small.num_vertices(); ++i) {
+    const double y = small.V(i, 1) - 0.2;
+    small.V.row(i) << 0.3 + small.V(i, 0), 0.51 + c * y, s * y;  // crossing z = 0 at y = 0.51, off the grid
+  }
+  TriMesh m;
+  m.V.resize(big.num_vertices() + small.num_vertices(), 3);
+  m.V << big.V, small.V;
+  m.F.resize(big.num_faces() + small.num_faces(), 3);
+  m.F << big.F, (small.F.array() + big.num_vertices()).matrix();
+  return m;
+}
+
 TriMesh pushed_through_patch() {
   TriMesh m = make_planar_patch(8, 8);
   m.UV.resize(0, 6);
@@ -46,6 +67,60 @@ TEST(SelfIntersectionRepair, RemovesAFoldThrough) {
   EXPECT_GT(r.intersecting_faces, 0);
   EXPECT_EQ(crossing_pairs(m), 0);
   EXPECT_TRUE(validate_for_shell(m).ok());
+}
+
+TEST(SelfIntersectionRepair, CutsOutAndFillsWhereCgalsRemeshingFails) {
+  TriMesh m = crossing_sheets();
+  const TriMesh before = m;
+  ASSERT_GT(crossing_pairs(m), 0);
+  const SelfIntersectionRepair r = remove_self_intersections(m);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_GT(r.rounds, 0);  // CGAL's remeshing alone left crossings
+  EXPECT_GT(r.cut_faces, 0);
+  EXPECT_EQ(m.num_faces(), before.num_faces() - r.cut_faces + r.fill_faces);
+  EXPECT_EQ(crossing_pairs(m), 0);  // exact, independent of CGAL's detection
+  const MeshReport rep = check_mesh(m);
+  EXPECT_TRUE(rep.manifold());
+  EXPECT_TRUE(rep.oriented);
+  EXPECT_TRUE(rep.unreferenced_vertices.empty());
+  EXPECT_TRUE(validate_for_shell(m).ok()) << validate_for_shell(m).message;
+  // Orientation kept: every face keeps the upward normal of its sheet (both patches face +z).
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), d = m.V.row(m.F(f, 2));
+    EXPECT_GT((b - a).cross(d - a).z(), 0) << "face " << f;
+  }
+}
+
+TEST(SelfIntersectionRepair, RepairMeshSeparatesTouchingCopies) {
+  // A vertex shared by two sheets (a bow-tie of two fans, as in the scans): repair splits it
+  // into two copies at one point, which touch; the cut takes the faces at the point out and
+  // fills the holes, so no two faces meet any more.
+  TriMesh m = make_planar_patch(6, 6);
+  m.UV.resize(0, 6);
+  TriMesh flap = make_planar_patch(2, 2, 0.3, 0.3);
+  const int base = m.num_vertices(), centre = 3 * 7 + 3;
+  for (int i = 0; i < flap.num_vertices(); ++i)  // a sheet standing on the patch's centre, tilted
+    flap.V.row(i) << m.V(centre, 0) + flap.V(i, 0) * 0.5, m.V(centre, 1) - flap.V(i, 0) * 0.5 + 0.1 * flap.V(i, 1),
+        flap.V(i, 1);
+  TriMesh both = m;
+  both.V.conservativeResize(base + flap.num_vertices(), 3);
+  both.V.bottomRows(flap.num_vertices()) = flap.V;
+  both.F.conservativeResize(m.num_faces() + flap.num_faces(), 3);
+  both.F.bottomRows(flap.num_faces()) = (flap.F.array() + base).matrix();
+  for (int f = m.num_faces(); f < both.num_faces(); ++f)
+    for (int c = 0; c < 3; ++c)
+      if (both.F(f, c) == base) both.F(f, c) = centre;  // the flap's corner is the patch's centre
+  MeshRepairOptions o;
+  o.remove_self_intersections = true;
+  const MeshRepairReport rep = repair_mesh(both, o);
+  ASSERT_TRUE(rep.status.ok()) << rep.status.message;
+  EXPECT_EQ(rep.non_manifold_vertices, 1);
+  EXPECT_GT(rep.self_intersecting_faces, 0);
+  EXPECT_GT(rep.cut_rounds, 0);  // CGAL's remeshing alone left the touching faces
+  EXPECT_GT(rep.fill_faces, 0);
+  EXPECT_EQ(crossing_pairs(both), 0);
+  EXPECT_TRUE(check_mesh(both).manifold());
+  EXPECT_TRUE(validate_for_shell(both).ok()) << validate_for_shell(both).message;
 }
 
 TEST(SelfIntersectionRepair, LeavesACleanMeshAlone) {
