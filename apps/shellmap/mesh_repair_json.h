@@ -17,6 +17,7 @@ inline nlohmann::json repair_json(const shellmaps::MeshRepairReport& r) {
           {"reoriented_faces", r.reoriented_faces},
           {"zero_area_faces", r.zero_area_faces},
           {"self_intersecting_faces", r.self_intersecting_faces},
+          {"united_parts", r.united_parts},
           {"cut_faces", r.cut_faces},
           {"fill_faces", r.fill_faces},
           {"open_holes", r.open_holes},

@@ -219,6 +219,7 @@ MeshRepairReport repair_mesh(TriMesh& mesh, const MeshRepairOptions& options) {
       return r;
     }
     r.self_intersecting_faces = crossing.intersecting_faces;
+    r.united_parts = crossing.united_parts;
     r.cut_faces = crossing.cut_faces;
     r.fill_faces = crossing.fill_faces;
     r.open_holes = crossing.open_holes;
@@ -250,6 +251,7 @@ std::string describe(const MeshRepairReport& r) {
   add(r.non_manifold_vertices, "non-manifold vertices split");
   add(r.reoriented_faces, "faces reoriented");
   add(r.zero_area_faces, "zero-area faces removed");
+  add(r.united_parts, "closed parts crossing each other united");
   if (r.cut_rounds == 0) add(r.self_intersecting_faces, "self-intersecting faces remeshed");
   else add(r.self_intersecting_faces, "self-intersecting faces removed (CGAL's remeshing left crossings: " +
                                           std::to_string(r.cut_faces) + " faces cut out, " +

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/mesh/cgal_surface_mesh.h"
+#include "core/mesh/closed_union.h"
 #include "core/mesh/crossing_cut.h"
 #include "core/mesh/mesh_cleanup.h"
 
@@ -63,12 +64,22 @@ SelfIntersectionRepair remove_self_intersections(TriMesh& mesh) {
   }
   r.intersecting_faces = count(before);
   if (r.intersecting_faces == 0) return r;
-  TriMesh out;
-  if (!cgal_remesh(mesh, out)) {
+  TriMesh out = mesh;
+  out.UV.resize(0, 6);
+  r.united_parts = unite_crossing_closed_parts(out);
+  std::vector<char> hit = crossing_faces(out);
+  if (hit.empty()) {  // the union is not a polygon mesh: without it
     out = mesh;
     out.UV.resize(0, 6);
-    const auto input_boundary = boundary_edges(mesh);
-    std::vector<char> hit = before;
+    r.united_parts = 0;
+    hit = before;
+  }
+  TriMesh remeshed;
+  if (count(hit) > 0 && cgal_remesh(out, remeshed)) {
+    out = std::move(remeshed);
+  } else if (count(hit) > 0) {
+    const TriMesh uncut = out;
+    const auto input_boundary = boundary_edges(out);
     while (count(hit) > 0 && r.rounds < kRounds) {
       cut_and_fill(out, hit, r.rounds, input_boundary);
       ++r.rounds;
@@ -85,9 +96,9 @@ SelfIntersectionRepair remove_self_intersections(TriMesh& mesh) {
       return r;
     }
     r.open_holes = loops_beyond(out, input_boundary);
-    remove_unreferenced_vertices(out);
-    account(mesh, out, r);
+    account(uncut, out, r);
   }
+  remove_unreferenced_vertices(out);
   mesh = std::move(out);
   r.changed = true;
   return r;
