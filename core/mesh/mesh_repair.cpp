@@ -252,7 +252,8 @@ std::string describe(const MeshRepairReport& r) {
   add(r.reoriented_faces, "faces reoriented");
   add(r.zero_area_faces, "zero-area faces removed");
   add(r.united_parts, "closed parts crossing each other united");
-  if (r.cut_rounds == 0) add(r.self_intersecting_faces, "self-intersecting faces remeshed");
+  if (r.cut_rounds == 0 && r.united_parts > 0) add(r.self_intersecting_faces, "self-intersecting faces removed");
+  else if (r.cut_rounds == 0) add(r.self_intersecting_faces, "self-intersecting faces remeshed");
   else add(r.self_intersecting_faces, "self-intersecting faces removed (CGAL's remeshing left crossings: " +
                                           std::to_string(r.cut_faces) + " faces cut out, " +
                                           std::to_string(r.fill_faces) + " filling faces added, " +
