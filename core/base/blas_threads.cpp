@@ -1,4 +1,4 @@
-// BLAS thread count through OpenBLAS's entry points, found at run time.
+// BLAS and OpenMP thread counts through their entry points, found at run time.
 #include "core/base/blas_threads.h"
 
 #include <dlfcn.h>
@@ -14,6 +14,20 @@ int blas_threads() {
 bool set_blas_threads(int threads) {
   using Set = void (*)(int);
   auto set = reinterpret_cast<Set>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+  if (!set || threads < 1) return false;
+  set(threads);
+  return true;
+}
+
+int openmp_threads() {
+  using Get = int (*)();
+  auto get = reinterpret_cast<Get>(dlsym(RTLD_DEFAULT, "omp_get_max_threads"));
+  return get ? get() : 0;
+}
+
+bool set_openmp_threads(int threads) {
+  using Set = void (*)(int);
+  auto set = reinterpret_cast<Set>(dlsym(RTLD_DEFAULT, "omp_set_num_threads"));
   if (!set || threads < 1) return false;
   set(threads);
   return true;

@@ -15,6 +15,7 @@
 #include "core/generation/shell_build.h"
 #include "core/solve/sparse_cholesky.h"
 #include "core/shell/tet_laplacian.h"
+#include "core/base/blas_threads.h"
 #include "core/base/stopwatch.h"
 #include "core/validity/offending_vertices.h"
 
@@ -58,9 +59,11 @@ class OffsetResolver {
   OffsetResolver(const TriMesh& mesh, const ShellOptions& options, int threads, Eigen::VectorXd radii)
       : mesh_(mesh), options_(options), threads_(threads), radii_(std::move(radii)) {}
 
-  // Layer points (k n x 3, row (l - 1) n + i) for absolute heights h.
-  Status solve(const Eigen::VectorXd& h, MatrixX3d& layer_points) {
-    if (options_.method == OffsetMethod::Poisson) return solve_poisson(h, layer_points);
+  // Layer points (k n x 3, row (l - 1) n + i) for absolute heights h; clamped: the points
+  // moved back onto the ceiling.
+  Status solve(const Eigen::VectorXd& h, MatrixX3d& layer_points, int& clamped) {
+    clamped = 0;
+    if (options_.method == OffsetMethod::Poisson) return solve_poisson(h, layer_points, clamped);
     ShellOptions o = options_;
     o.prevent_intersections = false;
     o.vertex_height = h;
@@ -69,11 +72,12 @@ class OffsetResolver {
     if (!r.status.ok()) return r.status;
     const Eigen::Index n = mesh_.num_vertices();
     layer_points = r.shell.X.bottomRows(r.shell.X.rows() - n);
+    clamped = r.ceiling_clamped;
     return Status::Success();
   }
 
  private:
-  Status solve_poisson(const Eigen::VectorXd& h, MatrixX3d& layer_points) {
+  Status solve_poisson(const Eigen::VectorXd& h, MatrixX3d& layer_points, int& clamped) {
     ShellSystem sys;
     Status st = assemble_shell_laplacian(mesh_, h, options_.layers, ShellLaplacianPart::EnergyUnknowns, sys,
                                          threads_);
@@ -89,7 +93,7 @@ class OffsetResolver {
     if (!st.ok()) return st;
     if (!X.allFinite()) return Status::Error(StatusCode::NumericalFailure, "the Poisson re-solve produced non-finite positions");
     layer_points = X;
-    clamp_to_ceiling(mesh_.V, layer_points, radii_);
+    clamped = clamp_to_ceiling(mesh_.V, layer_points, radii_);
     pin_layer_points(mesh_.V, options_.pinned, options_.layers, layer_points);  // spec §10
     return Status::Success();
   }
@@ -113,6 +117,7 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
   const auto t0 = std::chrono::steady_clock::now();
   const PreventionOptions& prevention = options.prevention;
   PreventionResult out;
+  const ScopedBlasThreads solver_threads(prevention.blas_threads);
   ShellOptions base_options = options;
   base_options.prevent_intersections = false;
 
@@ -147,7 +152,8 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
     out.redirected_vertices = redirect_invalid_displacements(mesh, unit_normals, directions, k, layer_points);
     probe.X.bottomRows(probe.X.rows() - n) = layer_points;
   }
-  out.initial = detect_shell_intersections(probe, detect_threads);
+  DetectionCache cache;  // the rounds move the points little: candidate pairs are kept (spec §5)
+  out.initial = detect_shell_intersections(probe, cache, detect_threads);
   if (!out.initial.status.ok()) {
     out.result.status = out.initial.status;
     out.seconds = seconds_since(t0);
@@ -170,6 +176,8 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
   bool have_valid = false;
   Eigen::VectorXd valid_phi;
   MatrixX3d valid_points;
+  ShellIntersections valid_det;  // the findings at valid_points (none)
+  int clamped = out.result.ceiling_clamped, valid_clamped = 0;  // points the last / the valid solve clamped
   OffsetResolver resolver(mesh, base_options, prevention.threads,
                           ceiling_radii(requested, k, base_options.max_height_ratio));
   ShellIntersections det = out.initial;
@@ -181,6 +189,8 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
       have_valid = true;
       valid_phi = phi;
       valid_points = probe.X.bottomRows(probe.X.rows() - n);
+      valid_det = det;
+      valid_clamped = clamped;
       for (int i = 0; i < n; ++i) lo[i] = std::max(lo[i], phi[i]);
     } else {
       const std::vector<char> bad = offending_vertices(mesh, det, prevention.ring);
@@ -259,7 +269,7 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
     progress(0.2 + 0.7 * std::min(1.0, double(out.iterations) / prevention.max_iterations),
              "preventing intersections");
     MatrixX3d layer_points;
-    Status st = resolver.solve(requested.cwiseProduct(phi), layer_points);
+    Status st = resolver.solve(requested.cwiseProduct(phi), layer_points, clamped);
     ++out.iterations;
     if (!st.ok()) {
       out.result.status = st;
@@ -269,7 +279,7 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
     out.redirected_vertices =
         std::max(out.redirected_vertices, redirect_invalid_displacements(mesh, unit_normals, directions, k, layer_points));
     probe.X.bottomRows(probe.X.rows() - n) = layer_points;
-    det = detect_shell_intersections(probe, detect_threads);
+    det = detect_shell_intersections(probe, cache, detect_threads);
     if (!det.status.ok()) {
       out.result.status = det.status;
       out.stop_reason = "detection failed";
@@ -298,7 +308,7 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
   ShellOptions final_options = base_options;
   final_options.vertex_height = requested.cwiseProduct(valid_phi);
   final_options.height_is_fraction = false;
-  ShellResult final_result = build_shell(mesh, final_options);
+  ShellResult final_result = build_shell_at(mesh, final_options, valid_points);
   if (!final_result.status.ok()) {
     out.result = final_result;
     out.seconds = seconds_since(t0);
@@ -312,9 +322,13 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
   const OffsetPerHeight oh = offset_per_height(final_result.shell, requested);
   final_result.max_offset_over_h = oh.max;
   final_result.mean_offset_over_h = oh.mean;
+  final_result.time.assemble = out.result.time.assemble;  // the phases of the full-height solve
+  final_result.time.factor = out.result.time.factor;
+  final_result.time.solve = out.result.time.solve;
+  final_result.ceiling_clamped = valid_clamped;
   final_result.time.total = seconds_since(t0);
   out.result = std::move(final_result);
-  out.final_check = detect_shell_intersections(out.result.shell, detect_threads);
+  out.final_check = std::move(valid_det);  // the same points and tets were detected valid
   out.achieved = summarize_achieved_height(mesh, requested, valid_phi);
   out.seconds = seconds_since(t0);
   progress(1.0, "done");

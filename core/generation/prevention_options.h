@@ -13,6 +13,7 @@ struct PreventionOptions {
   double tolerance = 1.0 / 32;     // bisection stops when hi - lo <= tolerance (fractions)
   int ring = 1;                    // rings of vertices around the offending faces also lowered
   int threads = 0;                 // detection / assembly threads (0 = 2 for detection, default for assembly)
+  int blas_threads = 1;            // BLAS and OpenMP threads under CHOLMOD in the loop (core/base/blas_threads.h; 0 leaves them)
 };
 
 }  // namespace shellmaps

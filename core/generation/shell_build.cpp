@@ -59,9 +59,8 @@ Status resolve_heights(const TriMesh& mesh, const ShellOptions& o, Eigen::Vector
   return Status::Success();
 }
 
-}  // namespace
-
-ShellResult build_shell(const TriMesh& mesh, const ShellOptions& options, const Progress& progress) {
+// build_shell, or build_shell_at when `given` is not null.
+ShellResult build(const TriMesh& mesh, const ShellOptions& options, const MatrixX3d* given, const Progress& progress) {
   const auto t_start = std::chrono::steady_clock::now();
   ShellResult res;
   if (options.layers < 1) {
@@ -85,7 +84,13 @@ ShellResult build_shell(const TriMesh& mesh, const ShellOptions& options, const 
   MatrixX3d layer_points;
   Eigen::VectorXd barrier_target;  // method Barrier: final target height / requested per vertex
   const Progress solve_progress = progress.sub(0.0, 0.85);
-  switch (options.method) {
+  if (given && given->rows() != static_cast<Eigen::Index>(k) * n) {
+    res.status = Status::Error(StatusCode::InvalidArgument, "the shell has " + std::to_string(given->rows()) +
+                                                                " offset points for " + std::to_string(k * n));
+    return res;
+  }
+  if (given) layer_points = *given;
+  else switch (options.method) {
     case OffsetMethod::Poisson:
     case OffsetMethod::PoissonLsq: {
       PoissonOffsetResult p = poisson_offset(
@@ -153,7 +158,7 @@ ShellResult build_shell(const TriMesh& mesh, const ShellOptions& options, const 
   // Spec §10: the Poisson readings are clamped to the ceiling (normal offsets lie on it, the
   // barrier holds it in its descent); the distance-gradient baseline (Peng et al.) is kept as
   // published, its offsets may exceed h where the flow curves (max_offset_over_h reports it).
-  if (options.method == OffsetMethod::Poisson || options.method == OffsetMethod::PoissonLsq)
+  if (!given && (options.method == OffsetMethod::Poisson || options.method == OffsetMethod::PoissonLsq))
     res.ceiling_clamped = clamp_to_ceiling(mesh.V, layer_points, ceiling_radii(h, k, options.max_height_ratio));
   s.X.bottomRows(static_cast<Eigen::Index>(k) * n) = layer_points;
   s.T = split_prisms(mesh.F, n, k, &s.prism_id, &s.layer);
@@ -184,6 +189,17 @@ ShellResult build_shell(const TriMesh& mesh, const ShellOptions& options, const 
   res.time.total = seconds_since(t_start);
   progress(1.0, "done");
   return res;
+}
+
+}  // namespace
+
+ShellResult build_shell(const TriMesh& mesh, const ShellOptions& options, const Progress& progress) {
+  return build(mesh, options, nullptr, progress);
+}
+
+ShellResult build_shell_at(const TriMesh& mesh, const ShellOptions& options, const MatrixX3d& layer_points,
+                           const Progress& progress) {
+  return build(mesh, options, &layer_points, progress);
 }
 
 }  // namespace shellmaps

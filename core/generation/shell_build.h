@@ -14,4 +14,10 @@ namespace shellmaps {
 // options.barrier_poisson_guard are not read). On failure the status names the problem.
 ShellResult build_shell(const TriMesh& mesh, const ShellOptions& options, const Progress& progress = {});
 
+// The same shell around given offset-layer points (k n x 3, row (l - 1) n + i), taken as they
+// are (no offset, no ceiling clamp): the spec §5 loop's last valid iterate. Fails
+// (InvalidArgument) when their count is not k n.
+ShellResult build_shell_at(const TriMesh& mesh, const ShellOptions& options, const MatrixX3d& layer_points,
+                           const Progress& progress = {});
+
 }  // namespace shellmaps

@@ -10,7 +10,7 @@ namespace {
 
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, int, CGAL::Box_intersection_d::ID_EXPLICIT>;
 
-std::vector<Box> make_boxes(const MatrixX3d& X, const MatrixX3i& triangles) {
+std::vector<Box> make_boxes(const MatrixX3d& X, const MatrixX3i& triangles, double grow) {
   std::vector<Box> boxes;
   boxes.reserve(static_cast<size_t>(triangles.rows()));
   for (Eigen::Index t = 0; t < triangles.rows(); ++t) {
@@ -21,6 +21,8 @@ std::vector<Box> make_boxes(const MatrixX3d& X, const MatrixX3i& triangles) {
         lo[d] = std::min(lo[d], X(triangles(t, c), d));
         hi[d] = std::max(hi[d], X(triangles(t, c), d));
       }
+      lo[d] -= grow;
+      hi[d] += grow;
     }
     boxes.emplace_back(lo, hi, static_cast<int>(t));
   }
@@ -29,8 +31,8 @@ std::vector<Box> make_boxes(const MatrixX3d& X, const MatrixX3i& triangles) {
 
 }  // namespace
 
-std::vector<std::pair<int, int>> overlapping_box_pairs(const MatrixX3d& X, const MatrixX3i& triangles) {
-  std::vector<Box> boxes = make_boxes(X, triangles);
+std::vector<std::pair<int, int>> overlapping_box_pairs(const MatrixX3d& X, const MatrixX3i& triangles, double grow) {
+  std::vector<Box> boxes = make_boxes(X, triangles, grow);
   std::vector<std::pair<int, int>> pairs;
   auto report = [&pairs](const Box& a, const Box& b) {
     pairs.emplace_back(std::min(a.info(), b.info()), std::max(a.info(), b.info()));
@@ -43,9 +45,9 @@ std::vector<std::pair<int, int>> overlapping_box_pairs(const MatrixX3d& X, const
 }
 
 std::vector<std::pair<int, int>> overlapping_box_pairs(const MatrixX3d& X, const MatrixX3i& a,
-                                                       const MatrixX3i& b) {
-  std::vector<Box> boxes_a = make_boxes(X, a);
-  std::vector<Box> boxes_b = make_boxes(X, b);
+                                                       const MatrixX3i& b, double grow) {
+  std::vector<Box> boxes_a = make_boxes(X, a, grow);
+  std::vector<Box> boxes_b = make_boxes(X, b, grow);
   std::vector<std::pair<int, int>> pairs;
   auto report = [&pairs](const Box& x, const Box& y) { pairs.emplace_back(x.info(), y.info()); };
   CGAL::box_intersection_d(boxes_a.begin(), boxes_a.end(), boxes_b.begin(), boxes_b.end(), report,

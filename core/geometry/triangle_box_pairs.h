@@ -12,12 +12,15 @@
 namespace shellmaps {
 
 // Pairs (i, j), i < j, of rows of `triangles` (ids into the rows of X) whose boxes
-// overlap, sorted lexicographically. Ids must be valid rows of X.
-std::vector<std::pair<int, int>> overlapping_box_pairs(const MatrixX3d& X, const MatrixX3i& triangles);
+// overlap, sorted lexicographically. Ids must be valid rows of X. grow >= 0 widens every
+// box by that length on each side (candidates that stay candidates while corners move
+// by up to grow, core/validity/detection_cache.h).
+std::vector<std::pair<int, int>> overlapping_box_pairs(const MatrixX3d& X, const MatrixX3i& triangles,
+                                                       double grow = 0);
 
 // Pairs (i, j), i a row of `a`, j a row of `b` (both index X), whose boxes overlap,
-// sorted lexicographically.
+// sorted lexicographically; grow as above.
 std::vector<std::pair<int, int>> overlapping_box_pairs(const MatrixX3d& X, const MatrixX3i& a,
-                                                       const MatrixX3i& b);
+                                                       const MatrixX3i& b, double grow = 0);
 
 }  // namespace shellmaps

@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <limits>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include "core/base/stopwatch.h"
 #include "core/geometry/exact_predicates.h"
@@ -166,23 +169,18 @@ Status shell_triangles(const Shell& shell, MatrixX3i& base, MatrixX3i& off) {
 
 }  // namespace
 
-ShellIntersections detect_shell_intersections(const Shell& shell, int threads, const Progress& progress) {
-  const auto t0 = SteadyClock::now();
-  ShellIntersections r;
-  if (threads <= 0) threads = 2;
-  MatrixX3i base, off;
-  r.status = shell_triangles(shell, base, off);
-  if (!r.status.ok()) return r;
-  const int F = shell.base_faces;
-  progress(0.0, "finding candidate pairs");
+namespace {
 
-  // Offset layers against themselves and each other (rows (l-1)F+f -> layer l).
-  const auto self = overlapping_box_pairs(shell.X, off);
-  // Offset layers against the base.
-  const auto cross = overlapping_box_pairs(shell.X, off, base);
+using Pairs = std::vector<std::pair<int, int>>;
+
+// The exact tests of the candidate pairs (self: offset-offset, cross: offset-base), then the
+// faces and tets; fills r (sorted findings, offending faces, seconds from t0).
+void test_candidates(const Shell& shell, const MatrixX3i& base, const MatrixX3i& off, const Pairs& self,
+                     const Pairs& cross, int threads, const Progress& progress, SteadyClock::time_point t0,
+                     ShellIntersections& r) {
+  const int F = shell.base_faces;
   r.candidate_pairs = static_cast<int>(self.size() + cross.size());
   progress(0.3, "testing candidate pairs");
-
   std::atomic<bool> aborted{false};
   std::vector<char> hit_self(self.size(), 0), hit_cross(cross.size(), 0);
   parallel_for(static_cast<int>(self.size()), threads, [&](int c, int thread) {
@@ -201,7 +199,7 @@ ShellIntersections detect_shell_intersections(const Shell& shell, int threads, c
   });
   if (aborted) {
     r.status = Status::Error(StatusCode::Aborted, "intersection detection aborted");
-    return r;
+    return;
   }
   for (size_t c = 0; c < self.size(); ++c)
     if (hit_self[c]) r.offset_pairs.push_back(make_pair_from_rows(F, 1, self[c].first, 1, self[c].second));
@@ -214,6 +212,157 @@ ShellIntersections detect_shell_intersections(const Shell& shell, int threads, c
   collect_offending(shell, r);
   r.seconds = seconds_since(t0);
   progress(1.0, "done");
+}
+
+// Closed axis-aligned boxes of triangles (6 values per row: lo xyz, hi xyz).
+std::vector<double> triangle_boxes(const MatrixX3d& X, const MatrixX3i& tri) {
+  std::vector<double> b(static_cast<size_t>(tri.rows()) * 6);
+  for (Eigen::Index t = 0; t < tri.rows(); ++t)
+    for (int d = 0; d < 3; ++d) {
+      const double x0 = X(tri(t, 0), d), x1 = X(tri(t, 1), d), x2 = X(tri(t, 2), d);
+      b[6 * t + d] = std::min(x0, std::min(x1, x2));
+      b[6 * t + 3 + d] = std::max(x0, std::max(x1, x2));
+    }
+  return b;
+}
+
+bool boxes_overlap(const std::vector<double>& a, int i, const std::vector<double>& b, int j) {
+  for (int d = 0; d < 3; ++d)
+    if (a[6 * i + d] > b[6 * j + 3 + d] || b[6 * j + d] > a[6 * i + 3 + d]) return false;
+  return true;
+}
+
+double mean_base_edge(const MatrixX3d& X, const MatrixX3i& base) {
+  double sum = 0;
+  for (Eigen::Index f = 0; f < base.rows(); ++f)
+    for (int c = 0; c < 3; ++c) sum += (X.row(base(f, c)) - X.row(base(f, (c + 1) % 3))).norm();
+  return base.rows() > 0 ? sum / (3.0 * base.rows()) : 0.0;
+}
+
+// The cells [lo, hi] of a box grown by `grow`, as key ranges per axis.
+template <typename Body>
+void for_each_cell(const double* box, double grow, const DetectionCache& c, const Body& body) {
+  long long a[3], b[3];
+  for (int d = 0; d < 3; ++d) {
+    a[d] = static_cast<long long>(std::floor((box[d] - grow - c.origin[d]) / c.cell));
+    b[d] = static_cast<long long>(std::floor((box[3 + d] + grow - c.origin[d]) / c.cell));
+  }
+  for (long long x = a[0]; x <= b[0]; ++x)
+    for (long long y = a[1]; y <= b[1]; ++y)
+      for (long long z = a[2]; z <= b[2]; ++z) body(((x & 0x1FFFFF) << 42) | ((y & 0x1FFFFF) << 21) | (z & 0x1FFFFF));
+}
+
+// The grid of the grown boxes of the offset faces (ids 0..) and the base faces (ids F_offset + j).
+void build_grid(const std::vector<double>& bo, const std::vector<double>& bb, DetectionCache& c) {
+  const size_t no = bo.size() / 6, nb = bb.size() / 6;
+  double extent = 0;
+  Eigen::RowVector3d lo = Eigen::RowVector3d::Constant(std::numeric_limits<double>::infinity());
+  for (const std::vector<double>* v : {&bo, &bb})
+    for (size_t t = 0; t < v->size() / 6; ++t)
+      for (int d = 0; d < 3; ++d) {
+        extent += (*v)[6 * t + 3 + d] - (*v)[6 * t + d];
+        lo[d] = std::min(lo[d], (*v)[6 * t + d]);
+      }
+  c.cell = std::max(extent / (3.0 * std::max<size_t>(no + nb, 1)) + 2 * c.margin, 1e-300);
+  c.origin = lo.array() - 4 * c.cell;
+  c.cells.clear();
+  for (size_t t = 0; t < no + nb; ++t) {
+    const double* box = t < no ? &bo[6 * t] : &bb[6 * (t - no)];
+    for_each_cell(box, c.margin, c, [&](long long key) { c.cells.emplace_back(key, static_cast<int>(t)); });
+  }
+  std::sort(c.cells.begin(), c.cells.end());
+}
+
+// The pairs of the moved offset faces whose current boxes overlap: against unmoved faces from the
+// grid (their current boxes lie in their grown ones), among themselves from their current boxes.
+void moved_face_pairs(const MatrixX3d& X, const MatrixX3i& off, const std::vector<double>& bo,
+                      const std::vector<double>& bb, const std::vector<int>& moved, const std::vector<char>& is_moved,
+                      const DetectionCache& c, Pairs& self, Pairs& cross) {
+  const int no = static_cast<int>(off.rows());
+  std::vector<int> near;
+  for (int i : moved) {
+    near.clear();
+    for_each_cell(&bo[6 * static_cast<size_t>(i)], 0.0, c, [&](long long key) {
+      auto it = std::lower_bound(c.cells.begin(), c.cells.end(), std::make_pair(key, std::numeric_limits<int>::min()));
+      for (; it != c.cells.end() && it->first == key; ++it) near.push_back(it->second);
+    });
+    std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+    for (int j : near) {
+      if (j < no) {
+        if (!is_moved[j] && boxes_overlap(bo, i, bo, j)) self.emplace_back(std::min(i, j), std::max(i, j));
+      } else if (boxes_overlap(bo, i, bb, j - no)) {
+        cross.emplace_back(i, j - no);
+      }
+    }
+  }
+  MatrixX3i mt(static_cast<Eigen::Index>(moved.size()), 3);
+  for (size_t m = 0; m < moved.size(); ++m) mt.row(static_cast<Eigen::Index>(m)) = off.row(moved[m]);
+  for (const auto& [a, b] : overlapping_box_pairs(X, mt)) self.emplace_back(moved[a], moved[b]);  // moved ascending
+  std::sort(self.begin(), self.end());
+  std::sort(cross.begin(), cross.end());
+}
+
+}  // namespace
+
+ShellIntersections detect_shell_intersections(const Shell& shell, int threads, const Progress& progress) {
+  const auto t0 = SteadyClock::now();
+  ShellIntersections r;
+  if (threads <= 0) threads = 2;
+  MatrixX3i base, off;
+  r.status = shell_triangles(shell, base, off);
+  if (!r.status.ok()) return r;
+  progress(0.0, "finding candidate pairs");
+  // Offset layers against themselves and each other (rows (l-1)F+f -> layer l), and against the base.
+  test_candidates(shell, base, off, overlapping_box_pairs(shell.X, off), overlapping_box_pairs(shell.X, off, base),
+                  threads, progress, t0, r);
+  return r;
+}
+
+ShellIntersections detect_shell_intersections(const Shell& shell, DetectionCache& cache, int threads,
+                                              const Progress& progress) {
+  const auto t0 = SteadyClock::now();
+  ShellIntersections r;
+  if (threads <= 0) threads = 2;
+  MatrixX3i base, off;
+  r.status = shell_triangles(shell, base, off);
+  if (!r.status.ok()) return r;
+  progress(0.0, "finding candidate pairs");
+  if (!(cache.margin > 0)) cache.margin = 0.25 * mean_base_edge(shell.X, base);
+  const double reach = 0.5 * cache.margin;  // the movement the grown boxes absorb (rounding aside)
+  // Offset faces with a corner farther than reach from the reference points.
+  std::vector<int> moved;
+  const bool same = cache.reference.rows() == shell.X.rows() && cache.offset_triangles.rows() == off.rows() &&
+                    cache.offset_triangles == off;
+  if (same) {
+    std::vector<char> far(static_cast<size_t>(shell.X.rows()), 0);
+    for (Eigen::Index p = 0; p < shell.X.rows(); ++p)
+      far[p] = (shell.X.row(p) - cache.reference.row(p)).cwiseAbs().maxCoeff() > reach;
+    for (Eigen::Index t = 0; t < off.rows(); ++t)
+      if (far[off(t, 0)] || far[off(t, 1)] || far[off(t, 2)]) moved.push_back(static_cast<int>(t));
+  }
+  if (!same || 4 * moved.size() > static_cast<size_t>(off.rows())) {
+    cache.reference = shell.X;
+    cache.offset_triangles = off;
+    cache.self = overlapping_box_pairs(shell.X, off, cache.margin);
+    cache.cross = overlapping_box_pairs(shell.X, off, base, cache.margin);
+    build_grid(triangle_boxes(shell.X, off), triangle_boxes(shell.X, base), cache);
+    moved.clear();
+    ++cache.rebuilds;
+  } else {
+    ++cache.reuses;
+  }
+  // The pairs whose current boxes overlap: the kept ones, and the moved faces' fresh ones.
+  const std::vector<double> bo = triangle_boxes(shell.X, off), bb = triangle_boxes(shell.X, base);
+  std::vector<char> is_moved(static_cast<size_t>(off.rows()), 0);
+  for (int t : moved) is_moved[t] = 1;
+  Pairs self, cross;
+  for (const auto& p : cache.self)
+    if (!is_moved[p.first] && !is_moved[p.second] && boxes_overlap(bo, p.first, bo, p.second)) self.push_back(p);
+  for (const auto& p : cache.cross)
+    if (!is_moved[p.first] && boxes_overlap(bo, p.first, bb, p.second)) cross.push_back(p);
+  if (!moved.empty()) moved_face_pairs(shell.X, off, bo, bb, moved, is_moved, cache, self, cross);
+  test_candidates(shell, base, off, self, cross, threads, progress, t0, r);
   return r;
 }
 

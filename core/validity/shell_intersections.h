@@ -9,6 +9,7 @@
 //    oriented so that their reference volume is positive, core/shell/shell.h).
 // Candidate pairs come from core/geometry/triangle_box_pairs.h; tests run on 2 threads; the
 // output order is deterministic (sorted).
+#include <utility>
 #include <vector>
 
 #include "core/base/progress.h"
@@ -58,6 +59,29 @@ Status shell_base_faces(const Shell& shell, MatrixX3i& faces);
 // against itself) is taken as valid and not tested. threads <= 0 means 2.
 // Fails (status) when the shell's arrays are inconsistent; the lists are then empty.
 ShellIntersections detect_shell_intersections(const Shell& shell, int threads = 0, const Progress& progress = {});
+
+// Candidate pairs kept across detections of one shell connectivity whose points move (the
+// rounds of spec §5's loops): found with boxes grown by `margin`, they hold every pair whose
+// boxes overlap while no corner is farther than margin / 2 from `reference`, the points they
+// were found at. Faces with a corner moved farther get fresh candidates against every face;
+// when those faces are more than a quarter of all, the pairs are found again at the new points.
+// The findings are those of detect_shell_intersections(shell) exactly (the same pairs tested).
+struct DetectionCache {
+  double margin = 0;  // <= 0: a quarter of the mean edge length of the base, set at the first use
+  MatrixX3d reference;
+  MatrixX3i offset_triangles;  // the triangles the pairs index (another connectivity: found again)
+  std::vector<std::pair<int, int>> self, cross;  // grown-box pairs: offset-offset, offset-base
+  // A uniform grid of the grown boxes at `reference` (offset faces, then base faces as
+  // F_offset + j): sorted (cell key, face) entries, for the moved faces' fresh pairs.
+  std::vector<std::pair<long long, int>> cells;
+  double cell = 0;
+  Eigen::RowVector3d origin = Eigen::RowVector3d::Zero();
+  int rebuilds = 0, reuses = 0;  // detections that found the pairs again / that reused them
+};
+
+// detect_shell_intersections with candidate pairs from (and kept in) `cache`.
+ShellIntersections detect_shell_intersections(const Shell& shell, DetectionCache& cache, int threads = 0,
+                                              const Progress& progress = {});
 
 // The same findings by testing every pair of faces (O(F^2)); for tests on small shells.
 ShellIntersections detect_shell_intersections_brute_force(const Shell& shell);

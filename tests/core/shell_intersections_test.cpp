@@ -194,3 +194,39 @@ TEST(ShellIntersections, InconsistentShellIsAnError) {
   EXPECT_FALSE(r.status.ok());
   EXPECT_NE(r.status.message.find("tet 5"), std::string::npos) << r.status.message;
 }
+
+// The cached candidates (DetectionCache) give the findings and the candidate count of a fresh
+// detection on a sequence of shells of one connectivity: points still, most moved a little, a
+// few moved far (fresh pairs), then many moved far (the pairs found again).
+TEST(ShellIntersections, CachedCandidatesAgreeWithAFreshDetection) {
+  const TriMesh m = make_icosphere(2);  // 320 faces
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, static_cast<int>(m.V.rows()) - 1);
+  for (int k : {1, 2}) {
+    std::vector<MatrixX3d> layers;
+    for (int l = 1; l <= k; ++l) layers.push_back(scaled(m.V, 1.0 + 0.1 * l));
+    Shell s = hand_shell(m, layers);
+    DetectionCache cache;
+    int with_findings = 0;
+    for (int step = 0; step < 10; ++step) {
+      const double small = 0.002, large = 0.15;
+      const int far = step < 4 ? 3 : step < 8 ? 12 : 400;  // the last steps move most points far
+      if (step > 0)
+        for (Eigen::Index p = m.V.rows(); p < s.X.rows(); ++p)
+          for (int d = 0; d < 3; ++d) s.X(p, d) += small * noise(rng);
+      for (int f = 0; f < (step > 0 ? far : 0); ++f) {
+        const Eigen::Index p = m.V.rows() * (1 + f % k) + pick(rng);
+        for (int d = 0; d < 3; ++d) s.X(p, d) += large * noise(rng);
+      }
+      const ShellIntersections cached = detect_shell_intersections(s, cache, 2);
+      const ShellIntersections fresh = detect_shell_intersections(s, 2);
+      expect_same(cached, fresh);
+      EXPECT_EQ(cached.candidate_pairs, fresh.candidate_pairs) << "step " << step;
+      with_findings += !fresh.valid();
+    }
+    EXPECT_GE(cache.reuses, 4);    // the cache served most steps
+    EXPECT_GE(cache.rebuilds, 2);  // and was rebuilt when most points moved far
+    EXPECT_GE(with_findings, 3);   // the far moves made findings
+  }
+}

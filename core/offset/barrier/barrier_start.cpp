@@ -39,9 +39,10 @@ BarrierStart barrier_start(const TriMesh& mesh, const Eigen::VectorXd& h, int k,
   s = (h.array() > 0).select(s, 0.0);
   Shell shell = extruded_shell(mesh, ed.d, h, k, s);
   if (o.certify) {
+    DetectionCache cache;  // the lowering rounds move few points
     for (int it = 0;; ++it) {
       const auto td = SteadyClock::now();
-      ShellIntersections found = detect_shell_intersections(shell, detect_threads);
+      ShellIntersections found = detect_shell_intersections(shell, cache, detect_threads);
       out.seconds_detect += seconds_since(td);
       if (!found.status.ok()) {
         out.status = found.status;
