@@ -303,16 +303,23 @@ void moved_face_pairs(const MatrixX3d& X, const MatrixX3i& off, const std::vecto
   std::sort(cross.begin(), cross.end());
 }
 
+// The checks and triangles both detections start with; false when r.status holds an error.
+bool start_detection(const Shell& shell, int& threads, const Progress& progress, MatrixX3i& base, MatrixX3i& off,
+                     ShellIntersections& r) {
+  if (threads <= 0) threads = 2;
+  r.status = shell_triangles(shell, base, off);
+  if (!r.status.ok()) return false;
+  progress(0.0, "finding candidate pairs");
+  return true;
+}
+
 }  // namespace
 
 ShellIntersections detect_shell_intersections(const Shell& shell, int threads, const Progress& progress) {
   const auto t0 = SteadyClock::now();
   ShellIntersections r;
-  if (threads <= 0) threads = 2;
   MatrixX3i base, off;
-  r.status = shell_triangles(shell, base, off);
-  if (!r.status.ok()) return r;
-  progress(0.0, "finding candidate pairs");
+  if (!start_detection(shell, threads, progress, base, off, r)) return r;
   // Offset layers against themselves and each other (rows (l-1)F+f -> layer l), and against the base.
   test_candidates(shell, base, off, overlapping_box_pairs(shell.X, off), overlapping_box_pairs(shell.X, off, base),
                   threads, progress, t0, r);
@@ -323,11 +330,8 @@ ShellIntersections detect_shell_intersections(const Shell& shell, DetectionCache
                                               const Progress& progress) {
   const auto t0 = SteadyClock::now();
   ShellIntersections r;
-  if (threads <= 0) threads = 2;
   MatrixX3i base, off;
-  r.status = shell_triangles(shell, base, off);
-  if (!r.status.ok()) return r;
-  progress(0.0, "finding candidate pairs");
+  if (!start_detection(shell, threads, progress, base, off, r)) return r;
   if (!(cache.margin > 0)) cache.margin = 0.25 * mean_base_edge(shell.X, base);
   const double reach = 0.5 * cache.margin;  // the movement the grown boxes absorb (rounding aside)
   // Offset faces with a corner farther than reach from the reference points.

@@ -82,7 +82,6 @@ bool BarrierDescent::retarget(Round& r) {
   res_.status = r.problem.set_reference(mesh_, fn_, h_.cwiseProduct(target_));
   if (!res_.status.ok()) return false;
   r.E = r.problem.energy(X_);
-  factor_age_ = -1;  // a new reference: a new Hessian
   ++res_.rounds;
   res_.round_start.push_back(static_cast<int>(res_.energy_history.size()));
   res_.energy_history.push_back(r.E / r.problem.volume());
@@ -94,8 +93,6 @@ bool BarrierDescent::retarget(Round& r) {
 void BarrierDescent::accept(Round& r, MatrixX3d& Xn, double En, double a, double amax) {
   res_.step_history.push_back(a);
   res_.step_bound_history.push_back(amax);
-  last_drop_ = r.E > 0 ? (r.E - En) / r.E : 0;
-  if (factor_age_ == 0) fresh_drop_ = last_drop_;
   X_ = std::move(Xn);
   r.E = En;
   ++iterations_;
@@ -110,28 +107,7 @@ void BarrierDescent::accept(Round& r, MatrixX3d& Xn, double En, double a, double
 // pushes outward lose their radial freedom (spec §10).
 bool BarrierDescent::descent_direction(BarrierProblem& problem, Eigen::MatrixXd& G, Eigen::MatrixXd& D) {
   auto tp = Clock::now();
-  // The factor of an earlier step serves again while its steps keep lowering the energy.
-  const bool reuse = o_.solver == BarrierSolver::Newton && factor_age_ >= 0 && factor_age_ < o_.factor_reuse &&
-                     newton_.factorized() && last_drop_ >= 0.5 * fresh_drop_;
-  if (reuse) {
-    ++factor_age_;
-    problem.gradient(X_, G);
-    res_.seconds_system += seconds_since(tp);
-    tp = Clock::now();
-    const bool any_active =
-        ceiling_.active && ceiling_active_set(mesh_.V, X_.bottomRows(nu_), G, radii_, active_normal_) > 0;
-    if (any_active) remove_normal_components(active_normal_, G);
-    Eigen::MatrixXd rhs(G.rows() * 3, 1), sol;
-    for (Eigen::Index u = 0; u < G.rows(); ++u)
-      for (int c = 0; c < 3; ++c) rhs(3 * u + c, 0) = -G(u, c);
-    res_.status = newton_.solve(rhs, sol);
-    if (!res_.status.ok()) return false;
-    D.resize(G.rows(), 3);
-    for (Eigen::Index u = 0; u < G.rows(); ++u)
-      for (int c = 0; c < 3; ++c) D(u, c) = sol(3 * u + c, 0);
-    if (any_active) remove_normal_components(active_normal_, D);
-  } else if (o_.solver == BarrierSolver::Newton) {
-    factor_age_ = 0;
+  if (o_.solver == BarrierSolver::Newton) {
     problem.newton_system(X_, G);
     res_.seconds_system += seconds_since(tp);
     tp = Clock::now();
@@ -276,7 +252,6 @@ BarrierDescent::Outcome BarrierDescent::certify_round(Round& r, int round) {
   res_.status = r.problem.set_reference(mesh_, fn_, h_.cwiseProduct(target_));
   if (!res_.status.ok()) return Outcome::Error;
   r.E = r.problem.energy(X_);
-  factor_age_ = -1;
   return Outcome::Continue;
 }
 
@@ -294,7 +269,6 @@ bool BarrierDescent::run_stage(BarrierEnergy energy, double tolerance) {
   res_.status = problem.set_reference(mesh_, fn_, h_.cwiseProduct(target_));
   if (!res_.status.ok()) return false;
   Round r{problem, problem.energy(X_), {}};
-  factor_age_ = -1;
   if (!std::isfinite(r.E)) {
     res_.status = Status::Error(StatusCode::NumericalFailure, "the start shell has a degenerate tet in floating point");
     return false;
@@ -311,10 +285,6 @@ bool BarrierDescent::run_stage(BarrierEnergy energy, double tolerance) {
       if (!descent_direction(problem, G, D)) return false;
       const auto tp = Clock::now();
       const double slope = (G.array() * D.array()).sum();
-      if (!(slope < 0) && factor_age_ > 0) {
-        factor_age_ = -1;
-        continue;
-      }
       if (!(slope < 0)) {
         converged = true;
         stop_ = "converged (no descent direction)";
@@ -324,10 +294,6 @@ bool BarrierDescent::run_stage(BarrierEnergy energy, double tolerance) {
       dX.bottomRows(nu_) = D;
       LineSearchStep step = flip_free_line_search(problem, X_, r.E, dX, G, slope, ceiling_);
       res_.seconds_line_search += seconds_since(tp);
-      if ((!std::isfinite(step.energy) || !(step.energy <= r.E)) && factor_age_ > 0) {
-        factor_age_ = -1;
-        continue;
-      }
       if (!std::isfinite(step.energy) || !(step.energy <= r.E)) {
         converged = true;
         stop_ = "converged (line search)";
@@ -343,13 +309,8 @@ bool BarrierDescent::run_stage(BarrierEnergy energy, double tolerance) {
         }
       }
       const double drop = r.E - step.energy;
-      const bool stale = factor_age_ > 0;
       accept(r, step.X, step.energy, step.length, step.bound);
       if (drop <= tolerance * (r.E + drop - density.floor() * problem.volume())) {
-        if (stale) {  // judged by a step of a fresh factor only
-          factor_age_ = -1;
-          continue;
-        }
         converged = true;
         stop_ = "converged";
         break;

@@ -75,10 +75,6 @@ class BarrierDescent {
   Eigen::VectorXd target_;
   MatrixX3d X_;  // the current (valid) shell points
   int iterations_ = 0, lowerings_ = 0;
-  // Newton factor reuse (BarrierOptions::factor_reuse): steps since the last factorization
-  // (-1: factor at the next step), the relative energy drop of its fresh step and of the last step.
-  int factor_age_ = -1;
-  double fresh_drop_ = 0, last_drop_ = 0;
   bool certified_ = false, check_each_step_ = false;
   std::string stop_ = "iteration limit";
 };

@@ -46,11 +46,6 @@ struct BarrierOptions {
   bool stretch_refinement = true;
   double warm_tolerance = 1e-2;
   int max_iterations = 60;       // descent iterations in all, over every round
-  // Newton: steps after a factorization that reuse its factor (the Hessian of an earlier
-  // iterate, still positive definite: a descent direction) while each lowers the energy by at
-  // least half as much as the step of the fresh factor did; 0 (the default) factors at every
-  // step: reuse takes more steps than it saves factorizations on the shells measured.
-  int factor_reuse = 0;
   double tolerance = 3e-3;       // stop when the energy drops by less than tolerance * (energy - its floor) in one step
   double start_margin = 0.9;     // the start uses this fraction of each vertex's largest valid thickness
   double start_ratio = 2.0;      // start thicknesses of neighbouring vertices differ by at most this factor
