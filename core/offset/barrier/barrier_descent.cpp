@@ -59,7 +59,7 @@ bool BarrierDescent::last_stage_energy(const Eigen::VectorXd& heights, double& o
 // The exact detection (spec §5) of the shell with points P.
 ShellIntersections BarrierDescent::detect_at(const MatrixX3d& P) {
   shell_.X = P;
-  return detect_shell_intersections(shell_, detect_threads_);
+  return detect_shell_intersections(shell_, detect_cache_, detect_threads_);
 }
 
 bool BarrierDescent::run() {

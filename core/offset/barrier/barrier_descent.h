@@ -70,6 +70,7 @@ class BarrierDescent {
   const CeilingConstraint ceiling_;
   std::vector<BarrierEnergy> stages_;
   SparseCholesky newton_;
+  DetectionCache detect_cache_;  // candidate pairs kept across the detections of the descent
   MatrixX3d active_normal_;
   Eigen::VectorXd target_;
   MatrixX3d X_;  // the current (valid) shell points

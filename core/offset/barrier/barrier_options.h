@@ -55,8 +55,9 @@ struct BarrierOptions {
   double lower_factor = 0.7;     // target height factor applied to offending vertices per round
   int ring = 1;                  // vertex rings around offending faces also lowered
   int threads = 0;               // 0 = default_thread_count()
-  // Threads of the BLAS under CHOLMOD during the descent (core/base/blas_threads.h); 0 leaves it.
-  int blas_threads = 0;
+  // Threads of the BLAS and OpenMP under CHOLMOD during the descent (core/base/blas_threads.h);
+  // 0 leaves them. One: their spinning threads cost more than they gain on these systems.
+  int blas_threads = 1;
 };
 
 }  // namespace shellmaps
