@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "core/geometry/exact_predicates.h"
+#include "core/mesh/crossing_cut.h"
 #include "core/offset/extrusion_obstruction.h"
 
 namespace shellmaps {
@@ -30,6 +31,16 @@ std::vector<char> near_vertices(const TriMesh& mesh, const std::vector<int>& ver
   return near;
 }
 
+// Faces a and b cross (sharing only corners by id is not crossing).
+bool faces_cross(const TriMesh& mesh, int a, int b) {
+  auto points = [&](int f) {
+    return std::array<Eigen::Vector3d, 3>{mesh.V.row(mesh.F(f, 0)).transpose(), mesh.V.row(mesh.F(f, 1)).transpose(),
+                                          mesh.V.row(mesh.F(f, 2)).transpose()};
+  };
+  auto ids = [&](int f) { return std::array<int, 3>{mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)}; };
+  return triangles_intersect_improperly(points(a), ids(a), points(b), ids(b));
+}
+
 }  // namespace
 
 std::array<int, 2> base_crossing_near(const TriMesh& mesh, const std::vector<int>& vertices, int rings,
@@ -39,15 +50,25 @@ std::array<int, 2> base_crossing_near(const TriMesh& mesh, const std::vector<int
   for (int f = 0; f < mesh.num_faces(); ++f)
     if (near[mesh.F(f, 0)] || near[mesh.F(f, 1)] || near[mesh.F(f, 2)]) faces.push_back(f);
   if (static_cast<int>(faces.size()) > max_faces) return {-1, -1};
-  auto points = [&](int f) {
-    return std::array<Eigen::Vector3d, 3>{mesh.V.row(mesh.F(f, 0)).transpose(), mesh.V.row(mesh.F(f, 1)).transpose(),
-                                          mesh.V.row(mesh.F(f, 2)).transpose()};
-  };
-  auto ids = [&](int f) { return std::array<int, 3>{mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)}; };
   for (size_t a = 0; a < faces.size(); ++a)
     for (size_t b = a + 1; b < faces.size(); ++b)
-      if (triangles_intersect_improperly(points(faces[a]), ids(faces[a]), points(faces[b]), ids(faces[b])))
-        return {faces[a], faces[b]};
+      if (faces_cross(mesh, faces[a], faces[b])) return {faces[a], faces[b]};
+  return {-1, -1};
+}
+
+std::array<int, 2> base_crossing_anywhere(const TriMesh& mesh, const std::vector<char>& first_at, int max_faces) {
+  const std::vector<char> flagged = crossing_faces(mesh);
+  std::vector<int> faces;  // the flagged faces, those with a corner first_at marks first
+  for (int pass = 0; pass < 2; ++pass)
+    for (int f = 0; f < static_cast<int>(flagged.size()); ++f) {
+      bool at = false;
+      for (int c = 0; c < 3; ++c) at = at || (mesh.F(f, c) < static_cast<int>(first_at.size()) && first_at[mesh.F(f, c)]);
+      if (flagged[f] && at == (pass == 0)) faces.push_back(f);
+    }
+  if (static_cast<int>(faces.size()) > max_faces) return {-1, -1};
+  for (size_t a = 0; a < faces.size(); ++a)
+    for (size_t b = a + 1; b < faces.size(); ++b)
+      if (faces_cross(mesh, faces[a], faces[b])) return {faces[a], faces[b]};
   return {-1, -1};
 }
 
@@ -59,7 +80,8 @@ Status name_base_crossing(const TriMesh& mesh, Status status) {
   if (status.face >= 0 && status.face < mesh.num_faces())
     for (int c = 0; c < 3; ++c) where.push_back(mesh.F(status.face, c));
   if (where.empty()) return status;
-  const std::array<int, 2> crossing = base_crossing_near(mesh, where);
+  std::array<int, 2> crossing = base_crossing_near(mesh, where);
+  bool elsewhere = false;
   if (crossing[0] < 0) {
     // Two distinct vertices at one point near it (as `repair` leaves the copies of a split
     // non-manifold vertex or edge): the base touches itself there.
@@ -78,7 +100,13 @@ Status name_base_crossing(const TriMesh& mesh, Status status) {
                         "they are moved apart";
       return status;
     }
-    return status;
+    // Not near the refusal: another part of the base may pass through it (the start fails at
+    // the first face it meets, which need not be one of the crossing pair).
+    crossing = base_crossing_anywhere(mesh, near);
+    if (crossing[0] < 0) return status;
+    elsewhere = true;  // unless one face of the pair is at the refusal
+    for (int f : crossing)
+      for (int c = 0; c < 3; ++c) elsewhere = elsewhere && !near[mesh.F(f, c)];
   }
   // The fan that winds twice or more around its vertex, among the corners of the pair.
   std::string winds;
@@ -109,9 +137,10 @@ Status name_base_crossing(const TriMesh& mesh, Status status) {
         touch = "; they touch where vertices " + std::to_string(u) + " and " + std::to_string(w) +
                 " are at the same point (copies of a non-manifold vertex or edge split apart)";
     }
-  status.message += "; the base surface crosses itself there (faces " + std::to_string(crossing[0]) + " and " +
-                    std::to_string(crossing[1]) + winds + touch +
-                    "), so no shell can be valid until that is repaired (shellmap repair --self-intersections)";
+  status.message += std::string("; the base surface crosses itself ") + (elsewhere ? "" : "there ") + "(faces " +
+                    std::to_string(crossing[0]) + " and " + std::to_string(crossing[1]) + winds + touch +
+                    "), so no shell can be valid until that is repaired (generate --repair, or shellmap repair "
+                    "--self-intersections)";
   return status;
 }
 

@@ -126,3 +126,31 @@ TEST(BaseCrossing, TwoConesTouchingAtAPointAreNamedAsTouching) {
             std::string::npos)
       << r.status.message;
 }
+
+// Two closed parts that pass through each other: the refusal at a face far from where they
+// cross (as the barrier's start meets one) still names a crossing pair, one the exact predicate
+// confirms, and says how to repair it.
+TEST(BaseCrossing, NamesACrossingAwayFromTheRefusalWhenAnotherPartPassesThrough) {
+  const TriMesh a = make_icosphere(2), b = make_icosphere(2);
+  TriMesh mesh;
+  mesh.V.resize(a.num_vertices() + b.num_vertices(), 3);
+  mesh.V << a.V, (b.V.rowwise() + Eigen::RowVector3d(1.0, 0.1, 0.05));
+  mesh.F.resize(a.num_faces() + b.num_faces(), 3);
+  mesh.F << a.F, (b.F.array() + a.num_vertices()).matrix();
+  int far_face = 0;  // the face of the first sphere farthest from the second
+  for (int f = 0; f < a.num_faces(); ++f)
+    if (mesh.V(mesh.F(f, 0), 0) < mesh.V(mesh.F(far_face, 0), 0)) far_face = f;
+  const Status refusal = Status::Error(StatusCode::InvalidMesh, "face stays invalid").at_face(far_face);
+  ASSERT_EQ(base_crossing_near(mesh, {mesh.F(far_face, 0)})[0], -1);  // nothing crosses near it
+  const std::array<int, 2> c = base_crossing_anywhere(mesh);
+  ASSERT_GE(c[0], 0);
+  EXPECT_TRUE(cross(mesh, c[0], c[1]));
+  EXPECT_NE((c[0] < a.num_faces()), (c[1] < a.num_faces()));  // one face of each sphere
+  const Status named = name_base_crossing(mesh, refusal);
+  EXPECT_NE(named.message.find("the base surface crosses itself (faces " + std::to_string(c[0]) + " and " +
+                               std::to_string(c[1])),
+            std::string::npos)
+      << named.message;
+  EXPECT_NE(named.message.find("generate --repair"), std::string::npos);
+  EXPECT_EQ(base_crossing_anywhere(a)[0], -1);  // one embedded sphere: nothing
+}
