@@ -276,7 +276,7 @@ DistributedPreventionResult distributed_valid_shell(MPI_Comm comm, const TriMesh
     }
     double elapsed = seconds_since(t0), longest = 0;
     MPI_Allreduce(&elapsed, &longest, 1, MPI_DOUBLE, MPI_MAX, comm);
-    if (longest > prevention.max_seconds) {
+    if (prevention.max_seconds > 0 && longest > prevention.max_seconds) {
       out.stop_reason = "time limit";
       break;
     }

@@ -241,6 +241,7 @@ int vtkShellGenerator::RequestData(vtkInformation*, vtkInformationVector** input
     shellmaps::set_field_value(fd, "MinAchievedHeightFraction", result.min_achieved_height_fraction);
     shellmaps::set_field_value(fd, "PreventionIterations", result.prevention_iterations);
     shellmaps::set_field_value(fd, "RedirectedVertices", result.redirected_vertices);
+    if (!result.prevention_stop.empty()) shellmaps::set_field_text(fd, "PreventionStop", result.prevention_stop);
   }
   // Spec §10: the pinned vertices (input ids), the faces refined around them, and per point Pinned.
   const shellmaps::TriMesh& base = result.refined_faces > 0 ? result.refined_base : mesh;

@@ -34,6 +34,7 @@
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 #include "vtkPolyDataReader.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkUnstructuredGrid.h"
@@ -106,6 +107,10 @@ void add_validity(nlohmann::json& summary, vtkUnstructuredGrid* shell) {
   // The method's own loop: the barrier's descent steps, else the prevention solves.
   if (!summary.contains("iterations"))
     summary["iterations"] = static_cast<long long>(value("PreventionIterations", 1));
+  // Why the prevention loop stopped ("converged", "iteration limit", ...), when it ran.
+  vtkAbstractArray* stop = shell->GetFieldData() ? shell->GetFieldData()->GetAbstractArray("PreventionStop") : nullptr;
+  if (auto* text = vtkStringArray::SafeDownCast(stop); text && text->GetNumberOfValues() > 0)
+    summary["prevention_stop"] = text->GetValue(0);
 }
 
 // A mesh the shell preconditions refuse (after the orientation the generator fixes itself) but

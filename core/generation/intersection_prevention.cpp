@@ -213,7 +213,7 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
       out.stop_reason = "iteration limit";
       break;
     }
-    if (seconds_since(t0) > prevention.max_seconds) {
+    if (prevention.max_seconds > 0 && seconds_since(t0) > prevention.max_seconds) {
       out.stop_reason = "time limit";
       break;
     }

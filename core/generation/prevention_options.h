@@ -8,7 +8,9 @@ namespace shellmaps {
 
 struct PreventionOptions {
   int max_iterations = 40;         // offset solves, the first (full height) included
-  double max_seconds = 300;        // wall-clock bound
+  // A wall-clock bound, off (0) by default: a shell that depended on the machine's load would
+  // differ from run to run. max_iterations bounds the loop.
+  double max_seconds = 0;
   double min_fraction = 1.0 / 65536;  // lowest height fraction a vertex may be lowered to
   double tolerance = 1.0 / 32;     // bisection stops when hi - lo <= tolerance (fractions)
   int ring = 1;                    // rings of vertices around the offending faces also lowered

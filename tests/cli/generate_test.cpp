@@ -71,7 +71,9 @@ TEST_P(GenerateMethods, JsonMatchesClosedFormsOnAPlanarPatch) {
   EXPECT_NEAR(j["mean_offset"].get<double>(), 0.05, 1e-12);
   EXPECT_EQ(j["inverted_tets"], 0);
   EXPECT_EQ(j["valid"], true);
-  if (GetParam() == "barrier") {  // issue 9: the descent's figures
+  if (GetParam() != "barrier")  // the prevention loop says why it stopped: here it had nothing to do
+    EXPECT_EQ(j.value("prevention_stop", ""), "valid at full height");
+  if (GetParam() == "barrier") {  // the descent's figures
     ASSERT_TRUE(j.contains("energy_start") && j.contains("energy_end"));
     EXPECT_LE(j["energy_end"].get<double>(), j["energy_start"].get<double>());
     EXPECT_GE(j["iterations"].get<int>(), 1);
