@@ -18,6 +18,7 @@ vtkStandardNewMacro(vtkShellMeshRepair);
 void vtkShellMeshRepair::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
+  os << indent << "SelfIntersections: " << (this->SelfIntersections ? "on" : "off") << "\n";
 }
 
 int vtkShellMeshRepair::RequestData(vtkInformation*, vtkInformationVector** inputVector,
@@ -39,6 +40,7 @@ int vtkShellMeshRepair::RequestData(vtkInformation*, vtkInformationVector** inpu
   this->UpdateProgress(0.1);
   shellmaps::MeshRepairOptions options;
   options.merge_tolerance = this->MergeTolerance;
+  options.remove_self_intersections = this->SelfIntersections;
   const shellmaps::MeshRepairReport r = shellmaps::repair_mesh(mesh, options);
   if (!r.status.ok()) return fail(r.status.message);
   this->UpdateProgress(0.9);
@@ -48,7 +50,9 @@ int vtkShellMeshRepair::RequestData(vtkInformation*, vtkInformationVector** inpu
       {"DuplicateFaces", r.duplicate_faces},      {"NonManifoldEdges", r.non_manifold_edges},
       {"NonManifoldVertices", r.non_manifold_vertices}, {"SplitVertices", r.split_vertices},
       {"ReorientedFaces", r.reoriented_faces},    {"ZeroAreaFaces", r.zero_area_faces},
-      {"UnreferencedVertices", r.unreferenced_vertices}};
+      {"UnreferencedVertices", r.unreferenced_vertices}, {"SelfIntersectingFaces", r.self_intersecting_faces},
+      {"UnitedParts", r.united_parts},            {"CutFaces", r.cut_faces},
+      {"FillFaces", r.fill_faces},                {"OpenHoles", r.open_holes}};
   for (const auto& [name, value] : counts) shellmaps::set_field_value(output->GetFieldData(), name, value);
   this->UpdateProgress(1.0);
   return 1;

@@ -7,7 +7,9 @@
 // vertices dropped. Output: the repaired vtkPolyData (triangles, CornerUV kept unless zero-area
 // faces were rebuilt) with field data MergedVertices, CollapsedFaces, DuplicateFaces,
 // NonManifoldEdges, NonManifoldVertices, SplitVertices, ReorientedFaces, ZeroAreaFaces,
-// UnreferencedVertices. Fails (vtkErrorMacro, RequestData returns 0, empty output) naming
+// UnreferencedVertices; with SelfIntersections on, faces that cross others are repaired too
+// (closed parts united, CGAL remeshing, else cut and filled: core/mesh/self_intersection_repair.h)
+// and counted in SelfIntersectingFaces, UnitedParts, CutFaces, FillFaces, OpenHoles. Fails (vtkErrorMacro, RequestData returns 0, empty output) naming
 // what cannot be repaired (a non-orientable band's edge, a non-finite point, ...).
 #include "shellmapsFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
@@ -22,12 +24,18 @@ class SHELLMAPSFILTERS_EXPORT vtkShellMeshRepair : public vtkPolyDataAlgorithm {
   vtkSetClampMacro(MergeTolerance, double, 0.0, 0.1);
   vtkGetMacro(MergeTolerance, double);
 
+  // Also repair faces that cross other faces (off by default: it may change the surface there).
+  vtkSetMacro(SelfIntersections, bool);
+  vtkGetMacro(SelfIntersections, bool);
+  vtkBooleanMacro(SelfIntersections, bool);
+
  protected:
   vtkShellMeshRepair() = default;
   ~vtkShellMeshRepair() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double MergeTolerance = 1e-9;
+  bool SelfIntersections = false;
 
  private:
   vtkShellMeshRepair(const vtkShellMeshRepair&) = delete;

@@ -68,3 +68,32 @@ TEST(ShellMeshRepair, AMoebiusStripFailsNamingAnEdge) {
   EXPECT_NE(rec.all().find("edge ("), std::string::npos) << rec.all();
   EXPECT_EQ(repair->GetOutput()->GetNumberOfCells(), 0);
 }
+
+// Two spheres passing through each other: Shell Generator refuses them (the base crosses
+// itself); with SelfIntersections the filter replaces them by their union, counted in field
+// data, which the generator takes. Off, the crossing is left as it is.
+TEST(ShellMeshRepair, SelfIntersectionsUnitesPartsThatCross) {
+  const TriMesh a = make_icosphere(2);
+  TriMesh m;
+  m.V.resize(2 * a.num_vertices(), 3);
+  m.V << a.V, (a.V.rowwise() + Eigen::RowVector3d(1.0, 0.1, 0.05));
+  m.F.resize(2 * a.num_faces(), 3);
+  m.F << a.F, (a.F.array() + a.num_vertices()).matrix();
+  for (const bool on : {false, true}) {
+    vtkNew<vtkShellMeshRepair> repair;
+    repair->SetInputData(trimesh_to_polydata(m));
+    repair->SetSelfIntersections(on);
+    test::Recorder rec(repair);
+    repair->Update();
+    ASSERT_TRUE(rec.errors.empty()) << rec.all();
+    vtkPolyData* out = repair->GetOutput();
+    EXPECT_EQ(field(out, "UnitedParts"), on ? 2 : 0);
+    EXPECT_EQ(out->GetNumberOfPolys() == m.num_faces(), !on);
+    vtkNew<vtkShellGenerator> gen;
+    gen->SetInputConnection(repair->GetOutputPort());
+    gen->SetHeight(0.02);
+    test::Recorder grec(gen);
+    gen->Update();
+    EXPECT_EQ(grec.errors.empty(), on) << grec.all();
+  }
+}
