@@ -50,9 +50,9 @@ int vtkShellMeshRepair::RequestData(vtkInformation*, vtkInformationVector** inpu
       {"DuplicateFaces", r.duplicate_faces},      {"NonManifoldEdges", r.non_manifold_edges},
       {"NonManifoldVertices", r.non_manifold_vertices}, {"SplitVertices", r.split_vertices},
       {"ReorientedFaces", r.reoriented_faces},    {"ZeroAreaFaces", r.zero_area_faces},
-      {"UnreferencedVertices", r.unreferenced_vertices}, {"SelfIntersectingFaces", r.self_intersecting_faces},
-      {"UnitedParts", r.united_parts},            {"CutFaces", r.cut_faces},
-      {"FillFaces", r.fill_faces},                {"OpenHoles", r.open_holes}};
+      {"UnreferencedVertices", r.unreferenced_vertices}, {"SelfIntersectingFaces", r.crossing.intersecting_faces},
+      {"UnitedParts", r.crossing.united_parts},            {"CutFaces", r.crossing.cut_faces},
+      {"FillFaces", r.crossing.fill_faces},                {"OpenHoles", r.crossing.open_holes}};
   for (const auto& [name, value] : counts) shellmaps::set_field_value(output->GetFieldData(), name, value);
   this->UpdateProgress(1.0);
   return 1;

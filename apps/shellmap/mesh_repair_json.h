@@ -16,12 +16,12 @@ inline nlohmann::json repair_json(const shellmaps::MeshRepairReport& r) {
           {"split_vertices", r.split_vertices},
           {"reoriented_faces", r.reoriented_faces},
           {"zero_area_faces", r.zero_area_faces},
-          {"self_intersecting_faces", r.self_intersecting_faces},
-          {"united_parts", r.united_parts},
-          {"cut_faces", r.cut_faces},
-          {"fill_faces", r.fill_faces},
-          {"open_holes", r.open_holes},
-          {"cut_rounds", r.cut_rounds},
+          {"self_intersecting_faces", r.crossing.intersecting_faces},
+          {"united_parts", r.crossing.united_parts},
+          {"cut_faces", r.crossing.cut_faces},
+          {"fill_faces", r.crossing.fill_faces},
+          {"open_holes", r.crossing.open_holes},
+          {"cut_rounds", r.crossing.rounds},
           {"unreferenced_vertices", r.unreferenced_vertices},
           {"dropped_uv", r.dropped_uv}};
 }

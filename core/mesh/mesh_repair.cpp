@@ -213,18 +213,12 @@ MeshRepairReport repair_mesh(TriMesh& mesh, const MeshRepairOptions& options) {
   // 7b. Self-intersections (a surface crossing itself has no valid shell).
   if (options.remove_self_intersections) {
     const bool had_uv = m.has_uv();
-    const SelfIntersectionRepair crossing = remove_self_intersections(m);
-    if (!crossing.status.ok()) {
-      r.status = cannot(crossing.status.message);
+    r.crossing = remove_self_intersections(m);
+    if (!r.crossing.status.ok()) {
+      r.status = cannot(r.crossing.status.message);
       return r;
     }
-    r.self_intersecting_faces = crossing.intersecting_faces;
-    r.united_parts = crossing.united_parts;
-    r.cut_faces = crossing.cut_faces;
-    r.fill_faces = crossing.fill_faces;
-    r.open_holes = crossing.open_holes;
-    r.cut_rounds = crossing.rounds;
-    r.dropped_uv = r.dropped_uv || (crossing.changed && had_uv);
+    r.dropped_uv = r.dropped_uv || (r.crossing.changed && had_uv);
   }
   // 8. Unreferenced vertices.
   const int referenced_before = m.num_vertices();
@@ -251,14 +245,15 @@ std::string describe(const MeshRepairReport& r) {
   add(r.non_manifold_vertices, "non-manifold vertices split");
   add(r.reoriented_faces, "faces reoriented");
   add(r.zero_area_faces, "zero-area faces removed");
-  add(r.united_parts, "closed parts crossing each other united");
-  if (r.cut_rounds == 0 && r.united_parts > 0) add(r.self_intersecting_faces, "self-intersecting faces removed");
-  else if (r.cut_rounds == 0) add(r.self_intersecting_faces, "self-intersecting faces remeshed");
-  else add(r.self_intersecting_faces, "self-intersecting faces removed (CGAL's remeshing left crossings: " +
-                                          std::to_string(r.cut_faces) + " faces cut out, " +
-                                          std::to_string(r.fill_faces) + " filling faces added, " +
-                                          std::to_string(r.open_holes) + " holes left open, rounds: " +
-                                          std::to_string(r.cut_rounds) + ")");
+  const SelfIntersectionRepair& c = r.crossing;
+  add(c.united_parts, "closed parts crossing each other united");
+  if (c.rounds == 0 && c.united_parts > 0) add(c.intersecting_faces, "self-intersecting faces removed");
+  else if (c.rounds == 0) add(c.intersecting_faces, "self-intersecting faces remeshed");
+  else add(c.intersecting_faces, "self-intersecting faces removed (CGAL's remeshing left crossings: " +
+                                     std::to_string(c.cut_faces) + " faces cut out, " +
+                                     std::to_string(c.fill_faces) + " filling faces added, " +
+                                     std::to_string(c.open_holes) + " holes left open, rounds: " +
+                                     std::to_string(c.rounds) + ")");
   add(r.unreferenced_vertices, "unreferenced vertices dropped");
   if (r.dropped_uv) s += ", texture coordinates dropped";
   return s.empty() ? "nothing to repair" : s;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/base/status.h"
+#include "core/mesh/self_intersection_repair.h"
 #include "core/mesh/tri_mesh.h"
 
 namespace shellmaps {
@@ -26,17 +27,13 @@ struct MeshRepairReport {
   int split_vertices = 0;         // vertex copies added by those splits
   int reoriented_faces = 0;       // faces turned to agree with their component / outward
   int zero_area_faces = 0;        // faces of zero area, removed by edge collapse or flip (CGAL PMP)
-  int self_intersecting_faces = 0;  // faces crossing others, remeshed away (core/mesh/self_intersection_repair.h)
-  int united_parts = 0;             // closed components crossing each other, replaced by their union
-  int cut_faces = 0;                // where CGAL's remeshing failed: faces cut out around the crossings,
-  int fill_faces = 0;               // faces filling the holes cut,
-  int open_holes = 0;               // holes left open (boundary loops added),
-  int cut_rounds = 0;               // rounds of cut, fill and exact re-detection
+  SelfIntersectionRepair crossing;  // the self-intersection step (options.remove_self_intersections)
   int unreferenced_vertices = 0;  // vertices used by no face, dropped
   bool dropped_uv = false;        // per-corner UVs dropped (zero-area removal rebuilds faces)
   int changes() const {
     return merged_vertices + collapsed_faces + duplicate_faces + split_vertices + reoriented_faces + zero_area_faces +
-           self_intersecting_faces + united_parts + cut_faces + fill_faces + unreferenced_vertices;
+           crossing.intersecting_faces + crossing.united_parts + crossing.cut_faces + crossing.fill_faces +
+           unreferenced_vertices;
   }
 };
 

@@ -194,7 +194,8 @@ bool find_array(std::string_view section, std::string_view name, std::string_vie
 
 // The offsets of one cell section (<Cells>, <Polys>, ...): VTK 9.2 sizes the connectivity from
 // the last offset and aborts when that allocation fails, so every offset must lie between the
-// one before it and the number of connectivity values.
+// one before it and the number of connectivity values. The connectivity is decoded whole, not
+// only counted from its header: a block that does not decompress is refused here, before VTK.
 Status check_cell_offsets(std::string_view section, uint64_t cells, const VtkXmlEncoding& encoding, size_t piece,
                           const std::string& what) {
   std::string_view conn_tag, conn_body, off_tag, off_body;

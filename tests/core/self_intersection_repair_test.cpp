@@ -115,9 +115,9 @@ TEST(SelfIntersectionRepair, RepairMeshSeparatesTouchingCopies) {
   const MeshRepairReport rep = repair_mesh(both, o);
   ASSERT_TRUE(rep.status.ok()) << rep.status.message;
   EXPECT_EQ(rep.non_manifold_vertices, 1);
-  EXPECT_GT(rep.self_intersecting_faces, 0);
-  EXPECT_GT(rep.cut_rounds, 0);  // CGAL's remeshing alone left the touching faces
-  EXPECT_GT(rep.fill_faces, 0);
+  EXPECT_GT(rep.crossing.intersecting_faces, 0);
+  EXPECT_GT(rep.crossing.rounds, 0);  // CGAL's remeshing alone left the touching faces
+  EXPECT_GT(rep.crossing.fill_faces, 0);
   EXPECT_EQ(crossing_pairs(both), 0);
   EXPECT_TRUE(check_mesh(both).manifold());
   EXPECT_TRUE(validate_for_shell(both).ok()) << validate_for_shell(both).message;
@@ -140,7 +140,7 @@ TEST(SelfIntersectionRepair, RepairMeshCountsIt) {
   o.remove_self_intersections = true;
   const MeshRepairReport rep = repair_mesh(m, o);
   ASSERT_TRUE(rep.status.ok()) << rep.status.message;
-  EXPECT_GT(rep.self_intersecting_faces, 0);
+  EXPECT_GT(rep.crossing.intersecting_faces, 0);
   EXPECT_NE(describe(rep).find("self-intersecting faces remeshed"), std::string::npos) << describe(rep);
   EXPECT_EQ(crossing_pairs(m), 0);
 }
