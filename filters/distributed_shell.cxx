@@ -28,13 +28,14 @@ Status distributed_shell(vtkPolyData*, vtkMultiProcessController*, const Distrib
 #include <vector>
 
 #include "core/generation/achieved_height.h"
-#include "core/mesh/mesh_checks.h"
 #include "core/shell/face_of_tet.h"
 #include "core/shell/height_ceiling.h"
 #include "core/shell/prism_split.h"
 #include "core/shell/shell.h"
 #include "core/texture/texture_space.h"
 #include "distributed/collective_status.h"
+#include "distributed/distributed_mesh_checks.h"
+#include "distributed/distributed_orientation.h"
 #include "distributed/distributed_poisson.h"
 #include "distributed/distributed_prevention.h"
 #include "distributed/distributed_validity.h"
@@ -136,9 +137,7 @@ Status make_piece(vtkPolyData* input, bool need_point_ids, const std::string& he
     for (int c = 0; c < 3; ++c) out.mesh.F(j, c) = local[whole.F(faces[j], c)];
     if (cids) out.face_gid[j] = static_cast<long long>(cids->GetTuple1(faces[j]));
   }
-  st = validate_for_shell(out.mesh);
-  if (!st.ok()) st.message = "rank " + std::to_string(rank) + " (local numbering): " + st.message;
-  return st;
+  return Status::Success();
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -166,6 +165,24 @@ Status distributed_shell(vtkPolyData* input, vtkMultiProcessController* controll
   if (!st.ok()) return st;
   const int n = piece.mesh.num_vertices(), nf = piece.mesh.num_faces(), k = settings.layers;
 
+  // The whole mesh's face numbering (cell global ids, else rank order).
+  long long faces_here = nf, F = 0, first_face = 0;
+  MPI_Allreduce(&faces_here, &F, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  MPI_Exscan(&faces_here, &first_face, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  if (rank == 0) first_face = 0;
+  std::vector<long long> face_gid(static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f) face_gid[f] = piece.face_gid[f] >= 0 ? piece.face_gid[f] : first_face + f;
+
+  // The direct path's mesh checks on the whole mesh (ids are global): faces flipped against their
+  // neighbours, closed components turned outward, then the preconditions of shell generation.
+  const OrientationRepair orientation = distributed_orient_faces(comm, piece.mesh, piece.point_gid, face_gid);
+  if (!orientation.status.ok()) return orientation.status;
+  figures.reoriented_faces = orientation.flipped_faces;
+  figures.minority_faces = orientation.minority_faces;
+  figures.inverted_components = orientation.inverted_components;
+  st = distributed_validate_for_shell(comm, piece.mesh, piece.point_gid, face_gid);
+  if (!st.ok()) return st;
+
   // 2. Heights: fractions of the whole mesh's bounding-box diagonal (reduced over the ranks).
   double lo[3], hi[3], glo[3], ghi[3];
   for (int d = 0; d < 3; ++d) {
@@ -182,14 +199,8 @@ Status distributed_shell(vtkPolyData* input, vtkMultiProcessController* controll
                                                            : Eigen::VectorXd::Constant(n, height);
   figures.height_absolute = height;
 
-  // 3. The whole mesh's face numbering, then the solve (collective; fails on every rank together):
-  // one, or the prevention loop's rounds (spec §5); points beyond the ceiling moved onto it.
-  long long faces_here = nf, F = 0, first_face = 0;
-  MPI_Allreduce(&faces_here, &F, 1, MPI_LONG_LONG, MPI_SUM, comm);
-  MPI_Exscan(&faces_here, &first_face, 1, MPI_LONG_LONG, MPI_SUM, comm);
-  if (rank == 0) first_face = 0;
-  std::vector<long long> face_gid(static_cast<size_t>(nf));
-  for (int f = 0; f < nf; ++f) face_gid[f] = piece.face_gid[f] >= 0 ? piece.face_gid[f] : first_face + f;
+  // 3. The solve (collective; fails on every rank together): one, or the prevention loop's
+  // rounds (spec §5); points beyond the ceiling moved onto it.
   MatrixX3d layer_points;
   Eigen::VectorXd texture_h = h;  // the heights reached (spec §5)
   DistributedPreventionResult prevention;
@@ -279,6 +290,7 @@ Status distributed_shell(vtkPolyData* input, vtkMultiProcessController* controll
   figures.seconds_total = seconds_since(t_start);
   set_field_value(fd, "TimeTotal", figures.seconds_total);
   set_field_value(fd, "HeightAbsolute", height);
+  set_field_value(fd, "ReorientedFaces", figures.reoriented_faces);
   set_field_count(fd, "OffsetSelfIntersections", valid.offset_self_intersections);
   set_field_count(fd, "OffsetBaseIntersections", valid.offset_base_intersections);
   set_field_count(fd, "InvertedTets", valid.inverted);

@@ -37,6 +37,8 @@ struct DistributedShellFigures {
   int prevention_iterations = 0;
   long long lowered_vertices = 0;
   double seconds_detect = 0;
+  // The orientation fix over the whole mesh (as the direct path's orient_faces).
+  int reoriented_faces = 0, minority_faces = 0, inverted_components = 0;
 };
 
 // True when this build has the distributed solve (PETSc and VTK's MPI).
@@ -52,7 +54,9 @@ bool distributed_solver_available();
 // triangles and, on more than one rank, point global ids. With prevent_intersections, also
 // the heights reached (point and cell AchievedHeight, MinAchievedHeightFraction,
 // PreventionIterations, PreventionStop, RedirectedVertices, LoweredVertices), as the serial
-// generator outputs them. On failure every rank returns an error and writes nothing;
+// generator outputs them. The mesh is checked and oriented as the direct path does, on the whole
+// mesh (distributed/distributed_mesh_checks.h, distributed_orientation.h: the same refusals,
+// naming global ids; ReorientedFaces). On failure every rank returns an error and writes nothing;
 // progress.aborted on any rank ends every rank's loop (status Aborted).
 Status distributed_shell(vtkPolyData* piece, vtkMultiProcessController* controller,
                          const DistributedShellSettings& settings, vtkUnstructuredGrid* grid_out,

@@ -300,6 +300,11 @@ int vtkShellGenerator::RequestDistributed(vtkPolyData* input, vtkUnstructuredGri
       input, vtkMultiProcessController::GetGlobalController(), settings, grid_out, surface_out, figures, progress);
   if (st.code == shellmaps::StatusCode::Aborted) return 1;
   if (!st.ok()) return fail(st.message);
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (figures.reoriented_faces > 0 && (!controller || controller->GetLocalProcessId() == 0))
+    vtkWarningMacro(<< "reoriented " << figures.reoriented_faces << " faces (" << figures.minority_faces
+                    << " against the majority of their component, " << figures.inverted_components
+                    << " closed component(s) turned outward)");
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -86,6 +86,11 @@ bool face_repeats(const TriMesh& m, int f) {
 
 }  // namespace
 
+bool has_zero_area(const TriMesh& mesh, int f) {
+  return zero_area(mesh.V.row(mesh.F(f, 0)).transpose(), mesh.V.row(mesh.F(f, 1)).transpose(),
+                   mesh.V.row(mesh.F(f, 2)).transpose());
+}
+
 MeshReport check_mesh(const TriMesh& mesh) {
   MeshReport r;
   const int n = mesh.num_vertices();
@@ -110,9 +115,7 @@ MeshReport check_mesh(const TriMesh& mesh) {
       continue;
     }
     topo[f] = 1;
-    if (zero_area(mesh.V.row(mesh.F(f, 0)).transpose(), mesh.V.row(mesh.F(f, 1)).transpose(),
-                  mesh.V.row(mesh.F(f, 2)).transpose()))
-      r.degenerate_faces.push_back(f);
+    if (has_zero_area(mesh, f)) r.degenerate_faces.push_back(f);
   }
   for (int v = 0; v < n; ++v) {
     if (referenced[v])

@@ -49,6 +49,9 @@ struct MeshReport {
 // longest edge (scale-free), or not finite; the same rule in UV for degenerate UV faces.
 MeshReport check_mesh(const TriMesh& mesh);
 
+// Whether face f (indices in range) has zero area by check_mesh's rule above.
+bool has_zero_area(const TriMesh& mesh, int f);
+
 // The preconditions of shell generation: finite coordinates, no out-of-range or
 // repeated indices, no degenerate or duplicate faces, manifold, consistently oriented.
 // Returns the first violation, in that order, naming the face, edge or vertex, e.g.

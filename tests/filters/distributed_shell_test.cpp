@@ -104,6 +104,44 @@ TEST(DistributedShell, RefusesWhatItDoesNotServeByName) {
   EXPECT_EQ(gen->GetOutput()->GetNumberOfCells(), 0);
 }
 
+// The direct path's mesh checks and orientation fix: an inward sphere is turned outward to the
+// direct shell, and a non-manifold edge is refused with the direct path's message.
+TEST(DistributedShell, ChecksAndOrientsTheMeshAsTheDirectPath) {
+  if (!distributed_solver_available()) GTEST_SKIP() << "built without PETSc";
+  TriMesh m = make_bumpy_sphere(2);
+  for (int f = 0; f < m.num_faces(); ++f) std::swap(m.F(f, 1), m.F(f, 2));
+  auto direct = poisson(m, vtkShellGenerator::SOLVER_DIRECT, 1);
+  auto dist = poisson(m, vtkShellGenerator::SOLVER_DISTRIBUTED, 1);
+  direct->SetTextureSpace(vtkShellGenerator::TEXTURE_INTRINSIC);
+  Recorder rd(direct), rs(dist);
+  direct->Update();
+  dist->Update();
+  ASSERT_TRUE(rd.errors.empty()) << rd.all();
+  ASSERT_TRUE(rs.errors.empty()) << rs.all();
+  vtkUnstructuredGrid* a = direct->GetOutput();
+  vtkUnstructuredGrid* b = dist->GetOutput();
+  EXPECT_EQ(b->GetFieldData()->GetArray("ReorientedFaces")->GetTuple1(0), m.num_faces());
+  EXPECT_EQ(a->GetFieldData()->GetArray("ReorientedFaces")->GetTuple1(0), m.num_faces());
+  EXPECT_LT(worst_point_distance(a, b), 1e-8 * b->GetFieldData()->GetArray("HeightAbsolute")->GetTuple1(0));
+
+  TriMesh bad = make_icosphere(1);  // a third face on edge (F(0,0), F(0,1))
+  bad.V.conservativeResize(bad.num_vertices() + 1, 3);
+  bad.V.row(bad.num_vertices() - 1) << 0.0, 0.0, 0.0;
+  bad.F.conservativeResize(bad.num_faces() + 1, 3);
+  bad.F.row(bad.num_faces() - 1) << bad.F(0, 1), bad.F(0, 0), bad.num_vertices() - 1;
+  std::string messages[2];
+  for (int solver : {vtkShellGenerator::SOLVER_DIRECT, vtkShellGenerator::SOLVER_DISTRIBUTED}) {
+    auto g = poisson(bad, solver, 1);
+    g->SetTextureSpace(vtkShellGenerator::TEXTURE_INTRINSIC);
+    Recorder rec(g);
+    g->Update();
+    EXPECT_FALSE(rec.errors.empty());
+    messages[solver == vtkShellGenerator::SOLVER_DISTRIBUTED] = g->GetLastErrorMessage();
+  }
+  EXPECT_NE(messages[0].find("is shared by 3 faces (non-manifold)"), std::string::npos) << messages[0];
+  EXPECT_EQ(messages[1], messages[0]);
+}
+
 // Spec §5 through the filter: a U-channel whose walls are closer than 2h; the distributed
 // generator with PreventIntersections reaches the direct one's heights in as many rounds.
 TEST(DistributedShell, PreventionEqualsTheDirectRun) {
