@@ -5,6 +5,8 @@
 // and conjugate gradients with an algebraic multigrid preconditioner solves it for x, y, z.
 // The consistent prism split (spec §2) follows the global ids, so the tets equal the serial ones.
 #include <array>
+#include <functional>
+#include <memory>
 #include <vector>
 
 #include <mpi.h>
@@ -29,6 +31,14 @@ struct DistributedPoissonOptions {
   // CG's start: the mean of the detached copies of each shell vertex (spec §3.1; exact on a
   // planar patch), or, when false, the base positions (every layer on the base surface).
   bool start_from_detached_mean = true;
+  // Successive solves of one DistributedPoissonSolver (spec §5's rounds: the heights change, the
+  // mesh does not): the multigrid of the last set-up is kept for the changed matrix while CG
+  // needs at most reuse_growth times the iterations it needed right after that set-up; past
+  // that it is set up again for the next solve. 0: a new set-up for every solve.
+  double reuse_growth = 1.5;
+  // Asked on every rank once per CG iteration (with one reduction): true on any rank ends the
+  // solve on every rank (status Aborted).
+  std::function<bool()> aborted;
 };
 
 struct DistributedPoissonResult {
@@ -41,6 +51,7 @@ struct DistributedPoissonResult {
   // Vector entries this rank receives from other ranks per matrix-vector product (the
   // ghost columns of its rows; 8 bytes each), and that figure summed over the ranks.
   long long ghost_values = 0, ghost_values_all_ranks = 0;
+  bool multigrid_reused = false;  // the preconditioner of an earlier solve served this one
 };
 
 // Layer points of the k-layer Poisson offset of this rank's piece. Collective over comm.
@@ -54,5 +65,25 @@ DistributedPoissonResult distributed_poisson_offset(MPI_Comm comm, const TriMesh
                                                     const std::vector<long long>& global_ids,
                                                     const Eigen::VectorXd& h, int layers,
                                                     const DistributedPoissonOptions& options = {});
+
+// Solves of one piece in sequence with changing heights (the prevention loop's rounds): keeps the
+// vertex numbering, the matrix and its pattern, CG and its multigrid between the solves (PETSc's
+// KSPSetReusePreconditioner, under options.reuse_growth). Each solve returns what
+// distributed_poisson_offset returns for its heights; piece, global ids and layers must stay
+// those of the first solve (else everything is set up again).
+class DistributedPoissonSolver {
+ public:
+  DistributedPoissonSolver();
+  ~DistributedPoissonSolver();
+  DistributedPoissonSolver(const DistributedPoissonSolver&) = delete;
+  DistributedPoissonSolver& operator=(const DistributedPoissonSolver&) = delete;
+  // Collective over comm; as distributed_poisson_offset.
+  DistributedPoissonResult solve(MPI_Comm comm, const TriMesh& piece, const std::vector<long long>& global_ids,
+                                 const Eigen::VectorXd& h, int layers, const DistributedPoissonOptions& options = {});
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 }  // namespace shellmaps

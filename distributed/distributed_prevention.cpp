@@ -53,6 +53,7 @@ struct PieceContext {
   std::unordered_map<long long, int> face_of_gid;
   MatrixX3d unit_normals;
   ExtrusionDirections directions;  // of the piece's vertices, over their whole one-ring
+  DistributedPoissonSolver* solver = nullptr;  // kept over the rounds (numbering, pattern, multigrid)
 };
 
 // The offset of one round: the distributed solve at absolute heights h, moved back onto the
@@ -61,7 +62,7 @@ struct PieceContext {
 int solve_round(const PieceContext& c, const Eigen::VectorXd& h, int k, const Eigen::VectorXd& radii,
                 const DistributedPreventionOptions& options, MatrixX3d& layer_points, DistributedPreventionResult& out,
                 Status& st) {
-  DistributedPoissonResult res = distributed_poisson_offset(c.comm, c.piece, c.gid, h, k, options.solve);
+  DistributedPoissonResult res = c.solver->solve(c.comm, c.piece, c.gid, h, k, options.solve);
   ++out.iterations;
   st = res.status;
   if (!st.ok()) return -1;
@@ -70,6 +71,7 @@ int solve_round(const PieceContext& c, const Eigen::VectorXd& h, int k, const Ei
   out.seconds_solve += res.seconds_solve;
   out.unknowns = res.unknowns;
   out.cg_iterations += res.iterations[0] + res.iterations[1] + res.iterations[2];
+  out.multigrid_setups += res.multigrid_reused ? 0 : 1;
   layer_points = std::move(res.layer_points);
   out.ceiling_clamped = clamp_to_ceiling(c.piece.V, layer_points, radii);  // spec §10
   std::vector<char> bad = invalid_displacement_vertices(c.piece, c.unit_normals, k, layer_points);
@@ -153,7 +155,10 @@ DistributedPreventionResult distributed_valid_shell(MPI_Comm comm, const TriMesh
   const auto t0 = std::chrono::steady_clock::now();
   DistributedPreventionResult out;
   const PreventionOptions& prevention = options.prevention;
-  PieceContext c{comm, 0, piece, gid, global_faces, {}, {}, {}, {}, {}};
+  DistributedPoissonSolver solver;
+  PieceContext c{comm, 0, piece, gid, global_faces, {}, {}, {}, {}, {}, &solver};
+  DistributedPreventionOptions opts = options;  // CG asks the abort flag too
+  if (!opts.solve.aborted && progress.aborted) opts.solve.aborted = progress.aborted;
   MPI_Comm_rank(comm, &c.rank);
   const int n = piece.num_vertices(), nf = piece.num_faces();
   auto finish = [&](std::string reason) {
@@ -206,7 +211,8 @@ DistributedPreventionResult distributed_valid_shell(MPI_Comm comm, const TriMesh
   // 2. The full height (round 0), as the serial loop starts.
   const Eigen::VectorXd radii = ceiling_radii(requested, k, options.max_height_ratio);
   MatrixX3d probe;
-  int redirected = solve_round(c, requested, k, radii, options, probe, out, out.status);
+  int redirected = solve_round(c, requested, k, radii, opts, probe, out, out.status);
+  if (out.status.code == StatusCode::Aborted) return finish("aborted");
   if (!out.status.ok()) return finish("offset failed");
   out.redirected_vertices = redirected;
   DistributedValidity det = detect_round(c, k, probe, face_gid, out);
@@ -285,7 +291,11 @@ DistributedPreventionResult distributed_valid_shell(MPI_Comm comm, const TriMesh
       return finish("aborted");
     }
     progress(0.2 + 0.7 * std::min(1.0, double(out.iterations) / prevention.max_iterations), "preventing intersections");
-    redirected = solve_round(c, requested.cwiseProduct(phi), k, radii, options, probe, out, st);
+    redirected = solve_round(c, requested.cwiseProduct(phi), k, radii, opts, probe, out, st);
+    if (st.code == StatusCode::Aborted) {  // inside CG, on any rank
+      out.status = st;
+      return finish("aborted");
+    }
     if (!st.ok()) {
       out.status = st;
       out.stop_reason = "offset failed";

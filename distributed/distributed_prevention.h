@@ -7,7 +7,8 @@
 // to the ranks that own them, their vertices and rings agree on every rank that holds them
 // (distributed/shared_vertices.h), and the heights follow the serial per-vertex rule
 // (core/generation/prevention_brackets.h), so the lowered vertices, the rounds and the shell
-// are the serial ones.
+// are the serial ones. The rounds keep one DistributedPoissonSolver (numbering, matrix pattern,
+// multigrid while it serves); the abort flag is asked inside CG and between the rounds.
 #include <string>
 #include <vector>
 
@@ -40,6 +41,7 @@ struct DistributedPreventionResult {
   long long lowered_vertices = 0;  // distinct vertices below the full height, over all ranks
   int ceiling_clamped = 0;      // this piece's points moved back onto the ceiling (last solve)
   long long cg_iterations = 0;  // summed over the solves and x, y, z
+  int multigrid_setups = 0;     // solves that set the multigrid up (the others reused it)
   long long unknowns = 0;       // k times the distinct vertices over all ranks
   // Wall-clock seconds: all, and summed over the rounds per phase (numbering and assembly,
   // multigrid set-up, CG, detection across the ranks).

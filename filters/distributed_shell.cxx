@@ -222,7 +222,9 @@ Status distributed_shell(vtkPolyData* input, vtkMultiProcessController* controll
     figures.lowered_vertices = prevention.lowered_vertices;
     N = prevention.unknowns / k;
   } else {
-    DistributedPoissonResult res = distributed_poisson_offset(comm, piece.mesh, piece.point_gid, h, k);
+    DistributedPoissonOptions so;
+    so.aborted = progress.aborted;  // asked inside CG, over the ranks
+    DistributedPoissonResult res = distributed_poisson_offset(comm, piece.mesh, piece.point_gid, h, k, so);
     if (!res.status.ok()) return res.status;
     figures.cg_iterations = res.iterations;
     figures.cg_iterations_total = res.iterations[0] + res.iterations[1] + res.iterations[2];

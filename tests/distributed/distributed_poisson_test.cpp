@@ -1,5 +1,6 @@
 #include "distributed/distributed_poisson.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -106,6 +107,60 @@ TEST(DistributedPoisson, EqualsTheSerialSolveOnTheSharedBunny30k) {
   ASSERT_TRUE(parse_obj(text.str(), mesh).ok());
   mesh.UV.resize(0, 6);
   EXPECT_LT(distance_to_serial(mesh, 0.05 * bbox_diagonal(mesh), 1), 1e-8);
+}
+
+// Spec §5's rounds: a second solve at lowered heights reuses the first solve's multigrid for the
+// changed matrix and still reaches the serial solve at those heights within 1e-8 h; with
+// reuse_growth 0 it sets the multigrid up again.
+TEST(DistributedPoisson, KeptMultigridReachesTheSerialSolveAtNewHeights) {
+  const TriMesh mesh = make_implicit_blob(16);
+  const double h = 0.05 * bbox_diagonal(mesh);
+  Eigen::VectorXd lowered(mesh.num_vertices());  // 0.6 .. 1 of h, varying over the mesh
+  for (int v = 0; v < mesh.num_vertices(); ++v) lowered[v] = h * (0.8 + 0.2 * std::sin(7.0 * mesh.V(v, 0) + 3.0 * mesh.V(v, 2)));
+  const PoissonOffsetResult serial = poisson_offset(mesh, lowered, 1);
+  ASSERT_TRUE(serial.status.ok()) << serial.status.message;
+  const MeshPiece piece = extract_piece(mesh, slab_partition(mesh, comm_size()), comm_rank());
+  const int np = piece.mesh.num_vertices();
+  Eigen::VectorXd hp(np), lp(np);
+  for (int v = 0; v < np; ++v) {
+    hp[v] = h;
+    lp[v] = lowered[piece.global_ids[v]];
+  }
+  for (double growth : {1e9, 0.0}) {
+    DistributedPoissonOptions options;
+    options.reuse_growth = growth;
+    DistributedPoissonSolver solver;
+    const DistributedPoissonResult full = solver.solve(MPI_COMM_WORLD, piece.mesh, piece.global_ids, hp, 1, options);
+    ASSERT_TRUE(full.status.ok()) << full.status.message;
+    EXPECT_FALSE(full.multigrid_reused);
+    const DistributedPoissonResult low = solver.solve(MPI_COMM_WORLD, piece.mesh, piece.global_ids, lp, 1, options);
+    ASSERT_TRUE(low.status.ok()) << low.status.message;
+    EXPECT_EQ(low.multigrid_reused, growth > 0);
+    double worst = 0;
+    for (int v = 0; v < np; ++v)
+      worst = std::max(worst, (low.layer_points.row(v) - serial.layer_points.row(piece.global_ids[v])).norm());
+    EXPECT_LT(worst / h, 1e-8) << "reuse_growth " << growth;
+  }
+}
+
+// The abort flag is asked inside CG: raised on rank 0 after a few iterations, it ends the solve on
+// every rank (status Aborted) long before CG would converge.
+TEST(DistributedPoisson, AbortInsideCGEndsEveryRank) {
+  const TriMesh mesh = make_implicit_blob(16);
+  const MeshPiece piece = extract_piece(mesh, slab_partition(mesh, comm_size()), comm_rank());
+  const Eigen::VectorXd hp = Eigen::VectorXd::Constant(piece.mesh.num_vertices(), 0.05 * bbox_diagonal(mesh));
+  DistributedPoissonOptions options;
+  options.start_from_detached_mean = false;  // a start far from the solution: many iterations
+  const DistributedPoissonResult full = distributed_poisson_offset(MPI_COMM_WORLD, piece.mesh, piece.global_ids, hp, 1, options);
+  ASSERT_TRUE(full.status.ok()) << full.status.message;
+  ASSERT_GT(full.iterations[0], 6);
+  int asked = 0;
+  options.aborted = [&] { return ++asked > 3 && comm_rank() == 0; };
+  const DistributedPoissonResult res = distributed_poisson_offset(MPI_COMM_WORLD, piece.mesh, piece.global_ids, hp, 1, options);
+  EXPECT_EQ(res.status.code, StatusCode::Aborted) << res.status.message;
+  EXPECT_EQ(res.iterations[0], 3);  // asked at iterations 0, 1, 2 (no) and 3 (yes on rank 0)
+  EXPECT_EQ(res.iterations[1], 0);
+  EXPECT_EQ(res.layer_points.rows(), 0);
 }
 
 // A bad height on one rank fails every rank (no rank left waiting in a collective call);
