@@ -10,7 +10,8 @@
 //
 // --prevent F: spec §5 instead, at h = F of the diagonal: the serial loop (generate_valid_shell,
 // CHOLMOD re-solves) against the distributed one (distributed_valid_shell): rounds, lowered
-// vertices, time per phase summed over the rounds, peaks.
+// vertices, time per phase summed over the rounds, peaks; the distributed loop twice, its multigrid
+// set up every round (the baseline) and kept while it serves (the ratio of the two).
 //
 // usage: mpiexec -np N bench_distributed [mesh] [loop_levels (default 0)] [layers (default 1)] [--no-serial]
 //        [--prevent F]
@@ -72,32 +73,41 @@ void prevention_figures(TriMesh& mesh, double fraction, int k, bool serial, int 
   MeshPiece piece = extract_piece(mesh, slab_partition(mesh, ranks), rank);
   const long long F = mesh.num_faces();
   mesh = TriMesh{};
-  reset_peak();
-  const double t0 = now();
   const std::vector<long long> face_gid(piece.faces.begin(), piece.faces.end());
-  const DistributedPreventionResult r =
-      distributed_valid_shell(MPI_COMM_WORLD, piece.mesh, piece.global_ids, face_gid, F,
-                              Eigen::VectorXd::Constant(piece.mesh.num_vertices(), h), k);
-  const double total = now() - t0;
-  double row[6] = {r.seconds_assemble, r.seconds_setup, r.seconds_solve, r.seconds_detect, total, peak_mb()};
-  std::vector<double> all(static_cast<size_t>(6) * ranks);
-  MPI_Gather(row, 6, MPI_DOUBLE, all.data(), 6, MPI_DOUBLE, 0, MPI_COMM_WORLD);
-  if (rank != 0) return;
-  std::printf("distributed loop: %d rounds (%s), %lld lowered, initial: %lld self-, %lld base intersections, %lld "
-              "inverted, %lld cross-rank pairs; CG iterations %lld%s\n",
-              r.iterations, r.stop_reason.c_str(), r.lowered_vertices, r.initial.offset_self_intersections,
-              r.initial.offset_base_intersections, r.initial.inverted, r.initial.cross_rank_pairs, r.cg_iterations,
-              r.status.ok() ? "" : (" FAILED: " + r.status.message).c_str());
-  double largest = 0;
-  for (int q = 0; q < ranks; ++q) {
-    const double* v = &all[static_cast<size_t>(6) * q];
-    largest = std::max(largest, v[5]);
-    std::printf("  rank %d: assemble %.2fs setup %.2fs solve %.2fs detect %.2fs total %.2fs, peak %.0f MB\n", q, v[0],
-                v[1], v[2], v[3], v[4], v[5]);
+  // Twice: a multigrid set up every round (the baseline), then kept while it serves.
+  double baseline_total = 0;
+  for (double growth : {0.0, DistributedPoissonOptions{}.reuse_growth}) {
+    reset_peak();
+    const double t0 = now();
+    DistributedPreventionOptions options;
+    options.solve.reuse_growth = growth;
+    const DistributedPreventionResult r =
+        distributed_valid_shell(MPI_COMM_WORLD, piece.mesh, piece.global_ids, face_gid, F,
+                                Eigen::VectorXd::Constant(piece.mesh.num_vertices(), h), k, options);
+    const double total = now() - t0;
+    double row[6] = {r.figures.seconds_assemble, r.figures.seconds_setup, r.figures.seconds_solve, r.figures.seconds_detect, total, peak_mb()};
+    std::vector<double> all(static_cast<size_t>(6) * ranks);
+    MPI_Gather(row, 6, MPI_DOUBLE, all.data(), 6, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    if (rank != 0) continue;
+    std::printf("distributed loop, multigrid %s: %d rounds (%s), %lld lowered, initial: %lld self-, %lld base "
+                "intersections, %lld inverted, %lld cross-rank pairs; CG iterations %lld, multigrid set-ups %d%s\n",
+                growth > 0 ? "kept" : "set up every round", r.figures.iterations, r.figures.stop_reason.c_str(), r.figures.lowered_vertices,
+                r.initial.offset_self_intersections, r.initial.offset_base_intersections, r.initial.inverted,
+                r.initial.cross_rank_pairs, r.figures.cg_iterations, r.figures.multigrid_setups,
+                r.status.ok() ? "" : (" FAILED: " + r.status.message).c_str());
+    double largest = 0;
+    for (int q = 0; q < ranks; ++q) {
+      const double* v = &all[static_cast<size_t>(6) * q];
+      largest = std::max(largest, v[5]);
+      std::printf("  rank %d: assemble %.2fs setup %.2fs solve %.2fs detect %.2fs total %.2fs, peak %.0f MB\n", q, v[0],
+                  v[1], v[2], v[3], v[4], v[5]);
+    }
+    if (growth > 0) std::printf("ratio kept / set up every round: rank 0 time %.2f\n", total / baseline_total);
+    baseline_total = total;
+    if (serial)
+      std::printf("ratios distributed / serial: rank 0 time %.2f, largest rank's peak %.2f\n", total / serial_total,
+                  largest / serial_peak);
   }
-  if (serial)
-    std::printf("ratios distributed / serial: rank 0 time %.2f, largest rank's peak %.2f\n", total / serial_total,
-                largest / serial_peak);
 }
 
 }  // namespace

@@ -316,6 +316,8 @@ DistributedPoissonResult DistributedPoissonSolver::solve(MPI_Comm comm, const Tr
       if (!e) e = PCHYPRESetType(pc, "boomeramg");
     } else if (!e) {
       e = PCSetType(pc, PCGAMG);
+      if (!e && options.reuse_growth > 0)  // a new set-up for a later solve keeps the prolongators
+        e = PCGAMGSetReuseInterpolation(pc, PETSC_TRUE);
     }
     if (!e) e = KSPSetFromOptions(o.ksp);  // PETSC_OPTIONS may override (-ksp_*, -pc_*)
     o.abort_check.comm = comm;

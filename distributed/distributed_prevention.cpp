@@ -63,17 +63,17 @@ int solve_round(const PieceContext& c, const Eigen::VectorXd& h, int k, const Ei
                 const DistributedPreventionOptions& options, MatrixX3d& layer_points, DistributedPreventionResult& out,
                 Status& st) {
   DistributedPoissonResult res = c.solver->solve(c.comm, c.piece, c.gid, h, k, options.solve);
-  ++out.iterations;
+  ++out.figures.iterations;
   st = res.status;
   if (!st.ok()) return -1;
-  out.seconds_assemble += res.seconds_number + res.seconds_assemble;
-  out.seconds_setup += res.seconds_setup;
-  out.seconds_solve += res.seconds_solve;
-  out.unknowns = res.unknowns;
-  out.cg_iterations += res.iterations[0] + res.iterations[1] + res.iterations[2];
-  out.multigrid_setups += res.multigrid_reused ? 0 : 1;
+  out.figures.seconds_assemble += res.seconds_number + res.seconds_assemble;
+  out.figures.seconds_setup += res.seconds_setup;
+  out.figures.seconds_solve += res.seconds_solve;
+  out.figures.unknowns = res.unknowns;
+  out.figures.cg_iterations += res.iterations[0] + res.iterations[1] + res.iterations[2];
+  out.figures.multigrid_setups += res.multigrid_reused ? 0 : 1;
   layer_points = std::move(res.layer_points);
-  out.ceiling_clamped = clamp_to_ceiling(c.piece.V, layer_points, radii);  // spec §10
+  out.figures.ceiling_clamped = clamp_to_ceiling(c.piece.V, layer_points, radii);  // spec §10
   std::vector<char> bad = invalid_displacement_vertices(c.piece, c.unit_normals, k, layer_points);
   agree_on_shared_flags(c.comm, c.shared, bad);  // a vertex's faces may lie on several ranks
   redirect_displacements(c.piece.V, bad, c.directions, k, layer_points);
@@ -95,7 +95,7 @@ DistributedValidity detect_round(const PieceContext& c, int k, const MatrixX3d& 
     s.X.bottomRows(static_cast<Eigen::Index>(k) * n) = layer_points;
   }
   DistributedValidity d = distributed_shell_validity(c.comm, s, c.piece.F, c.gid, face_gid, c.global_faces);
-  out.seconds_detect += d.seconds;
+  out.figures.seconds_detect += d.seconds;
   return d;
 }
 
@@ -162,8 +162,8 @@ DistributedPreventionResult distributed_valid_shell(MPI_Comm comm, const TriMesh
   MPI_Comm_rank(comm, &c.rank);
   const int n = piece.num_vertices(), nf = piece.num_faces();
   auto finish = [&](std::string reason) {
-    out.stop_reason = std::move(reason);
-    out.seconds = seconds_since(t0);
+    out.figures.stop_reason = std::move(reason);
+    out.figures.seconds = seconds_since(t0);
     return out;
   };
 
@@ -214,7 +214,7 @@ DistributedPreventionResult distributed_valid_shell(MPI_Comm comm, const TriMesh
   int redirected = solve_round(c, requested, k, radii, opts, probe, out, out.status);
   if (out.status.code == StatusCode::Aborted) return finish("aborted");
   if (!out.status.ok()) return finish("offset failed");
-  out.redirected_vertices = redirected;
+  out.figures.redirected_vertices = redirected;
   DistributedValidity det = detect_round(c, k, probe, face_gid, out);
   out.initial = det;
   if (!det.status.ok()) {
@@ -235,7 +235,7 @@ DistributedPreventionResult distributed_valid_shell(MPI_Comm comm, const TriMesh
   Eigen::VectorXd valid_phi;
   MatrixX3d valid_points;
   DistributedValidity valid_det;
-  out.stop_reason = "converged";
+  out.figures.stop_reason = "converged";
   for (;;) {
     if (det.valid()) {
       have_valid = true;
@@ -253,7 +253,7 @@ DistributedPreventionResult distributed_valid_shell(MPI_Comm comm, const TriMesh
                                    "the shell stays invalid where no vertex can be lowered further (face " +
                                        std::to_string(f) + ")")
                          .at_face(static_cast<int>(f));
-        out.stop_reason = "cannot move";
+        out.figures.stop_reason = "cannot move";
         break;
       }
     }
@@ -267,30 +267,30 @@ DistributedPreventionResult distributed_valid_shell(MPI_Comm comm, const TriMesh
                                      " of the height around base vertex " + std::to_string(stuck) +
                                      " (the base surface may touch itself there)")
                        .at_vertex(static_cast<int>(stuck));
-      out.stop_reason = "cannot move";
+      out.figures.stop_reason = "cannot move";
       break;
     }
     if (!moved && det.valid()) break;  // every bracket closed: converged
     if (!moved) {
-      out.stop_reason = "cannot move";
+      out.figures.stop_reason = "cannot move";
       if (!have_valid) out.status = Status::Error(StatusCode::InvalidMesh, "no valid shell could be reached");
       break;
     }
-    if (out.iterations >= prevention.max_iterations) {
-      out.stop_reason = "iteration limit";
+    if (out.figures.iterations >= prevention.max_iterations) {
+      out.figures.stop_reason = "iteration limit";
       break;
     }
     double elapsed = seconds_since(t0), longest = 0;
     MPI_Allreduce(&elapsed, &longest, 1, MPI_DOUBLE, MPI_MAX, comm);
     if (prevention.max_seconds > 0 && longest > prevention.max_seconds) {
-      out.stop_reason = "time limit";
+      out.figures.stop_reason = "time limit";
       break;
     }
     if (max_over_ranks(comm, progress.should_abort() ? 1 : 0) > 0) {  // one rank's abort ends all
       out.status = Status::Error(StatusCode::Aborted, "aborted");
       return finish("aborted");
     }
-    progress(0.2 + 0.7 * std::min(1.0, double(out.iterations) / prevention.max_iterations), "preventing intersections");
+    progress(0.2 + 0.7 * std::min(1.0, double(out.figures.iterations) / prevention.max_iterations), "preventing intersections");
     redirected = solve_round(c, requested.cwiseProduct(phi), k, radii, opts, probe, out, st);
     if (st.code == StatusCode::Aborted) {  // inside CG, on any rank
       out.status = st;
@@ -298,23 +298,23 @@ DistributedPreventionResult distributed_valid_shell(MPI_Comm comm, const TriMesh
     }
     if (!st.ok()) {
       out.status = st;
-      out.stop_reason = "offset failed";
+      out.figures.stop_reason = "offset failed";
       break;
     }
-    out.redirected_vertices = std::max(out.redirected_vertices, redirected);
+    out.figures.redirected_vertices = std::max(out.figures.redirected_vertices, redirected);
     det = detect_round(c, k, probe, face_gid, out);
     if (!det.status.ok()) {
       out.status = det.status;
-      out.stop_reason = "detection failed";
+      out.figures.stop_reason = "detection failed";
       break;
     }
   }
 
   if (!have_valid) {
     if (out.status.ok())
-      out.status = Status::Error(StatusCode::InvalidMesh, "no valid shell within the limits (" + out.stop_reason + ")");
+      out.status = Status::Error(StatusCode::InvalidMesh, "no valid shell within the limits (" + out.figures.stop_reason + ")");
     out.final_check = det;
-    return finish(out.stop_reason);
+    return finish(out.figures.stop_reason);
   }
   // As the serial loop: every stop after a valid round returns the last valid shell, the
   // reason reported.
@@ -324,9 +324,9 @@ DistributedPreventionResult distributed_valid_shell(MPI_Comm comm, const TriMesh
   out.final_check = valid_det;
   long long lowered = 0;
   for (int v = 0; v < n; ++v) lowered += c.owned[v] && valid_phi[v] < 1.0;
-  out.lowered_vertices = sum_over_ranks(comm, lowered);
+  out.figures.lowered_vertices = sum_over_ranks(comm, lowered);
   progress(1.0, "done");
-  return finish(out.stop_reason);
+  return finish(out.figures.stop_reason);
 }
 
 }  // namespace shellmaps

@@ -21,6 +21,7 @@
 #include "core/mesh/tri_mesh.h"
 #include "distributed/distributed_poisson.h"
 #include "distributed/distributed_validity.h"
+#include "distributed/prevention_figures.h"
 
 namespace shellmaps {
 
@@ -36,17 +37,7 @@ struct DistributedPreventionResult {
   Eigen::VectorXd fraction;     // per piece vertex: achieved / requested height, in (0, 1]
   DistributedValidity initial;  // findings at the full height
   DistributedValidity final_check;  // findings on the returned shell (valid)
-  int iterations = 0;           // offset solves, the first (full height) included
-  int redirected_vertices = 0;  // over all ranks, most in one solve
-  long long lowered_vertices = 0;  // distinct vertices below the full height, over all ranks
-  int ceiling_clamped = 0;      // this piece's points moved back onto the ceiling (last solve)
-  long long cg_iterations = 0;  // summed over the solves and x, y, z
-  int multigrid_setups = 0;     // solves that set the multigrid up (the others reused it)
-  long long unknowns = 0;       // k times the distinct vertices over all ranks
-  // Wall-clock seconds: all, and summed over the rounds per phase (numbering and assembly,
-  // multigrid set-up, CG, detection across the ranks).
-  double seconds = 0, seconds_assemble = 0, seconds_setup = 0, seconds_solve = 0, seconds_detect = 0;
-  std::string stop_reason;      // as the serial loop's: "valid at full height", "converged", ...
+  DistributedPreventionFigures figures;
 };
 
 // Collective over comm. piece, global_ids: as distributed_poisson_offset takes them, with the

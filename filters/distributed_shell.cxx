@@ -212,15 +212,13 @@ Status distributed_shell(vtkPolyData* input, vtkMultiProcessController* controll
     if (!prevention.status.ok()) return prevention.status;
     layer_points = std::move(prevention.layer_points);
     texture_h = h.cwiseProduct(prevention.fraction);
-    figures.cg_iterations_total = prevention.cg_iterations;
-    figures.seconds_assemble = prevention.seconds_assemble;
-    figures.seconds_setup = prevention.seconds_setup;
-    figures.seconds_solve = prevention.seconds_solve;
-    figures.unknowns = prevention.unknowns;
-    figures.seconds_detect = prevention.seconds_detect;
-    figures.prevention_iterations = prevention.iterations;
-    figures.lowered_vertices = prevention.lowered_vertices;
-    N = prevention.unknowns / k;
+    figures.prevention = prevention.figures;
+    figures.cg_iterations_total = prevention.figures.cg_iterations;
+    figures.seconds_assemble = prevention.figures.seconds_assemble;
+    figures.seconds_setup = prevention.figures.seconds_setup;
+    figures.seconds_solve = prevention.figures.seconds_solve;
+    figures.unknowns = prevention.figures.unknowns;
+    N = prevention.figures.unknowns / k;
   } else {
     DistributedPoissonOptions so;
     so.aborted = progress.aborted;  // asked inside CG, over the ranks
@@ -299,7 +297,7 @@ Status distributed_shell(vtkPolyData* input, vtkMultiProcessController* controll
   set_field_count(fd, "DegenerateFaces", valid.degenerate);
   set_field_count(fd, "CrossRankPairs", valid.cross_rank_pairs);
   set_field_flag(fd, "Valid", valid.valid());
-  set_field_value(fd, "DetectionSeconds", settings.prevent_intersections ? figures.seconds_detect : valid.seconds);
+  set_field_value(fd, "DetectionSeconds", settings.prevent_intersections ? figures.prevention.seconds_detect : valid.seconds);
   if (settings.prevent_intersections) {  // spec §5: the height each point and prism reached
     const AchievedHeight achieved = summarize_achieved_height(piece.mesh, h, prevention.fraction);
     vtkNew<vtkDoubleArray> ph, ch;
@@ -314,10 +312,11 @@ Status distributed_shell(vtkPolyData* input, vtkMultiProcessController* controll
     double lowest = n ? achieved.min_fraction : 1.0, all_lowest = 1.0;
     MPI_Allreduce(&lowest, &all_lowest, 1, MPI_DOUBLE, MPI_MIN, comm);
     set_field_value(fd, "MinAchievedHeightFraction", all_lowest);
-    set_field_value(fd, "PreventionIterations", prevention.iterations);
-    set_field_text(fd, "PreventionStop", prevention.stop_reason);
-    set_field_value(fd, "RedirectedVertices", prevention.redirected_vertices);
-    set_field_count(fd, "LoweredVertices", prevention.lowered_vertices);
+    set_field_value(fd, "PreventionIterations", figures.prevention.iterations);
+    set_field_text(fd, "PreventionStop", figures.prevention.stop_reason);
+    set_field_value(fd, "RedirectedVertices", figures.prevention.redirected_vertices);
+    set_field_count(fd, "LoweredVertices", figures.prevention.lowered_vertices);
+    set_field_count(fd, "MultigridSetups", figures.prevention.multigrid_setups);
     set_field_count(fd, "InitialOffsetSelfIntersections", prevention.initial.offset_self_intersections);
     set_field_count(fd, "InitialInvertedTets", prevention.initial.inverted);
   }

@@ -9,6 +9,7 @@
 
 #include "core/base/progress.h"
 #include "core/base/status.h"
+#include "distributed/prevention_figures.h"
 
 class vtkMultiProcessController;
 class vtkPolyData;
@@ -34,9 +35,7 @@ struct DistributedShellFigures {
   long long unknowns = 0, ghost_values_all_ranks = 0;
   double height_absolute = 0;
   long long cg_iterations_total = 0;  // over every solve (the prevention loop's rounds)
-  int prevention_iterations = 0;
-  long long lowered_vertices = 0;
-  double seconds_detect = 0;
+  DistributedPreventionFigures prevention;  // with prevent_intersections
   // The orientation fix over the whole mesh (as the direct path's orient_faces).
   int reoriented_faces = 0, minority_faces = 0, inverted_components = 0;
 };

@@ -85,7 +85,7 @@ def main():
                  "HeightAbsolute", "OffsetSelfIntersections", "OffsetBaseIntersections", "InvertedTets",
                  "DegenerateFaces", "Valid", "CrossRankPairs", "DetectionSeconds", "PreventionIterations",
                  "PreventionStop", "LoweredVertices", "MinAchievedHeightFraction", "RedirectedVertices",
-                 "InitialOffsetSelfIntersections", "InitialInvertedTets"] + TIMES})
+                 "InitialOffsetSelfIntersections", "InitialInvertedTets", "MultigridSetups", "ReorientedFaces"] + TIMES})
     out["ranks"] = ranks
     print(json.dumps(out, indent=1))
     if args.json:

@@ -65,16 +65,16 @@ Shell gathered_shell(const Comparison& c, int layers) {
 void expect_equal_to_serial(const Comparison& c, double h, int layers) {
   ASSERT_TRUE(c.serial.result.status.ok()) << c.serial.result.status.message;
   ASSERT_TRUE(c.dist.status.ok()) << c.dist.status.message;
-  EXPECT_EQ(c.dist.iterations, c.serial.iterations);
-  EXPECT_EQ(c.dist.stop_reason, c.serial.stop_reason);
-  EXPECT_EQ(c.dist.redirected_vertices, c.serial.redirected_vertices);
+  EXPECT_EQ(c.dist.figures.iterations, c.serial.iterations);
+  EXPECT_EQ(c.dist.figures.stop_reason, c.serial.stop_reason);
+  EXPECT_EQ(c.dist.figures.redirected_vertices, c.serial.redirected_vertices);
   // (Finding counts are not compared: on a symmetric mesh the offset triangles touch exactly, and
   // the solves' 1e-13 difference decides such contacts; the decisions below must still agree.)
   EXPECT_FALSE(c.dist.initial.valid());
   const Eigen::Index N = c.serial.result.shell.base_vertices, n = c.piece.mesh.num_vertices();
   long long lowered = 0;
   for (Eigen::Index i = 0; i < N; ++i) lowered += c.serial.achieved.vertex_fraction[i] < 1.0;
-  EXPECT_EQ(c.dist.lowered_vertices, lowered);
+  EXPECT_EQ(c.dist.figures.lowered_vertices, lowered);
   int fraction_mismatch = 0;
   double worst = 0;
   for (Eigen::Index v = 0; v < n; ++v) {
@@ -98,11 +98,11 @@ TEST(DistributedPrevention, BlobEqualsTheSerialLoop) {
   ASSERT_FALSE(c.serial.initial.valid());
   ASSERT_GT(c.piece.mesh.num_faces(), 0);
   expect_equal_to_serial(c, h, 1);
-  EXPECT_GT(c.dist.iterations, 1);
-  EXPECT_GT(c.dist.lowered_vertices, 0);
+  EXPECT_GT(c.dist.figures.iterations, 1);
+  EXPECT_GT(c.dist.figures.lowered_vertices, 0);
   if (comm_rank() == 0)
-    std::printf("blob: %d rounds, %lld lowered, %lld initial inverted tets, stop %s\n", c.dist.iterations,
-                c.dist.lowered_vertices, c.dist.initial.inverted, c.dist.stop_reason.c_str());
+    std::printf("blob: %d rounds, %lld lowered, %lld initial inverted tets, stop %s\n", c.dist.figures.iterations,
+                c.dist.figures.lowered_vertices, c.dist.initial.inverted, c.dist.figures.stop_reason.c_str());
 }
 
 // The walls of a U-channel narrower than 2h, on two ranks (split at x = 0): the offsets cross each
@@ -126,8 +126,8 @@ TEST(DistributedPrevention, UChannelWallsOnTwoRanksEqualTheSerialLoop) {
   if (comm_rank() == 0)
     std::printf("u-channel: %d rounds, %lld lowered, initial %lld self-, %lld base intersections, %lld cross-rank, "
                 "stop %s\n",
-                c.dist.iterations, c.dist.lowered_vertices, c.dist.initial.offset_self_intersections,
-                c.dist.initial.offset_base_intersections, c.dist.initial.cross_rank_pairs, c.dist.stop_reason.c_str());
+                c.dist.figures.iterations, c.dist.figures.lowered_vertices, c.dist.initial.offset_self_intersections,
+                c.dist.initial.offset_base_intersections, c.dist.initial.cross_rank_pairs, c.dist.figures.stop_reason.c_str());
 }
 
 // One rank's abort (the last rank's flag, as vtkAlgorithm::CheckAbort there) ends every rank's
@@ -142,8 +142,8 @@ TEST(DistributedPrevention, OneRanksAbortEndsEveryRank) {
       distributed_valid_shell(MPI_COMM_WORLD, piece.mesh, piece.global_ids, face_gid, mesh.num_faces(),
                               Eigen::VectorXd::Constant(piece.mesh.num_vertices(), 0.08), 1, {}, progress);
   EXPECT_EQ(r.status.code, StatusCode::Aborted) << r.status.message;
-  EXPECT_EQ(r.stop_reason, "aborted");
-  EXPECT_EQ(r.iterations, 1);  // the full-height solve only
+  EXPECT_EQ(r.figures.stop_reason, "aborted");
+  EXPECT_EQ(r.figures.iterations, 1);  // the full-height solve only
   EXPECT_EQ(r.layer_points.rows(), 0);
 }
 
