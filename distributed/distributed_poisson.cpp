@@ -303,7 +303,10 @@ DistributedPoissonResult DistributedPoissonSolver::solve(MPI_Comm comm, const Tr
   // 3. CG with algebraic multigrid, set up once for the three solves, and kept for later solves
   // while it serves them (options.reuse_growth).
   t0 = std::chrono::steady_clock::now();
-  if (first) {
+  if (first || o.set_up_next) {  // a new CG and multigrid (a kept KSP set up again converges slower)
+    if (o.ksp) KSPDestroy(&o.ksp);
+    if (o.abort_check.default_test) KSPConvergedDefaultDestroy(o.abort_check.default_test);
+    o.abort_check.default_test = nullptr;
     PC pc = nullptr;
     e = KSPCreate(comm, &o.ksp);
     if (!e) e = KSPSetType(o.ksp, KSPCG);
@@ -316,8 +319,6 @@ DistributedPoissonResult DistributedPoissonSolver::solve(MPI_Comm comm, const Tr
       if (!e) e = PCHYPRESetType(pc, "boomeramg");
     } else if (!e) {
       e = PCSetType(pc, PCGAMG);
-      if (!e && options.reuse_growth > 0)  // a new set-up for a later solve keeps the prolongators
-        e = PCGAMGSetReuseInterpolation(pc, PETSC_TRUE);
     }
     if (!e) e = KSPSetFromOptions(o.ksp);  // PETSC_OPTIONS may override (-ksp_*, -pc_*)
     o.abort_check.comm = comm;
@@ -327,7 +328,7 @@ DistributedPoissonResult DistributedPoissonSolver::solve(MPI_Comm comm, const Tr
   }
   res.multigrid_reused = !o.set_up_next;
   if (!e) e = KSPSetOperators(o.ksp, o.A, o.A);
-  if (!e) e = KSPSetReusePreconditioner(o.ksp, res.multigrid_reused ? PETSC_TRUE : PETSC_FALSE);
+  if (!e) e = KSPSetReusePreconditioner(o.ksp, PETSC_TRUE);  // (kept for the changed matrix)
   if (!e) e = KSPSetUp(o.ksp);
   res.seconds_setup = seconds_since(t0);
   if (e) return fail(petsc_error(e, "KSPSetUp"));

@@ -34,8 +34,7 @@ struct DistributedPoissonOptions {
   // Successive solves of one DistributedPoissonSolver (spec §5's rounds: the heights change, the
   // mesh does not): the multigrid of the last set-up is kept for the changed matrix while CG
   // needs at most reuse_growth times the iterations it needed right after that set-up; past
-  // that it is set up again for the next solve (GAMG keeping its prolongators, recomputing the
-  // coarse operators). 0: a whole new set-up for every solve.
+  // that a new CG and multigrid are set up for the next solve. 0: new ones for every solve.
   double reuse_growth = 1.5;
   // Asked on every rank once per CG iteration (with one reduction): true on any rank ends the
   // solve on every rank (status Aborted).
