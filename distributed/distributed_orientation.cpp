@@ -17,14 +17,6 @@ namespace shellmaps {
 
 namespace {
 
-void flip_face(TriMesh& mesh, int f) {
-  std::swap(mesh.F(f, 1), mesh.F(f, 2));
-  if (mesh.has_uv()) {
-    std::swap(mesh.UV(f, 2), mesh.UV(f, 4));
-    std::swap(mesh.UV(f, 3), mesh.UV(f, 5));
-  }
-}
-
 // An edge (global vertex ids) where the windings contradict each other, between two faces.
 struct Contradiction {
   long long lo = LLONG_MAX, hi = LLONG_MAX, face = -1, other = -1;

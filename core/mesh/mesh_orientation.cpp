@@ -21,15 +21,15 @@ bool usable(const TriMesh& mesh, int f) {
   return a >= 0 && b >= 0 && c >= 0 && a < n && b < n && c < n && a != b && b != c && a != c;
 }
 
-void flip(TriMesh& mesh, int f) {
+}  // namespace
+
+void flip_face(TriMesh& mesh, int f) {
   std::swap(mesh.F(f, 1), mesh.F(f, 2));
   if (mesh.has_uv()) {
     std::swap(mesh.UV(f, 2), mesh.UV(f, 4));
     std::swap(mesh.UV(f, 3), mesh.UV(f, 5));
   }
 }
-
-}  // namespace
 
 OrientationRepair orient_faces(TriMesh& mesh) {
   OrientationRepair out;
@@ -63,7 +63,7 @@ OrientationRepair orient_faces(TriMesh& mesh) {
   // Breadth-first over each component: parity 1 = flipped relative to its first face.
   std::vector<int> comp(static_cast<size_t>(m), -1);
   std::vector<char> parity(static_cast<size_t>(m), 0);
-  std::vector<char> flip_face(static_cast<size_t>(m), 0);
+  std::vector<char> turn(static_cast<size_t>(m), 0);  // per face: flipped at the end
   std::vector<int> queue;
   int nc = 0;
   for (int seed = 0; seed < m; ++seed) {
@@ -96,7 +96,7 @@ OrientationRepair orient_faces(TriMesh& mesh) {
     const bool invert_parity = 2 * flipped > queue.size();
     bool closed = true;
     for (int f : queue) {
-      flip_face[f] = static_cast<char>(parity[f] ^ (invert_parity ? 1 : 0));
+      turn[f] = static_cast<char>(parity[f] ^ (invert_parity ? 1 : 0));
       closed = closed && closed_face[f];
     }
     out.minority_faces += static_cast<int>(invert_parity ? queue.size() - flipped : flipped);
@@ -105,19 +105,19 @@ OrientationRepair orient_faces(TriMesh& mesh) {
       for (int f : queue) {
         const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)).transpose();
         Eigen::Vector3d b = mesh.V.row(mesh.F(f, 1)).transpose(), c = mesh.V.row(mesh.F(f, 2)).transpose();
-        if (flip_face[f]) std::swap(b, c);
+        if (turn[f]) std::swap(b, c);
         volume += a.dot(b.cross(c));
       }
       if (volume < 0) {
         ++out.inverted_components;
-        for (int f : queue) flip_face[f] ^= 1;
+        for (int f : queue) turn[f] ^= 1;
       }
     }
     ++nc;
   }
   for (int f = 0; f < m; ++f)
-    if (flip_face[f]) {
-      flip(mesh, f);
+    if (turn[f]) {
+      flip_face(mesh, f);
       ++out.flipped_faces;
     }
   return out;

@@ -24,4 +24,7 @@ struct OrientationRepair {
 // unchanged and the status names an edge where the propagated windings contradict each other.
 OrientationRepair orient_faces(TriMesh& mesh);
 
+// Turns face f over: swaps its corners 1 and 2, with their per-corner UVs.
+void flip_face(TriMesh& mesh, int f);
+
 }  // namespace shellmaps

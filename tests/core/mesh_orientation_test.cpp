@@ -16,7 +16,8 @@ using namespace shellmaps;
 
 namespace {
 
-void flip_face(TriMesh& m, int f) {
+// Face f turned over, written out here (independent of core's flip_face).
+void turn_over(TriMesh& m, int f) {
   std::swap(m.F(f, 1), m.F(f, 2));
   if (m.has_uv()) {
     std::swap(m.UV(f, 2), m.UV(f, 4));
@@ -38,7 +39,7 @@ TEST(MeshOrientation, FlippedFacesOfAClosedMeshAreTurnedBack) {
   const TriMesh good = make_icosphere(2);
   for (int k : {1, 2, 17, 100}) {
     TriMesh m = good;
-    for (int f : random_faces(m.num_faces(), k, 40 + k)) flip_face(m, f);
+    for (int f : random_faces(m.num_faces(), k, 40 + k)) turn_over(m, f);
     ASSERT_FALSE(check_mesh(m).oriented);
     const OrientationRepair r = orient_faces(m);
     ASSERT_TRUE(r.status.ok()) << r.status.message;
@@ -53,8 +54,8 @@ TEST(MeshOrientation, AnInsideOutClosedMeshIsTurnedOutward) {
   const TriMesh good = make_torus(2.0, 0.6, 24, 12);
   ASSERT_GT(check_mesh(good).signed_volume, 0);
   TriMesh m = good;
-  for (int f = 0; f < m.num_faces(); ++f) flip_face(m, f);
-  flip_face(m, 5);  // and one face against the (inside-out) rest
+  for (int f = 0; f < m.num_faces(); ++f) turn_over(m, f);
+  turn_over(m, 5);  // and one face against the (inside-out) rest
   ASSERT_LT(check_mesh(m).signed_volume + 1e-9, check_mesh(good).signed_volume);
   const OrientationRepair r = orient_faces(m);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
@@ -75,7 +76,7 @@ TEST(MeshOrientation, EachClosedComponentIsTurnedOnItsOwn) {
   two.V << a.V, a.V.rowwise() + Eigen::RowVector3d(3, 0, 0);
   two.F << a.F, a.F.array() + n;
   TriMesh bad = two;
-  for (int f = m; f < 2 * m; ++f) flip_face(bad, f);
+  for (int f = m; f < 2 * m; ++f) turn_over(bad, f);
   const OrientationRepair r = orient_faces(bad);
   ASSERT_TRUE(r.status.ok());
   EXPECT_EQ(r.inverted_components, 1);
@@ -93,7 +94,7 @@ TEST(MeshOrientation, AnOpenMeshKeepsItsMajorityAndItsCornerUVs) {
     }
   const std::set<int> flipped = random_faces(good.num_faces(), 11, 3);
   TriMesh m = good;
-  for (int f : flipped) flip_face(m, f);
+  for (int f : flipped) turn_over(m, f);
   const OrientationRepair r = orient_faces(m);
   ASSERT_TRUE(r.status.ok());
   EXPECT_EQ(r.flipped_faces, 11);
@@ -103,9 +104,9 @@ TEST(MeshOrientation, AnOpenMeshKeepsItsMajorityAndItsCornerUVs) {
   // The majority wins even when it is the "wrong" side: flip all but 11, get all flipped.
   TriMesh most = good;
   for (int f = 0; f < most.num_faces(); ++f)
-    if (!flipped.count(f)) flip_face(most, f);
+    if (!flipped.count(f)) turn_over(most, f);
   TriMesh all = good;
-  for (int f = 0; f < all.num_faces(); ++f) flip_face(all, f);
+  for (int f = 0; f < all.num_faces(); ++f) turn_over(all, f);
   ASSERT_TRUE(orient_faces(most).status.ok());
   EXPECT_EQ(most.F, all.F);
 }

@@ -60,16 +60,21 @@ double worst_point_distance(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b) {
   return worst;
 }
 
+// Updates the direct and the distributed generator (neither updated again afterwards): their
+// errors, one per line, or "".
+std::string update_both(vtkShellGenerator* direct, vtkShellGenerator* dist) {
+  Recorder rd(direct), rs(dist);
+  direct->Update();
+  dist->Update();
+  return rd.all() + rs.all();
+}
+
 TEST(DistributedShell, OneProcessEqualsTheDirectSolve) {
   if (!distributed_solver_available()) GTEST_SKIP() << "built without PETSc";
   const TriMesh m = make_bumpy_sphere(3);
   auto direct = poisson(m, vtkShellGenerator::SOLVER_DIRECT, 2);
   auto dist = poisson(m, vtkShellGenerator::SOLVER_DISTRIBUTED, 2);
-  Recorder rd(direct), rs(dist);
-  direct->Update();
-  dist->Update();
-  ASSERT_TRUE(rd.errors.empty()) << rd.all();
-  ASSERT_TRUE(rs.errors.empty()) << rs.all();
+  ASSERT_EQ(update_both(direct, dist), "");
   vtkUnstructuredGrid* a = direct->GetOutput();
   vtkUnstructuredGrid* b = dist->GetOutput();
   EXPECT_EQ(field_text(b->GetFieldData(), "Solver"), "distributed");
@@ -113,11 +118,7 @@ TEST(DistributedShell, ChecksAndOrientsTheMeshAsTheDirectPath) {
   auto direct = poisson(m, vtkShellGenerator::SOLVER_DIRECT, 1);
   auto dist = poisson(m, vtkShellGenerator::SOLVER_DISTRIBUTED, 1);
   direct->SetTextureSpace(vtkShellGenerator::TEXTURE_INTRINSIC);
-  Recorder rd(direct), rs(dist);
-  direct->Update();
-  dist->Update();
-  ASSERT_TRUE(rd.errors.empty()) << rd.all();
-  ASSERT_TRUE(rs.errors.empty()) << rs.all();
+  ASSERT_EQ(update_both(direct, dist), "");
   vtkUnstructuredGrid* a = direct->GetOutput();
   vtkUnstructuredGrid* b = dist->GetOutput();
   EXPECT_EQ(b->GetFieldData()->GetArray("ReorientedFaces")->GetTuple1(0), m.num_faces());
