@@ -37,6 +37,9 @@ int run_atlas(const Args& args) {
       "TILE_SIZE: re-solve the UVs so every seam transition is a symmetry of the tiling by tiles of this side "
       "(quarter turns, whole tiles; map with the same --tile-size), after moving each chart rigidly; where the re-solve "
       "would flip UV triangles the rigid layout is kept with a warning; JSON seam_residual")(
+      "cone-spacing", po::value<double>()->default_value(shellmaps::SeamlessOptions{}.cone_spacing),
+      "with --seamless: tiles; the cones follow a cross field of the surface as it is or smoothed at this many tiles "
+      "(and twice and half as many), the flip-free re-solve with the fewest cones kept")(
       "seamless-rigid", "with --seamless: rigid chart moves only (no re-solve; undistorted, seamless only on isometric seams)")(
       "json", "print one JSON object instead of text");
   po::options_description hidden;
@@ -69,6 +72,8 @@ int run_atlas(const Args& args) {
   const double seamless = p.vm.count("seamless") ? p.vm["seamless"].as<double>() : 0.0;
   if (p.vm.count("seamless") && !(seamless > 0 && std::isfinite(seamless)))
     throw UsageError("--seamless needs a tile size > 0");
+  const double cone_spacing = p.vm["cone-spacing"].as<double>();
+  if (!(cone_spacing >= 0 && std::isfinite(cone_spacing))) throw UsageError("--cone-spacing must be >= 0");
   OutputFiles files({path});
   files.add(out, OutputKind::UVMesh);  // formats that keep per-corner UVs
 
@@ -84,6 +89,7 @@ int run_atlas(const Args& args) {
   if (seamless > 0) {  // spec §10: seam transitions near symmetries of the tiling
     shellmaps::SeamlessOptions so;
     so.solve = p.vm.count("seamless-rigid") == 0;
+    so.cone_spacing = cone_spacing;
     sa = shellmaps::seamless_atlas(mesh, seamless, so);
     if (!sa.status.ok()) throw InputError(path + ": " + sa.status.message);
     mesh.UV = sa.uv;
@@ -109,12 +115,24 @@ int run_atlas(const Args& args) {
       auto residual = [](const shellmaps::SeamResidual& r) {
         return nlohmann::json{{"max", r.max}, {"mean", r.mean}, {"seam_edges", r.seam_edges}};
       };
-      j["seamless"] = {{"tile_size", seamless},       {"scale", sa.scale},
-                       {"solved", sa.solved},          {"cones", sa.cones},
-                       {"seam_curves", sa.seam_curves}, {"translations", sa.translations},
-                       {"solves", sa.solves},          {"flipped_faces", sa.flipped_faces},
-                       {"arap_rounds", sa.arap_rounds},  {"stiffening_rounds", sa.stiffening_rounds},
-                       {"L2_stretch_2d_before", sa.l2_stretch_before}, {"L2_stretch_2d_after", sa.l2_stretch_after}};
+      const shellmaps::SeamlessSolve& rs = sa.solve;
+      j["seamless"] = {{"tile_size", seamless},
+                       {"scale", sa.scale},
+                       {"solved", sa.solved},
+                       {"turns", sa.field_turns ? "cross field" : "rigid layout"},
+                       {"field_singularities", sa.field_singularities},
+                       {"cut_vertices", sa.cut_vertices},
+                       {"cone_attempts", sa.cone_attempts},
+                       {"cones", rs.cones},
+                       {"seam_curves", rs.seam_curves},
+                       {"translations", rs.translations},
+                       {"solves", rs.solves},
+                       {"flipped_faces", rs.flipped_faces},
+                       {"arap_rounds", rs.arap_rounds},
+                       {"stiffening_rounds", rs.stiffening_rounds},
+                       {"rounding_max", rs.rounding_max},
+                       {"L2_stretch_2d_before", sa.l2_stretch_before},
+                       {"L2_stretch_2d_after", sa.l2_stretch_after}};
       if (!sa.warning.empty()) j["seamless"]["warning"] = sa.warning;
       j["seam_residual"] = residual(sa.after);  // in tile units (core/texture/seam_residual.h)
       j["seam_residual_before"] = residual(sa.before);
@@ -134,7 +152,8 @@ int run_atlas(const Args& args) {
                     sa.after.mean, sa.before.max, sa.before.mean);
       std::cout << line;
       std::snprintf(line, sizeof line, "  seamless            %s, %d cones, %d flipped, L2 stretch 2D %.4f -> %.4f\n",
-                    sa.solved ? "re-solved" : "rigid", sa.cones, sa.flipped_faces, sa.l2_stretch_before, sa.l2_stretch_after);
+                    sa.solved ? "re-solved" : "rigid", sa.solve.cones, sa.solve.flipped_faces, sa.l2_stretch_before,
+                    sa.l2_stretch_after);
       std::cout << line;
     }
   }

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "core/base/disjoint_sets.h"
+#include "core/base/edge_key.h"
 
 namespace shellmaps {
 namespace {
@@ -110,7 +111,7 @@ void quarter(int k, double& c, double& s) {
 
 }  // namespace
 
-SeamConstraints seam_constraints(const TriMesh& mesh, const MatrixX6d& uv) {
+SeamConstraints seam_constraints(const TriMesh& mesh, const MatrixX6d& uv, const SeamTurns* turns) {
   SeamConstraints out;
   const int m = mesh.num_faces();
   std::map<std::pair<int, int>, std::vector<int>> edge_faces;
@@ -121,8 +122,11 @@ SeamConstraints seam_constraints(const TriMesh& mesh, const MatrixX6d& uv) {
     }
   // Texture vertices: corners of one base vertex joined across edges where their UVs agree.
   DisjointSets sets(3 * m);
+  auto is_cut = [&](const std::pair<int, int>& edge) {
+    return turns != nullptr && turns->cuts.count(edge_key(edge.first, edge.second)) != 0;
+  };
   for (const auto& [edge, faces] : edge_faces) {
-    if (faces.size() != 2) continue;
+    if (faces.size() != 2 || is_cut(edge)) continue;
     for (int v : {edge.first, edge.second}) {
       const int cf = corner_of(mesh, faces[0], v), cg = corner_of(mesh, faces[1], v);
       if (corner_uv(uv, faces[0], cf) == corner_uv(uv, faces[1], cg)) sets.unite(3 * faces[0] + cf, 3 * faces[1] + cg);
@@ -158,7 +162,7 @@ SeamConstraints seam_constraints(const TriMesh& mesh, const MatrixX6d& uv) {
       s.b[j] = corner_uv(uv, s.fb, cb);
       differs = differs || s.ta[j] != s.tb[j];
     }
-    if (!differs) continue;
+    if (!differs && !is_cut(edge)) continue;
     seam_of[edge] = static_cast<int>(seams.size());
     seams.push_back(s);
   }
@@ -203,6 +207,20 @@ SeamConstraints seam_constraints(const TriMesh& mesh, const MatrixX6d& uv) {
     const int k = static_cast<int>(std::max_element(votes, votes + 4) - votes);
     for (int e : curve) seams[static_cast<size_t>(e)].k = ((sign[static_cast<size_t>(e)] * k) % 4 + 4) % 4;
   }
+  if (turns != nullptr)
+    for (Seam& s : seams) {
+      auto it = turns->turn.find({s.fa, s.fb});
+      int k = 0;
+      if (it != turns->turn.end()) {
+        k = it->second;
+      } else if ((it = turns->turn.find({s.fb, s.fa})) != turns->turn.end()) {
+        k = -it->second;
+      } else {
+        const C da = s.a[1] - s.a[0], db = s.b[1] - s.b[0];
+        if (std::abs(da) > 0 && std::abs(db) > 0) k = static_cast<int>(std::lround(std::arg(db / da) / (M_PI / 2)));
+      }
+      s.k = ((k % 4) + 4) % 4;
+    }
   // Cones: interior base vertices whose turns, crossing the seams around them, do not close.
   const int n = mesh.num_vertices();
   std::vector<int> turn(static_cast<size_t>(n), 0);

@@ -10,7 +10,10 @@
 #include <vector>
 
 #include "core/mesh/uv_charts.h"
+#include "core/mesh/vertex_normals.h"
 #include "core/stretch/chart_stretch.h"
+#include "core/texture/cross_field.h"
+#include "core/texture/field_cones.h"
 #include "core/texture/seamless_solve.h"
 #include "core/texture/whole_tile_packing.h"
 
@@ -28,25 +31,85 @@ struct Seam {
   double length;
 };
 
-// Replaces r.uv (the rigid layout) by the seamless re-solve unless it flips UV triangles.
-void solve_seamless(const TriMesh& mesh, double tile, const SeamlessOptions& options, SeamlessAtlas& r) {
-  const MatrixX6d reference = r.uv / tile;
+// One re-solve from `layout` (UV units) with the given turns (nullptr: those of the layout),
+// again one translation at a time when it flips and that is affordable.
+SeamlessSolve solve_from(const TriMesh& mesh, const MatrixX6d& layout, double tile, const SeamlessOptions& options,
+                         const SeamTurns* turns, bool retry) {
+  const MatrixX6d reference = layout / tile;
   SeamlessSolveOptions so;
   so.rounding_batch = options.rounding_batch;
-  SeamlessSolve s = seamless_solve(mesh, reference, so);
-  if (s.status.ok() && s.flipped_faces > 0 && so.rounding_batch > 0 && s.translations <= options.retry_translations) {
+  SeamlessSolve s = seamless_solve(mesh, reference, so, turns);
+  if (retry && s.status.ok() && s.flipped_faces > 0 && so.rounding_batch > 0 && s.translations <= options.retry_translations) {
     so.rounding_batch = 0;  // more conservative: one translation per re-solve
-    SeamlessSolve again = seamless_solve(mesh, reference, so);
+    SeamlessSolve again = seamless_solve(mesh, reference, so, turns);
     again.solves += s.solves;
     if (again.status.ok() && again.flipped_faces < s.flipped_faces) s = std::move(again);
   }
-  r.cones = s.cones;
-  r.seam_curves = s.seam_curves;
-  r.translations = s.translations;
-  r.solves = s.solves;
-  r.flipped_faces = s.flipped_faces;
-  r.stiffening_rounds = s.stiffening_rounds;
-  r.arap_rounds = s.arap_rounds;
+  return s;
+}
+
+bool flip_free(const SeamlessSolve& s) { return s.status.ok() && s.flipped_faces == 0; }
+
+// The input UVs with every chart turned about the origin by its rotation and scaled.
+MatrixX6d turned_charts(const TriMesh& mesh, const UVCharts& charts, const std::vector<double>& rotation, double scale) {
+  MatrixX6d uv = mesh.UV;
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    const C turn = scale * std::polar(1.0, rotation[static_cast<size_t>(charts.face_chart[f])]);
+    for (int k = 0; k < 3; ++k) {
+      const C p = turn * C(mesh.UV(f, 2 * k), mesh.UV(f, 2 * k + 1));
+      uv(f, 2 * k) = p.real();
+      uv(f, 2 * k + 1) = p.imag();
+    }
+  }
+  return uv;
+}
+
+// Replaces r.uv (the rigid layout) by the seamless re-solve unless it flips UV triangles: first
+// with the cross field's turns and cuts from the input charts turned to follow the field, then
+// with the rigid layout's own turns.
+void solve_seamless(const TriMesh& mesh, double tile, const SeamlessOptions& options, const UVCharts& charts,
+                    SeamlessAtlas& r) {
+  if (options.cross_field) {
+    // A tile's side in mesh units (the atlas' UV area against the surface's), and the fields
+    // of the surface as it is and smoothed at a few cone spacings, tried until one is flip-free.
+    double uv_area = 0;
+    for (int f = 0; f < mesh.num_faces(); ++f) uv_area += std::abs(signed_uv_area(mesh, f));
+    const double tile_length = uv_area > 0 ? tile * r.scale * std::sqrt(face_areas(mesh).sum() / uv_area) : 0.0;
+    std::vector<double> lengths{0.0};
+    for (double times : {1.0, 2.0, 0.5})
+      if (options.cone_spacing * tile_length > 0) lengths.push_back(times * options.cone_spacing * tile_length);
+    double kept_l2 = 0;
+    for (const CrossField& field : cone_fields(mesh, lengths)) {
+      if (r.cone_attempts == options.cone_attempts) break;
+      ++r.cone_attempts;
+      const FieldCones cones = field_cones(mesh, charts.face_chart, charts.count, field);
+      SeamlessSolve s = solve_from(mesh, turned_charts(mesh, charts, cones.chart_rotation, r.scale), tile, options, &cones.turns, false);
+      if (!s.status.ok()) continue;
+      double l2 = 0;
+      if (flip_free(s)) {  // the distortion it would leave (flip-free candidates compete on it)
+        TriMesh out = mesh;
+        out.UV = s.uv;
+        l2 = compute_chart_stretch(out).l2;
+      }
+      const bool better = !r.field_turns || (flip_free(s) && (!flip_free(r.solve) || l2 < kept_l2)) ||
+                          (!flip_free(r.solve) && s.flipped_faces < r.solve.flipped_faces);
+      if (!better) continue;
+      r.solve = std::move(s);
+      kept_l2 = l2;
+      r.field_turns = true;
+      r.field_singularities = static_cast<int>(field.singularities.size());
+      r.cut_vertices = static_cast<int>(cones.cut_vertices.size());
+    }
+  }
+  if (!r.field_turns || !flip_free(r.solve)) {
+    SeamlessSolve rigid_turns = solve_from(mesh, r.uv, tile, options, nullptr, true);
+    if (!r.field_turns || flip_free(rigid_turns) || !r.solve.status.ok() ||
+        (rigid_turns.status.ok() && rigid_turns.flipped_faces < r.solve.flipped_faces)) {
+      r.solve = std::move(rigid_turns);
+      r.field_turns = false;
+    }
+  }
+  const SeamlessSolve& s = r.solve;
   if (!s.status.ok()) {
     r.warning = "the seamless re-solve failed (" + s.status.message + "); kept the rigid layout";
   } else if (s.flipped_faces > 0) {
@@ -57,6 +120,7 @@ void solve_seamless(const TriMesh& mesh, double tile, const SeamlessOptions& opt
     r.uv = tile * s.uv;
     r.solved = true;
   }
+  r.solve.uv.resize(0, 6);
 }
 
 }  // namespace
@@ -182,7 +246,7 @@ SeamlessAtlas seamless_atlas(const TriMesh& mesh, double tile, const SeamlessOpt
     }
   }
   // 4. The seamless re-solve from there (spec §10), kept when it flips nothing.
-  if (options.solve) solve_seamless(mesh, tile, options, r);
+  if (options.solve) solve_seamless(mesh, tile, options, charts, r);
   // 5. Whole-tile shifts into a shelf layout of cells (in tiles), one chart per cell.
   pack_by_whole_tiles(charts.face_chart, n, tile, r.uv);
   r.after = seam_residual(mesh.F, r.uv, tile);

@@ -10,10 +10,15 @@
 // down the same tree so each tree seam becomes a symmetry, and every chart is then shifted by
 // whole tiles into its own cell of a shelf layout (no overlaps). Seams off the tree and seams
 // of charts whose corners do not add up (cones) keep a residual, which is measured.
-// With `solve` (the default) that rigid layout is only the start: the UVs are re-solved so that
-// every seam transition is a tiling symmetry up to round-off (core/texture/seamless_solve.h),
-// at the price of some distortion, before the packing; if the re-solve flips UV triangles (also
-// after a second, one-at-a-time rounding where that is affordable) the rigid layout is kept and
+// With `solve` (the default) the UVs are re-solved so that every seam transition is a tiling
+// symmetry up to round-off (core/texture/seamless_solve.h), at the price of some distortion,
+// before the packing. The seams' quarter turns, and so the cones, follow a cross field
+// (core/texture/field_cones.h): every chart turned to follow the field, cut through the field's
+// singularities inside it, each seam's turn the field's matching across it. The fields of the
+// surface as it is and smoothed at 0.5, 1 and 2 times cone_spacing tiles are tried (each
+// smoothing removes the cones of details smaller than it) and the flip-free re-solve of least
+// 2D L2 stretch kept; where all flip UV triangles the turns of the rigid layout are tried too. If both flip (also after a
+// second, one-at-a-time rounding where that is affordable) the rigid layout is kept and
 // `warning` says so.
 #include <string>
 
@@ -21,6 +26,7 @@
 #include "core/base/status.h"
 #include "core/mesh/tri_mesh.h"
 #include "core/texture/seam_residual.h"
+#include "core/texture/seamless_solve.h"
 
 namespace shellmaps {
 
@@ -28,6 +34,11 @@ struct SeamlessOptions {
   bool solve = true;             // re-solve the UVs with the seam constraints (false: rigid moves only)
   double rounding_batch = 0.125; // share of the free translations rounded per re-solve
   int retry_translations = 400;  // on flips, round one at a time again when at most this many
+  bool cross_field = true;       // the seam turns from a cross field (false: from the rigid layout)
+  // Details of the surface smaller than this many tiles place no cones: the cross field may be
+  // taken on the surface smoothed at that length (core/texture/field_cones.h's cone_field).
+  double cone_spacing = 1.5;
+  int cone_attempts = 4;         // cross fields tried at most (the fewest singularities first)
 };
 
 struct SeamlessAtlas {
@@ -38,10 +49,12 @@ struct SeamlessAtlas {
   SeamResidual before, after;  // seam residuals in tile units, of the input UVs and of uv
   bool solved = false;   // uv is the re-solve (false: the rigid layout)
   std::string warning;   // why the re-solve was not kept (empty when it was, or not asked for)
-  int cones = 0, seam_curves = 0, translations = 0, solves = 0;  // of the re-solve
-  int flipped_faces = 0;       // flipped UV triangles of the re-solve (kept only when 0)
-  int arap_rounds = 0;         // its as-rigid-as-possible re-solves (0: the references kept as they are)
-  int stiffening_rounds = 0;   // its re-solves with stiffened faces around flips
+  SeamlessSolve solve;   // the re-solve's report (its uv moved into uv when kept, else empty);
+                         // cones, flipped_faces, ... of the one kept, or of the last tried
+  bool field_turns = false;     // the re-solve's turns came from the cross field (false: the rigid layout)
+  int field_singularities = 0;  // singular vertices of that cross field
+  int cut_vertices = 0;         // vertices inside charts the charts were cut through (field singularities)
+  int cone_attempts = 0;        // cross fields tried
   double l2_stretch_before = 0, l2_stretch_after = 0;  // normalized Sander 2D L2 of the input and of uv
 };
 

@@ -12,34 +12,12 @@
 
 #include "core/base/blas_threads.h"
 #include "core/geometry/exact_predicates.h"
+#include "core/mesh/cotan_stiffness.h"
 #include "core/solve/sparse_cholesky.h"
 #include "core/texture/seam_constraints.h"
 
 namespace shellmaps {
 namespace {
-
-// The cotangent stiffness of each face: x^T K x = integral over the 3D triangle of |grad x|^2
-// for the linear x with corner values x (zero for a face of no area).
-std::vector<Eigen::Matrix3d> face_stiffness(const TriMesh& mesh) {
-  std::vector<Eigen::Matrix3d> K(static_cast<size_t>(mesh.num_faces()), Eigen::Matrix3d::Zero());
-  for (int f = 0; f < mesh.num_faces(); ++f) {
-    Eigen::Matrix3d k = Eigen::Matrix3d::Zero();
-    bool ok = true;
-    for (int i = 0; i < 3; ++i) {
-      const int j = (i + 1) % 3, l = (i + 2) % 3;
-      const Eigen::Vector3d e1 = mesh.V.row(mesh.F(f, j)) - mesh.V.row(mesh.F(f, i)),
-                            e2 = mesh.V.row(mesh.F(f, l)) - mesh.V.row(mesh.F(f, i));
-      const double w = 0.5 * e1.dot(e2) / e1.cross(e2).norm();  // half the cotangent at corner i
-      if (!std::isfinite(w)) ok = false;
-      k(j, j) += w;
-      k(l, l) += w;
-      k(j, l) -= w;
-      k(l, j) -= w;
-    }
-    if (ok) K[static_cast<size_t>(f)] = k;
-  }
-  return K;
-}
 
 // The Dirichlet distance to the reference over all free unknowns, A y = rhs, with a tiny pull
 // toward s.reference that fixes the gauge (one global translation when nothing pins the
@@ -124,13 +102,14 @@ int flipped_uv_faces(const MatrixX6d& uv) {
   return flipped;
 }
 
-SeamlessSolve seamless_solve(const TriMesh& mesh, const MatrixX6d& reference, const SeamlessSolveOptions& options) {
+SeamlessSolve seamless_solve(const TriMesh& mesh, const MatrixX6d& reference, const SeamlessSolveOptions& options,
+                             const SeamTurns* turns) {
   SeamlessSolve r;
   const ScopedBlasThreads one_blas_thread(1);  // many small factorizations: idle BLAS threads only spin
-  const SeamConstraints s = seam_constraints(mesh, reference);
+  const SeamConstraints s = seam_constraints(mesh, reference, turns);
   r.cones = s.cones;
   r.seam_curves = s.seam_curves;
-  std::vector<Eigen::Matrix3d> K = face_stiffness(mesh);
+  std::vector<Eigen::Matrix3d> K = cotan_face_stiffness(mesh);
   Eigen::VectorXd values = Eigen::Map<const Eigen::VectorXd>(s.reference.data(), s.unknowns);
   std::vector<char> held(static_cast<size_t>(s.unknowns), 0);
   DirichletSystem system(s);

@@ -13,6 +13,7 @@
 #include "core/base/eigen_types.h"
 #include "core/base/status.h"
 #include "core/mesh/tri_mesh.h"
+#include "core/texture/seam_constraints.h"
 
 namespace shellmaps {
 
@@ -42,8 +43,10 @@ struct SeamlessSolve {
 
 // `reference` (m x 6) is the layout to stay near, in tile units (a tile is 1 x 1), oriented
 // positively, with its seams near quarter turns (as core/texture/seamless_atlas.h's rigid
-// alignment leaves them). Fails (NumericalFailure) when the sparse solve does.
-SeamlessSolve seamless_solve(const TriMesh& mesh, const MatrixX6d& reference, const SeamlessSolveOptions& options = {});
+// alignment leaves them). `turns` (optional) gives the seams' quarter turns and the cuts
+// (core/texture/seam_constraints.h). Fails (NumericalFailure) when the sparse solve does.
+SeamlessSolve seamless_solve(const TriMesh& mesh, const MatrixX6d& reference, const SeamlessSolveOptions& options = {},
+                             const SeamTurns* turns = nullptr);
 
 // Whether face f of per-corner UVs (m x 6) is not positively oriented, decided exactly; how many are.
 bool uv_face_flipped(const MatrixX6d& uv, Eigen::Index f);

@@ -192,7 +192,7 @@ TEST(atlas, BadOptionsExitTwoAndWriteNothing) {
   const fs::path in = make_mesh("icosphere", dir);
   shellmaps::test::CommandResult r;
   for (const std::string bad : {"--max-stretch 0.5", "--max-charts -3", "--gutter 0.5", "--max-normal-deviation 0",
-                                "--seamless 0", "--seamless -0.1"}) {
+                                "--seamless 0", "--seamless -0.1", "--seamless 0.1 --cone-spacing -1"}) {
     r = run_command(kExe + " atlas " + quoted(in.string()) + " -o " + quoted(out.string()) + " " + bad, dir);
     EXPECT_EQ(r.exit_code, 2) << bad;
     EXPECT_FALSE(fs::exists(out)) << bad;

@@ -38,7 +38,9 @@ double uv_edge(const MatrixX6d& uv, int f, int c) {
 void expect_seamless(const TriMesh& input, double tile, const std::string& what) {
   TriMesh m = input;
   turn_uvs(m, 0.4, {0.17, -0.05});
-  const SeamlessAtlas s = seamless_atlas(m, tile);
+  SeamlessOptions rigid_turns;  // the re-solve keeps the rigid layout's turns (already seamless)
+  rigid_turns.cross_field = false;
+  const SeamlessAtlas s = seamless_atlas(m, tile, rigid_turns);
   ASSERT_TRUE(s.status.ok()) << s.status.message;
   EXPECT_EQ(s.charts, 1) << what;
   EXPECT_GT(s.before.max, 0.1) << what;
@@ -64,7 +66,9 @@ TEST(SeamlessAtlas, CutCylinderAndTorusBecomeSeamless) {
 TEST(SeamlessAtlas, TwoChartsTurnedByAnyAngleBecomeSeamless) {
   // Chart 1 is chart 0's continuation turned by 0.7 rad and shifted (an isometric seam).
   const TriMesh two = test::two_chart_patch(6, 0.7, {2.5, 1.5}, false);
-  const SeamlessAtlas s = seamless_atlas(two, 0.1);
+  SeamlessOptions rigid_turns;
+  rigid_turns.cross_field = false;
+  const SeamlessAtlas s = seamless_atlas(two, 0.1, rigid_turns);
   ASSERT_TRUE(s.status.ok()) << s.status.message;
   EXPECT_EQ(s.charts, 2);
   EXPECT_GT(s.before.max, 0.1);

@@ -1,5 +1,6 @@
 // Tests of core/texture/seamless_solve.h (spec §10): the exact orientation count on triangles
-// of known sign; on LSCM atlases of a torus and a bumpy sphere (seams not isometric, cones) the
+// of known sign; on LSCM atlases of a torus and a bumpy sphere (seams not isometric; the cones a
+// cross field places, none on the torus and the Euler minimum of 8 on the sphere) the
 // re-solve leaves every seam transition a symmetry of the tiling to round-off (recomputed by
 // core/texture/seam_residual.h from the UVs alone), no flipped UV triangle (recounted), whole
 // tiles for every rounded translation, and a distortion that rises but stays bounded; a layout
@@ -34,17 +35,19 @@ TEST(SeamlessSolve, FlippedFacesAreCountedExactly) {
   EXPECT_EQ(flipped_uv_faces(uv), 2);
 }
 
-void expect_seamless_atlas(TriMesh m, double tile, const char* what) {
+void expect_seamless_atlas(TriMesh m, double tile, int cones, const char* what) {
   ASSERT_TRUE(apply_texture_atlas(m).ok()) << what;
   const SeamlessAtlas s = seamless_atlas(m, tile);
   ASSERT_TRUE(s.status.ok()) << s.status.message;
   EXPECT_TRUE(s.solved) << what << ": " << s.warning;
   EXPECT_GT(s.before.max, 0.1) << what;
   const SeamResidual after = seam_residual(m.F, s.uv, tile);
-  EXPECT_EQ(after.seam_edges, s.before.seam_edges) << what;
+  EXPECT_GE(after.seam_edges, s.before.seam_edges) << what;  // cuts through cones inside charts add seams
   EXPECT_LT(after.max, 1e-9) << what;
   EXPECT_EQ(flipped_uv_faces(s.uv), 0) << what;
-  EXPECT_GT(s.cones, 0) << what;
+  EXPECT_TRUE(s.field_turns) << what;  // the cones where a cross field places them
+  EXPECT_EQ(s.solve.cones, cones) << what;
+  EXPECT_EQ(s.field_singularities, cones) << what;
   TriMesh out = m;
   out.UV = s.uv;
   EXPECT_EQ(compute_uv_charts(out).count, s.charts) << what;
@@ -55,8 +58,8 @@ void expect_seamless_atlas(TriMesh m, double tile, const char* what) {
 }
 
 TEST(SeamlessSolve, AtlasesOfATorusAndABumpySphereBecomeSeamless) {
-  expect_seamless_atlas(make_torus(1.0, 0.4, 32, 16), 0.1, "torus");
-  expect_seamless_atlas(make_bumpy_sphere(2), 0.1, "bumpy sphere");
+  expect_seamless_atlas(make_torus(1.0, 0.4, 32, 16), 0.1, 0, "torus");  // a torus needs no cone
+  expect_seamless_atlas(make_bumpy_sphere(2), 0.1, 8, "bumpy sphere");     // the fewest for genus 0 (8 quarters)
 }
 
 TEST(SeamlessSolve, ASeamlessLayoutComesBackUnchanged) {
