@@ -1,5 +1,7 @@
 #include "shell_grid.h"
 
+#include <algorithm>
+
 #include "core/validity/finite_values.h"
 
 #include "shell_array_names.h"
@@ -26,8 +28,32 @@ vtkSmartPointer<vtkIntArray> int_array(const char* name, const Eigen::VectorXi& 
   auto a = vtkSmartPointer<vtkIntArray>::New();
   a->SetName(name);
   a->SetNumberOfTuples(values.size());
-  for (Eigen::Index i = 0; i < values.size(); ++i) a->SetValue(i, values[i]);
+  std::copy(values.data(), values.data() + values.size(), a->GetPointer(0));
   return a;
+}
+
+// The 4 point ids of every cell when all cells are tets stored in order (types, offsets 4 t):
+// a view of the cell array's connectivity, null otherwise (then read cell by cell).
+template <typename Ids>
+bool read_tets_in_order(vtkUnstructuredGrid* grid, Ids* connectivity, vtkDataArray* offsets, MatrixX4i& T) {
+  const vtkIdType nt = grid->GetNumberOfCells(), np = grid->GetNumberOfPoints();
+  vtkUnsignedCharArray* types = grid->GetCellTypesArray();
+  if (!connectivity || !offsets || !types || types->GetNumberOfValues() != nt) return false;
+  if (connectivity->GetNumberOfValues() != 4 * nt || offsets->GetNumberOfTuples() != nt + 1) return false;
+  const unsigned char* type = types->GetPointer(0);
+  for (vtkIdType t = 0; t < nt; ++t)
+    if (type[t] != VTK_TETRA) return false;
+  auto* off = vtkArrayDownCast<Ids>(offsets);
+  if (!off) return false;
+  for (vtkIdType t = 0; t <= nt; ++t)
+    if (off->GetValue(t) != 4 * t) return false;
+  const auto* c = connectivity->GetPointer(0);
+  T.resize(nt, 4);
+  for (vtkIdType i = 0; i < 4 * nt; ++i) {
+    if (c[i] < 0 || c[i] >= np) return false;  // named by the cell-by-cell reading
+    T.data()[i] = static_cast<int>(c[i]);
+  }
+  return true;
 }
 
 double field_number(vtkFieldData* fd, const char* name, double fallback) {
@@ -47,20 +73,21 @@ vtkSmartPointer<vtkUnstructuredGrid> shell_to_grid(const Shell& shell, const She
   const vtkIdType np = shell.num_points(), nt = shell.num_tets();
   const int n = shell.base_vertices;
 
+  // Whole arrays at once: X and T are row-major, as VTK's arrays of tuples.
+  vtkNew<vtkDoubleArray> xyz;
+  xyz->SetNumberOfComponents(3);
+  xyz->SetNumberOfTuples(np);
+  std::copy(shell.X.data(), shell.X.data() + 3 * np, xyz->GetPointer(0));
   vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(np);
-  for (vtkIdType i = 0; i < np; ++i) points->SetPoint(i, shell.X(i, 0), shell.X(i, 1), shell.X(i, 2));
+  points->SetData(xyz);
   grid->SetPoints(points);
 
   vtkNew<vtkIdTypeArray> offsets, conn;
   offsets->SetNumberOfTuples(nt + 1);
   conn->SetNumberOfTuples(4 * nt);
-  for (vtkIdType t = 0; t < nt; ++t) {
-    offsets->SetValue(t, 4 * t);
-    for (int j = 0; j < 4; ++j) conn->SetValue(4 * t + j, shell.T(t, j));
-  }
-  offsets->SetValue(nt, 4 * nt);
+  vtkIdType* off = offsets->GetPointer(0);
+  for (vtkIdType t = 0; t <= nt; ++t) off[t] = 4 * t;
+  std::copy(shell.T.data(), shell.T.data() + 4 * nt, conn->GetPointer(0));
   vtkNew<vtkCellArray> cells;
   cells->SetData(offsets, conn);
   grid->SetCells(VTK_TETRA, cells);
@@ -107,9 +134,19 @@ Status grid_to_shell(vtkUnstructuredGrid* grid, Shell& shell, ShellGridLabels* l
   const vtkIdType np = grid->GetNumberOfPoints(), nt = grid->GetNumberOfCells();
   shell = Shell();
   shell.X.resize(np, 3);
-  for (vtkIdType i = 0; i < np; ++i) grid->GetPoint(i, &shell.X(i, 0));
-  shell.T.resize(nt, 4);
-  for (vtkIdType t = 0; t < nt; ++t) {
+  auto* xyz = grid->GetPoints() ? vtkDoubleArray::SafeDownCast(grid->GetPoints()->GetData()) : nullptr;
+  if (xyz && xyz->GetNumberOfComponents() == 3 && xyz->GetNumberOfTuples() == np)
+    std::copy(xyz->GetPointer(0), xyz->GetPointer(0) + 3 * np, shell.X.data());
+  else
+    for (vtkIdType i = 0; i < np; ++i) grid->GetPoint(i, &shell.X(i, 0));
+  // All tets in order (as shell_to_grid writes them): the connectivity as it lies; else cell by cell.
+  vtkCellArray* cells = grid->GetCells();
+  const bool in_order =
+      cells && (cells->IsStorage64Bit()
+                    ? read_tets_in_order(grid, cells->GetConnectivityArray64(), cells->GetOffsetsArray(), shell.T)
+                    : read_tets_in_order(grid, cells->GetConnectivityArray32(), cells->GetOffsetsArray(), shell.T));
+  if (!in_order) shell.T.resize(nt, 4);
+  for (vtkIdType t = 0; t < nt && !in_order; ++t) {
     if (grid->GetCellType(t) != VTK_TETRA) {
       return Status::Error(StatusCode::InvalidMesh,
                            "cell " + std::to_string(t) + " is not a tetrahedron (VTK cell type " +
@@ -133,13 +170,19 @@ Status grid_to_shell(vtkUnstructuredGrid* grid, Shell& shell, ShellGridLabels* l
     return Status::Error(StatusCode::InvalidMesh,
                          "the grid has no cell array 'TextureCorners' of 12 components per tet");
   shell.texture_corners.resize(nt, 12);
-  for (vtkIdType t = 0; t < nt; ++t) tc->GetTuple(t, &shell.texture_corners(t, 0));
+  if (auto* d = vtkDoubleArray::SafeDownCast(tc))
+    std::copy(d->GetPointer(0), d->GetPointer(0) + 12 * nt, shell.texture_corners.data());
+  else
+    for (vtkIdType t = 0; t < nt; ++t) tc->GetTuple(t, &shell.texture_corners(t, 0));
   if (Status finite = check_shell_finite(shell.X, shell.texture_corners); !finite.ok()) return finite;
 
   auto read_ints = [&](vtkDataArray* a, Eigen::VectorXi& out) {
     if (!a || a->GetNumberOfTuples() != nt) return;
     out.resize(nt);
-    for (vtkIdType t = 0; t < nt; ++t) out[t] = static_cast<int>(a->GetTuple1(t));
+    if (auto* i = vtkIntArray::SafeDownCast(a); i && i->GetNumberOfComponents() == 1)
+      std::copy(i->GetPointer(0), i->GetPointer(0) + nt, out.data());
+    else
+      for (vtkIdType t = 0; t < nt; ++t) out[t] = static_cast<int>(a->GetTuple1(t));
   };
   read_ints(grid->GetCellData()->GetArray(arrays::TextureOrientation), shell.texture_orientation);
   read_ints(grid->GetCellData()->GetArray(arrays::PrismId), shell.prism_id);

@@ -23,7 +23,7 @@
 #include "core/offset/offset_method.h"
 #include "mesh_repair_json.h"
 #include "filters/vtkShellGenerator.h"
-#include "filters/vtkShellValidity.h"
+#include "core/validity/shell_intersections.h"
 #include "readers/read_mesh.h"
 #include "readers/read_vtk_xml.h"
 #include "readers/trimesh_polydata.h"
@@ -87,28 +87,27 @@ void scale_height_array(vtkPolyData* input, GenerateRequest& req, bool scaled) {
   req.height = 1.0;
 }
 
-// The validity keys of `shellmap check` (spec §5, vtkShellValidity) and the prevention
-// figures of the generator's field data.
-void add_validity(nlohmann::json& summary, vtkUnstructuredGrid* shell) {
-  vtkNew<vtkShellValidity> check;
-  check->SetInputData(shell);
-  check->Update();
-  vtkFieldData* fd = check->GetOutput()->GetFieldData();
+// The validity keys of `shellmap check` (spec §5: the exact detection vtkShellValidity runs,
+// here on the shell the summary read back) and the prevention figures of the generator's field data.
+void add_validity(nlohmann::json& summary, const shellmaps::Shell& shell, vtkUnstructuredGrid* grid) {
+  const shellmaps::ShellIntersections r = shellmaps::detect_shell_intersections(shell);
+  if (!r.status.ok()) throw InputError("validity check failed: " + r.status.message);
+  vtkFieldData* fd = grid->GetFieldData();
   auto value = [fd](const char* name, double fallback) {
     vtkDataArray* a = fd ? fd->GetArray(name) : nullptr;
     return a && a->GetNumberOfTuples() > 0 ? a->GetTuple1(0) : fallback;
   };
-  summary["offset_self_intersections"] = static_cast<long long>(value("OffsetSelfIntersections", -1));
-  summary["offset_base_intersections"] = static_cast<long long>(value("OffsetBaseIntersections", -1));
-  summary["degenerate_faces"] = static_cast<long long>(value("DegenerateFaces", -1));
-  summary["valid"] = value("Valid", 0) == 1;
+  summary["offset_self_intersections"] = static_cast<long long>(r.offset_self_intersections());
+  summary["offset_base_intersections"] = static_cast<long long>(r.offset_base_intersections());
+  summary["degenerate_faces"] = static_cast<long long>(r.degenerate_faces.size());
+  summary["valid"] = r.valid();
   summary["min_achieved_height_fraction"] = value("MinAchievedHeightFraction", 1.0);
   summary["redirected_vertices"] = static_cast<long long>(value("RedirectedVertices", 0));
   // The method's own loop: the barrier's descent steps, else the prevention solves.
   if (!summary.contains("iterations"))
     summary["iterations"] = static_cast<long long>(value("PreventionIterations", 1));
   // Why the prevention loop stopped ("converged", "iteration limit", ...), when it ran.
-  vtkAbstractArray* stop = shell->GetFieldData() ? shell->GetFieldData()->GetAbstractArray("PreventionStop") : nullptr;
+  vtkAbstractArray* stop = fd ? fd->GetAbstractArray("PreventionStop") : nullptr;
   if (auto* text = vtkStringArray::SafeDownCast(stop); text && text->GetNumberOfValues() > 0)
     summary["prevention_stop"] = text->GetValue(0);
 }
@@ -215,10 +214,13 @@ int run_generate(const Args& args) {
 
   vtkSmartPointer<vtkPolyData> input;
   nlohmann::json repair;
+  // The mesh as read, kept to add the --repair hint to a refusal (checked only when the generator
+  // refuses, so a good mesh is not checked twice); empty with --repair or --height-array.
+  shellmaps::TriMesh unrepaired;
+  shellmaps::InputNumbering ids;  // the file's vertex and face ids, for messages and BaseVertexId
   if (!vm.count("height-array")) {
     shellmaps::TriMesh mesh;
     std::vector<std::string> warnings;
-    shellmaps::InputNumbering ids;  // the file's vertex and face ids, for messages and BaseVertexId
     shellmaps::ReadMeshOptions read;
     read.keep_repeated_corners = vm.count("repair") > 0;  // removed and counted by the repair
     const shellmaps::Status st = shellmaps::read_mesh(mesh_path, mesh, &warnings, read, &ids);
@@ -247,10 +249,9 @@ int run_generate(const Args& args) {
       ids = shellmaps::InputNumbering();  // repair renumbers: later ids are the repaired mesh's
       repair = repair_json(report);
       if (!quiet && report.changes() > 0) std::cerr << "warning: repaired: " << shellmaps::describe(report) << "\n";
-    } else {
-      refuse_repairable(mesh, mesh_path, ids);
     }
     input = shellmaps::trimesh_to_polydata(mesh, &ids);
+    if (!vm.count("repair")) unrepaired = std::move(mesh);
   } else {
     // A per-vertex height lives in a point array: read the polydata as it is, so the array
     // keeps its vertex order (read_mesh would drop unreferenced vertices and renumber).
@@ -267,11 +268,22 @@ int run_generate(const Args& args) {
   check_shell_memory(input->GetNumberOfPolys() + input->GetNumberOfStrips(), req.layers, req.method, mesh_path);
   const double read_s = since(t_read);
   const auto t_compute = Clock::now();
-  auto gen = run_shell_generator(input, req, mesh_path, quiet || json);
+  vtkSmartPointer<vtkShellGenerator> gen;
+  try {
+    gen = run_shell_generator(input, req, mesh_path, quiet || json);
+  } catch (const InputError&) {
+    if (unrepaired.num_faces() > 0) refuse_repairable(unrepaired, mesh_path, ids);  // throws with the hint
+    throw;
+  }
+  unrepaired = shellmaps::TriMesh();
   const double compute_s = since(t_compute);
   const auto t_summary = Clock::now();
-  nlohmann::json summary = shell_summary(gen);
-  if (json) add_validity(summary, gen->GetOutput());  // the exact check (spec §5): only when it is printed
+  nlohmann::json summary;
+  {
+    shellmaps::Shell shell;  // read back once, for the summary and the check
+    summary = shell_summary(gen, &shell);
+    if (json) add_validity(summary, shell, gen->GetOutput());  // the exact check (spec §5): only when it is printed
+  }
   const double summary_s = since(t_summary);
   const auto t_write = Clock::now();
   files.set_compression(compressor);

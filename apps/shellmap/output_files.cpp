@@ -19,6 +19,7 @@
 #include "readers/write_mesh_file.h"
 #include "readers/surface_writers.h"
 #include "readers/vtk_messages.h"
+#include "readers/xml_writer_settings.h"
 #include "vtkCellData.h"
 #include "vtkDataObject.h"
 #include "vtkDataSetWriter.h"
@@ -240,11 +241,7 @@ void OutputFiles::write_dataset(const std::string& path, vtkDataObject* data) {
   int ok = 0;
   if (xml) {
     xml->SetFileName(o.temp.c_str());
-    // Inline binary: this VTK build (ParaView 5.11) fails to read back appended data past ~4 KB.
-    xml->SetDataModeToBinary();
-    if (compression_ == XmlCompression::LZ4) xml->SetCompressorTypeToLZ4();
-    else if (compression_ == XmlCompression::ZLib) xml->SetCompressorTypeToZLib();
-    else xml->SetCompressorTypeToNone();
+    shellmaps::configure_xml_writer(xml, compression_);
     ok = xml->Write();
   } else {
     legacy->SetFileName(o.temp.c_str());

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/mesh/tri_mesh.h"
+#include "readers/xml_writer_settings.h"
 
 class vtkDataObject;
 
@@ -28,8 +29,8 @@ enum class OutputKind {
   Text,          // JSON, CSV: any extension
 };
 
-// The compressor of .vtu / .vtp / .vti files (VTK's vtkLZ4DataCompressor, vtkZLibDataCompressor or none).
-enum class XmlCompression { LZ4, ZLib, None };
+// The compressor of .vtu / .vtp / .vti files (readers/xml_writer_settings.h).
+using XmlCompression = shellmaps::XmlCompression;
 
 // The one table of lower-case extensions each kind can be written as (empty: any).
 const std::vector<std::string>& output_extensions(OutputKind kind);

@@ -119,9 +119,10 @@ vtkSmartPointer<vtkShellGenerator> run_shell_generator(vtkPolyData* input, const
   return gen;
 }
 
-nlohmann::json shell_summary(vtkShellGenerator* generator) {
+nlohmann::json shell_summary(vtkShellGenerator* generator, shellmaps::Shell* shell_out) {
   vtkUnstructuredGrid* grid = generator->GetOutput();
-  shellmaps::Shell shell;
+  shellmaps::Shell own;
+  shellmaps::Shell& shell = shell_out ? *shell_out : own;
   shellmaps::ShellGridLabels labels;
   const shellmaps::Status st = shellmaps::grid_to_shell(grid, shell, &labels);
   if (!st.ok()) throw InputError("cannot read the generated shell back: " + st.message);

@@ -53,7 +53,8 @@ vtkSmartPointer<vtkShellGenerator> run_shell_generator(vtkPolyData* input, const
 // The summary of a finished generator: method, vertices, tets, layers, height (absolute),
 // mean_offset (mean |top vertex - base vertex|), max_offset_over_h / mean_offset_over_h (spec §10),
 // inverted_tets (det J <= 0 against the texture corners, spec §6), texture_space,
-// time_s {assemble, factor, solve, total}.
-nlohmann::json shell_summary(vtkShellGenerator* generator);
+// time_s {assemble, factor, solve, total}. `shell`, when given, receives the core shell the
+// summary read back from the grid (for further checks without converting it again).
+nlohmann::json shell_summary(vtkShellGenerator* generator, shellmaps::Shell* shell = nullptr);
 
 }  // namespace shellmap

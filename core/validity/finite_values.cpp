@@ -11,6 +11,8 @@ Eigen::Index first_non_finite_row(const Eigen::Ref<const Eigen::MatrixXd>& M) {
 }
 
 Status check_shell_finite(const MatrixX3d& X, const MatrixX12d& texture_corners) {
+  // The common case in one pass over the arrays as they lie (the search below copies them).
+  if (X.allFinite() && texture_corners.allFinite()) return Status::Success();
   const Eigen::Index p = first_non_finite_row(X);
   if (p >= 0)
     return Status::Error(StatusCode::InvalidMesh, "point " + std::to_string(p) + " is not finite")
