@@ -5,7 +5,7 @@ foreach(src IN LISTS bench_sources)
   get_filename_component(n "${src}" NAME_WE)
   add_executable(${n} ${src})
   target_compile_definitions(${n} PRIVATE SHELLMAPS_SHARED_MESHES="${SHELLMAPS_SHARED_MESHES}")
-  target_link_libraries(${n} PRIVATE shellmaps_core shellmaps_analysis ShellMaps::Readers
+  target_link_libraries(${n} PRIVATE shellmaps_core shellmaps_analysis ShellMaps::Readers ShellMaps::Filters VTK::IOXML
     SuiteSparse::CHOLMOD SuiteSparse::SPQR VTK::CommonCore shellmaps_build_flags)
 endforeach()
 # bench_distributed (PETSc over MPI) only when the distributed solve is built.

@@ -7,10 +7,15 @@
 // usage: bench_generate [mesh.obj] [loop_levels (default 2)] [--skip-lsq-big] [--skip-big] [--orderings]
 //        (--orderings: analyze + factorize per CHOLMOD ordering instead of the phases)
 //        [--skip-lsq-k4] [--skip-k4-big]
+//        bench_generate --end-to-end MESH [height_fraction (default 0.05)]: `shellmap generate MESH
+//        --method poisson --no-prevent-intersections` phase by phase in this process (read, compute,
+//        summary, write, and the --json exact check), the ratio wall / compute, and the .vtu written
+//        as raw appended data beside inline base64 (the former setting).
 #include <chrono>
 #include <ctime>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -20,8 +25,20 @@
 #include "core/generation/shell_generation.h"
 #include "core/solve/sparse_cholesky.h"
 #include "core/shell/tet_laplacian.h"
+#include "core/stretch/tet_stretch.h"
+#include "core/validity/shell_intersections.h"
+#include "filters/shell_grid.h"
+#include "filters/vtkShellGenerator.h"
 #include "readers/read_mesh.h"
+#include "readers/trimesh_polydata.h"
+#include "readers/xml_writer_settings.h"
 #include "peak_memory.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLUnstructuredGridWriter.h"
 
 using namespace shellmaps;
 using shellmaps::bench::peak_mb;
@@ -160,9 +177,91 @@ void bench_lsq(const TriMesh& mesh, int k, const char* label) {
   std::fflush(stdout);
 }
 
+// Writes `grid` to `file` (raw appended, or inline base64 binary as before); seconds and MB.
+double write_vtu(vtkUnstructuredGrid* grid, const std::string& file, bool appended, double& mb) {
+  vtkNew<vtkXMLUnstructuredGridWriter> w;
+  w->SetInputData(grid);
+  w->SetFileName(file.c_str());
+  if (appended) {
+    configure_xml_writer(w, XmlCompression::LZ4);
+  } else {
+    w->SetDataModeToBinary();
+    w->SetCompressorTypeToLZ4();
+  }
+  const double t0 = now();
+  w->Write();
+  const double t = now() - t0;
+  mb = static_cast<double>(std::filesystem::file_size(file)) / 1e6;
+  std::filesystem::remove(file);
+  return t;
+}
+
+// `shellmap generate MESH --method poisson --no-prevent-intersections` in its phases, as the CLI
+// runs them (cmd_generate.cpp): read (read_mesh, TriMesh -> polydata), compute (vtkShellGenerator),
+// summary (the grid read back, per-tet stretch for the inverted count), write (.vtu, LZ4), and the
+// exact check --json adds. Per texture space: intrinsic, and auto (the default: an atlas here).
+void bench_end_to_end(const std::string& path, double fraction) {
+  const std::string file = (std::filesystem::temp_directory_path() / "bench_generate_end_to_end.vtu").string();
+  for (int texture : {vtkShellGenerator::TEXTURE_INTRINSIC, vtkShellGenerator::TEXTURE_AUTO}) {
+    reset_peak();
+    double t0 = now();
+    TriMesh mesh;
+    const Status s = read_mesh(path, mesh);
+    if (!s.ok()) {
+      std::printf("cannot read %s: %s\n", path.c_str(), s.message.c_str());
+      return;
+    }
+    vtkSmartPointer<vtkPolyData> input = trimesh_to_polydata(mesh);
+    const double t_read = now() - t0, m_read = peak_mb();
+    t0 = now();
+    vtkNew<vtkShellGenerator> gen;
+    gen->SetInputData(input);
+    gen->SetMethod(vtkShellGenerator::POISSON);
+    gen->SetPreventIntersections(false);
+    gen->SetHeight(fraction);
+    gen->SetHeightIsFraction(true);
+    gen->SetTextureSpace(texture);
+    gen->Update();
+    const double t_compute = now() - t0, m_compute = peak_mb();
+    vtkUnstructuredGrid* grid = gen->GetOutput();
+    if (grid->GetNumberOfCells() == 0) {
+      std::printf("generation failed: %s\n", gen->GetLastErrorMessage());
+      return;
+    }
+    t0 = now();
+    Shell shell;
+    grid_to_shell(grid, shell);
+    const TetStretch st = compute_tet_stretch(shell);
+    const double t_summary = now() - t0;
+    double mb = 0, mb_inline = 0;
+    const double t_write = write_vtu(grid, file, true, mb), m_write = peak_mb();
+    const double t_inline = write_vtu(grid, file, false, mb_inline);
+    t0 = now();
+    const ShellIntersections check = detect_shell_intersections(shell);
+    const double t_check = now() - t0;
+    const double wall = t_read + t_compute + t_summary + t_write;
+    std::printf(
+        "end to end %s, %s texture: %d vertices, %lld tets, %d inverted\n"
+        "    read %.3fs | compute %.3fs (core %.3fs) | summary %.3fs | write %.3fs (%.1f MB; inline base64 %.3fs, "
+        "%.1f MB, ratio %.2f)\n"
+        "    wall / compute %.2f (read + compute + summary + write %.3fs) | --json check %.3fs (%s): %.2f | peak "
+        "%.0f MB (read %.0f, compute %.0f)\n",
+        path.c_str(), texture == vtkShellGenerator::TEXTURE_INTRINSIC ? "intrinsic" : "auto", mesh.num_vertices(),
+        static_cast<long long>(grid->GetNumberOfCells()), static_cast<int>((st.det_j.array() <= 0).count()), t_read,
+        t_compute, grid->GetFieldData()->GetArray("TimeTotal") ? grid->GetFieldData()->GetArray("TimeTotal")->GetTuple1(0) : -1.0,
+        t_summary, t_write, mb, t_inline, mb_inline, t_inline / t_write, wall / t_compute, wall, t_check,
+        check.valid() ? "valid" : "not valid", (wall + t_check) / t_compute, m_write, m_read, m_compute);
+    std::fflush(stdout);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc >= 3 && !std::strcmp(argv[1], "--end-to-end")) {
+    bench_end_to_end(argv[2], argc >= 4 ? std::stod(argv[3]) : 0.05);
+    return 0;
+  }
   std::string path = std::string(SHELLMAPS_SHARED_MESHES) + "/bunny_closed_30k.obj";
   int levels = 2;
   bool skip_lsq_big = false, skip_big = false, orderings = false, skip_lsq_k4 = false, skip_k4_big = false;
