@@ -5,6 +5,11 @@
 namespace shellmaps {
 
 void configure_xml_writer(vtkXMLWriter* writer, XmlCompression compression) {
+  if (compression == XmlCompression::None) {  // inline: the bytes of every array in its own element
+    writer->SetDataModeToBinary();
+    writer->SetCompressorTypeToNone();
+    return;
+  }
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
   switch (compression) {
@@ -16,7 +21,7 @@ void configure_xml_writer(vtkXMLWriter* writer, XmlCompression compression) {
       writer->SetCompressorTypeToZLib();
       writer->SetCompressionLevel(1);
       break;
-    case XmlCompression::None: writer->SetCompressorTypeToNone(); break;
+    case XmlCompression::None: break;
   }
 }
 
