@@ -5,7 +5,8 @@
 // (or the meshes given), at 10% and 2% of the bounding-box diagonal: L2n and Linf (intrinsic
 // texture space, spec §6), largest and mean offset / h (spec §10), inverted tets,
 // self-intersections (exact detection, spec §5), iterations, time and time / plain Poisson.
-// Checks: the default stays under its ceiling and its L2n is at most the valid Poisson's, at a
+// The default's descent starts from the valid Poisson shell when its energy is the lower start
+// (tagged), else from the thin extrusion. Checks: the default stays under its ceiling and its L2n is at most the valid Poisson's, at a
 // mean offset at least as large; time ratios (default <= 30x plain Poisson, valid Poisson <= 10x)
 // are printed beside the goals (10x, 5x). Timings are one process: run it on a quiet machine.
 // Needs ../shared/data/meshes unless meshes are given.
@@ -40,7 +41,7 @@ struct Row {
   double l2n = 0, linf = 0, offset = 0, max_offset = 0, seconds = 0;
   long long inverted = 0;
   int self = 0, iterations = 0;
-  bool ok = false;
+  bool ok = false, from_poisson = false;
 };
 
 Row measure(const Shell& s, const Eigen::VectorXd& h, double seconds, int iterations) {
@@ -62,10 +63,10 @@ Row measure(const Shell& s, const Eigen::VectorXd& h, double seconds, int iterat
 
 void print(const char* mesh, double frac, const char* method, const Row& r, double plain_seconds) {
   std::printf("  %-12s %4.0f%%  %-13s L2n %.4f  Linf %7.3f  max %.3fh  mean %.3fh  inverted %6lld  self-int %5d  "
-              "iters %3d  %7.3fs  %6.1fx  %s\n",
+              "iters %3d  %7.3fs  %6.1fx  %s%s\n",
               mesh, 100 * frac, method, r.l2n, r.linf, r.max_offset, r.offset, r.inverted, r.self, r.iterations,
               r.seconds, plain_seconds > 0 ? r.seconds / plain_seconds : 0.0,
-              r.inverted == 0 && r.self == 0 ? "valid" : "INVALID");
+              r.inverted == 0 && r.self == 0 ? "valid" : "INVALID", r.from_poisson ? "  (descent from the valid Poisson shell)" : "");
 }
 
 }  // namespace
@@ -128,6 +129,7 @@ int main(int argc, char** argv) {
           continue;
         }
         rows[m] = measure(r.shell, r.requested_vertex_height, secs, m == Valid ? r.prevention_iterations : r.iterations);
+        rows[m].from_poisson = r.barrier_from_poisson;
         print(in.label.c_str(), frac, names[m], rows[m], rows[Plain].seconds);
       }
       if (rows[Valid].ok && rows[Default].ok && rows[Plain].ok) {

@@ -259,7 +259,8 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
   // The stuck / limit cases still return the last valid shell, with the reason reported.
   if (out.stop_reason == "cannot move" && have_valid) out.result.status = Status::Success();
 
-  // The final shell: texture corners for the achieved heights, points exactly the validated ones.
+  // The final shell: texture corners for the achieved heights, points exactly the validated ones
+  // (build_shell_at takes them as they are: they were pinned and redirected before detection).
   progress(0.9, "building the valid shell");
   ShellOptions final_options = base_options;
   final_options.vertex_height = requested.cwiseProduct(valid_phi);
@@ -270,7 +271,6 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
     out.seconds = seconds_since(t0);
     return out;
   }
-  final_result.shell.X.bottomRows(final_result.shell.X.rows() - n) = valid_points;
   final_result.shell.height = requested_global;
   final_result.height = requested_global;
   final_result.vertex_height = requested.cwiseProduct(valid_phi);

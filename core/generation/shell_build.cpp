@@ -59,8 +59,9 @@ Status resolve_heights(const TriMesh& mesh, const ShellOptions& o, Eigen::Vector
   return Status::Success();
 }
 
-// build_shell, or build_shell_at when `given` is not null.
-ShellResult build(const TriMesh& mesh, const ShellOptions& options, const MatrixX3d* given, const Progress& progress) {
+// build_shell, or build_shell_at when `given` is not null, or the barrier from `barrier_start`.
+ShellResult build(const TriMesh& mesh, const ShellOptions& options, const MatrixX3d* given, const MatrixX3d* barrier_start,
+                  const Progress& progress) {
   const auto t_start = std::chrono::steady_clock::now();
   ShellResult res;
   if (options.layers < 1) {
@@ -119,7 +120,10 @@ ShellResult build(const TriMesh& mesh, const ShellOptions& options, const Matrix
       Eigen::VectorXd hb = h;  // spec §10: height 0 pins a vertex in the descent
       for (size_t i = 0; i < options.pinned.size() && i < static_cast<size_t>(n); ++i)
         if (options.pinned[i]) hb[static_cast<Eigen::Index>(i)] = 0;
-      BarrierResult b = barrier_offset(mesh, hb, k, options.max_height_ratio, options.barrier, solve_progress);
+      BarrierResult b = barrier_start
+                            ? barrier_offset_from(mesh, hb, k, options.max_height_ratio, *barrier_start,
+                                                  options.barrier, solve_progress)
+                            : barrier_offset(mesh, hb, k, options.max_height_ratio, options.barrier, solve_progress);
       res.status = b.status;
       res.time.assemble = b.seconds_start;
       res.time.factor = b.seconds_factor;
@@ -129,6 +133,7 @@ ShellResult build(const TriMesh& mesh, const ShellOptions& options, const Matrix
       res.energy_end = b.energy_end;
       res.prevention_iterations = b.rounds;
       res.prevention_stop = b.stop_reason;
+      res.barrier_from_poisson = b.started_from_given;
       barrier_target = std::move(b.target_fraction);
       layer_points = std::move(b.layer_points);
       break;
@@ -194,12 +199,19 @@ ShellResult build(const TriMesh& mesh, const ShellOptions& options, const Matrix
 }  // namespace
 
 ShellResult build_shell(const TriMesh& mesh, const ShellOptions& options, const Progress& progress) {
-  return build(mesh, options, nullptr, progress);
+  return build(mesh, options, nullptr, nullptr, progress);
 }
 
 ShellResult build_shell_at(const TriMesh& mesh, const ShellOptions& options, const MatrixX3d& layer_points,
                            const Progress& progress) {
-  return build(mesh, options, &layer_points, progress);
+  return build(mesh, options, &layer_points, nullptr, progress);
+}
+
+ShellResult build_barrier_shell_from(const TriMesh& mesh, const ShellOptions& options, const MatrixX3d& valid_start,
+                                     const Progress& progress) {
+  ShellOptions o = options;
+  o.method = OffsetMethod::Barrier;
+  return build(mesh, o, nullptr, &valid_start, progress);
 }
 
 }  // namespace shellmaps

@@ -20,4 +20,10 @@ ShellResult build_shell(const TriMesh& mesh, const ShellOptions& options, const 
 ShellResult build_shell_at(const TriMesh& mesh, const ShellOptions& options, const MatrixX3d& layer_points,
                            const Progress& progress = {});
 
+// The barrier shell (method Barrier whatever options.method says) offered a start: given layer
+// points (k n x 3) that passed the exact detection of spec §5 within the ceiling, e.g. the valid
+// Poisson shell's (core/offset/barrier/barrier_offset.h, barrier_offset_from).
+ShellResult build_barrier_shell_from(const TriMesh& mesh, const ShellOptions& options, const MatrixX3d& valid_start,
+                                     const Progress& progress = {});
+
 }  // namespace shellmaps

@@ -22,17 +22,26 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
     return r;
   }
   if (options.method == OffsetMethod::Barrier && options.barrier_poisson_guard) {
-    // Never worse than the paper's method: the valid Poisson shell too, the lower L2n kept.
+    // Never worse than the paper's method: the valid Poisson shell first, the barrier's descent
+    // from it (it is feasible: the exact detection passed it, within the ceiling), the lower L2n
+    // kept. Where no valid Poisson shell exists, or the descent from it fails, the barrier
+    // descends from its own thin start.
+    const auto t0 = std::chrono::steady_clock::now();
     ShellOptions b = options;
     b.barrier_poisson_guard = false;
-    ShellResult barrier = generate_shell(mesh, b, progress.sub(0.0, 0.75));
-    if (!barrier.status.ok() || progress.should_abort()) return barrier;
     ShellOptions p = b;
     p.method = OffsetMethod::Poisson;
     p.prevent_intersections = true;
-    const auto t0 = std::chrono::steady_clock::now();
-    ShellResult poisson = generate_shell(mesh, p, progress.sub(0.75, 0.95));
-    const double guard_seconds = seconds_since(t0);
+    ShellResult poisson = generate_shell(mesh, p, progress.sub(0.0, 0.3));
+    if (progress.should_abort()) return poisson;
+    ShellResult barrier;
+    if (poisson.status.ok()) {
+      const Eigen::Index rows = static_cast<Eigen::Index>(b.layers) * mesh.num_vertices();
+      barrier = build_barrier_shell_from(mesh, b, poisson.shell.X.bottomRows(rows), progress.sub(0.3, 0.95));
+    }
+    if (!poisson.status.ok() || (!barrier.status.ok() && barrier.status.code != StatusCode::Aborted))
+      barrier = generate_shell(mesh, b, progress.sub(0.3, 0.95));
+    if (!barrier.status.ok() || progress.should_abort()) return barrier;
     auto l2n = [](const Shell& s) { return finalize_stretch(stretch_sums(compute_tet_stretch(s))).l2; };
     barrier.guard_barrier_l2n = l2n(barrier.shell);
     if (poisson.status.ok()) {
@@ -44,12 +53,12 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
         poisson.iterations = barrier.iterations;
         poisson.energy_start = barrier.energy_start;
         poisson.energy_end = barrier.energy_end;
-        poisson.time.total += barrier.time.total;
+        poisson.time.total = seconds_since(t0);
         progress(1.0, "done");
         return poisson;
       }
     }
-    barrier.time.total += guard_seconds;
+    barrier.time.total = seconds_since(t0);
     progress(1.0, "done");
     return barrier;
   }

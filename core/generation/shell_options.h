@@ -77,6 +77,9 @@ struct ShellResult {
   // Poisson shell was returned (its prevention fields then describe it).
   double guard_barrier_l2n = 0, guard_poisson_l2n = 0;
   bool guard_kept_poisson = false;
+  // Method Barrier offered the valid Poisson shell as its start (the guard): the descent began
+  // there (not at its thin extrusion), its energy being lower.
+  bool barrier_from_poisson = false;
   // Spec §10: vertices pinned (ids of the input mesh, which the refined base keeps), input
   // faces split around them, and the refined base mesh the shell is built on (empty when none).
   std::vector<int> pinned_vertices;

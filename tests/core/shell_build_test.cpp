@@ -54,5 +54,27 @@ TEST(ShellBuild, BadOptionsAreErrorsNotShells) {
   EXPECT_EQ(r.shell.num_tets(), 0);
 }
 
+TEST(ShellBuild, AtGivenPointsKeepsThemBitForBit) {
+  // build_shell_at takes the layer points as they are (no clamp, no pin): the prevention loop's
+  // final shell is its validated points. Here points beyond the ceiling, which build_shell would clamp.
+  const TriMesh mesh = make_bumpy_sphere(1, 0.4, 3.0);
+  ShellOptions o;
+  o.method = OffsetMethod::Poisson;
+  o.height = 0.05;
+  o.layers = 2;
+  const ShellResult built = build_shell(mesh, o);
+  ASSERT_TRUE(built.status.ok()) << built.status.message;
+  const Eigen::Index n = mesh.num_vertices();
+  MatrixX3d points = built.shell.X.bottomRows(2 * n);
+  for (Eigen::Index u = 0; u < points.rows(); ++u)
+    points.row(u) = mesh.V.row(u % n) + 1.7 * (points.row(u) - mesh.V.row(u % n));
+  const ShellResult at = build_shell_at(mesh, o, points);
+  ASSERT_TRUE(at.status.ok()) << at.status.message;
+  EXPECT_EQ(MatrixX3d(at.shell.X.bottomRows(2 * n)), points);
+  EXPECT_EQ(MatrixX3d(at.shell.X.topRows(n)), mesh.V);
+  EXPECT_EQ(at.ceiling_clamped, 0);
+  EXPECT_EQ(build_shell_at(mesh, o, points.topRows(n)).status.code, StatusCode::InvalidArgument);
+}
+
 }  // namespace
 }  // namespace shellmaps

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -203,8 +204,8 @@ double l2n_of(const Shell& s) { return finalize_stretch(stretch_sums(compute_tet
 
 TEST(ShellGeneration, TheDefaultIsNeverWorseThanTheValidPoissonShell) {
   // Issue 18: the default (barrier with the Poisson guard) has at most the L2n of Poisson with
-  // prevention, recomputed here from both shells; with a one-step budget the barrier stays
-  // near its thin start and the guard returns the valid Poisson shell itself (on the blob).
+  // prevention, recomputed here from both shells; where the barrier ends above it, the guard
+  // returns the valid Poisson shell itself.
   int kept = 0;
   for (const TriMesh& mesh : {make_bumpy_sphere(2, 0.4, 3.0), make_implicit_blob(10)}) {
     for (double frac : {0.05, 0.10}) {
@@ -214,14 +215,19 @@ TEST(ShellGeneration, TheDefaultIsNeverWorseThanTheValidPoissonShell) {
       poisson.height = frac;
       const ShellResult p = generate_shell(mesh, poisson);
       ASSERT_TRUE(p.status.ok()) << p.status.message;
-      for (int iterations : {1, 20}) {
+      // The default weight: the descent starts from the valid Poisson shell (far closer to the
+      // optimum than the thin extrusion here) and one step already lowers its L2n. A heavy barrier
+      // weight makes the thin start's energy the lower one: one step from it stays above Poisson.
+      for (const auto& [iterations, weight] : {std::pair{1, 0.02}, {20, 0.02}, {1, 8.0}}) {
         ShellOptions o;
         o.height = frac;
         o.barrier.max_iterations = iterations;
+        o.barrier.inverse_weight = weight;
         const ShellResult d = generate_shell(mesh, o);
         ASSERT_TRUE(d.status.ok()) << d.status.message;
         EXPECT_LE(l2n_of(d.shell), l2n_of(p.shell) * (1 + 1e-12)) << frac << " " << iterations;
         EXPECT_LE(d.max_offset_over_h, 1 + 1e-6);
+        if (weight < 1) EXPECT_TRUE(d.barrier_from_poisson) << frac << " " << iterations;
         if (d.guard_kept_poisson) {
           EXPECT_EQ(d.shell.X, p.shell.X);  // the same valid Poisson shell
           EXPECT_LT(d.guard_poisson_l2n, d.guard_barrier_l2n);

@@ -41,6 +41,7 @@ struct BarrierResult {
   std::vector<double> step_history;    // per accepted step: the step length a taken along the direction
   std::vector<double> step_bound_history;  // per accepted step: the flip-free bound (first tet root) on a
   double start_fraction = 0;     // mean over vertices of the start thickness fraction
+  bool started_from_given = false;  // barrier_offset_from: the descent began at the given start
   Eigen::VectorXd target_fraction;  // per base vertex: final target height / requested (<= 1)
   bool certified = false;        // the result passed the exact detection with zero findings
   int checked_steps = 0;         // steps checked one by one by the detection (after a round failed it)
@@ -64,5 +65,17 @@ struct BarrierResult {
 // invalid), NumericalFailure (the factorization), Aborted (progress.aborted()).
 BarrierResult barrier_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int layers, double max_height_ratio,
                              const BarrierOptions& options = {}, const Progress& progress = {});
+
+// The same, also offered a start: given layer points (k n x 3, row (l - 1) n + i) that the exact
+// detection of spec §5 found valid (no inverted tet, no self- or base intersection), within the
+// ceiling, pinned points (h_i = 0) at their base points, e.g. the valid Poisson shell. The
+// descent starts from whichever of it and the thin extrusion has the lower energy of the last
+// stage at the requested heights (started_from_given says which); from the given one the
+// warm-up stage is skipped (it exists for the thin start). Fails with InvalidArgument when the
+// points are not k n, leave the ceiling or leave a tet not positive (exact orient3d); the rest
+// as above.
+BarrierResult barrier_offset_from(const TriMesh& mesh, const Eigen::VectorXd& h, int layers, double max_height_ratio,
+                                  const MatrixX3d& valid_start, const BarrierOptions& options = {},
+                                  const Progress& progress = {});
 
 }  // namespace shellmaps
