@@ -12,8 +12,8 @@
 #include "core/generation/shell_generation.h"
 #include "core/mesh/procedural_meshes.h"
 #include "core/offset/extrusion_directions.h"
-#include "core/shell/prism_split.h"
 #include "core/validity/shell_intersections.h"
+#include "layer_points_shell.h"
 
 using namespace shellmaps;
 
@@ -21,18 +21,7 @@ namespace {
 
 const double kR = ShellOptions{}.max_height_ratio;
 
-Shell as_shell(const TriMesh& mesh, const MatrixX3d& layer_points) {
-  Shell s;
-  const int n = mesh.num_vertices();
-  s.base_vertices = n;
-  s.base_faces = mesh.num_faces();
-  s.layers = 1;
-  s.X.resize(2 * n, 3);
-  s.X.topRows(n) = mesh.V;
-  s.X.bottomRows(n) = layer_points;
-  s.T = split_prisms(mesh.F, n, 1, &s.prism_id, &s.layer);
-  return s;
-}
+Shell as_shell(const TriMesh& mesh, const MatrixX3d& layer_points) { return layer_points_shell(mesh, layer_points, 1); }
 
 // The valid Poisson shell's layer points and its requested heights.
 struct PoissonStart {

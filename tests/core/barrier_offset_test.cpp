@@ -22,6 +22,7 @@
 #include "core/validity/shell_intersections.h"
 #include "core/stretch/tet_stretch.h"
 #include "core/mesh/vertex_normals.h"
+#include "layer_points_shell.h"
 
 using namespace shellmaps;
 
@@ -32,18 +33,7 @@ const double kR = ShellOptions{}.max_height_ratio;
 
 double diag(const TriMesh& m) { return (m.V.colwise().maxCoeff() - m.V.colwise().minCoeff()).norm(); }
 
-Shell as_shell(const TriMesh& mesh, const MatrixX3d& layer_points, int k) {
-  Shell s;
-  const int n = mesh.num_vertices();
-  s.base_vertices = n;
-  s.base_faces = mesh.num_faces();
-  s.layers = k;
-  s.X.resize((k + 1) * n, 3);
-  s.X.topRows(n) = mesh.V;
-  s.X.bottomRows(k * n) = layer_points;
-  s.T = split_prisms(mesh.F, n, k, &s.prism_id, &s.layer);
-  return s;
-}
+Shell as_shell(const TriMesh& mesh, const MatrixX3d& layer_points, int k) { return layer_points_shell(mesh, layer_points, k); }
 
 struct Case {
   const char* name;
