@@ -22,10 +22,12 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
     return r;
   }
   if (options.method == OffsetMethod::Barrier && options.barrier_poisson_guard) {
-    // Never worse than the paper's method: the valid Poisson shell first, the barrier's descent
-    // from it (it is feasible: the exact detection passed it, within the ceiling), the lower L2n
-    // kept. Where no valid Poisson shell exists, or the descent from it fails, the barrier
-    // descends from its own thin start.
+    // Never worse than the paper's method: the valid Poisson shell first, the lower L2n kept.
+    // Where that shell is valid at the full height (nothing was lowered), it is offered to the
+    // barrier as its start (feasible: the exact detection passed it, within the ceiling). Where
+    // the prevention loop had to lower heights, the descent from it rises into what the loop
+    // avoided (gargoyle 10%: 26 rounds, the iteration limit), so the barrier starts thin, as it
+    // does where no valid Poisson shell exists or the descent from it fails.
     const auto t0 = std::chrono::steady_clock::now();
     ShellOptions b = options;
     b.barrier_poisson_guard = false;
@@ -35,11 +37,12 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
     ShellResult poisson = generate_shell(mesh, p, progress.sub(0.0, 0.3));
     if (progress.should_abort()) return poisson;
     ShellResult barrier;
-    if (poisson.status.ok()) {
+    const bool offer = poisson.status.ok() && poisson.prevention_stop == "valid at full height";
+    if (offer) {
       const Eigen::Index rows = static_cast<Eigen::Index>(b.layers) * mesh.num_vertices();
       barrier = build_barrier_shell_from(mesh, b, poisson.shell.X.bottomRows(rows), progress.sub(0.3, 0.95));
     }
-    if (!poisson.status.ok() || (!barrier.status.ok() && barrier.status.code != StatusCode::Aborted))
+    if (!offer || (!barrier.status.ok() && barrier.status.code != StatusCode::Aborted))
       barrier = generate_shell(mesh, b, progress.sub(0.3, 0.95));
     if (!barrier.status.ok() || progress.should_abort()) return barrier;
     auto l2n = [](const Shell& s) { return finalize_stretch(stretch_sums(compute_tet_stretch(s))).l2; };

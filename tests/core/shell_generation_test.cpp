@@ -206,7 +206,7 @@ TEST(ShellGeneration, TheDefaultIsNeverWorseThanTheValidPoissonShell) {
   // Issue 18: the default (barrier with the Poisson guard) has at most the L2n of Poisson with
   // prevention, recomputed here from both shells; where the barrier ends above it, the guard
   // returns the valid Poisson shell itself.
-  int kept = 0;
+  int kept = 0, from_poisson = 0;
   for (const TriMesh& mesh : {make_bumpy_sphere(2, 0.4, 3.0), make_implicit_blob(10)}) {
     for (double frac : {0.05, 0.10}) {
       ShellOptions poisson;
@@ -215,9 +215,9 @@ TEST(ShellGeneration, TheDefaultIsNeverWorseThanTheValidPoissonShell) {
       poisson.height = frac;
       const ShellResult p = generate_shell(mesh, poisson);
       ASSERT_TRUE(p.status.ok()) << p.status.message;
-      // The default weight: the descent starts from the valid Poisson shell (far closer to the
-      // optimum than the thin extrusion here) and one step already lowers its L2n. A heavy barrier
-      // weight makes the thin start's energy the lower one: one step from it stays above Poisson.
+      // The default weight: where offered, the descent starts from the valid Poisson shell (far
+      // closer to the optimum than the thin extrusion) and one step already lowers its L2n. A heavy
+      // barrier weight makes the thin start's energy the lower one: one step from it stays above Poisson.
       for (const auto& [iterations, weight] : {std::pair{1, 0.02}, {20, 0.02}, {1, 8.0}}) {
         ShellOptions o;
         o.height = frac;
@@ -227,7 +227,9 @@ TEST(ShellGeneration, TheDefaultIsNeverWorseThanTheValidPoissonShell) {
         ASSERT_TRUE(d.status.ok()) << d.status.message;
         EXPECT_LE(l2n_of(d.shell), l2n_of(p.shell) * (1 + 1e-12)) << frac << " " << iterations;
         EXPECT_LE(d.max_offset_over_h, 1 + 1e-6);
-        if (weight < 1) EXPECT_TRUE(d.barrier_from_poisson) << frac << " " << iterations;
+        // The valid Poisson shell is offered as the start only where it is valid at full height.
+        if (d.barrier_from_poisson) EXPECT_EQ(p.prevention_stop, "valid at full height");
+        from_poisson += d.barrier_from_poisson ? 1 : 0;
         if (d.guard_kept_poisson) {
           EXPECT_EQ(d.shell.X, p.shell.X);  // the same valid Poisson shell
           EXPECT_LT(d.guard_poisson_l2n, d.guard_barrier_l2n);
@@ -236,7 +238,8 @@ TEST(ShellGeneration, TheDefaultIsNeverWorseThanTheValidPoissonShell) {
       }
     }
   }
-  EXPECT_GT(kept, 0);  // the one-step runs exercise the guard
+  EXPECT_GT(kept, 0);          // the heavy-barrier runs exercise the guard
+  EXPECT_GT(from_poisson, 0);  // and the others the Poisson start
 }
 
 }  // namespace shellmaps
