@@ -53,6 +53,11 @@ def main():
     except ImportError:
         comm = None
     rank = comm.Get_rank() if comm else 0
+    from paraview import servermanager
+    if comm and comm.Get_size() > 1 and not servermanager.vtkProcessModule.GetProcessModule().GetSymmetricMPIMode():
+        # Without --symmetric only rank 0 runs this script: the others would wait for it forever.
+        sys.exit("generate_distributed.py: run it as `mpiexec -np N pvbatch --symmetric generate_distributed.py ...`"
+                 " (without --symmetric only rank 0 runs the script)")
 
     load_plugin(args.plugin, globals(), "generate_distributed.py")
     reader = open_mesh(args.mesh, globals(), "generate_distributed.py")

@@ -117,3 +117,12 @@ u.check(worst <= 1e-8 * h, "with prevention, every point within 1e-8 h of the di
 u.check(same_height, "every point's AchievedHeight equals the direct one")
 validity = servermanager.Fetch(ShellValidity(Input=gen))
 u.check(u.field_value(validity, "Valid") == 1, "Shell Validity finds the direct shell, which the distributed one equals, valid")
+
+# Without --symmetric only rank 0 runs the script, and the other ranks would wait for it forever:
+# the script says how to run it and ends every rank.
+plain_mesh = os.path.join(scratch, "blob.off")
+run = u.run_mpi([os.environ["SHELLMAPS_PVBATCH"], script, plain_mesh, "-o", os.path.join(scratch, "nosym.pvtu"),
+                 "--plugin", os.environ["SHELLMAPS_PLUGIN"]])
+u.check(run.returncode != 0 and "--symmetric" in run.stdout,
+        "without --symmetric the script refuses, naming the option (exit %d)" % run.returncode)
+u.check(not os.path.exists(os.path.join(scratch, "nosym.pvtu")), "nothing is written without --symmetric")
