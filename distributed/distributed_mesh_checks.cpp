@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "core/base/disjoint_sets.h"
+#include "core/mesh/mesh_check_messages.h"
 #include "core/mesh/mesh_checks.h"
 #include "distributed/edge_sides.h"
 #include "distributed/rank_exchange.h"
@@ -31,40 +32,20 @@ struct Finding {
 };
 constexpr int kFindingValues = 5;
 
-std::string edge_text(long long lo, long long hi) {
-  return "edge (" + std::to_string(lo) + ", " + std::to_string(hi) + ")";
-}
-
 Status message_of(Check check, const Finding& x) {
-  const int a = static_cast<int>(x.key0), b = static_cast<int>(x.key1);
-  const std::string f = std::to_string(x.key0);
   switch (check) {
-    case NonFinite:
-      return Status::Error(StatusCode::InvalidMesh, "vertex " + f + " has a non-finite coordinate (NaN or Inf)").at_vertex(a);
+    case NonFinite: return non_finite_vertex_error(x.key0);
     case OutOfRange:
-      return Status::Error(StatusCode::InvalidMesh, "face " + f + " uses a vertex index outside its piece").at_face(a);
-    case Repeated:
-      return Status::Error(StatusCode::InvalidMesh, "face " + f + " (" + std::to_string(x.p0) + ", " + std::to_string(x.p1) +
-                                                        ", " + std::to_string(x.p2) + ") repeats a vertex")
-          .at_face(a);
-    case ZeroArea:
-      return Status::Error(StatusCode::InvalidMesh, "face " + f + " has zero area (degenerate)").at_face(a);
-    case Duplicate:
-      return Status::Error(StatusCode::InvalidMesh,
-                           "face " + f + " duplicates face " + std::to_string(x.p0) + " (same vertices)")
-          .at_face(a);
-    case NonManifoldEdge:
-      return Status::Error(StatusCode::InvalidMesh, edge_text(x.key0, x.key1) + " is shared by " + std::to_string(x.p0) +
-                                                        " faces (non-manifold)")
-          .at_edge(a, b);
-    case NonManifoldVertex:
-      return Status::Error(StatusCode::InvalidMesh, "vertex " + f + " joins more than one fan of faces (non-manifold vertex)")
-          .at_vertex(a);
+      return Status::Error(StatusCode::InvalidMesh, "face " + std::to_string(x.key0) + " uses a vertex index outside its piece")
+          .at_face(static_cast<int>(x.key0));
+    case Repeated: return repeated_vertex_error(x.key0, x.p0, x.p1, x.p2);
+    case ZeroArea: return zero_area_error(x.key0);
+    case Duplicate: return duplicate_face_error(x.key0, x.p0);
+    case NonManifoldEdge: return non_manifold_edge_error(x.key0, x.key1, x.p0);
+    case NonManifoldVertex: return non_manifold_vertex_error(x.key0);
     default:
-      return Status::Error(StatusCode::InvalidMesh, edge_text(x.key0, x.key1) + " is used in the same direction by faces " +
-                                                        std::to_string(x.p0) + " and " + std::to_string(x.p1) +
-                                                        " (inconsistent orientation)")
-          .at_edge(a, b)
+      // The orientation step runs before these checks and refuses a non-orientable mesh.
+      return inconsistent_edge_error(x.key0, x.key1, std::to_string(x.p0) + " and " + std::to_string(x.p1), true)
           .at_face(static_cast<int>(x.p1));
   }
 }

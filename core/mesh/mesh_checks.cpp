@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "core/mesh/boundary_loops.h"
+#include "core/mesh/mesh_check_messages.h"
 #include "core/mesh/uv_charts.h"
 #include "core/base/disjoint_sets.h"
 #include "core/base/edge_key.h"
@@ -58,10 +59,6 @@ struct HalfEdge {
 
 int key_lo(std::uint64_t k) { return static_cast<int>(k >> 32); }
 int key_hi(std::uint64_t k) { return static_cast<int>(k & 0xffffffffu); }
-
-std::string edge_name(int a, int b) {
-  return "edge (" + std::to_string(std::min(a, b)) + ", " + std::to_string(std::max(a, b)) + ")";
-}
 
 // Twice the area of a triangle is "zero" when it is at most this fraction of the
 // squared longest edge (the height over the longest edge is below 1e-12 of its length),
@@ -292,9 +289,7 @@ Status validate_for_shell(const TriMesh& mesh) {
   if (m == 0) return Status::Error(StatusCode::InvalidMesh, "the mesh has no faces");
   for (int v = 0; v < n; ++v)
     if (!mesh.V.row(v).allFinite())
-      return Status::Error(StatusCode::InvalidMesh,
-                           "vertex " + std::to_string(v) + " has a non-finite coordinate (NaN or Inf)")
-          .at_vertex(v);
+      return non_finite_vertex_error(v);
   for (int f = 0; f < m; ++f)
     for (int k = 0; k < 3; ++k)
       if (mesh.F(f, k) < 0 || mesh.F(f, k) >= n)
@@ -304,16 +299,11 @@ Status validate_for_shell(const TriMesh& mesh) {
             .at_face(f);
   for (int f = 0; f < m; ++f)
     if (face_repeats(mesh, f))
-      return Status::Error(StatusCode::InvalidMesh, "face " + std::to_string(f) + " (" + std::to_string(mesh.F(f, 0)) +
-                                                        ", " + std::to_string(mesh.F(f, 1)) + ", " +
-                                                        std::to_string(mesh.F(f, 2)) + ") repeats a vertex")
-          .at_face(f);
+      return repeated_vertex_error(f, mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2));
 
   const MeshReport r = check_mesh(mesh);
   if (!r.degenerate_faces.empty()) {
-    const int f = r.degenerate_faces.front();
-    return Status::Error(StatusCode::InvalidMesh, "face " + std::to_string(f) + " has zero area (degenerate)")
-        .at_face(f);
+    return zero_area_error(r.degenerate_faces.front());
   }
   if (!r.duplicate_faces.empty()) {
     const int f = r.duplicate_faces.front();
@@ -325,9 +315,7 @@ Status validate_for_shell(const TriMesh& mesh) {
       std::sort(k.begin(), k.end());
       if (k == key) first = g;
     }
-    return Status::Error(StatusCode::InvalidMesh, "face " + std::to_string(f) + " duplicates face " +
-                                                      std::to_string(first) + " (same vertices)")
-        .at_face(f);
+    return duplicate_face_error(f, first);
   }
   if (!r.non_manifold_edges.empty()) {
     const auto e = r.non_manifold_edges.front();
@@ -335,9 +323,7 @@ Status validate_for_shell(const TriMesh& mesh) {
     for (int f = 0; f < m; ++f)
       for (int k = 0; k < 3; ++k)
         if (edge_key(mesh.F(f, k), mesh.F(f, (k + 1) % 3)) == edge_key(e[0], e[1])) ++count;
-    return Status::Error(StatusCode::InvalidMesh,
-                         edge_name(e[0], e[1]) + " is shared by " + std::to_string(count) + " faces (non-manifold)")
-        .at_edge(e[0], e[1]);
+    return non_manifold_edge_error(e[0], e[1], count);
   }
   if (!r.non_manifold_vertices.empty()) {
     const int v = r.non_manifold_vertices.front();
@@ -357,10 +343,9 @@ Status validate_for_shell(const TriMesh& mesh) {
         for (int k = 0; k < 3; ++k)
           if (mesh.F(f, k) == e[1] && mesh.F(f, (k + 1) % 3) == e[0]) faces.push_back(f);
     }
-    std::string msg = edge_name(e[0], e[1]) + " is used in the same direction by faces " +
-                      (faces.size() == 2 ? std::to_string(faces[0]) + " and " + std::to_string(faces[1]) : "?") +
-                      (r.orientable ? " (inconsistent orientation)" : " (inconsistent orientation; the mesh is not orientable)");
-    Status s = Status::Error(StatusCode::InvalidMesh, msg).at_edge(e[0], e[1]);
+    Status s = inconsistent_edge_error(
+        e[0], e[1], faces.size() == 2 ? std::to_string(faces[0]) + " and " + std::to_string(faces[1]) : "?",
+        r.orientable);
     if (!faces.empty()) s.at_face(faces[1 % faces.size()]);
     return s;
   }

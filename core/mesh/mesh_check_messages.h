@@ -1,0 +1,20 @@
+#pragma once
+// The one-line refusals of validate_for_shell (spec §1), written once: the serial check
+// (core/mesh/mesh_checks.cpp) and the distributed one (distributed/distributed_mesh_checks.cpp)
+// name the same violation in the same words (ids are the mesh's, or global ids across ranks).
+#include <string>
+
+#include "core/base/status.h"
+
+namespace shellmaps {
+
+Status non_finite_vertex_error(long long v);
+Status repeated_vertex_error(long long f, long long a, long long b, long long c);
+Status zero_area_error(long long f);
+Status duplicate_face_error(long long f, long long first);
+Status non_manifold_edge_error(long long a, long long b, long long faces);
+Status non_manifold_vertex_error(long long v);
+// `faces`: "f0 and f1" (or "?" where not found); the caller adds the face it names.
+Status inconsistent_edge_error(long long a, long long b, const std::string& faces, bool orientable);
+
+}  // namespace shellmaps
