@@ -102,12 +102,11 @@ BarrierResult run_barrier(const TriMesh& mesh, const Eigen::VectorXd& h, int k, 
   auto t0 = Clock::now();
   bool from_given = false;
   Shell shell;
+  barrier_detail::BarrierStart thin;  // with a given start: compared with it, and certified if it wins
   if (given) {
     res.status = given_start(mesh, h, k, max_height_ratio, *given, shell);
     if (!res.status.ok()) return res;
-    BarrierOptions uncertified = o;
-    uncertified.certify = false;
-    const barrier_detail::BarrierStart thin = barrier_detail::barrier_start(mesh, h, k, uncertified, detect_threads, progress);
+    thin = barrier_detail::thin_barrier_start(mesh, h, k, o, progress);
     const BarrierEnergy last = o.stretch_refinement ? BarrierEnergy::Stretch : o.energy;
     barrier_detail::BarrierProblem problem(shell, barrier_detail::Density{last, o.inverse_weight}, threads);
     res.status = problem.set_reference(mesh, face_normals(mesh), h);
@@ -122,7 +121,9 @@ BarrierResult run_barrier(const TriMesh& mesh, const Eigen::VectorXd& h, int k, 
     }
   }
   if (!from_given) {
-    barrier_detail::BarrierStart start = barrier_detail::barrier_start(mesh, h, k, o, detect_threads, progress);
+    barrier_detail::BarrierStart start = std::move(thin);
+    if (!given) start = barrier_detail::barrier_start(mesh, h, k, o, detect_threads, progress);
+    else if (o.certify) barrier_detail::certify_barrier_start(mesh, h, k, o, detect_threads, start);
     res.seconds_detect += start.seconds_detect;
     if (!start.status.ok()) {
       res.status = start.status;

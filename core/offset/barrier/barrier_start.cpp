@@ -14,8 +14,14 @@ namespace barrier_detail {
 
 BarrierStart barrier_start(const TriMesh& mesh, const Eigen::VectorXd& h, int k, const BarrierOptions& o,
                            int detect_threads, const Progress& progress) {
+  BarrierStart out = thin_barrier_start(mesh, h, k, o, progress);
+  if (out.status.ok() && o.certify) certify_barrier_start(mesh, h, k, o, detect_threads, out);
+  return out;
+}
+
+BarrierStart thin_barrier_start(const TriMesh& mesh, const Eigen::VectorXd& h, int k, const BarrierOptions& o,
+                                const Progress& progress) {
   BarrierStart out;
-  const int n = mesh.num_vertices();
   progress(0.0, "barrier: extrusion directions");
   const ExtrusionDirections ed = extrusion_directions(mesh);
   // Spec §10: a pinned vertex (h_i = 0) needs no direction; its offset is the base point.
@@ -37,38 +43,46 @@ BarrierStart barrier_start(const TriMesh& mesh, const Eigen::VectorXd& h, int k,
   Eigen::VectorXd s = thickest_extrusion(mesh, ed.d, h, k, root, o.start_ratio, o.start_lower_factor);
   if (!((h.array() > 0).select(s, 1.0).minCoeff() > 0)) s.setConstant(o.start_margin * ut.fraction);
   s = (h.array() > 0).select(s, 0.0);
-  Shell shell = extruded_shell(mesh, ed.d, h, k, s);
-  if (o.certify) {
-    DetectionCache cache;  // the lowering rounds move few points
-    for (int it = 0;; ++it) {
-      const auto td = SteadyClock::now();
-      ShellIntersections found = detect_shell_intersections(shell, cache, detect_threads);
-      out.seconds_detect += seconds_since(td);
-      if (!found.status.ok()) {
-        out.status = found.status;
-        return out;
-      }
-      if (found.valid()) break;
-      if (it >= 40) {
-        const int f = !found.offending_faces.empty() && found.offending_faces.size() > 1 &&
-                              !found.offending_faces[1].empty()
-                          ? found.offending_faces[1].front()
-                          : -1;
-        out.status = Status::Error(StatusCode::InvalidMesh,
-                                   "no valid start shell: face " + std::to_string(f) +
-                                       " stays invalid at the lowest thickness (does the base touch itself?)")
-                         .at_face(f);
-        return out;
-      }
-      const std::vector<char> mark = offending_vertices(mesh, found, o.ring);
-      for (int i = 0; i < n; ++i)
-        if (mark[i]) s[i] = it < 20 ? s[i] * o.start_lower_factor : std::min(s[i], ut.fraction) * 0.5;
-      shell = extruded_shell(mesh, ed.d, h, k, s);
+  out.shell = extruded_shell(mesh, ed.d, h, k, s);
+  out.fractions = std::move(s);
+  out.directions = ed.d;
+  out.uniform_fraction = ut.fraction;
+  out.mean_fraction = out.fractions.mean();
+  return out;
+}
+
+void certify_barrier_start(const TriMesh& mesh, const Eigen::VectorXd& h, int k, const BarrierOptions& o,
+                           int detect_threads, BarrierStart& out) {
+  const int n = mesh.num_vertices();
+  Eigen::VectorXd& s = out.fractions;
+  Shell& shell = out.shell;
+  DetectionCache cache;  // the lowering rounds move few points
+  for (int it = 0;; ++it) {
+    const auto td = SteadyClock::now();
+    ShellIntersections found = detect_shell_intersections(shell, cache, detect_threads);
+    out.seconds_detect += seconds_since(td);
+    if (!found.status.ok()) {
+      out.status = found.status;
+      return;
     }
+    if (found.valid()) break;
+    if (it >= 40) {
+      const int f = !found.offending_faces.empty() && found.offending_faces.size() > 1 &&
+                            !found.offending_faces[1].empty()
+                        ? found.offending_faces[1].front()
+                        : -1;
+      out.status = Status::Error(StatusCode::InvalidMesh,
+                                 "no valid start shell: face " + std::to_string(f) +
+                                     " stays invalid at the lowest thickness (does the base touch itself?)")
+                       .at_face(f);
+      return;
+    }
+    const std::vector<char> mark = offending_vertices(mesh, found, o.ring);
+    for (int i = 0; i < n; ++i)
+      if (mark[i]) s[i] = it < 20 ? s[i] * o.start_lower_factor : std::min(s[i], out.uniform_fraction) * 0.5;
+    shell = extruded_shell(mesh, out.directions, h, k, s);
   }
   out.mean_fraction = s.mean();
-  out.shell = std::move(shell);
-  return out;
 }
 
 }  // namespace barrier_detail

@@ -17,6 +17,10 @@ struct BarrierStart {
   Shell shell;               // the valid thin shell the descent starts from
   double mean_fraction = 0;  // mean over vertices of start thickness / requested height
   double seconds_detect = 0;  // in the exact detection
+  // What certification lowers: per-vertex fractions, extrusion directions, the uniform fraction.
+  Eigen::VectorXd fractions;
+  MatrixX3d directions;
+  double uniform_fraction = 0;
 };
 
 // The start for heights h (n values, > 0) and k >= 1 layers, as the barrier's options ask
@@ -24,6 +28,13 @@ struct BarrierStart {
 // names the problem (a face that stays invalid at the lowest thickness).
 BarrierStart barrier_start(const TriMesh& mesh, const Eigen::VectorXd& h, int k, const BarrierOptions& o,
                            int detect_threads, const Progress& progress);
+
+// Its two steps: the thin start (every tet positive by exact orient3d), and its certification
+// (the vertices of faces the exact detection flags lowered until it finds nothing), in place.
+BarrierStart thin_barrier_start(const TriMesh& mesh, const Eigen::VectorXd& h, int k, const BarrierOptions& o,
+                                const Progress& progress);
+void certify_barrier_start(const TriMesh& mesh, const Eigen::VectorXd& h, int k, const BarrierOptions& o,
+                           int detect_threads, BarrierStart& start);
 
 }  // namespace barrier_detail
 }  // namespace shellmaps
