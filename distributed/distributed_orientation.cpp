@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "core/mesh/mesh_check_messages.h"
 #include "distributed/edge_sides.h"
 #include "distributed/rank_exchange.h"
 
@@ -24,14 +25,7 @@ struct Contradiction {
   void keep_lower(const Contradiction& c) {
     if (c.found() && std::make_pair(c.lo, c.hi) < std::make_pair(lo, hi)) *this = c;
   }
-  Status status() const {
-    return Status::Error(StatusCode::InvalidMesh,
-                         "the mesh is not orientable (a Moebius-like band): no choice of face windings agrees along "
-                         "edge (" + std::to_string(lo) + ", " + std::to_string(hi) + ") between faces " +
-                             std::to_string(face) + " and " + std::to_string(other))
-        .at_edge(static_cast<int>(lo), static_cast<int>(hi))
-        .at_face(static_cast<int>(face));
-  }
+  Status status() const { return not_orientable_error(lo, hi, face, other); }
 };
 
 // A component of this rank's faces (joined through edges whose two faces it holds), as the

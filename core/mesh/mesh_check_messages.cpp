@@ -49,4 +49,12 @@ Status inconsistent_edge_error(long long a, long long b, const std::string& face
       .at_edge(static_cast<int>(a), static_cast<int>(b));
 }
 
+Status not_orientable_error(long long lo, long long hi, long long face, long long other) {
+  return invalid("the mesh is not orientable (a Moebius-like band): no choice of face windings agrees along edge (" +
+                 std::to_string(lo) + ", " + std::to_string(hi) + ") between faces " + std::to_string(face) + " and " +
+                 std::to_string(other))
+      .at_edge(static_cast<int>(lo), static_cast<int>(hi))
+      .at_face(static_cast<int>(face));
+}
+
 }  // namespace shellmaps

@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 
+#include "core/mesh/mesh_check_messages.h"
+
 namespace shellmaps {
 namespace {
 
@@ -79,12 +81,7 @@ OrientationRepair orient_faces(TriMesh& mesh) {
           parity[l.other] = want;
           queue.push_back(l.other);
         } else if (parity[l.other] != want) {
-          out.status = Status::Error(StatusCode::InvalidMesh,
-                                     "the mesh is not orientable (a Moebius-like band): no choice of face windings agrees "
-                                     "along edge (" + std::to_string(l.lo) + ", " + std::to_string(l.hi) +
-                                         ") between faces " + std::to_string(f) + " and " + std::to_string(l.other))
-                           .at_edge(l.lo, l.hi)
-                           .at_face(f);
+          out.status = not_orientable_error(l.lo, l.hi, f, l.other);
           out.flipped_faces = out.minority_faces = out.inverted_components = 0;
           return out;
         }
