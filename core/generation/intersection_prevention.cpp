@@ -134,7 +134,9 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
     probe.X.bottomRows(probe.X.rows() - n) = layer_points;
   }
   DetectionCache cache;  // the rounds move the points little: candidate pairs are kept (spec §5)
+  auto phase = SteadyClock::now();
   out.initial = detect_shell_intersections(probe, cache, detect_threads);
+  out.detect_seconds += seconds_since(phase);
   if (!out.initial.status.ok()) {
     out.result.status = out.initial.status;
     out.seconds = seconds_since(t0);
@@ -225,7 +227,9 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
     progress(0.2 + 0.7 * std::min(1.0, double(out.iterations) / prevention.max_iterations),
              "preventing intersections");
     MatrixX3d layer_points;
+    phase = SteadyClock::now();
     Status st = resolver.solve(requested.cwiseProduct(phi), layer_points, clamped);
+    out.solve_seconds += seconds_since(phase);
     ++out.iterations;
     if (!st.ok()) {
       out.result.status = st;
@@ -235,7 +239,9 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
     out.redirected_vertices =
         std::max(out.redirected_vertices, redirect_invalid_displacements(mesh, unit_normals, directions, k, layer_points));
     probe.X.bottomRows(probe.X.rows() - n) = layer_points;
+    phase = SteadyClock::now();
     det = detect_shell_intersections(probe, cache, detect_threads);
+    out.detect_seconds += seconds_since(phase);
     if (!det.status.ok()) {
       out.result.status = det.status;
       out.stop_reason = "detection failed";

@@ -28,6 +28,8 @@ struct PreventionResult {
   int iterations = 0;               // offset solves made
   int redirected_vertices = 0;      // moved along a valid direction instead of the method's (most in one solve)
   double seconds = 0;
+  double solve_seconds = 0;         // in the re-solves (rounds 1..), the full-height solve excluded
+  double detect_seconds = 0;        // in the exact detections, the first included
   std::string stop_reason;          // "valid at full height", "converged", "iteration limit", "time limit", ...
 };
 
