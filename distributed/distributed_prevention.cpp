@@ -232,20 +232,30 @@ DistributedPreventionResult distributed_valid_shell(MPI_Comm comm, const TriMesh
   // 3. The serial loop (core/generation/intersection_prevention.cpp), each decision over all ranks.
   PreventionBrackets brackets(n);
   bool have_valid = false;
+  long long valid_units = 0;  // fraction_units of valid_phi over all ranks
+  long long owned_vertices = 0;
+  for (int v = 0; v < n; ++v) owned_vertices += c.owned[v];
+  const long long global_vertices = sum_over_ranks(comm, owned_vertices);
   Eigen::VectorXd valid_phi;
   MatrixX3d valid_points;
   DistributedValidity valid_det;
   out.figures.stop_reason = "converged";
   for (;;) {
     if (det.valid()) {
+      const long long units = sum_over_ranks(comm, fraction_units(phi, c.owned));  // exact: any order
+      const bool stalled = have_valid && raise_has_stalled(valid_units, units, global_vertices, prevention);
       have_valid = true;
+      valid_units = units;
       valid_phi = phi;
       valid_points = probe;
       valid_det = det;
       record_valid_fractions(phi, brackets);
+      if (stalled) break;  // the raising's stop rule, as the serial loop
     } else {
-      const std::vector<char> bad = offending_piece_vertices(c, det, prevention.ring);
-      bool any = sum_over_ranks(comm, blame_offending_vertices(bad, phi, brackets)) > 0;
+      bool any = false;  // as the serial loop: the offending rings, grown, then every raised vertex
+      const int ring = have_valid ? prevention.trial_ring : prevention.ring;
+      for (int r = ring; !any && r <= ring + prevention.blame_reach; ++r)
+        any = sum_over_ranks(comm, blame_offending_vertices(offending_piece_vertices(c, det, r), phi, brackets)) > 0;
       if (!any) any = sum_over_ranks(comm, blame_raised_vertices(phi, brackets)) > 0;
       if (!any) {
         const long long f = first_offending_face(comm, det, global_faces);
@@ -257,7 +267,7 @@ DistributedPreventionResult distributed_valid_shell(MPI_Comm comm, const TriMesh
         break;
       }
     }
-    const FractionStep step = next_fractions(brackets, prevention, {}, phi);
+    const FractionStep step = next_fractions(brackets, prevention, {}, det.valid(), phi);
     const bool moved = max_over_ranks(comm, step.moved ? 1 : 0) > 0;
     // The serial loop names the last stuck vertex: the highest global id.
     const long long stuck = max_over_ranks(comm, step.stuck_vertex >= 0 ? gid[step.stuck_vertex] : -1);

@@ -156,6 +156,7 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
   // Per-vertex brackets of the height fraction (core/generation/prevention_brackets.h).
   PreventionBrackets brackets(n);
   bool have_valid = false;
+  long long valid_units = 0;  // fraction_units of valid_phi
   Eigen::VectorXd valid_phi;
   MatrixX3d valid_points;
   ShellIntersections valid_det;  // the findings at valid_points (none)
@@ -168,17 +169,25 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
   for (;;) {
     // Update the brackets from the last solve (phi, det) and choose the next phi.
     if (det.valid()) {
+      // The raising's stop rule: a valid round that gained too little ends the loop (it is kept).
+      const long long units = fraction_units(phi);
+      const bool stalled = have_valid && raise_has_stalled(valid_units, units, n, prevention);
       have_valid = true;
+      valid_units = units;
       valid_phi = phi;
       valid_points = probe.X.bottomRows(probe.X.rows() - n);
       record_valid_fractions(phi, brackets);
       valid_det = det;
       valid_clamped = clamped;
+      if (stalled) break;
     } else {
-      const std::vector<char> bad = offending_vertices(mesh, det, prevention.ring);
-      bool any = blame_offending_vertices(bad, phi, brackets) > 0;
-      // Findings away from any vertex still above its valid level (the solve couples
-      // vertices): every vertex that was raised in this step takes the blame.
+      // The vertices around the findings take the blame (a wider ring once a trial raised them
+      // from a valid level); findings away from any vertex still above its valid level (the
+      // solve couples vertices): the raised ones within up to blame_reach more rings, else every one.
+      bool any = false;
+      const int ring = have_valid ? prevention.trial_ring : prevention.ring;
+      for (int r = ring; !any && r <= ring + prevention.blame_reach; ++r)
+        any = blame_offending_vertices(offending_vertices(mesh, det, r), phi, brackets) > 0;
       if (!any) any = blame_raised_vertices(phi, brackets) > 0;
       if (!any) {
         const int f = first_offending_face(det);
@@ -190,8 +199,10 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
         break;
       }
     }
-    // Next proposal: bisect every open bracket; where nothing valid is known yet, halve.
-    const FractionStep step = next_fractions(brackets, prevention, base_options.pinned, phi);
+    // Next proposal (core/generation/prevention_brackets.h): after a valid round bisect every open
+    // bracket, a vertex blamed in the last round returns to its valid level, and where nothing
+    // valid is known yet the blamed vertices halve.
+    const FractionStep step = next_fractions(brackets, prevention, base_options.pinned, det.valid(), phi);
     const bool moved = step.moved, stuck = step.stuck_vertex >= 0;
     const int stuck_vertex = step.stuck_vertex;
     if (stuck) {

@@ -4,7 +4,8 @@
 // height of the offending faces' vertices (and a ring around them) only, re-solve, and
 // step adaptively back toward the requested height (per-vertex bisection between the
 // highest valid and the lowest invalid fraction) as far as validity allows. Stops when
-// no vertex can move, or at the iteration / time bound. A vertex whose displacement u_i is
+// no vertex can move, when a valid round raised the mean fraction by less than
+// options.prevention.min_gain, or at the iteration / time bound. A vertex whose displacement u_i is
 // invalid at every height (u_i . n_t <= 0 for an incident face t, e.g. an angle-weighted
 // normal facing away from a face at a fold) keeps its length but is moved along a valid
 // extrusion direction (core/offset/extrusion_directions.h) instead. The returned shell always passes

@@ -2,6 +2,7 @@
 #include "core/generation/prevention_brackets.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace shellmaps {
 
@@ -30,13 +31,14 @@ int blame_raised_vertices(const Eigen::VectorXd& phi, PreventionBrackets& b) {
 }
 
 FractionStep next_fractions(const PreventionBrackets& b, const PreventionOptions& options,
-                            const std::vector<char>& pinned, Eigen::VectorXd& phi) {
+                            const std::vector<char>& pinned, bool last_valid, Eigen::VectorXd& phi) {
   FractionStep step;
   for (Eigen::Index i = 0; i < phi.size(); ++i) {
     double next = phi[i];
-    if (b.lo[i] > 0) {  // a valid level is known: bisect [lo, min(hi, 1)] until it is narrow
+    if (b.lo[i] > 0) {  // a valid level is known
       const double top = std::min(b.hi[i], 1.0);
-      next = top - b.lo[i] > options.tolerance ? 0.5 * (b.lo[i] + top) : b.lo[i];
+      if (phi[i] == b.hi[i]) next = b.lo[i];  // blamed in the last round: back to the valid level
+      else if (last_valid) next = top - b.lo[i] > options.tolerance ? 0.5 * (b.lo[i] + top) : b.lo[i];
     } else if (b.hi[i] <= 1) {  // still descending: halve below the lowest invalid level,
       // then quarter below 1/16 (sliver faces need ~1e-4; 11 solves reach 1/65536)
       next = std::min(phi[i], (b.hi[i] > 1.0 / 16 ? 0.5 : 0.25) * b.hi[i]);
@@ -47,6 +49,18 @@ FractionStep next_fractions(const PreventionBrackets& b, const PreventionOptions
     phi[i] = next;
   }
   return step;
+}
+
+long long fraction_units(const Eigen::VectorXd& phi, const std::vector<char>& counted) {
+  long long units = 0;
+  for (Eigen::Index i = 0; i < phi.size(); ++i)
+    if (counted.empty() || counted[static_cast<size_t>(i)]) units += std::llround(std::ldexp(phi[i], 32));
+  return units;
+}
+
+bool raise_has_stalled(long long previous_units, long long units, long long vertices,
+                       const PreventionOptions& options) {
+  return static_cast<double>(units - previous_units) < options.min_gain * std::ldexp(static_cast<double>(vertices), 32);
 }
 
 std::vector<char> invalid_displacement_vertices(const TriMesh& mesh, const MatrixX3d& unit_face_normals, int layers,

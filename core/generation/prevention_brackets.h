@@ -2,9 +2,12 @@
 // The per-vertex rule of the prevention loop (spec §5), shared by the serial loop
 // (core/generation/intersection_prevention.h) and the distributed one (distributed/): each base
 // vertex keeps a bracket of height fractions, lo (the highest known valid, 0 = none yet) and hi
-// (the lowest seen invalid, 2 = never), and the next fraction bisects it, or halves (then
-// quarters) below hi while nothing valid is known. Also the vertices whose displacement no
-// height can fix, moved along a valid extrusion direction instead.
+// (the lowest seen invalid, 2 = never). While nothing valid is known the blamed vertices halve
+// (then quarter) below hi. After a valid round the next fraction bisects every open bracket (a
+// trial); a vertex blamed in a failed trial returns to lo, the others hold, until a round is valid
+// again; the loops stop raising when a valid round gained less than min_gain of the mean fraction
+// (raise_has_stalled). Also the vertices whose displacement no height can fix, moved along a
+// valid extrusion direction instead.
 #include <vector>
 
 #include "core/base/eigen_types.h"
@@ -35,11 +38,23 @@ struct FractionStep {
   int stuck_vertex = -1;  // the last vertex that would go below min_fraction (-1: none)
 };
 
-// The next proposal, in place: bisect [lo, min(hi, 1)] where a valid level is known (lo once
-// the bracket is narrower than the tolerance); where none is, halve below hi, quarter below
-// 1/16 of it. pinned: per vertex (may be shorter or empty), at height 0 anyway (spec §10).
+// The next proposal, in place. Where a valid level is known: lo for a vertex blamed in the last
+// round (phi_i = hi_i); after a valid round (last_valid) the midpoint of [lo, min(hi, 1)], or lo
+// once it is narrower than the tolerance; after an invalid one, phi_i unchanged. Where none is:
+// half of hi, a quarter below 1/16 of it. pinned: per vertex (may be shorter or empty), at height
+// 0 anyway (spec §10).
 FractionStep next_fractions(const PreventionBrackets& b, const PreventionOptions& options,
-                            const std::vector<char>& pinned, Eigen::VectorXd& phi);
+                            const std::vector<char>& pinned, bool last_valid, Eigen::VectorXd& phi);
+
+// The sum of the fractions of the vertices flagged in `counted` (empty: all), each rounded to
+// integer units of 2^-32 (exact for the loop's dyadic fractions): an integer sum, so a loop
+// spread over ranks gets the same value in any order.
+long long fraction_units(const Eigen::VectorXd& phi, const std::vector<char>& counted = {});
+
+// The stop rule of the raising rounds: true when a valid round (fraction sum `units`) raised the
+// mean fraction over `vertices` by less than options.min_gain since the previous valid round.
+bool raise_has_stalled(long long previous_units, long long units, long long vertices,
+                       const PreventionOptions& options);
 
 // Per base vertex: 1 where the top layer's displacement u_i has u_i . n_t <= 0 for an incident
 // face t (no lowering of h_i makes its corner tet positive). layer_points: k n x 3, row

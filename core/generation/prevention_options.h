@@ -1,7 +1,7 @@
 #pragma once
 // The settings of the self-intersection prevention loop (spec §5): its iteration and time
-// bounds, how far a vertex may be lowered, the bisection tolerance and the ring of vertices
-// lowered around offending faces. Nested in ShellOptions (core/generation/shell_options.h),
+// bounds, how far a vertex may be lowered, the bisection tolerance, the raising's stop rule and the
+// rings of vertices lowered around offending faces. Nested in ShellOptions (core/generation/shell_options.h),
 // read by generate_valid_shell (core/generation/intersection_prevention.h).
 
 namespace shellmaps {
@@ -13,7 +13,16 @@ struct PreventionOptions {
   double max_seconds = 0;
   double min_fraction = 1.0 / 65536;  // lowest height fraction a vertex may be lowered to
   double tolerance = 1.0 / 32;     // bisection stops when hi - lo <= tolerance (fractions)
+  // The raising stops when a valid round raised the mean fraction (over vertices) by less than
+  // this since the previous valid one (0: raise until every bracket is within the tolerance).
+  double min_gain = 0.01;
   int ring = 1;                    // rings of vertices around the offending faces also lowered
+  // After a valid round: rings around the offending faces of a failed trial whose raised
+  // vertices return to their valid level (wider: the next round is then valid more often).
+  int trial_ring = 3;
+  // When none of those is above its valid level (the solve couples vertices), the raised
+  // vertices within up to this many more rings take the blame before every raised vertex does.
+  int blame_reach = 3;
   int threads = 0;                 // detection / assembly threads (0 = 2 for detection, default for assembly)
   int blas_threads = 1;            // BLAS and OpenMP threads under CHOLMOD in the loop (core/base/blas_threads.h; 0 leaves them)
 };
