@@ -1,10 +1,11 @@
 // Prevention benchmark (issue 18, item 3): Poisson with self-intersection prevention (spec §5)
 // against plain Poisson (no prevention) of the same mesh in the same process, on bunny 10k,
 // bunny 30k, gargoyle 10k (../shared/data/meshes, skipped when absent) and the built-in blob,
-// at 10% and 2% of the bounding-box diagonal (and 5% for the blob): rounds (offset solves), why the
-// loop stopped, mean / min achieved height fraction, validity by a fresh exact detection, the
-// wall and CPU time ratios to plain Poisson (goal 5x, must 10x). Plain Poisson is timed before and
-// after the prevention run and the mean taken. Timings are one process: run it on a quiet machine.
+// at 10% and 2% of the bounding-box diagonal (and 5% for the blob): rounds (offset solves), why
+// the loop stopped, mean / min achieved height fraction, L2n and Linf (spec §6), validity by a
+// fresh exact detection and the ceiling, the wall and CPU time ratios to plain Poisson (goal 5x,
+// must 10x). Plain Poisson is timed before and after the prevention run and the mean taken.
+// Timings are one process: run it on a quiet machine.
 // Usage: bench_prevention [--quick] [MESH...]   (--quick: bunny 10k and the blob only)
 #include <chrono>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include "core/generation/shell_generation.h"
 #include "core/mesh/procedural_meshes.h"
 #include "core/shell/height_ceiling.h"
+#include "core/stretch/tet_stretch.h"
 #include "core/validity/shell_intersections.h"
 #include "readers/read_mesh.h"
 
@@ -103,11 +105,12 @@ int main(int argc, char** argv) {
       const ShellIntersections fresh = detect_shell_intersections(p.result.shell, 2);
       const OffsetPerHeight oh = offset_per_height(p.result.shell, p.result.requested_vertex_height);
       const bool valid_shell = fresh.valid() && oh.max <= 1 + 1e-6;
+      const GlobalStretch g = finalize_stretch(stretch_sums(compute_tet_stretch(p.result.shell)));
       const double ratio_wall = valid.wall / plain_wall, ratio_cpu = valid.cpu / plain_cpu;
-      std::printf("  %-12s %4.0f%%  rounds %3d  (%s)  mean frac %.4f  min frac %.5f  %s  "
+      std::printf("  %-12s %4.0f%%  rounds %3d  (%s)  mean frac %.4f  min frac %.5f  L2n %.4f  Linf %7.3f  %s  "
                   "solve %.2fs  detect %.2fs  prevention %.2fs wall  plain %.3fs  ratio wall %5.1fx  cpu %5.1fx\n",
                   in.label.c_str(), 100 * frac, p.iterations, p.stop_reason.c_str(), p.achieved.mean_fraction,
-                  p.achieved.min_fraction, valid_shell ? "valid" : "INVALID", p.solve_seconds, p.detect_seconds,
+                  p.achieved.min_fraction, g.l2, g.linf, valid_shell ? "valid" : "INVALID", p.solve_seconds, p.detect_seconds,
                   valid.wall, plain_wall, ratio_wall, ratio_cpu);
       if (!valid_shell || ratio_wall > 10) ++failures;
     }
