@@ -14,6 +14,7 @@
 #include "core/stretch/chart_stretch.h"
 #include "core/texture/cross_field.h"
 #include "core/texture/field_cones.h"
+#include "core/texture/seam_constraints.h"
 #include "core/texture/seamless_solve.h"
 #include "core/texture/whole_tile_packing.h"
 
@@ -65,40 +66,82 @@ MatrixX6d turned_charts(const TriMesh& mesh, const UVCharts& charts, const std::
 }
 
 // Replaces r.uv (the rigid layout) by the seamless re-solve unless it flips UV triangles: first
-// with the cross field's turns and cuts from the input charts turned to follow the field, then
-// with the rigid layout's own turns.
+// with the cross field's turns and cuts from the input charts turned to follow the field (every
+// field solved without stiffening or untangling, the flip-free ones competing on stretch, then
+// the flipped ones untangled with their integers held), then with the rigid layout's own turns.
 void solve_seamless(const TriMesh& mesh, double tile, const SeamlessOptions& options, const UVCharts& charts,
                     SeamlessAtlas& r) {
   if (options.cross_field) {
     // A tile's side in mesh units (the atlas' UV area against the surface's), and the fields
-    // of the surface as it is and smoothed at a few cone spacings, tried until one is flip-free.
+    // of the surface as it is and smoothed at a few cone spacings.
     double uv_area = 0;
     for (int f = 0; f < mesh.num_faces(); ++f) uv_area += std::abs(signed_uv_area(mesh, f));
     const double tile_length = uv_area > 0 ? tile * r.scale * std::sqrt(face_areas(mesh).sum() / uv_area) : 0.0;
     std::vector<double> lengths{0.0};
     for (double times : {1.0, 2.0, 0.5})
       if (options.cone_spacing * tile_length > 0) lengths.push_back(times * options.cone_spacing * tile_length);
+    struct Candidate {
+      SeamlessSolve solve;
+      MatrixX6d reference;
+      FieldCones cones;
+      int singularities = 0;
+    };
+    std::vector<Candidate> flipped;
     double kept_l2 = 0;
     for (const CrossField& field : cone_fields(mesh, lengths)) {
       if (r.cone_attempts == options.cone_attempts) break;
       ++r.cone_attempts;
-      const FieldCones cones = field_cones(mesh, charts.face_chart, charts.count, field);
-      SeamlessSolve s = solve_from(mesh, turned_charts(mesh, charts, cones.chart_rotation, r.scale), tile, options, &cones.turns, false);
-      if (!s.status.ok()) continue;
-      double l2 = 0;
-      if (flip_free(s)) {  // the distortion it would leave (flip-free candidates compete on it)
-        TriMesh out = mesh;
-        out.UV = s.uv;
-        l2 = compute_chart_stretch(out).l2;
+      Candidate c;
+      c.cones = field_cones(mesh, charts.face_chart, charts.count, field);
+      c.reference = turned_charts(mesh, charts, c.cones.chart_rotation, r.scale) / tile;
+      SeamlessSolveOptions so;
+      so.rounding_batch = options.rounding_batch;
+      so.stiffening_rounds = 0;
+      so.untangle = false;
+      c.solve = seamless_solve(mesh, c.reference, so, &c.cones.turns);
+      c.singularities = static_cast<int>(field.singularities.size());
+      if (!c.solve.status.ok()) continue;
+      if (!flip_free(c.solve)) {
+        flipped.push_back(std::move(c));
+        continue;
       }
-      const bool better = !r.field_turns || (flip_free(s) && (!flip_free(r.solve) || l2 < kept_l2)) ||
-                          (!flip_free(r.solve) && s.flipped_faces < r.solve.flipped_faces);
-      if (!better) continue;
-      r.solve = std::move(s);
+      TriMesh out = mesh;  // the distortion it would leave (flip-free candidates compete on it)
+      out.UV = c.solve.uv;
+      const double l2 = compute_chart_stretch(out).l2;
+      if (r.field_turns && l2 >= kept_l2) continue;
+      r.solve = std::move(c.solve);
       kept_l2 = l2;
       r.field_turns = true;
-      r.field_singularities = static_cast<int>(field.singularities.size());
-      r.cut_vertices = static_cast<int>(cones.cut_vertices.size());
+      r.field_singularities = c.singularities;
+      r.cut_vertices = static_cast<int>(c.cones.cut_vertices.size());
+    }
+    // The flipped ones untangled, the fewest cones and then flips first: where some field was
+    // flip-free, those with no more cones than the one kept compete with it on stretch; where
+    // none was, the first flip-free one is kept.
+    const bool had_flip_free = r.field_turns;
+    std::stable_sort(flipped.begin(), flipped.end(), [](const Candidate& a, const Candidate& b) {
+      return a.solve.cones != b.solve.cones ? a.solve.cones < b.solve.cones : a.solve.flipped_faces < b.solve.flipped_faces;
+    });
+    for (Candidate& c : flipped) {
+      if (had_flip_free && c.solve.cones > r.solve.cones) continue;
+      const SeamConstraints constraints = seam_constraints(mesh, c.reference, &c.cones.turns);
+      untangle_seamless_solve(mesh, constraints, SeamlessUntangleOptions{}, c.solve);
+      double l2 = 0;
+      if (flip_free(c.solve)) {
+        TriMesh out = mesh;
+        out.UV = c.solve.uv;
+        l2 = compute_chart_stretch(out).l2;
+      }
+      const bool better = !r.field_turns || (flip_free(c.solve) && (!flip_free(r.solve) || l2 < kept_l2)) ||
+                          (!flip_free(r.solve) && c.solve.flipped_faces < r.solve.flipped_faces);
+      if (better) {
+        r.solve = std::move(c.solve);
+        kept_l2 = l2;
+        r.field_turns = true;
+        r.field_singularities = c.singularities;
+        r.cut_vertices = static_cast<int>(c.cones.cut_vertices.size());
+      }
+      if (!had_flip_free && flip_free(r.solve)) break;
     }
   }
   if (!r.field_turns || !flip_free(r.solve)) {
@@ -121,6 +164,7 @@ void solve_seamless(const TriMesh& mesh, double tile, const SeamlessOptions& opt
     r.solved = true;
   }
   r.solve.uv.resize(0, 6);
+  r.solve.values.resize(0);
 }
 
 }  // namespace

@@ -17,9 +17,11 @@
 // singularities inside it, each seam's turn the field's matching across it. The fields of the
 // surface as it is and smoothed at 0.5, 1 and 2 times cone_spacing tiles are tried (each
 // smoothing removes the cones of details smaller than it) and the flip-free re-solve of least
-// 2D L2 stretch kept; where all flip UV triangles the turns of the rigid layout are tried too. If both flip (also after a
-// second, one-at-a-time rounding where that is affordable) the rigid layout is kept and
-// `warning` says so.
+// 2D L2 stretch kept; re-solves that flip UV triangles are untangled with their whole-tile
+// translations held (core/texture/seamless_untangle.h; the fewest cones first, those with more
+// cones than a flip-free one not at all). Where all still flip, the turns of the rigid layout are
+// tried too. If both flip (also after a second, one-at-a-time rounding where that is affordable)
+// the rigid layout is kept and `warning` says so.
 #include <string>
 
 #include "core/base/eigen_types.h"

@@ -102,6 +102,20 @@ int flipped_uv_faces(const MatrixX6d& uv) {
   return flipped;
 }
 
+void untangle_seamless_solve(const TriMesh& mesh, const SeamConstraints& s, const SeamlessUntangleOptions& options,
+                             SeamlessSolve& r) {
+  Eigen::VectorXd values = r.values;
+  const SeamlessUntangle u = seamless_untangle(mesh, s, values, options);
+  r.untangling_rounds = u.rounds;
+  r.untangling_steps = u.newton_steps;
+  r.flipped_before_untangling = r.flipped_faces;
+  if (u.status.ok() && u.flipped_faces < r.flipped_faces) {
+    r.values = std::move(values);
+    r.uv = corner_uvs(s, r.values);
+    r.flipped_faces = u.flipped_faces;
+  }
+}
+
 SeamlessSolve seamless_solve(const TriMesh& mesh, const MatrixX6d& reference, const SeamlessSolveOptions& options,
                              const SeamTurns* turns) {
   SeamlessSolve r;
@@ -193,17 +207,21 @@ SeamlessSolve seamless_solve(const TriMesh& mesh, const MatrixX6d& reference, co
     }
   };
   refine(options.arap_rounds, r);
+  Eigen::VectorXd kept = values;
   if (r.status.ok() && r.flipped_faces > 0 && options.arap_rounds > 0) {
     SeamlessSolve plain;
     refine(0, plain);
     r.solves += plain.solves;
     if (plain.status.ok() && plain.flipped_faces < r.flipped_faces) {
+      kept = values;
       r.uv = std::move(plain.uv);
       r.flipped_faces = plain.flipped_faces;
       r.arap_rounds = 0;
       r.stiffening_rounds = plain.stiffening_rounds;
     }
   }
+  r.values = std::move(kept);
+  if (r.status.ok() && r.flipped_faces > 0 && options.untangle) untangle_seamless_solve(mesh, s, options.untangling, r);
   return r;
 }
 
