@@ -49,7 +49,8 @@ double uv_field_angle(const TriMesh& m, const CrossField& field, int f) {
 std::vector<CrossField> cone_fields(const TriMesh& mesh, const std::vector<double>& smoothing_lengths) {
   std::vector<CrossField> out;
   for (double length : smoothing_lengths) {
-    CrossField best;
+    CrossField best;  // none yet: a length where both fields fail gives none
+    best.status = Status::Error(StatusCode::NumericalFailure, "no cross field");
     for (bool curvature : {false, true}) {
       CrossFieldOptions o;
       o.align_to_curvature = curvature;

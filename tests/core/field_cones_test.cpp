@@ -2,7 +2,8 @@
 // the quarter turns the cross field gives the seams (and the cuts through its singularities
 // inside charts) close around every vertex except the field's singularities, where they add up
 // to the field's index mod 4 (recounted here from the turns alone); the seam constraints see as
-// many cones; no edge inside a cut chart jumps; a torus gets no cone.
+// many cones; no edge inside a cut chart jumps; a torus gets no cone; a smoothing length whose
+// fields fail gives none.
 #include "core/texture/field_cones.h"
 
 #include <gtest/gtest.h>
@@ -12,6 +13,8 @@
 #include "core/mesh/procedural_meshes.h"
 #include "core/mesh/uv_charts.h"
 #include "core/texture/seam_constraints.h"
+#include "core/texture/seamless_atlas.h"
+#include "core/texture/seamless_solve.h"
 #include "core/texture/texture_atlas.h"
 
 namespace shellmaps {
@@ -60,6 +63,18 @@ void expect_cones_at_singularities(TriMesh m, bool curvature, size_t singulariti
 TEST(FieldCones, TheSeamTurnsCloseExceptAtTheFieldsSingularities) {
   expect_cones_at_singularities(make_bumpy_sphere(2), false, 8, "bumpy sphere");
   expect_cones_at_singularities(make_torus(1.0, 0.4, 32, 16), true, 0, "torus");
+}
+
+TEST(FieldCones, ASmoothingWhoseFieldsFailGivesNoField) {
+  // A coarse bumpy sphere at a tile of half its radius: at one of the smoothing lengths both
+  // fields fail; cone_fields gave an empty field there, which field_cones read past its end.
+  TriMesh m = make_bumpy_sphere(2);
+  ASSERT_TRUE(apply_texture_atlas(m).ok());
+  const SeamlessAtlas s = seamless_atlas(m, 0.5);
+  ASSERT_TRUE(s.status.ok()) << s.status.message;
+  EXPECT_GE(s.cone_attempts, 1);
+  if (s.solved) EXPECT_EQ(flipped_uv_faces(s.uv), 0);
+  else EXPECT_FALSE(s.warning.empty());
 }
 
 }  // namespace
