@@ -6,8 +6,9 @@
 // sum over faces of area_f E(J_f), E the foldover-free density of Garanzha et al. 2021
 // (core/texture/foldover_free_energy.h), J_f the map from the 3D triangle (laid flat, scaled to
 // the layout's area) to its UVs, with eps decreased by their rule until no triangle is inverted,
-// then with eps -> 0 (the barrier) until the energy settles. Each step is a projected Newton step (per-face Hessians made positive
-// semidefinite; one sparse Cholesky pattern, refactorized) with a backtracking line search.
+// then with eps -> 0 (the barrier) until the energy settles. Each step is a projected Newton
+// step (per-face Hessians made positive semidefinite; one sparse Cholesky pattern, refactorized)
+// with a backtracking line search.
 #include <Eigen/Core>
 
 #include "core/base/status.h"
