@@ -11,6 +11,8 @@
 
 #include "core/base/stopwatch.h"
 #include "core/geometry/exact_predicates.h"
+#include "core/geometry/orient3d_filter.h"
+#include "core/geometry/triangle_pair_filter.h"
 #include "core/shell/pinned_corners.h"
 #include "core/geometry/triangle_box_pairs.h"
 
@@ -56,6 +58,21 @@ std::array<Eigen::Vector3d, 3> corners(const MatrixX3d& X, const MatrixX3i& tri,
 }
 
 std::array<int, 3> ids(const MatrixX3i& tri, Eigen::Index r) { return {tri(r, 0), tri(r, 1), tri(r, 2)}; }
+
+// The exact improper-intersection test (core/geometry/exact_predicates.h) behind the sound
+// floating-point reject (core/geometry/triangle_pair_filter.h): the same answer, fewer exact calls.
+bool improper_hit(const std::array<Eigen::Vector3d, 3>& pa, const std::array<int, 3>& ia,
+                  const std::array<Eigen::Vector3d, 3>& pb, const std::array<int, 3>& ib) {
+  return !triangles_certainly_apart(pa, ia, pb, ib) && triangles_intersect_improperly(pa, ia, pb, ib);
+}
+
+// Tet t of T (rows of X) has certainly positive orient3d (double arithmetic, certain sign).
+bool tet_certainly_positive(const MatrixX3d& X, const MatrixX4i& T, Eigen::Index t) {
+  double p[4][3];
+  for (int c = 0; c < 4; ++c)
+    for (int d = 0; d < 3; ++d) p[c][d] = X(T(t, c), d);
+  return orient3d_filtered(p[0], p[1], p[2], p[3]) > 0;
+}
 
 // Runs body(i) for i in [0, count) on `threads` threads (contiguous chunks).
 template <typename Body>
@@ -121,16 +138,17 @@ void detect_faces_and_tets(const Shell& s, const MatrixX3i& off, int threads, Sh
   });
   for (int i = 0; i < off.rows(); ++i)
     if (degenerate[i]) r.degenerate_faces.push_back(i + F);  // row (l-1)F+f -> l F + f
-  std::vector<char> inverted(static_cast<size_t>(s.T.rows()), 0);
-  const std::vector<char> pinned = pinned_tet_mask(s);  // spec §10: left out, counted apart
-  for (int t = 0; t < s.T.rows(); ++t)
-    if (pinned[t]) r.pinned_tets.push_back(t);
+  std::vector<char> inverted(static_cast<size_t>(s.T.rows()), 0), pinned(static_cast<size_t>(s.T.rows()), 0);
   parallel_for(static_cast<int>(s.T.rows()), threads, [&](int t, int) {
-    inverted[t] = !pinned[t] && orient3d(s.X.row(s.T(t, 0)).transpose(), s.X.row(s.T(t, 1)).transpose(),
+    pinned[t] = is_pinned_tet(s, t);  // spec §10: left out, counted apart
+    inverted[t] = !pinned[t] && !tet_certainly_positive(s.X, s.T, t) &&
+                  orient3d(s.X.row(s.T(t, 0)).transpose(), s.X.row(s.T(t, 1)).transpose(),
                            s.X.row(s.T(t, 2)).transpose(), s.X.row(s.T(t, 3)).transpose()) <= 0;
   });
-  for (int t = 0; t < s.T.rows(); ++t)
+  for (int t = 0; t < s.T.rows(); ++t) {
+    if (pinned[t]) r.pinned_tets.push_back(t);
     if (inverted[t]) r.inverted_tets.push_back(t);
+  }
 }
 
 }  // namespace
@@ -187,15 +205,13 @@ void test_candidates(const Shell& shell, const MatrixX3i& base, const MatrixX3i&
     if (thread == 0 && (c & 4095) == 0 && progress.should_abort()) aborted = true;
     if (aborted) return;
     const auto [i, j] = self[c];
-    hit_self[c] = triangles_intersect_improperly(corners(shell.X, off, i), ids(off, i), corners(shell.X, off, j),
-                                                 ids(off, j));
+    hit_self[c] = improper_hit(corners(shell.X, off, i), ids(off, i), corners(shell.X, off, j), ids(off, j));
   });
   parallel_for(static_cast<int>(cross.size()), threads, [&](int c, int thread) {
     if (thread == 0 && (c & 4095) == 0 && progress.should_abort()) aborted = true;
     if (aborted) return;
     const auto [i, j] = cross[c];
-    hit_cross[c] = triangles_intersect_improperly(corners(shell.X, off, i), ids(off, i), corners(shell.X, base, j),
-                                                  ids(base, j));
+    hit_cross[c] = improper_hit(corners(shell.X, off, i), ids(off, i), corners(shell.X, base, j), ids(base, j));
   });
   if (aborted) {
     r.status = Status::Error(StatusCode::Aborted, "intersection detection aborted");
@@ -350,7 +366,8 @@ ShellIntersections detect_shell_intersections(const Shell& shell, DetectionCache
     cache.offset_triangles = off;
     cache.self = overlapping_box_pairs(shell.X, off, cache.margin);
     cache.cross = overlapping_box_pairs(shell.X, off, base, cache.margin);
-    build_grid(triangle_boxes(shell.X, off), triangle_boxes(shell.X, base), cache);
+    cache.cells.clear();  // the grid of these boxes: built when a later detection needs it
+    cache.cell = 0;
     moved.clear();
     ++cache.rebuilds;
   } else {
@@ -365,7 +382,10 @@ ShellIntersections detect_shell_intersections(const Shell& shell, DetectionCache
     if (!is_moved[p.first] && !is_moved[p.second] && boxes_overlap(bo, p.first, bo, p.second)) self.push_back(p);
   for (const auto& p : cache.cross)
     if (!is_moved[p.first] && boxes_overlap(bo, p.first, bb, p.second)) cross.push_back(p);
-  if (!moved.empty()) moved_face_pairs(shell.X, off, bo, bb, moved, is_moved, cache, self, cross);
+  if (!moved.empty()) {
+    if (!(cache.cell > 0)) build_grid(triangle_boxes(cache.reference, off), triangle_boxes(cache.reference, base), cache);
+    moved_face_pairs(shell.X, off, bo, bb, moved, is_moved, cache, self, cross);
+  }
   test_candidates(shell, base, off, self, cross, threads, progress, t0, r);
   return r;
 }

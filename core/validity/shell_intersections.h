@@ -72,7 +72,8 @@ struct DetectionCache {
   MatrixX3i offset_triangles;  // the triangles the pairs index (another connectivity: found again)
   std::vector<std::pair<int, int>> self, cross;  // grown-box pairs: offset-offset, offset-base
   // A uniform grid of the grown boxes at `reference` (offset faces, then base faces as
-  // F_offset + j): sorted (cell key, face) entries, for the moved faces' fresh pairs.
+  // F_offset + j): sorted (cell key, face) entries, for the moved faces' fresh pairs. Built by
+  // the first detection that has moved faces (cell = 0 and no entries until then).
   std::vector<std::pair<long long, int>> cells;
   double cell = 0;
   Eigen::RowVector3d origin = Eigen::RowVector3d::Zero();
