@@ -1,9 +1,12 @@
 #pragma once
 // Candidate pairs for triangle intersection tests (spec §5 "spatial hierarchy"): the
-// pairs of triangles whose closed axis-aligned bounding boxes overlap, found with
-// CGAL's box_intersection_d (a segment-tree sweep, O(F log^3 F) worst, near O(F log F)
-// in practice). Boxes are the exact min/max of the double corners, so no pair that
-// could intersect is missed.
+// pairs of triangles whose closed axis-aligned bounding boxes overlap, found on a uniform
+// grid (core/geometry/box_grid_pairs.h, about linear for a mesh's faces, two threads) or,
+// where the grid declines (boxes of very unequal size, crowded cells), with CGAL's
+// box_intersection_d (a segment-tree sweep, O(F log^3 F) worst, near O(F log F) in
+// practice; many boxes are swept in two halves at once, the pairs whose overlap starts
+// below the median lower x and the others). Boxes are the exact min/max of the double
+// corners, so no pair that could intersect is missed; the answer is the same either way.
 #include <utility>
 #include <vector>
 
