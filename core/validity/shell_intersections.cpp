@@ -290,11 +290,13 @@ void build_grid(const std::vector<double>& bo, const std::vector<double>& bb, De
 }
 
 // The pairs of the moved offset faces whose current boxes overlap: against unmoved faces from the
-// grid (their current boxes lie in their grown ones), among themselves from their current boxes.
+// grid (their current boxes lie in their grown ones), among themselves from their current boxes;
+// appended to the sorted kept pairs (none of which holds a moved face), all sorted at the end.
 void moved_face_pairs(const MatrixX3d& X, const MatrixX3i& off, const std::vector<double>& bo,
                       const std::vector<double>& bb, const std::vector<int>& moved, const std::vector<char>& is_moved,
                       const DetectionCache& c, Pairs& self, Pairs& cross) {
   const int no = static_cast<int>(off.rows());
+  const size_t kept_self = self.size(), kept_cross = cross.size();  // sorted: only the fresh tails are sorted
   std::vector<int> near;
   for (int i : moved) {
     near.clear();
@@ -315,8 +317,11 @@ void moved_face_pairs(const MatrixX3d& X, const MatrixX3i& off, const std::vecto
   MatrixX3i mt(static_cast<Eigen::Index>(moved.size()), 3);
   for (size_t m = 0; m < moved.size(); ++m) mt.row(static_cast<Eigen::Index>(m)) = off.row(moved[m]);
   for (const auto& [a, b] : overlapping_box_pairs(X, mt)) self.emplace_back(moved[a], moved[b]);  // moved ascending
-  std::sort(self.begin(), self.end());
-  std::sort(cross.begin(), cross.end());
+  for (auto [v, kept] : {std::make_pair(&self, kept_self), std::make_pair(&cross, kept_cross)}) {
+    const auto mid = v->begin() + static_cast<std::ptrdiff_t>(kept);
+    std::sort(mid, v->end());
+    std::inplace_merge(v->begin(), mid, v->end());
+  }
 }
 
 // The checks and triangles both detections start with; false when r.status holds an error.
