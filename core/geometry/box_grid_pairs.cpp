@@ -125,10 +125,14 @@ bool box_grid_pairs(const std::vector<double>& b, size_t first_b, int threads, s
       }
     }
   });
+  std::vector<std::uint64_t>().swap(entries);  // before the pairs grow: a lower peak
   size_t count = pairs.size();
   for (const auto& f : found) count += f.size();
   pairs.reserve(count);
-  for (const auto& f : found) pairs.insert(pairs.end(), f.begin(), f.end());
+  for (auto& f : found) {
+    pairs.insert(pairs.end(), f.begin(), f.end());
+    std::vector<std::pair<int, int>>().swap(f);
+  }
   return true;
 }
 

@@ -130,6 +130,7 @@ std::vector<std::pair<int, int>> overlapping_box_pairs(const MatrixX3d& X, const
   flat.reserve(6 * static_cast<size_t>(triangles.rows()));
   append_flat_boxes(X, triangles, grow, flat);
   if (box_grid_pairs(flat, flat.size() / 6, 2, pairs)) {
+    std::vector<double>().swap(flat);  // before the sort's copy of the pairs
     sort_pairs(pairs, triangles.rows());
     return pairs;
   }
@@ -158,6 +159,7 @@ std::vector<std::pair<int, int>> overlapping_box_pairs(const MatrixX3d& X, const
   append_flat_boxes(X, b, grow, flat);
   const size_t na = static_cast<size_t>(a.rows());
   if (box_grid_pairs(flat, na, 2, pairs)) {
+    std::vector<double>().swap(flat);
     sort_pairs(pairs, a.rows());
     return pairs;
   }
