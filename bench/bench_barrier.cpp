@@ -10,7 +10,8 @@
 // mean offset at least as large; time ratios (default <= 30x plain Poisson, valid Poisson <= 10x)
 // are printed beside the goals (10x, 5x). Timings are one process: run it on a quiet machine.
 // Needs ../shared/data/meshes unless meshes are given.
-// Usage: bench_barrier [--quick] [--loop N] [MESH...]   (--quick: bunny 10k only)
+// Usage: bench_barrier [--quick] [--loop N] [--heights F,F...] [--no-free] [MESH...]   (--quick: bunny 10k
+// only; --heights: fractions of the diagonal, default 0.1,0.02; --no-free: without the R = inf row)
 #include <chrono>
 #include <cstdlib>
 #include <limits>
@@ -72,8 +73,9 @@ void print(const char* mesh, double frac, const char* method, const Row& r, doub
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false;
+  bool quick = false, free_row = true;
   int loop = 0;
+  std::vector<double> heights = {0.10, 0.02};
   struct Input {
     std::string label, file;
     int loop;
@@ -82,9 +84,13 @@ int main(int argc, char** argv) {
   for (int a = 1; a < argc; ++a) {
     if (std::strcmp(argv[a], "--quick") == 0) quick = true;
     else if (std::strcmp(argv[a], "--loop") == 0 && a + 1 < argc) loop = std::atoi(argv[++a]);
-    else if (argv[a][0] != '-') inputs.push_back({std::filesystem::path(argv[a]).stem().string(), argv[a], -1});
+    else if (std::strcmp(argv[a], "--no-free") == 0) free_row = false;
+    else if (std::strcmp(argv[a], "--heights") == 0 && a + 1 < argc) {
+      heights.clear();
+      for (char* t = std::strtok(argv[++a], ","); t; t = std::strtok(nullptr, ",")) heights.push_back(std::atof(t));
+    } else if (argv[a][0] != '-') inputs.push_back({std::filesystem::path(argv[a]).stem().string(), argv[a], -1});
     else {
-      std::fprintf(stderr, "usage: bench_barrier [--quick] [--loop N] [MESH...]\n");
+      std::fprintf(stderr, "usage: bench_barrier [--quick] [--loop N] [--heights F,F...] [--no-free] [MESH...]\n");
       return 2;
     }
   }
@@ -109,11 +115,12 @@ int main(int argc, char** argv) {
     }
     if (in.loop > 0) mesh = loop_subdivide(mesh, in.loop);
     std::printf("%s: %d vertices, %d faces\n", in.label.c_str(), mesh.num_vertices(), mesh.num_faces());
-    for (double frac : {0.10, 0.02}) {
+    for (double frac : heights) {
       enum { Plain, Valid, Default, Free, Count };
       Row rows[Count];
       const char* names[Count] = {"poisson", "poisson-valid", "default", "barrier-free"};
       for (int m = 0; m < Count; ++m) {
+        if (m == Free && !free_row) continue;
         ShellOptions o;
         o.height = frac;
         o.method = m == Plain || m == Valid ? OffsetMethod::Poisson : OffsetMethod::Barrier;
