@@ -39,12 +39,15 @@ struct BarrierOptions {
   BarrierEnergy energy = BarrierEnergy::ArapInverse;
   double inverse_weight = 0.02;  // w of ArapInverse, Conformal and Stretch
   BarrierSolver solver = BarrierSolver::Newton;
-  // After the descent of `energy` (a warm start, stopped at warm_tolerance) is certified,
-  // continue with the Stretch energy (the metric itself) from there, in the same iteration
-  // budget. ARAP alone keeps less thickness, Stretch alone from the thin start is slow and
+  // After the descent of `energy` (a warm start, stopped at warm_tolerance), continue with the
+  // Stretch energy (the metric itself) from there, in the same iteration budget, the two
+  // stages certified together. ARAP alone keeps less thickness, Stretch alone from the thin start is slow and
   // self-intersects early; the two stages keep more thickness at a lower L2n (bench/bench_barrier).
   bool stretch_refinement = true;
-  double warm_tolerance = 1e-2;
+  // The warm stage's tolerance (as `tolerance`, relative to the energy above its floor): its
+  // last steps gain what the Stretch stage gains anyway (3e-2 ends it 1-2 steps earlier than
+  // 1e-2 at the same L2n; 1e-1 ends it so early that the Stretch stage self-intersects).
+  double warm_tolerance = 3e-2;
   int max_iterations = 60;       // descent iterations in all, over every round
   double tolerance = 3e-3;       // stop when the energy drops by less than tolerance * (energy - its floor) in one step
   double start_margin = 0.9;     // the start uses this fraction of each vertex's largest valid thickness
