@@ -225,6 +225,30 @@ TEST(BarrierOffset, StretchRefinementLowersL2nAndKeepsMoreThicknessThanArapAlone
   EXPECT_LE(both.energy_end, both.energy_start);
 }
 
+TEST(BarrierOffset, TheDefaultStoppingRuleLosesNoVisibleL2n) {
+  // The default tolerances (the warm stage's and the last stage's) against ones 30x tighter,
+  // both certified, on the bumpy sphere at 10%: the default stops in fewer steps, and the
+  // measured L2n (spec §6, recomputed here) is within 1e-3 of the tighter run's.
+  const TriMesh mesh = make_bumpy_sphere(2, 0.4, 3.0);
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(mesh.num_vertices(), 0.1 * diag(mesh));
+  auto l2n = [&](const BarrierResult& b) {
+    const Shell s = as_shell(mesh, b.layer_points, 1);
+    const MatrixX12d TC = detached_tet_corners(mesh, face_normals(mesh), h, 1, s.T, s.prism_id);
+    return finalize_stretch(stretch_sums(compute_tet_stretch(s.X, s.T, TC, Eigen::VectorXi()))).l2;
+  };
+  const BarrierOptions o;
+  BarrierOptions tight = o;
+  tight.tolerance /= 30;
+  tight.warm_tolerance /= 30;
+  const BarrierResult a = barrier_offset(mesh, h, 1, kR, o);
+  const BarrierResult b = barrier_offset(mesh, h, 1, kR, tight);
+  ASSERT_TRUE(a.status.ok() && b.status.ok());
+  ASSERT_TRUE(a.certified && b.certified);
+  EXPECT_EQ(a.stop_reason, "converged");
+  EXPECT_LT(a.iterations, b.iterations);
+  EXPECT_LT(l2n(a), l2n(b) + 1e-3);
+}
+
 TEST(BarrierOffset, EnergiesAreReportedInTheLastStagesUnits) {
   // With no iterations the Stretch stage never runs, yet energy_start and energy_end are both
   // the Stretch energy of the start shell (not the warm start's ARAP energy).

@@ -49,7 +49,9 @@ struct BarrierOptions {
   // 1e-2 at the same L2n; 1e-1 ends it so early that the Stretch stage self-intersects).
   double warm_tolerance = 3e-2;
   int max_iterations = 60;       // descent iterations in all, over every round
-  double tolerance = 3e-3;       // stop when the energy drops by less than tolerance * (energy - its floor) in one step
+  // Stop when the energy drops by less than tolerance * (energy - its floor) in one step. 1e-2
+  // rather than 3e-3: the steps it drops are worth at most 2e-4 of L2n (bench/bench_barrier).
+  double tolerance = 1e-2;
   double start_margin = 0.9;     // the start uses this fraction of each vertex's largest valid thickness
   double start_ratio = 2.0;      // start thicknesses of neighbouring vertices differ by at most this factor
   double start_lower_factor = 0.8;  // start thickness factor per lowering round (inverted tets, findings)

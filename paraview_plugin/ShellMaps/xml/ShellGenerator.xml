@@ -61,8 +61,8 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="4"/>
         </Hints>
       </IntVectorProperty>
-      <DoubleVectorProperty name="BarrierTolerance" label="Barrier Tolerance" command="SetBarrierTolerance" number_of_elements="1" default_values="0.003">
-        <DoubleRangeDomain name="range" min="0" max="0.01"/>
+      <DoubleVectorProperty name="BarrierTolerance" label="Barrier Tolerance" command="SetBarrierTolerance" number_of_elements="1" default_values="0.01">
+        <DoubleRangeDomain name="range" min="0" max="0.1"/>
         <Documentation>Barrier method only: the descent stops when one step lowers the energy by less than this fraction of it.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="4"/>
