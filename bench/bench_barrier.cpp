@@ -12,6 +12,7 @@
 // Needs ../shared/data/meshes unless meshes are given.
 // Usage: bench_barrier [--quick] [--loop N] [--heights F,F...] [--no-free] [MESH...]   (--quick: bunny 10k
 // only; --heights: fractions of the diagonal, default 0.1,0.02; --no-free: without the R = inf row)
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <limits>
@@ -126,9 +127,15 @@ int main(int argc, char** argv) {
         o.method = m == Plain || m == Valid ? OffsetMethod::Poisson : OffsetMethod::Barrier;
         o.prevent_intersections = m == Valid;
         if (m == Free) o.max_height_ratio = std::numeric_limits<double>::infinity();
-        const double t0 = now();
-        const ShellResult r = generate_shell(mesh, o);
-        const double secs = now() - t0;
+        // Plain Poisson, the ratios' baseline, is short: the fastest of three runs, so that one
+        // slow run on a busy machine does not shrink every ratio (the others run once).
+        double secs = std::numeric_limits<double>::infinity();
+        ShellResult r;
+        for (int rep = 0; rep < (m == Plain ? 3 : 1); ++rep) {
+          const double t0 = now();
+          r = generate_shell(mesh, o);
+          secs = std::min(secs, now() - t0);
+        }
         if (!r.status.ok()) {
           std::printf("  %-12s %4.0f%%  %-13s FAILED: %s\n", in.label.c_str(), 100 * frac, names[m],
                       r.status.message.c_str());
