@@ -66,7 +66,7 @@ bool BarrierDescent::run() {
   if (!last_stage_energy(h_, res_.energy_start)) return false;
   for (size_t stage = 0; stage < stages_.size() && (stage == 0 || iterations_ < o_.max_iterations); ++stage) {
     const bool last = stage + 1 == stages_.size();
-    if (!run_stage(stages_[stage], last ? o_.tolerance : std::max(o_.tolerance, o_.warm_tolerance), last)) return false;
+    if (!run_stage(stages_[stage], last ? o_.tolerance : std::max(o_.tolerance, o_.warm_tolerance))) return false;
   }
   if (!last_stage_energy(h_.cwiseProduct(target_), res_.energy_end)) return false;
   res_.iterations = iterations_;
@@ -262,9 +262,8 @@ void BarrierDescent::lower_targets(const ShellIntersections& found) {
 }
 
 // One stage: descent rounds of one energy from X, each certified (spec §5), the offending
-// faces' targets lowered between rounds; a warm stage (not `last`) with budget left hands its
-// iterates to the next stage's first round uncertified. False when res.status holds an error.
-bool BarrierDescent::run_stage(BarrierEnergy energy, double tolerance, bool last) {
+// faces' targets lowered between rounds. False when res.status holds an error.
+bool BarrierDescent::run_stage(BarrierEnergy energy, double tolerance) {
   const Density density{energy, o_.inverse_weight};
   BarrierProblem problem(shell_, density, threads_);
   res_.status = problem.set_reference(mesh_, fn_, h_.cwiseProduct(target_));
@@ -278,9 +277,7 @@ bool BarrierDescent::run_stage(BarrierEnergy energy, double tolerance, bool last
     ++res_.rounds;
     res_.round_start.push_back(static_cast<int>(res_.energy_history.size()));
     res_.energy_history.push_back(r.E / problem.volume());
-    if (round == 0 && !carried_.empty()) r.snaps = std::move(carried_);  // from the uncertified warm stage
-    else r.snaps.assign(1, X_);
-    carried_.clear();
+    r.snaps.assign(1, X_);
     bool converged = false;
     while (iterations_ < o_.max_iterations) {
       if (aborted()) return false;
@@ -321,13 +318,6 @@ bool BarrierDescent::run_stage(BarrierEnergy energy, double tolerance, bool last
     }
     if (!converged) stop_ = "iteration limit";
     if (!o_.certify) break;
-    if (!last && iterations_ < o_.max_iterations) {
-      // A warm stage that leaves budget for the next is not certified on its own: its iterates
-      // open the next stage's first round, whose certification bisects over both (snaps[0],
-      // the start, is valid): one exact detection instead of two where the end is valid.
-      carried_ = std::move(r.snaps);
-      break;
-    }
     const Outcome c = certify_round(r, round);
     if (c == Outcome::Error) return false;
     if (c == Outcome::Converged) break;

@@ -47,7 +47,7 @@ class BarrierDescent {
   bool aborted();
   bool last_stage_energy(const Eigen::VectorXd& heights, double& out);
   ShellIntersections detect_at(const MatrixX3d& P);
-  bool run_stage(BarrierEnergy energy, double tolerance, bool last);
+  bool run_stage(BarrierEnergy energy, double tolerance);
   bool retarget(Round& r);
   void accept(Round& r, MatrixX3d& Xn, double En, double a, double amax);
   bool descent_direction(BarrierProblem& problem, Eigen::MatrixXd& G, Eigen::MatrixXd& D);
@@ -73,8 +73,7 @@ class BarrierDescent {
   DetectionCache detect_cache_;  // candidate pairs kept across the detections of the descent
   MatrixX3d active_normal_;
   Eigen::VectorXd target_;
-  MatrixX3d X_;  // the current shell points (valid, or a warm stage's iterate not yet certified)
-  std::vector<MatrixX3d> carried_;  // a warm stage's iterates, certified with the next stage's first round
+  MatrixX3d X_;  // the current (valid) shell points
   int iterations_ = 0, lowerings_ = 0;
   bool certified_ = false, check_each_step_ = false;
   std::string stop_ = "iteration limit";

@@ -39,9 +39,9 @@ struct BarrierOptions {
   BarrierEnergy energy = BarrierEnergy::ArapInverse;
   double inverse_weight = 0.02;  // w of ArapInverse, Conformal and Stretch
   BarrierSolver solver = BarrierSolver::Newton;
-  // After the descent of `energy` (a warm start, stopped at warm_tolerance), continue with the
-  // Stretch energy (the metric itself) from there, in the same iteration budget, the two
-  // stages certified together. ARAP alone keeps less thickness, Stretch alone from the thin start is slow and
+  // After the descent of `energy` (a warm start, stopped at warm_tolerance) is certified,
+  // continue with the Stretch energy (the metric itself) from there, in the same iteration
+  // budget. ARAP alone keeps less thickness, Stretch alone from the thin start is slow and
   // self-intersects early; the two stages keep more thickness at a lower L2n (bench/bench_barrier).
   bool stretch_refinement = true;
   // The warm stage's tolerance (as `tolerance`, relative to the energy above its floor): its
