@@ -46,7 +46,7 @@ struct BarrierOptions {
   bool stretch_refinement = true;
   // The warm stage's tolerance (as `tolerance`, relative to the energy above its floor): its
   // last steps gain what the Stretch stage gains anyway (3e-2 ends it 1-2 steps earlier than
-  // 1e-2 at the same L2n; 1e-1 ends it so early that the Stretch stage self-intersects).
+  // 1e-2 at the same L2n, bench/bench_barrier).
   double warm_tolerance = 3e-2;
   int max_iterations = 60;       // descent iterations in all, over every round
   // Stop when the energy drops by less than tolerance * (energy - its floor) in one step. 1e-2
