@@ -44,9 +44,14 @@ struct BarrierOptions {
   // budget. ARAP alone keeps less thickness, Stretch alone from the thin start is slow and
   // self-intersects early; the two stages keep more thickness at a lower L2n (bench/bench_barrier).
   bool stretch_refinement = true;
-  double warm_tolerance = 1e-2;
+  // The warm stage's tolerance (as `tolerance`, relative to the energy above its floor): its
+  // last steps gain what the Stretch stage gains anyway (3e-2 ends it 1-2 steps earlier than
+  // 1e-2 at the same L2n, bench/bench_barrier).
+  double warm_tolerance = 3e-2;
   int max_iterations = 60;       // descent iterations in all, over every round
-  double tolerance = 3e-3;       // stop when the energy drops by less than tolerance * (energy - its floor) in one step
+  // Stop when the energy drops by less than tolerance * (energy - its floor) in one step. 1e-2
+  // rather than 3e-3: the steps it drops are worth at most 2e-4 of L2n (bench/bench_barrier).
+  double tolerance = 1e-2;
   double start_margin = 0.9;     // the start uses this fraction of each vertex's largest valid thickness
   double start_ratio = 2.0;      // start thicknesses of neighbouring vertices differ by at most this factor
   double start_lower_factor = 0.8;  // start thickness factor per lowering round (inverted tets, findings)
