@@ -13,6 +13,7 @@
 
 #include "cli_options.h"
 #include "command.h"
+#include "core/base/stopwatch.h"
 #include "core/texture/seamless_atlas.h"
 #include "core/texture/texture_atlas.h"
 #include "output_files.h"
@@ -41,7 +42,7 @@ int run_atlas(const Args& args) {
       "with --seamless: tiles; the cones follow a cross field of the surface as it is or smoothed at this many tiles "
       "(and twice and half as many), the flip-free re-solve with the fewest cones kept")(
       "seamless-rigid", "with --seamless: rigid chart moves only (no re-solve; undistorted, seamless only on isometric seams)")(
-      "json", "print one JSON object instead of text");
+      "json", "print one JSON object instead of text")("quiet,q", "no warnings on stderr");
   po::options_description hidden;
   hidden.add_options()("mesh", po::value<std::string>(), "input mesh");
   po::positional_options_description pos;
@@ -86,14 +87,17 @@ int run_atlas(const Args& args) {
   if (!a.status.ok()) throw InputError(path + ": " + shellmaps::in_input_numbering(a.status.message, ids));
   mesh.UV = a.uv;
   shellmaps::SeamlessAtlas sa;
+  double seamless_seconds = 0;
   if (seamless > 0) {  // spec §10: seam transitions near symmetries of the tiling
     shellmaps::SeamlessOptions so;
     so.solve = p.vm.count("seamless-rigid") == 0;
     so.cone_spacing = cone_spacing;
+    const auto t0 = shellmaps::SteadyClock::now();
     sa = shellmaps::seamless_atlas(mesh, seamless, so);
+    seamless_seconds = shellmaps::seconds_since(t0);
     if (!sa.status.ok()) throw InputError(path + ": " + sa.status.message);
     mesh.UV = sa.uv;
-    if (!sa.warning.empty()) std::cerr << "warning: " << path << ": " << sa.warning << "\n";
+    if (!sa.warning.empty() && !p.vm.count("quiet")) std::cerr << "warning: " << path << ": " << sa.warning << "\n";
   }
   files.write_mesh(out, mesh);
   files.commit();
@@ -135,7 +139,8 @@ int run_atlas(const Args& args) {
                        {"stiffening_rounds", rs.stiffening_rounds},
                        {"rounding_max", rs.rounding_max},
                        {"L2_stretch_2d_before", sa.l2_stretch_before},
-                       {"L2_stretch_2d_after", sa.l2_stretch_after}};
+                       {"L2_stretch_2d_after", sa.l2_stretch_after},
+                       {"time_s", seamless_seconds}};  // the atlas's own time_s is before this
       if (!sa.warning.empty()) j["seamless"]["warning"] = sa.warning;
       j["seam_residual"] = residual(sa.after);  // in tile units (core/texture/seam_residual.h)
       j["seam_residual_before"] = residual(sa.before);
@@ -154,9 +159,9 @@ int run_atlas(const Args& args) {
       std::snprintf(line, sizeof line, "  seam residual       max %.4f mean %.4f tiles (before: %.4f, %.4f)\n", sa.after.max,
                     sa.after.mean, sa.before.max, sa.before.mean);
       std::cout << line;
-      std::snprintf(line, sizeof line, "  seamless            %s, %d cones, %d flipped, L2 stretch 2D %.4f -> %.4f\n",
+      std::snprintf(line, sizeof line, "  seamless            %s, %d cones, %d flipped, L2 stretch 2D %.4f -> %.4f, %.3f s\n",
                     sa.solved ? "re-solved" : "rigid", sa.solve.cones, sa.solve.flipped_faces, sa.l2_stretch_before,
-                    sa.l2_stretch_after);
+                    sa.l2_stretch_after, seamless_seconds);
       std::cout << line;
     }
   }

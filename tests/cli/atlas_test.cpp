@@ -116,11 +116,13 @@ TEST(atlas, SeamlessReportsTheSeamResidualOfWhatItWrites) {
   const fs::path dir = shellmaps::test::scratch_dir("atlas_seamless");
   const fs::path in = make_mesh("torus", dir), out = dir / "seamless.obj";
   const auto r = run_command(kExe + " atlas " + quoted(in.string()) + " -o " + quoted(out.string()) +
-                                 " --seamless 0.1 --json",
+                                 " --seamless 0.1 --json -q",
                              dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // -q, as generate and map take it
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_TRUE(j.contains("seam_residual") && j.contains("seam_residual_before")) << r.out;
+  EXPECT_GT(j["seamless"]["time_s"].get<double>(), 0.0);  // the re-solve's own time, apart from the atlas's
   const shellmaps::TriMesh m = parse_obj(out, true);
   const shellmaps::SeamResidual sr = shellmaps::seam_residual(m.F, m.UV, 0.1);
   EXPECT_GT(sr.seam_edges, 0);
