@@ -252,10 +252,10 @@ DistributedPreventionResult distributed_valid_shell(MPI_Comm comm, const TriMesh
       record_valid_fractions(phi, brackets);
       if (stalled) break;  // the raising's stop rule, as the serial loop
     } else {
-      bool any = false;  // as the serial loop: the offending rings, grown, then every raised vertex
-      const int ring = have_valid ? prevention.trial_ring : prevention.ring;
-      for (int r = ring; !any && r <= ring + prevention.blame_reach; ++r)
-        any = sum_over_ranks(comm, blame_offending_vertices(offending_piece_vertices(c, det, r), phi, brackets)) > 0;
+      // As the serial loop: the offending rings, grown, then every raised vertex.
+      bool any = blame_in_growing_rings(have_valid, prevention, [&](int r) {
+        return sum_over_ranks(comm, blame_offending_vertices(offending_piece_vertices(c, det, r), phi, brackets));
+      });
       if (!any) any = sum_over_ranks(comm, blame_raised_vertices(phi, brackets)) > 0;
       if (!any) {
         const long long f = first_offending_face(comm, det, global_faces);

@@ -184,10 +184,9 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
       // The vertices around the findings take the blame (a wider ring once a trial raised them
       // from a valid level); findings away from any vertex still above its valid level (the
       // solve couples vertices): the raised ones within up to blame_reach more rings, else every one.
-      bool any = false;
-      const int ring = have_valid ? prevention.trial_ring : prevention.ring;
-      for (int r = ring; !any && r <= ring + prevention.blame_reach; ++r)
-        any = blame_offending_vertices(offending_vertices(mesh, det, r), phi, brackets) > 0;
+      bool any = blame_in_growing_rings(have_valid, prevention, [&](int r) {
+        return blame_offending_vertices(offending_vertices(mesh, det, r), phi, brackets);
+      });
       if (!any) any = blame_raised_vertices(phi, brackets) > 0;
       if (!any) {
         const int f = first_offending_face(det);

@@ -33,6 +33,18 @@ int blame_offending_vertices(const std::vector<char>& bad, const Eigen::VectorXd
 // every vertex raised in this step (phi_i > lo_i) does. Returns how many.
 int blame_raised_vertices(const Eigen::VectorXd& phi, PreventionBrackets& b);
 
+// The blame rule after an invalid solve, shared by the serial and the distributed loop:
+// blame_ring(r) blames the vertices within r rings of the findings and says how many took it
+// (over all ranks); the rings grow from `ring` (`trial_ring` once a valid level is known) by up to
+// blame_reach until some vertex does. False when none did (then blame_raised_vertices).
+template <typename BlameRing>
+bool blame_in_growing_rings(bool have_valid, const PreventionOptions& options, const BlameRing& blame_ring) {
+  const int first = have_valid ? options.trial_ring : options.ring;
+  for (int r = first; r <= first + options.blame_reach; ++r)
+    if (blame_ring(r) > 0) return true;
+  return false;
+}
+
 struct FractionStep {
   bool moved = false;    // some phi_i changed
   int stuck_vertex = -1;  // the last vertex that would go below min_fraction (-1: none)
