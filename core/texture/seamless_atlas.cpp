@@ -88,6 +88,19 @@ void solve_seamless(const TriMesh& mesh, double tile, const SeamlessOptions& opt
     };
     std::vector<Candidate> flipped;
     double kept_l2 = 0;
+    // The distortion a flip-free re-solve would leave (the candidates compete on it).
+    const auto chart_l2 = [&mesh](const SeamlessSolve& s) {
+      TriMesh out = mesh;
+      out.UV = s.uv;
+      return compute_chart_stretch(out).l2;
+    };
+    const auto keep = [&r, &kept_l2](Candidate& c, double l2) {
+      r.solve = std::move(c.solve);
+      kept_l2 = l2;
+      r.field_turns = true;
+      r.field_singularities = c.singularities;
+      r.cut_vertices = static_cast<int>(c.cones.cut_vertices.size());
+    };
     for (const CrossField& field : cone_fields(mesh, lengths)) {
       if (r.cone_attempts == options.cone_attempts) break;
       ++r.cone_attempts;
@@ -105,15 +118,8 @@ void solve_seamless(const TriMesh& mesh, double tile, const SeamlessOptions& opt
         flipped.push_back(std::move(c));
         continue;
       }
-      TriMesh out = mesh;  // the distortion it would leave (flip-free candidates compete on it)
-      out.UV = c.solve.uv;
-      const double l2 = compute_chart_stretch(out).l2;
-      if (r.field_turns && l2 >= kept_l2) continue;
-      r.solve = std::move(c.solve);
-      kept_l2 = l2;
-      r.field_turns = true;
-      r.field_singularities = c.singularities;
-      r.cut_vertices = static_cast<int>(c.cones.cut_vertices.size());
+      const double l2 = chart_l2(c.solve);
+      if (!r.field_turns || l2 < kept_l2) keep(c, l2);
     }
     // The flipped ones untangled, the fewest cones and then flips first: where some field was
     // flip-free, those with no more cones than the one kept compete with it on stretch; where
@@ -126,21 +132,10 @@ void solve_seamless(const TriMesh& mesh, double tile, const SeamlessOptions& opt
       if (had_flip_free && c.solve.cones > r.solve.cones) continue;
       const SeamConstraints constraints = seam_constraints(mesh, c.reference, &c.cones.turns);
       untangle_seamless_solve(mesh, constraints, SeamlessUntangleOptions{}, c.solve);
-      double l2 = 0;
-      if (flip_free(c.solve)) {
-        TriMesh out = mesh;
-        out.UV = c.solve.uv;
-        l2 = compute_chart_stretch(out).l2;
-      }
+      const double l2 = flip_free(c.solve) ? chart_l2(c.solve) : 0.0;
       const bool better = !r.field_turns || (flip_free(c.solve) && (!flip_free(r.solve) || l2 < kept_l2)) ||
                           (!flip_free(r.solve) && c.solve.flipped_faces < r.solve.flipped_faces);
-      if (better) {
-        r.solve = std::move(c.solve);
-        kept_l2 = l2;
-        r.field_turns = true;
-        r.field_singularities = c.singularities;
-        r.cut_vertices = static_cast<int>(c.cones.cut_vertices.size());
-      }
+      if (better) keep(c, l2);
       if (!had_flip_free && flip_free(r.solve)) break;
     }
   }
