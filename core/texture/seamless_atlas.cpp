@@ -84,6 +84,7 @@ void solve_seamless(const TriMesh& mesh, double tile, const SeamlessOptions& opt
       SeamlessSolve solve;
       MatrixX6d reference;
       FieldCones cones;
+      SeamConstraints constraints;  // of reference and the cones' turns: the solve's, and the untangling's
       int singularities = 0;
     };
     std::vector<Candidate> flipped;
@@ -111,7 +112,8 @@ void solve_seamless(const TriMesh& mesh, double tile, const SeamlessOptions& opt
       so.rounding_batch = options.rounding_batch;
       so.stiffening_rounds = 0;
       so.untangle = false;
-      c.solve = seamless_solve(mesh, c.reference, so, &c.cones.turns);
+      c.constraints = seam_constraints(mesh, c.reference, &c.cones.turns);
+      c.solve = seamless_solve(mesh, c.constraints, c.reference, so);
       c.singularities = static_cast<int>(field.singularities.size());
       if (!c.solve.status.ok()) continue;
       if (!flip_free(c.solve)) {
@@ -130,8 +132,7 @@ void solve_seamless(const TriMesh& mesh, double tile, const SeamlessOptions& opt
     });
     for (Candidate& c : flipped) {
       if (had_flip_free && c.solve.cones > r.solve.cones) continue;
-      const SeamConstraints constraints = seam_constraints(mesh, c.reference, &c.cones.turns);
-      untangle_seamless_solve(mesh, constraints, SeamlessUntangleOptions{}, c.solve);
+      untangle_seamless_solve(mesh, c.constraints, SeamlessUntangleOptions{}, c.solve);
       const double l2 = flip_free(c.solve) ? chart_l2(c.solve) : 0.0;
       const bool better = !r.field_turns || (flip_free(c.solve) && (!flip_free(r.solve) || l2 < kept_l2)) ||
                           (!flip_free(r.solve) && c.solve.flipped_faces < r.solve.flipped_faces);

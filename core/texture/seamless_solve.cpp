@@ -118,9 +118,13 @@ void untangle_seamless_solve(const TriMesh& mesh, const SeamConstraints& s, cons
 
 SeamlessSolve seamless_solve(const TriMesh& mesh, const MatrixX6d& reference, const SeamlessSolveOptions& options,
                              const SeamTurns* turns) {
+  return seamless_solve(mesh, seam_constraints(mesh, reference, turns), reference, options);
+}
+
+SeamlessSolve seamless_solve(const TriMesh& mesh, const SeamConstraints& s, const MatrixX6d& reference,
+                             const SeamlessSolveOptions& options) {
   SeamlessSolve r;
   const ScopedBlasThreads one_blas_thread(1);  // many small factorizations: idle BLAS threads only spin
-  const SeamConstraints s = seam_constraints(mesh, reference, turns);
   r.cones = s.cones;
   r.seam_curves = s.seam_curves;
   std::vector<Eigen::Matrix3d> K = cotan_face_stiffness(mesh);

@@ -57,6 +57,11 @@ struct SeamlessSolve {
 SeamlessSolve seamless_solve(const TriMesh& mesh, const MatrixX6d& reference, const SeamlessSolveOptions& options = {},
                              const SeamTurns* turns = nullptr);
 
+// The same with the seam constraints given (`s`: seam_constraints(mesh, reference, turns)), for a
+// caller that keeps them, e.g. to untangle the result afterwards.
+SeamlessSolve seamless_solve(const TriMesh& mesh, const SeamConstraints& s, const MatrixX6d& reference,
+                             const SeamlessSolveOptions& options = {});
+
 // Untangles a re-solve that flips UV triangles (its `values`, translations held; the constraints
 // `s` those of the re-solve, seam_constraints(mesh, reference, turns)): uv, values and
 // flipped_faces are replaced when that leaves fewer flipped; the untangling's counts are set.
