@@ -7,12 +7,27 @@
 #include "core/generation/intersection_prevention.h"
 #include "core/generation/pinned_shell.h"
 #include "core/generation/shell_build.h"
+#include "core/mesh/mesh_checks.h"
+#include "core/texture/texture_space.h"
 #include "core/stretch/tet_stretch.h"
 #include "core/base/stopwatch.h"
 
 namespace shellmaps {
 
 ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, const Progress& progress) {
+  if ((options.texture == TextureSpaceKind::LSCM || options.texture == TextureSpaceKind::Atlas) &&
+      validate_for_shell(mesh).ok()) {
+    // The texture space's UVs depend on the base mesh only: made once here and read as 'uv' by
+    // every shell built below (the prevention loop's first and final shell, the default's
+    // guard), not remade for each (an atlas of bunny 10k: ~0.2 s, three times per default run).
+    // Where they cannot be made, the path below reports it as before.
+    TriMesh with_uv = mesh;
+    if (base_texture_uv(mesh, options.texture, with_uv.UV).ok()) {
+      ShellOptions o = options;
+      o.texture = TextureSpaceKind::UV;
+      return generate_shell(with_uv, o, progress);
+    }
+  }
   if (options.pinned.empty() && (options.method == OffsetMethod::Barrier || options.prevent_intersections)) {
     ShellOptions o = options;  // spec §10: pinned vertices first (core/generation/pinned_shell.h)
     ShellResult r;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/shell/detached_prisms.h"
@@ -25,6 +26,25 @@ double uv_scale(const TriMesh& mesh) {
   return std::sqrt(a_uv / a_3d);  // spec §1
 }
 
+Status base_texture_uv(const TriMesh& mesh, TextureSpaceKind kind, MatrixX6d& uv) {
+  // A single conformal chart (core/texture/lscm.h) or a multi-chart atlas (core/texture/texture_atlas.h).
+  auto named = [](Status s, const char* name) {
+    if (!s.ok()) s.message = std::string("texture space '") + name + "': " + s.message;
+    return s;
+  };
+  if (kind == TextureSpaceKind::LSCM) {
+    LSCMResult chart = lscm(mesh);
+    if (chart.status.ok()) uv = std::move(chart.uv);
+    return named(chart.status, "lscm");
+  }
+  if (kind == TextureSpaceKind::Atlas) {
+    TextureAtlas atlas = compute_texture_atlas(mesh);
+    if (atlas.status.ok()) uv = std::move(atlas.uv);
+    return named(atlas.status, "atlas");
+  }
+  return Status::Error(StatusCode::InvalidArgument, "only texture spaces 'lscm' and 'atlas' make their own UVs");
+}
+
 Status texture_corners(const TriMesh& mesh, const Eigen::VectorXd& h, double height, int layers,
                        TextureSpaceKind kind, const MatrixX4i& T, const Eigen::VectorXi& prism_id, TextureCorners& out) {
   const int n = mesh.num_vertices();
@@ -33,25 +53,11 @@ Status texture_corners(const TriMesh& mesh, const Eigen::VectorXd& h, double hei
     out.orientation = Eigen::VectorXi::Ones(T.rows());
     return Status::Success();
   }
-  // LSCM and Atlas: the UVs of a single conformal chart (core/texture/lscm.h) or of a
-  // multi-chart atlas (core/texture/texture_atlas.h), then as 'uv'.
-  auto as_uv = [&](const Status& made, const MatrixX6d& uv, const char* name) {
-    if (!made.ok()) {
-      Status s = made;
-      s.message = std::string("texture space '") + name + "': " + s.message;
-      return s;
-    }
+  if (kind == TextureSpaceKind::LSCM || kind == TextureSpaceKind::Atlas) {
     TriMesh with_uv = mesh;
-    with_uv.UV = uv;
+    const Status made = base_texture_uv(mesh, kind, with_uv.UV);
+    if (!made.ok()) return made;
     return texture_corners(with_uv, h, height, layers, TextureSpaceKind::UV, T, prism_id, out);
-  };
-  if (kind == TextureSpaceKind::LSCM) {
-    const LSCMResult chart = lscm(mesh);
-    return as_uv(chart.status, chart.uv, "lscm");
-  }
-  if (kind == TextureSpaceKind::Atlas) {
-    const TextureAtlas atlas = compute_texture_atlas(mesh);
-    return as_uv(atlas.status, atlas.uv, "atlas");
   }
   if (!mesh.has_uv())
     return Status::Error(StatusCode::InvalidArgument, "texture space 'uv' needs per-corner texture coordinates");

@@ -29,4 +29,11 @@ double uv_scale(const TriMesh& mesh);
 Status texture_corners(const TriMesh& mesh, const Eigen::VectorXd& h, double height, int layers,
                        TextureSpaceKind kind, const MatrixX4i& T, const Eigen::VectorXi& prism_id, TextureCorners& out);
 
+// The per-corner UVs (m x 6) that texture space LSCM or Atlas gives `mesh`: those of lscm(mesh) or
+// of compute_texture_atlas(mesh) with default options, which texture_corners uses. They depend on
+// the base mesh only, so a caller building several shells of one mesh can make them once and pass
+// the mesh with them as 'uv'. Fails as lscm / compute_texture_atlas, the message prefixed with
+// "texture space 'lscm': " / "'atlas': "; InvalidArgument for any other kind.
+Status base_texture_uv(const TriMesh& mesh, TextureSpaceKind kind, MatrixX6d& uv);
+
 }  // namespace shellmaps

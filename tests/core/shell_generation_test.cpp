@@ -13,6 +13,7 @@
 #include "core/shell/prism_split.h"
 #include "core/mesh/procedural_meshes.h"
 #include "core/stretch/tet_stretch.h"
+#include "core/texture/texture_space.h"
 
 namespace shellmaps {
 namespace {
@@ -192,6 +193,38 @@ TEST(ShellGeneration, PoissonAndNormalCommuteWithRigidMotionAndScaling) {
     const double tol = 1e-9 * expect.cwiseAbs().maxCoeff();
     EXPECT_LT((b.shell.X - expect).cwiseAbs().maxCoeff(), tol) << to_string(m);
   }
+}
+
+TEST(ShellGeneration, AtlasCornersOnThePreventionPathAreThoseOfTheBaseMeshAtlas) {
+  // generate_shell makes an atlas (or LSCM) texture space once and builds every shell of the
+  // prevention loop and of the default's guard from it: the valid shell's (u, v) corners equal the
+  // ones texture_corners computes for that shell directly, and an LSCM that cannot be made still fails
+  // with its own message.
+  const TriMesh mesh = make_implicit_blob(10);
+  for (const bool barrier : {false, true}) {
+    ShellOptions o;
+    o.height = 0.1;
+    o.method = barrier ? OffsetMethod::Barrier : OffsetMethod::Poisson;
+    o.prevent_intersections = true;
+    o.texture = TextureSpaceKind::Atlas;
+    const ShellResult r = generate_shell(mesh, o);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    if (!barrier) EXPECT_GT(r.prevention_iterations, 1);  // the loop built more than one shell
+    TextureCorners direct;
+    ASSERT_TRUE(texture_corners(mesh, r.vertex_height, r.height, o.layers, TextureSpaceKind::Atlas, r.shell.T,
+                                r.shell.prism_id, direct)
+                    .ok());
+    // (u, v) of every corner; w is the height's (the final shell's global height), not the atlas's.
+    ASSERT_EQ(direct.corners.rows(), r.shell.texture_corners.rows());
+    for (int q = 0; q < 4; ++q)
+      EXPECT_EQ(direct.corners.middleCols(3 * q, 2), r.shell.texture_corners.middleCols(3 * q, 2)) << barrier << " " << q;
+    EXPECT_EQ(direct.orientation, r.shell.texture_orientation) << barrier;
+  }
+  ShellOptions o;
+  o.texture = TextureSpaceKind::LSCM;  // a closed mesh has no single conformal chart
+  const ShellResult r = generate_shell(make_icosphere(2), o);
+  EXPECT_FALSE(r.status.ok());
+  EXPECT_NE(r.status.message.find("texture space 'lscm'"), std::string::npos) << r.status.message;
 }
 
 }  // namespace
