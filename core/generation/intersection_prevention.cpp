@@ -133,7 +133,10 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
     out.redirected_vertices = redirect_invalid_displacements(mesh, unit_normals, directions, k, layer_points);
     probe.X.bottomRows(probe.X.rows() - n) = layer_points;
   }
-  DetectionCache cache;  // the rounds move the points little: candidate pairs are kept (spec §5)
+  // Candidate pairs kept over the rounds (spec §5) once the points settle; while the lowering moves
+  // many faces far each round, a tight search per round costs less (DetectionCache::lazy_share).
+  DetectionCache cache;
+  cache.lazy_share = 1.0 / 8;
   auto phase = SteadyClock::now();
   out.initial = detect_shell_intersections(probe, cache, detect_threads);
   out.detect_seconds += seconds_since(phase);

@@ -324,6 +324,110 @@ void moved_face_pairs(const MatrixX3d& X, const MatrixX3i& off, const std::vecto
   }
 }
 
+// The offset faces (rows of off, ascending) with a corner farther than reach from its point in Y
+// (any coordinate).
+std::vector<int> faces_moved_beyond(const MatrixX3d& X, const MatrixX3d& Y, const MatrixX3i& off, double reach) {
+  std::vector<char> far(static_cast<size_t>(X.rows()), 0);
+  for (Eigen::Index p = 0; p < X.rows(); ++p) far[p] = (X.row(p) - Y.row(p)).cwiseAbs().maxCoeff() > reach;
+  std::vector<int> moved;
+  for (Eigen::Index t = 0; t < off.rows(); ++t)
+    if (far[off(t, 0)] || far[off(t, 1)] || far[off(t, 2)]) moved.push_back(static_cast<int>(t));
+  return moved;
+}
+
+// The cell of x along axis d, clamped to the grid: the same expression for the boxes and for the
+// overlaps' lower corners (so the corner inside both boxes lands in a cell both were put in).
+long long base_cell_at(const DetectionCache::BaseGrid& g, double x, int d) {
+  const double c = std::floor((x - g.origin[d]) / g.cell);
+  return c < 0 ? 0 : c >= static_cast<double>(g.dims[d]) ? g.dims[d] - 1 : static_cast<long long>(c);
+}
+
+// (Re)builds the grid of the base faces' boxes: cells about 1.5 times their mean largest extent,
+// at most 8 per face (larger cells otherwise).
+void build_base_grid(const MatrixX3d& X, const MatrixX3i& base, int n, DetectionCache::BaseGrid& g) {
+  g.points = X.topRows(n);
+  g.faces = base;
+  g.boxes = triangle_boxes(X, base);
+  const size_t nb = static_cast<size_t>(base.rows());
+  double lo[3], hi[3], ext = 0;
+  for (int d = 0; d < 3; ++d) lo[d] = std::numeric_limits<double>::infinity(), hi[d] = -lo[d];
+  for (size_t t = 0; t < nb; ++t) {
+    double e = 0;
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], g.boxes[6 * t + d]);
+      hi[d] = std::max(hi[d], g.boxes[6 * t + 3 + d]);
+      e = std::max(e, g.boxes[6 * t + 3 + d] - g.boxes[6 * t + d]);
+    }
+    ext += e;
+  }
+  double span = 0;
+  for (int d = 0; d < 3; ++d) span = std::max(span, hi[d] - lo[d]);
+  g.cell = std::max(1.5 * ext / static_cast<double>(std::max<size_t>(nb, 1)), std::max(span * 1e-9, 1e-300));
+  for (;;) {
+    double cells = 1;
+    for (int d = 0; d < 3; ++d) {
+      g.origin[d] = lo[d];
+      g.dims[d] = static_cast<long long>(std::floor((hi[d] - lo[d]) / g.cell)) + 1;
+      cells *= static_cast<double>(g.dims[d]);
+    }
+    if (cells <= 8.0 * static_cast<double>(nb) + 1024) break;
+    g.cell *= 1.5;
+  }
+  const size_t cells = static_cast<size_t>(g.dims[0] * g.dims[1] * g.dims[2]);
+  g.start.assign(cells + 1, 0);
+  auto for_cells = [&](size_t t, const auto& body) {
+    long long a[3], z[3];
+    for (int d = 0; d < 3; ++d) a[d] = base_cell_at(g, g.boxes[6 * t + d], d), z[d] = base_cell_at(g, g.boxes[6 * t + 3 + d], d);
+    for (long long x = a[0]; x <= z[0]; ++x)
+      for (long long y = a[1]; y <= z[1]; ++y)
+        for (long long w = a[2]; w <= z[2]; ++w) body(static_cast<size_t>((x * g.dims[1] + y) * g.dims[2] + w));
+  };
+  for (size_t t = 0; t < nb; ++t) for_cells(t, [&](size_t c) { ++g.start[c + 1]; });
+  for (size_t c = 0; c < cells; ++c) g.start[c + 1] += g.start[c];
+  g.ids.resize(static_cast<size_t>(g.start[cells]));
+  std::vector<int> fill(g.start.begin(), g.start.end() - 1);
+  for (size_t t = 0; t < nb; ++t) for_cells(t, [&](size_t c) { g.ids[static_cast<size_t>(fill[c]++)] = static_cast<int>(t); });
+}
+
+// The pairs (offset row i, base face j) whose closed boxes overlap, sorted: those of
+// overlapping_box_pairs(X, off, base), found on the kept grid of the base faces (each pair once,
+// in the cell of its overlap's lower corner).
+Pairs base_grid_pairs(const MatrixX3d& X, const MatrixX3i& off, const MatrixX3i& base, int n, int threads,
+                      DetectionCache& cache) {
+  DetectionCache::BaseGrid& g = cache.base_grid;
+  if (!(g.cell > 0) || g.faces.rows() != base.rows() || g.faces != base || g.points.rows() != n ||
+      g.points != X.topRows(n))
+    build_base_grid(X, base, n, g);
+  const std::vector<double> bo = triangle_boxes(X, off);
+  // parallel_for runs contiguous ascending chunks, one per thread: the pairs come out sorted.
+  std::vector<Pairs> found(static_cast<size_t>(std::max(threads, 1)));
+  parallel_for(static_cast<int>(off.rows()), threads, [&](int i, int thread) {
+    Pairs& out = found[static_cast<size_t>(thread)];
+    const double* a = &bo[6 * static_cast<size_t>(i)];
+    long long c0[3], c1[3];
+    for (int d = 0; d < 3; ++d) c0[d] = base_cell_at(g, a[d], d), c1[d] = base_cell_at(g, a[3 + d], d);
+    const size_t first = out.size();
+    for (long long x = c0[0]; x <= c1[0]; ++x)
+      for (long long y = c0[1]; y <= c1[1]; ++y)
+        for (long long w = c0[2]; w <= c1[2]; ++w) {
+          const long long cell[3] = {x, y, w};
+          const size_t c = static_cast<size_t>((x * g.dims[1] + y) * g.dims[2] + w);
+          for (int e = g.start[c]; e < g.start[c + 1]; ++e) {
+            const int j = g.ids[static_cast<size_t>(e)];
+            const double* b = &g.boxes[6 * static_cast<size_t>(j)];
+            bool hit = true;
+            for (int d = 0; d < 3 && hit; ++d)
+              hit = a[d] <= b[3 + d] && b[d] <= a[3 + d] && base_cell_at(g, std::max(a[d], b[d]), d) == cell[d];
+            if (hit) out.emplace_back(i, j);
+          }
+        }
+    std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+  });
+  Pairs pairs;
+  for (Pairs& f : found) pairs.insert(pairs.end(), f.begin(), f.end());
+  return pairs;
+}
+
 // The checks and triangles both detections start with; false when r.status holds an error.
 bool start_detection(const Shell& shell, int& threads, const Progress& progress, MatrixX3i& base, MatrixX3i& off,
                      ShellIntersections& r) {
@@ -359,14 +463,29 @@ ShellIntersections detect_shell_intersections(const Shell& shell, DetectionCache
   std::vector<int> moved;
   const bool same = cache.reference.rows() == shell.X.rows() && cache.offset_triangles.rows() == off.rows() &&
                     cache.offset_triangles == off;
-  if (same) {
-    std::vector<char> far(static_cast<size_t>(shell.X.rows()), 0);
-    for (Eigen::Index p = 0; p < shell.X.rows(); ++p)
-      far[p] = (shell.X.row(p) - cache.reference.row(p)).cwiseAbs().maxCoeff() > reach;
-    for (Eigen::Index t = 0; t < off.rows(); ++t)
-      if (far[off(t, 0)] || far[off(t, 1)] || far[off(t, 2)]) moved.push_back(static_cast<int>(t));
+  if (same) moved = faces_moved_beyond(shell.X, cache.reference, off, reach);
+  const bool lazy = cache.lazy_share > 0;
+  const double share_limit = lazy ? cache.lazy_share : 0.25;
+  const bool too_many = !same || static_cast<double>(moved.size()) > share_limit * static_cast<double>(off.rows());
+  if (lazy && too_many) {
+    // Settled since the previous detection (same connectivity, few faces moved beyond reach)?
+    const bool settled =
+        cache.previous.rows() == shell.X.rows() && cache.offset_triangles.rows() == off.rows() &&
+        cache.offset_triangles == off &&
+        static_cast<double>(faces_moved_beyond(shell.X, cache.previous, off, reach).size()) <=
+            share_limit * static_cast<double>(off.rows());
+    cache.previous = shell.X;
+    cache.offset_triangles = off;
+    if (!settled) {
+      ++cache.fresh;
+      cache.reference.resize(0, 3);  // nothing kept
+      test_candidates(shell, base, off, overlapping_box_pairs(shell.X, off),
+                      base_grid_pairs(shell.X, off, base, shell.base_vertices, threads, cache), threads, progress, t0, r);
+      return r;
+    }
   }
-  if (!same || 4 * moved.size() > static_cast<size_t>(off.rows())) {
+  if (lazy) cache.previous = shell.X;
+  if (too_many) {
     cache.reference = shell.X;
     cache.offset_triangles = off;
     cache.self = overlapping_box_pairs(shell.X, off, cache.margin);

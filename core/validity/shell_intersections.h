@@ -78,6 +78,26 @@ struct DetectionCache {
   double cell = 0;
   Eigen::RowVector3d origin = Eigen::RowVector3d::Zero();
   int rebuilds = 0, reuses = 0;  // detections that found the pairs again / that reused them
+  // Lazy keeping (> 0; 0 keeps the rule above): when more than this share of the offset faces
+  // moved beyond the reach of `reference`, the pairs are found again at the new points only if
+  // no more than that share moved beyond it since the previous detection (`previous`: the points
+  // settle, so the grown pairs will serve the next rounds); otherwise this detection finds its
+  // pairs with tight boxes, as detect_shell_intersections(shell) does, and keeps nothing (a
+  // grown-box search costs more than a tight one, and the points will move again).
+  double lazy_share = 0;
+  MatrixX3d previous;
+  int fresh = 0;  // detections that found tight pairs without keeping them
+  // The base faces' boxes on a uniform grid (cells in compressed rows), for the tight
+  // offset-vs-base pairs of those detections: the base does not move, so it is built once.
+  struct BaseGrid {
+    MatrixX3d points;  // the base points (layer 0) and faces it was built for
+    MatrixX3i faces;
+    std::vector<double> boxes;  // 6 per base face: lo xyz, hi xyz
+    double cell = 0;
+    double origin[3] = {0, 0, 0};
+    long long dims[3] = {0, 0, 0};
+    std::vector<int> start, ids;  // cell c holds ids[start[c] .. start[c + 1])
+  } base_grid;
 };
 
 // detect_shell_intersections with candidate pairs from (and kept in) `cache`.

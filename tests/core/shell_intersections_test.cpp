@@ -230,3 +230,41 @@ TEST(ShellIntersections, CachedCandidatesAgreeWithAFreshDetection) {
     EXPECT_GE(with_findings, 3);   // the far moves made findings
   }
 }
+
+// The lazy cache (DetectionCache::lazy_share) on the same kind of sequence: the findings and
+// candidate counts of a fresh detection at every step, whether it reused its pairs, found them
+// again once the points settled, or searched tight boxes while many faces moved far each step.
+TEST(ShellIntersections, LazyCachedCandidatesAgreeWithAFreshDetection) {
+  const TriMesh m = make_icosphere(2);  // 320 faces, 162 vertices
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, static_cast<int>(m.V.rows()) - 1);
+  for (int k : {1, 2}) {
+    std::vector<MatrixX3d> layers;
+    for (int l = 1; l <= k; ++l) layers.push_back(scaled(m.V, 1.0 + 0.1 * l));
+    Shell s = hand_shell(m, layers);
+    DetectionCache cache;
+    cache.lazy_share = 1.0 / 8;
+    int with_findings = 0;
+    for (int step = 0; step < 12; ++step) {
+      // Steps 1-3 and 8-9 move one point far (few faces: kept pairs), 4-7 move 12 far each step
+      // per layer (more than 1/8 of the faces, again each step: tight searches), 10-11 settle.
+      const int far = step == 0 ? 0 : step < 4 ? 1 : step < 8 ? 12 * k : step < 10 ? 1 : 0;
+      for (Eigen::Index p = m.V.rows(); p < s.X.rows(); ++p)
+        for (int d = 0; d < 3; ++d) s.X(p, d) += 0.002 * noise(rng);
+      for (int f = 0; f < far; ++f) {
+        const Eigen::Index p = m.V.rows() * (1 + f % k) + pick(rng);
+        for (int d = 0; d < 3; ++d) s.X(p, d) += 0.15 * noise(rng);
+      }
+      const ShellIntersections cached = detect_shell_intersections(s, cache, 2);
+      const ShellIntersections fresh = detect_shell_intersections(s, 2);
+      expect_same(cached, fresh);
+      EXPECT_EQ(cached.candidate_pairs, fresh.candidate_pairs) << "step " << step;
+      with_findings += !fresh.valid();
+    }
+    EXPECT_GE(cache.fresh, 4);     // the first step and the steps that moved many faces far
+    EXPECT_GE(cache.rebuilds, 2);  // found again once the points settled (after steps 0 and 7)
+    EXPECT_GE(cache.reuses, 4);    // and kept while few faces moved far
+    EXPECT_GE(with_findings, 3);
+  }
+}
