@@ -255,38 +255,57 @@ double mean_base_edge(const MatrixX3d& X, const MatrixX3i& base) {
   return base.rows() > 0 ? sum / (3.0 * base.rows()) : 0.0;
 }
 
-// The cells [lo, hi] of a box grown by `grow`, as key ranges per axis.
+// The cell of x along axis d of the grid of `c`, clamped to it (monotone: a point inside two boxes
+// lands in a cell of both boxes' ranges).
+long long cache_cell_at(const DetectionCache& c, double x, int d) {
+  const double q = std::floor((x - c.origin[d]) / c.cell);
+  return q < 0 ? 0 : q >= static_cast<double>(c.dims[d]) ? c.dims[d] - 1 : static_cast<long long>(q);
+}
+
+// The cells of a box grown by `grow`, as flat cell indices.
 template <typename Body>
 void for_each_cell(const double* box, double grow, const DetectionCache& c, const Body& body) {
   long long a[3], b[3];
-  for (int d = 0; d < 3; ++d) {
-    a[d] = static_cast<long long>(std::floor((box[d] - grow - c.origin[d]) / c.cell));
-    b[d] = static_cast<long long>(std::floor((box[3 + d] + grow - c.origin[d]) / c.cell));
-  }
+  for (int d = 0; d < 3; ++d) a[d] = cache_cell_at(c, box[d] - grow, d), b[d] = cache_cell_at(c, box[3 + d] + grow, d);
   for (long long x = a[0]; x <= b[0]; ++x)
     for (long long y = a[1]; y <= b[1]; ++y)
-      for (long long z = a[2]; z <= b[2]; ++z) body(((x & 0x1FFFFF) << 42) | ((y & 0x1FFFFF) << 21) | (z & 0x1FFFFF));
+      for (long long z = a[2]; z <= b[2]; ++z) body(static_cast<size_t>((x * c.dims[1] + y) * c.dims[2] + z));
 }
 
-// The grid of the grown boxes of the offset faces (ids 0..) and the base faces (ids F_offset + j).
+// The grid of the grown boxes of the offset faces (ids 0..) and the base faces (ids F_offset + j),
+// in compressed rows (counted, then filled: no sort); at most about 8 cells per box.
 void build_grid(const std::vector<double>& bo, const std::vector<double>& bb, DetectionCache& c) {
   const size_t no = bo.size() / 6, nb = bb.size() / 6;
   double extent = 0;
   Eigen::RowVector3d lo = Eigen::RowVector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::RowVector3d hi = -lo;
   for (const std::vector<double>* v : {&bo, &bb})
     for (size_t t = 0; t < v->size() / 6; ++t)
       for (int d = 0; d < 3; ++d) {
         extent += (*v)[6 * t + 3 + d] - (*v)[6 * t + d];
         lo[d] = std::min(lo[d], (*v)[6 * t + d]);
+        hi[d] = std::max(hi[d], (*v)[6 * t + 3 + d]);
       }
   c.cell = std::max(extent / (3.0 * std::max<size_t>(no + nb, 1)) + 2 * c.margin, 1e-300);
-  c.origin = lo.array() - 4 * c.cell;
-  c.cells.clear();
-  for (size_t t = 0; t < no + nb; ++t) {
-    const double* box = t < no ? &bo[6 * t] : &bb[6 * (t - no)];
-    for_each_cell(box, c.margin, c, [&](long long key) { c.cells.emplace_back(key, static_cast<int>(t)); });
+  for (;;) {
+    double cells = 1;
+    for (int d = 0; d < 3; ++d) {
+      c.origin[d] = lo[d] - c.margin;
+      c.dims[d] = static_cast<long long>(std::floor((hi[d] - lo[d] + 2 * c.margin) / c.cell)) + 1;
+      cells *= static_cast<double>(c.dims[d]);
+    }
+    if (cells <= 8.0 * static_cast<double>(no + nb) + 1024) break;
+    c.cell *= 1.5;
   }
-  std::sort(c.cells.begin(), c.cells.end());
+  const size_t cells = static_cast<size_t>(c.dims[0] * c.dims[1] * c.dims[2]);
+  c.cell_start.assign(cells + 1, 0);
+  auto box_of = [&](size_t t) { return t < no ? &bo[6 * t] : &bb[6 * (t - no)]; };
+  for (size_t t = 0; t < no + nb; ++t) for_each_cell(box_of(t), c.margin, c, [&](size_t k) { ++c.cell_start[k + 1]; });
+  for (size_t k = 0; k < cells; ++k) c.cell_start[k + 1] += c.cell_start[k];
+  c.cell_ids.resize(static_cast<size_t>(c.cell_start[cells]));
+  std::vector<int> fill(c.cell_start.begin(), c.cell_start.end() - 1);
+  for (size_t t = 0; t < no + nb; ++t)
+    for_each_cell(box_of(t), c.margin, c, [&](size_t k) { c.cell_ids[static_cast<size_t>(fill[k]++)] = static_cast<int>(t); });
 }
 
 // The pairs of the moved offset faces whose current boxes overlap: against unmoved faces from the
@@ -300,9 +319,8 @@ void moved_face_pairs(const MatrixX3d& X, const MatrixX3i& off, const std::vecto
   std::vector<int> near;
   for (int i : moved) {
     near.clear();
-    for_each_cell(&bo[6 * static_cast<size_t>(i)], 0.0, c, [&](long long key) {
-      auto it = std::lower_bound(c.cells.begin(), c.cells.end(), std::make_pair(key, std::numeric_limits<int>::min()));
-      for (; it != c.cells.end() && it->first == key; ++it) near.push_back(it->second);
+    for_each_cell(&bo[6 * static_cast<size_t>(i)], 0.0, c, [&](size_t k) {
+      near.insert(near.end(), c.cell_ids.begin() + c.cell_start[k], c.cell_ids.begin() + c.cell_start[k + 1]);
     });
     std::sort(near.begin(), near.end());
     near.erase(std::unique(near.begin(), near.end()), near.end());
@@ -490,7 +508,8 @@ ShellIntersections detect_shell_intersections(const Shell& shell, DetectionCache
     cache.offset_triangles = off;
     cache.self = overlapping_box_pairs(shell.X, off, cache.margin);
     cache.cross = overlapping_box_pairs(shell.X, off, base, cache.margin);
-    cache.cells.clear();  // the grid of these boxes: built when a later detection needs it
+    cache.cell_start.clear();  // the grid of these boxes: built when a later detection needs it
+    cache.cell_ids.clear();
     cache.cell = 0;
     moved.clear();
     ++cache.rebuilds;

@@ -72,9 +72,11 @@ struct DetectionCache {
   MatrixX3i offset_triangles;  // the triangles the pairs index (another connectivity: found again)
   std::vector<std::pair<int, int>> self, cross;  // grown-box pairs: offset-offset, offset-base
   // A uniform grid of the grown boxes at `reference` (offset faces, then base faces as
-  // F_offset + j): sorted (cell key, face) entries, for the moved faces' fresh pairs. Built by
-  // the first detection that has moved faces (cell = 0 and no entries until then).
-  std::vector<std::pair<long long, int>> cells;
+  // F_offset + j), cell c holding cell_ids[cell_start[c] .. cell_start[c + 1]) (cell indices
+  // clamped to the grid), for the moved faces' fresh pairs. Built by the first detection that
+  // has moved faces (cell = 0 and no cells until then).
+  std::vector<int> cell_start, cell_ids;
+  long long dims[3] = {0, 0, 0};
   double cell = 0;
   Eigen::RowVector3d origin = Eigen::RowVector3d::Zero();
   int rebuilds = 0, reuses = 0;  // detections that found the pairs again / that reused them
