@@ -409,14 +409,17 @@ void build_base_grid(const MatrixX3d& X, const MatrixX3i& base, int n, Detection
 
 // The pairs (offset row i, base face j) whose closed boxes overlap, sorted: those of
 // overlapping_box_pairs(X, off, base), found on the kept grid of the base faces (each pair once,
-// in the cell of its overlap's lower corner).
+// in the cell of its overlap's lower corner); grow > 0 widens the offset boxes by that much.
 Pairs base_grid_pairs(const MatrixX3d& X, const MatrixX3i& off, const MatrixX3i& base, int n, int threads,
-                      DetectionCache& cache) {
+                      DetectionCache& cache, double grow = 0) {
   DetectionCache::BaseGrid& g = cache.base_grid;
   if (!(g.cell > 0) || g.faces.rows() != base.rows() || g.faces != base || g.points.rows() != n ||
       g.points != X.topRows(n))
     build_base_grid(X, base, n, g);
-  const std::vector<double> bo = triangle_boxes(X, off);
+  std::vector<double> bo = triangle_boxes(X, off);
+  if (grow > 0)
+    for (size_t t = 0; t < bo.size() / 6; ++t)
+      for (int d = 0; d < 3; ++d) bo[6 * t + d] -= grow, bo[6 * t + 3 + d] += grow;
   // parallel_for runs contiguous ascending chunks, one per thread: the pairs come out sorted.
   std::vector<Pairs> found(static_cast<size_t>(std::max(threads, 1)));
   parallel_for(static_cast<int>(off.rows()), threads, [&](int i, int thread) {
@@ -507,7 +510,10 @@ ShellIntersections detect_shell_intersections(const Shell& shell, DetectionCache
     cache.reference = shell.X;
     cache.offset_triangles = off;
     cache.self = overlapping_box_pairs(shell.X, off, cache.margin);
-    cache.cross = overlapping_box_pairs(shell.X, off, base, cache.margin);
+    // The base does not move: the offset boxes grown by twice the margin against its own boxes hold
+    // every pair the grown boxes of both would (lazy mode, on the kept grid of the base).
+    cache.cross = lazy ? base_grid_pairs(shell.X, off, base, shell.base_vertices, threads, cache, 2 * cache.margin)
+                       : overlapping_box_pairs(shell.X, off, base, cache.margin);
     cache.cell_start.clear();  // the grid of these boxes: built when a later detection needs it
     cache.cell_ids.clear();
     cache.cell = 0;
