@@ -2,6 +2,7 @@
 #include "core/validity/shell_intersections.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -157,16 +158,17 @@ Status shell_base_faces(const Shell& shell, MatrixX3i& faces) {
   const int n = shell.base_vertices, F = shell.base_faces;
   faces.resize(F, 3);
   for (int f = 0; f < F; ++f) {
-    std::vector<int> v;
+    std::array<int, 12> v;  // the base ids of the prism's three tets (no allocation per face)
+    int count = 0;
     for (int j = 0; j < 3; ++j) {
       const Eigen::Index t = 3 * static_cast<Eigen::Index>(f) + j;  // prism (f, 0)
       if (t >= shell.T.rows()) return Status::Error(StatusCode::InvalidArgument, "shell has too few tets").at_face(f);
       for (int c = 0; c < 4; ++c)
-        if (shell.T(t, c) < n) v.push_back(shell.T(t, c));
+        if (shell.T(t, c) < n) v[count++] = shell.T(t, c);
     }
-    std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
-    if (v.size() != 3)
+    std::sort(v.begin(), v.begin() + count);
+    count = static_cast<int>(std::unique(v.begin(), v.begin() + count) - v.begin());
+    if (count != 3)
       return Status::Error(StatusCode::InvalidArgument,
                            "prism " + std::to_string(f) + " of layer 0 does not have three base vertices")
           .at_face(f);
