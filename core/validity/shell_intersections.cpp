@@ -2,6 +2,7 @@
 #include "core/validity/shell_intersections.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -157,16 +158,17 @@ Status shell_base_faces(const Shell& shell, MatrixX3i& faces) {
   const int n = shell.base_vertices, F = shell.base_faces;
   faces.resize(F, 3);
   for (int f = 0; f < F; ++f) {
-    std::vector<int> v;
+    std::array<int, 12> v;  // the base ids of the prism's three tets (no allocation per face)
+    int count = 0;
     for (int j = 0; j < 3; ++j) {
       const Eigen::Index t = 3 * static_cast<Eigen::Index>(f) + j;  // prism (f, 0)
       if (t >= shell.T.rows()) return Status::Error(StatusCode::InvalidArgument, "shell has too few tets").at_face(f);
       for (int c = 0; c < 4; ++c)
-        if (shell.T(t, c) < n) v.push_back(shell.T(t, c));
+        if (shell.T(t, c) < n) v[count++] = shell.T(t, c);
     }
-    std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
-    if (v.size() != 3)
+    std::sort(v.begin(), v.begin() + count);
+    count = static_cast<int>(std::unique(v.begin(), v.begin() + count) - v.begin());
+    if (count != 3)
       return Status::Error(StatusCode::InvalidArgument,
                            "prism " + std::to_string(f) + " of layer 0 does not have three base vertices")
           .at_face(f);
@@ -255,38 +257,57 @@ double mean_base_edge(const MatrixX3d& X, const MatrixX3i& base) {
   return base.rows() > 0 ? sum / (3.0 * base.rows()) : 0.0;
 }
 
-// The cells [lo, hi] of a box grown by `grow`, as key ranges per axis.
+// The cell of x along axis d of the grid of `c`, clamped to it (monotone: a point inside two boxes
+// lands in a cell of both boxes' ranges).
+long long cache_cell_at(const DetectionCache& c, double x, int d) {
+  const double q = std::floor((x - c.origin[d]) / c.cell);
+  return q < 0 ? 0 : q >= static_cast<double>(c.dims[d]) ? c.dims[d] - 1 : static_cast<long long>(q);
+}
+
+// The cells of a box grown by `grow`, as flat cell indices.
 template <typename Body>
 void for_each_cell(const double* box, double grow, const DetectionCache& c, const Body& body) {
   long long a[3], b[3];
-  for (int d = 0; d < 3; ++d) {
-    a[d] = static_cast<long long>(std::floor((box[d] - grow - c.origin[d]) / c.cell));
-    b[d] = static_cast<long long>(std::floor((box[3 + d] + grow - c.origin[d]) / c.cell));
-  }
+  for (int d = 0; d < 3; ++d) a[d] = cache_cell_at(c, box[d] - grow, d), b[d] = cache_cell_at(c, box[3 + d] + grow, d);
   for (long long x = a[0]; x <= b[0]; ++x)
     for (long long y = a[1]; y <= b[1]; ++y)
-      for (long long z = a[2]; z <= b[2]; ++z) body(((x & 0x1FFFFF) << 42) | ((y & 0x1FFFFF) << 21) | (z & 0x1FFFFF));
+      for (long long z = a[2]; z <= b[2]; ++z) body(static_cast<size_t>((x * c.dims[1] + y) * c.dims[2] + z));
 }
 
-// The grid of the grown boxes of the offset faces (ids 0..) and the base faces (ids F_offset + j).
+// The grid of the grown boxes of the offset faces (ids 0..) and the base faces (ids F_offset + j),
+// in compressed rows (counted, then filled: no sort); at most about 8 cells per box.
 void build_grid(const std::vector<double>& bo, const std::vector<double>& bb, DetectionCache& c) {
   const size_t no = bo.size() / 6, nb = bb.size() / 6;
   double extent = 0;
   Eigen::RowVector3d lo = Eigen::RowVector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::RowVector3d hi = -lo;
   for (const std::vector<double>* v : {&bo, &bb})
     for (size_t t = 0; t < v->size() / 6; ++t)
       for (int d = 0; d < 3; ++d) {
         extent += (*v)[6 * t + 3 + d] - (*v)[6 * t + d];
         lo[d] = std::min(lo[d], (*v)[6 * t + d]);
+        hi[d] = std::max(hi[d], (*v)[6 * t + 3 + d]);
       }
   c.cell = std::max(extent / (3.0 * std::max<size_t>(no + nb, 1)) + 2 * c.margin, 1e-300);
-  c.origin = lo.array() - 4 * c.cell;
-  c.cells.clear();
-  for (size_t t = 0; t < no + nb; ++t) {
-    const double* box = t < no ? &bo[6 * t] : &bb[6 * (t - no)];
-    for_each_cell(box, c.margin, c, [&](long long key) { c.cells.emplace_back(key, static_cast<int>(t)); });
+  for (;;) {
+    double cells = 1;
+    for (int d = 0; d < 3; ++d) {
+      c.origin[d] = lo[d] - c.margin;
+      c.dims[d] = static_cast<long long>(std::floor((hi[d] - lo[d] + 2 * c.margin) / c.cell)) + 1;
+      cells *= static_cast<double>(c.dims[d]);
+    }
+    if (cells <= 8.0 * static_cast<double>(no + nb) + 1024) break;
+    c.cell *= 1.5;
   }
-  std::sort(c.cells.begin(), c.cells.end());
+  const size_t cells = static_cast<size_t>(c.dims[0] * c.dims[1] * c.dims[2]);
+  c.cell_start.assign(cells + 1, 0);
+  auto box_of = [&](size_t t) { return t < no ? &bo[6 * t] : &bb[6 * (t - no)]; };
+  for (size_t t = 0; t < no + nb; ++t) for_each_cell(box_of(t), c.margin, c, [&](size_t k) { ++c.cell_start[k + 1]; });
+  for (size_t k = 0; k < cells; ++k) c.cell_start[k + 1] += c.cell_start[k];
+  c.cell_ids.resize(static_cast<size_t>(c.cell_start[cells]));
+  std::vector<int> fill(c.cell_start.begin(), c.cell_start.end() - 1);
+  for (size_t t = 0; t < no + nb; ++t)
+    for_each_cell(box_of(t), c.margin, c, [&](size_t k) { c.cell_ids[static_cast<size_t>(fill[k]++)] = static_cast<int>(t); });
 }
 
 // The pairs of the moved offset faces whose current boxes overlap: against unmoved faces from the
@@ -300,9 +321,8 @@ void moved_face_pairs(const MatrixX3d& X, const MatrixX3i& off, const std::vecto
   std::vector<int> near;
   for (int i : moved) {
     near.clear();
-    for_each_cell(&bo[6 * static_cast<size_t>(i)], 0.0, c, [&](long long key) {
-      auto it = std::lower_bound(c.cells.begin(), c.cells.end(), std::make_pair(key, std::numeric_limits<int>::min()));
-      for (; it != c.cells.end() && it->first == key; ++it) near.push_back(it->second);
+    for_each_cell(&bo[6 * static_cast<size_t>(i)], 0.0, c, [&](size_t k) {
+      near.insert(near.end(), c.cell_ids.begin() + c.cell_start[k], c.cell_ids.begin() + c.cell_start[k + 1]);
     });
     std::sort(near.begin(), near.end());
     near.erase(std::unique(near.begin(), near.end()), near.end());
@@ -322,6 +342,113 @@ void moved_face_pairs(const MatrixX3d& X, const MatrixX3i& off, const std::vecto
     std::sort(mid, v->end());
     std::inplace_merge(v->begin(), mid, v->end());
   }
+}
+
+// The offset faces (rows of off, ascending) with a corner farther than reach from its point in Y
+// (any coordinate).
+std::vector<int> faces_moved_beyond(const MatrixX3d& X, const MatrixX3d& Y, const MatrixX3i& off, double reach) {
+  std::vector<char> far(static_cast<size_t>(X.rows()), 0);
+  for (Eigen::Index p = 0; p < X.rows(); ++p) far[p] = (X.row(p) - Y.row(p)).cwiseAbs().maxCoeff() > reach;
+  std::vector<int> moved;
+  for (Eigen::Index t = 0; t < off.rows(); ++t)
+    if (far[off(t, 0)] || far[off(t, 1)] || far[off(t, 2)]) moved.push_back(static_cast<int>(t));
+  return moved;
+}
+
+// The cell of x along axis d, clamped to the grid: the same expression for the boxes and for the
+// overlaps' lower corners (so the corner inside both boxes lands in a cell both were put in).
+long long base_cell_at(const DetectionCache::BaseGrid& g, double x, int d) {
+  const double c = std::floor((x - g.origin[d]) / g.cell);
+  return c < 0 ? 0 : c >= static_cast<double>(g.dims[d]) ? g.dims[d] - 1 : static_cast<long long>(c);
+}
+
+// (Re)builds the grid of the base faces' boxes: cells about 1.5 times their mean largest extent,
+// at most 8 per face (larger cells otherwise).
+void build_base_grid(const MatrixX3d& X, const MatrixX3i& base, int n, DetectionCache::BaseGrid& g) {
+  g.points = X.topRows(n);
+  g.faces = base;
+  g.boxes = triangle_boxes(X, base);
+  const size_t nb = static_cast<size_t>(base.rows());
+  double lo[3], hi[3], ext = 0;
+  for (int d = 0; d < 3; ++d) lo[d] = std::numeric_limits<double>::infinity(), hi[d] = -lo[d];
+  for (size_t t = 0; t < nb; ++t) {
+    double e = 0;
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], g.boxes[6 * t + d]);
+      hi[d] = std::max(hi[d], g.boxes[6 * t + 3 + d]);
+      e = std::max(e, g.boxes[6 * t + 3 + d] - g.boxes[6 * t + d]);
+    }
+    ext += e;
+  }
+  double span = 0;
+  for (int d = 0; d < 3; ++d) span = std::max(span, hi[d] - lo[d]);
+  g.cell = std::max(1.5 * ext / static_cast<double>(std::max<size_t>(nb, 1)), std::max(span * 1e-9, 1e-300));
+  for (;;) {
+    double cells = 1;
+    for (int d = 0; d < 3; ++d) {
+      g.origin[d] = lo[d];
+      g.dims[d] = static_cast<long long>(std::floor((hi[d] - lo[d]) / g.cell)) + 1;
+      cells *= static_cast<double>(g.dims[d]);
+    }
+    if (cells <= 8.0 * static_cast<double>(nb) + 1024) break;
+    g.cell *= 1.5;
+  }
+  const size_t cells = static_cast<size_t>(g.dims[0] * g.dims[1] * g.dims[2]);
+  g.start.assign(cells + 1, 0);
+  auto for_cells = [&](size_t t, const auto& body) {
+    long long a[3], z[3];
+    for (int d = 0; d < 3; ++d) a[d] = base_cell_at(g, g.boxes[6 * t + d], d), z[d] = base_cell_at(g, g.boxes[6 * t + 3 + d], d);
+    for (long long x = a[0]; x <= z[0]; ++x)
+      for (long long y = a[1]; y <= z[1]; ++y)
+        for (long long w = a[2]; w <= z[2]; ++w) body(static_cast<size_t>((x * g.dims[1] + y) * g.dims[2] + w));
+  };
+  for (size_t t = 0; t < nb; ++t) for_cells(t, [&](size_t c) { ++g.start[c + 1]; });
+  for (size_t c = 0; c < cells; ++c) g.start[c + 1] += g.start[c];
+  g.ids.resize(static_cast<size_t>(g.start[cells]));
+  std::vector<int> fill(g.start.begin(), g.start.end() - 1);
+  for (size_t t = 0; t < nb; ++t) for_cells(t, [&](size_t c) { g.ids[static_cast<size_t>(fill[c]++)] = static_cast<int>(t); });
+}
+
+// The pairs (offset row i, base face j) whose closed boxes overlap, sorted: those of
+// overlapping_box_pairs(X, off, base), found on the kept grid of the base faces (each pair once,
+// in the cell of its overlap's lower corner); grow > 0 widens the offset boxes by that much.
+Pairs base_grid_pairs(const MatrixX3d& X, const MatrixX3i& off, const MatrixX3i& base, int n, int threads,
+                      DetectionCache& cache, double grow = 0) {
+  DetectionCache::BaseGrid& g = cache.base_grid;
+  if (!(g.cell > 0) || g.faces.rows() != base.rows() || g.faces != base || g.points.rows() != n ||
+      g.points != X.topRows(n))
+    build_base_grid(X, base, n, g);
+  std::vector<double> bo = triangle_boxes(X, off);
+  if (grow > 0)
+    for (size_t t = 0; t < bo.size() / 6; ++t)
+      for (int d = 0; d < 3; ++d) bo[6 * t + d] -= grow, bo[6 * t + 3 + d] += grow;
+  // parallel_for runs contiguous ascending chunks, one per thread: the pairs come out sorted.
+  std::vector<Pairs> found(static_cast<size_t>(std::max(threads, 1)));
+  parallel_for(static_cast<int>(off.rows()), threads, [&](int i, int thread) {
+    Pairs& out = found[static_cast<size_t>(thread)];
+    const double* a = &bo[6 * static_cast<size_t>(i)];
+    long long c0[3], c1[3];
+    for (int d = 0; d < 3; ++d) c0[d] = base_cell_at(g, a[d], d), c1[d] = base_cell_at(g, a[3 + d], d);
+    const size_t first = out.size();
+    for (long long x = c0[0]; x <= c1[0]; ++x)
+      for (long long y = c0[1]; y <= c1[1]; ++y)
+        for (long long w = c0[2]; w <= c1[2]; ++w) {
+          const long long cell[3] = {x, y, w};
+          const size_t c = static_cast<size_t>((x * g.dims[1] + y) * g.dims[2] + w);
+          for (int e = g.start[c]; e < g.start[c + 1]; ++e) {
+            const int j = g.ids[static_cast<size_t>(e)];
+            const double* b = &g.boxes[6 * static_cast<size_t>(j)];
+            bool hit = true;
+            for (int d = 0; d < 3 && hit; ++d)
+              hit = a[d] <= b[3 + d] && b[d] <= a[3 + d] && base_cell_at(g, std::max(a[d], b[d]), d) == cell[d];
+            if (hit) out.emplace_back(i, j);
+          }
+        }
+    std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+  });
+  Pairs pairs;
+  for (Pairs& f : found) pairs.insert(pairs.end(), f.begin(), f.end());
+  return pairs;
 }
 
 // The checks and triangles both detections start with; false when r.status holds an error.
@@ -359,19 +486,38 @@ ShellIntersections detect_shell_intersections(const Shell& shell, DetectionCache
   std::vector<int> moved;
   const bool same = cache.reference.rows() == shell.X.rows() && cache.offset_triangles.rows() == off.rows() &&
                     cache.offset_triangles == off;
-  if (same) {
-    std::vector<char> far(static_cast<size_t>(shell.X.rows()), 0);
-    for (Eigen::Index p = 0; p < shell.X.rows(); ++p)
-      far[p] = (shell.X.row(p) - cache.reference.row(p)).cwiseAbs().maxCoeff() > reach;
-    for (Eigen::Index t = 0; t < off.rows(); ++t)
-      if (far[off(t, 0)] || far[off(t, 1)] || far[off(t, 2)]) moved.push_back(static_cast<int>(t));
+  if (same) moved = faces_moved_beyond(shell.X, cache.reference, off, reach);
+  const bool lazy = cache.lazy_share > 0;
+  const double share_limit = lazy ? cache.lazy_share : 0.25;
+  const bool too_many = !same || static_cast<double>(moved.size()) > share_limit * static_cast<double>(off.rows());
+  if (lazy && too_many) {
+    // Settled since the previous detection (same connectivity, few faces moved beyond reach)?
+    const bool settled =
+        cache.previous.rows() == shell.X.rows() && cache.offset_triangles.rows() == off.rows() &&
+        cache.offset_triangles == off &&
+        static_cast<double>(faces_moved_beyond(shell.X, cache.previous, off, reach).size()) <=
+            share_limit * static_cast<double>(off.rows());
+    cache.previous = shell.X;
+    cache.offset_triangles = off;
+    if (!settled) {
+      ++cache.fresh;
+      cache.reference.resize(0, 3);  // nothing kept
+      test_candidates(shell, base, off, overlapping_box_pairs(shell.X, off),
+                      base_grid_pairs(shell.X, off, base, shell.base_vertices, threads, cache), threads, progress, t0, r);
+      return r;
+    }
   }
-  if (!same || 4 * moved.size() > static_cast<size_t>(off.rows())) {
+  if (lazy) cache.previous = shell.X;
+  if (too_many) {
     cache.reference = shell.X;
     cache.offset_triangles = off;
     cache.self = overlapping_box_pairs(shell.X, off, cache.margin);
-    cache.cross = overlapping_box_pairs(shell.X, off, base, cache.margin);
-    cache.cells.clear();  // the grid of these boxes: built when a later detection needs it
+    // The base does not move: the offset boxes grown by twice the margin against its own boxes hold
+    // every pair the grown boxes of both would (lazy mode, on the kept grid of the base).
+    cache.cross = lazy ? base_grid_pairs(shell.X, off, base, shell.base_vertices, threads, cache, 2 * cache.margin)
+                       : overlapping_box_pairs(shell.X, off, base, cache.margin);
+    cache.cell_start.clear();  // the grid of these boxes: built when a later detection needs it
+    cache.cell_ids.clear();
     cache.cell = 0;
     moved.clear();
     ++cache.rebuilds;
