@@ -33,4 +33,18 @@ bool set_openmp_threads(int threads) {
   return true;
 }
 
+int openmp_max_active_levels() {
+  using Get = int (*)();
+  auto get = reinterpret_cast<Get>(dlsym(RTLD_DEFAULT, "omp_get_max_active_levels"));
+  return get ? get() : -1;
+}
+
+bool set_openmp_max_active_levels(int levels) {
+  using Set = void (*)(int);
+  auto set = reinterpret_cast<Set>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
+  if (!set || levels < 0) return false;
+  set(levels);
+  return true;
+}
+
 }  // namespace shellmaps
