@@ -22,6 +22,7 @@
 #include "core/shell/tet_laplacian.h"
 #include "core/stretch/tet_stretch.h"
 #include "core/mesh/tri_mesh.h"
+#include "core/geometry/svd_3x3.h"
 
 namespace shellmaps {
 namespace barrier_detail {
@@ -146,13 +147,14 @@ class BarrierProblem {
           continue;
         }
         const Eigen::Matrix3d J = edge_matrix(X, shell_.T, t) * pinv_[t];
-        Eigen::JacobiSVD<Eigen::Matrix3d> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
-        const Eigen::Vector3d sv = svd.singularValues();
+        Eigen::Matrix3d U, V;
+        Eigen::Vector3d sv;
+        svd_3x3(J, U, sv, V);
         double sg[3] = {std::max(sv[0], 1e-300), std::max(sv[1], 1e-300), std::max(sv[2], 1e-300)};
         Eigen::Vector3d ds;
         density_.grad(sg, ds.data());
         // dE/dJ = U diag(phi'(sigma)) V^T; dE/dQ = |T| dE/dJ P^-T.
-        dq[t] = vol_[t] * (svd.matrixU() * ds.asDiagonal() * svd.matrixV().transpose()) * pinv_[t].transpose();
+        dq[t] = vol_[t] * (U * ds.asDiagonal() * V.transpose()) * pinv_[t].transpose();
       }
     });
     G.setZero(static_cast<Eigen::Index>(shell_.layers) * n, 3);
@@ -184,14 +186,17 @@ class BarrierProblem {
   // energy of the singular values (3 scaling modes u_i v_i^T with eigenvalue phi''(s_i); per pair
   // i < j a twist (u_i v_j^T - u_j v_i^T) / sqrt 2 with (phi'_i + phi'_j) / (s_i + s_j) and a flip
   // (u_i v_j^T + u_j v_i^T) / sqrt 2 with (phi'_i - phi'_j) / (s_i - s_j); negative ones clamped
-  // to 0). The sparsity pattern (3x3 blocks of the vertex adjacency of the tets, both
-  // triangles) is built once, so the symbolic factorization is reused.
+  // to 0). Stored as the upper triangle (the 3x3 blocks (u, v) with u <= v of the vertex
+  // adjacency of the tets, diagonal blocks whole) for Triangle::Upper; the pattern is built
+  // once, so the symbolic factorization is reused.
   const SparseMatrixL& hessian_pattern() {
     if (H_.rows() == 0) build_pattern();
     return H_;
   }
 
-  // Fills the gradient G (k n x 3) and the values of H (pattern of hessian_pattern()).
+  // Fills the gradient G (k n x 3) and the values of H (pattern of hessian_pattern()). The
+  // per-tet systems of a chunk of tets are computed in parallel, then added in tet order (the
+  // sums do not depend on the thread count).
   void newton_system(const MatrixX3d& X, Eigen::MatrixXd& G) {
     if (H_.rows() == 0) build_pattern();
     prepare(X);
@@ -200,28 +205,29 @@ class BarrierProblem {
     G.setZero(static_cast<Eigen::Index>(shell_.layers) * n, 3);
     double* val = H_.valuePtr();
     std::fill(val, val + H_.nonZeros(), 0.0);
-    const long long chunk = 8192;
-    std::vector<Eigen::Matrix<double, 12, 12>> hl(static_cast<size_t>(std::min<long long>(chunk, nt)));
-    std::vector<Eigen::Matrix<double, 12, 1>> gl(hl.size());
+    const long long chunk = 4096;
+    std::vector<LocalSystem> loc(static_cast<size_t>(std::min<long long>(chunk, nt)));
     for (long long c0 = 0; c0 < nt; c0 += chunk) {
       const long long c1 = std::min<long long>(nt, c0 + chunk);
       parallel_for_blocks(c1 - c0, 512, threads_, [&](long long, long long s, long long e) {
-        for (long long i = s; i < e; ++i)
-          if (!skip_[c0 + i]) local_system(X, c0 + i, hl[i], gl[i]);
+        for (long long i = s; i < e; ++i) local_system(X, c0 + i, loc[i]);
       });
       for (long long t = c0; t < c1; ++t) {
-        const Eigen::Matrix<double, 12, 12>& Ht = hl[t - c0];
-        const Eigen::Matrix<double, 12, 1>& gt = gl[t - c0];
-        if (skip_[t]) continue;
-        for (int a = 0; a < 4; ++a) {
-          const int ua = shell_.T(t, a) - n;
-          if (ua < 0 || fixed_[ua % n]) continue;
-          for (int c = 0; c < 3; ++c) G(ua, c) += gt[3 * a + c];
-          for (int b = 0; b < 4; ++b) {
-            if (shell_.T(t, b) < n || fixed_[shell_.T(t, b) % n]) continue;
-            const std::int64_t* o = &off_[static_cast<size_t>(t) * 48 + (a * 4 + b) * 3];
-            for (int d = 0; d < 3; ++d)
-              for (int c = 0; c < 3; ++c) val[o[d] + c] += Ht(3 * a + c, 3 * b + d);
+        const LocalSystem& L = loc[t - c0];
+        for (int i = 0; i < L.m; ++i) {
+          const int a = L.corner[i], ua = shell_.T(t, a) - n;
+          for (int c = 0; c < 3; ++c) G(ua, c) += L.g[3 * i + c];
+          for (int j = i; j < L.m; ++j) {
+            const int b = L.corner[j], ub = shell_.T(t, b) - n;
+            const double* h = L.h[pair_index(i, j)];
+            const std::int64_t* o = &off_[static_cast<size_t>(t) * 30 + corner_pair(a, b) * 3];
+            if (ua <= ub) {  // block (ua, ub) = H_ab: entry (c, d) at o[d] + c
+              for (int d = 0; d < 3; ++d)
+                for (int c = 0; c < 3; ++c) val[o[d] + c] += h[c + 3 * d];
+            } else {  // block (ub, ua) = H_ab^T
+              for (int d = 0; d < 3; ++d)
+                for (int c = 0; c < 3; ++c) val[o[d] + c] += h[d + 3 * c];
+            }
           }
         }
       }
@@ -284,56 +290,101 @@ class BarrierProblem {
   std::vector<char> fixed_;  // per base vertex: pinned (target height 0, spec §10)
   std::vector<char> skip_;   // per tet: a pinned tet (its zero vertical edge over a fixed vertex)
 
-  // Per-tet gradient and PSD-projected Hessian over its 12 corner coordinates (3 a + c).
-  void local_system(const MatrixX3d& X, Eigen::Index t, Eigen::Matrix<double, 12, 12>& H,
-                    Eigen::Matrix<double, 12, 1>& g) const {
+  // The gradient and PSD-projected Hessian of one tet over its unknown corners: m corners
+  // (corner[i], in tet order; offset-layer points that are not pinned), g[3 i + c], and the
+  // 3x3 blocks H(corner[i], corner[j]) for i <= j (h[pair_index(i, j)], entry (c, d) at c + 3 d).
+  struct LocalSystem {
+    int m = 0;
+    int corner[4];
+    double g[12];
+    double h[10][9];
+  };
+  static int pair_index(int i, int j) { return i * (7 - i) / 2 + j; }  // i <= j < 4: 0..9
+  static int corner_pair(int a, int b) { return pair_index(std::min(a, b), std::max(a, b)); }
+
+  // With J = U diag(s) V^T and C = V^T B (J = sum_a x_a B.col(a)^T), a mode M = U E V^T of the
+  // energy's Hessian in J moves corner a by M B.col(a) = U (E C.col(a)): the Hessian is
+  // sum_m vol lambda_m w_m w_m^T over the modes with lambda_m > 0, assembled as Z Z^T with the
+  // columns sqrt(vol lambda_m) w_m, block by block for the unknown corners only.
+  void local_system(const MatrixX3d& X, Eigen::Index t, LocalSystem& L) const {
+    L.m = 0;
+    if (skip_[t]) return;
+    const int n = shell_.base_vertices;
+    for (int a = 0; a < 4; ++a) {
+      const int ua = shell_.T(t, a) - n;
+      if (ua >= 0 && !fixed_[ua % n]) L.corner[L.m++] = a;
+    }
+    if (L.m == 0) return;
     const Eigen::Matrix3d& D = pinv_[t];
     Eigen::Matrix<double, 3, 4> B;  // J = sum_a x_a B.col(a)^T
     for (int j = 0; j < 3; ++j) B.col(j + 1) = D.row(j).transpose();
     B.col(0) = -(B.col(1) + B.col(2) + B.col(3));
     const Eigen::Matrix3d J = edge_matrix(X, shell_.T, t) * D;
-    Eigen::JacobiSVD<Eigen::Matrix3d> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    const Eigen::Vector3d sv = svd.singularValues().cwiseMax(1e-300);
-    const Eigen::Matrix3d& U = svd.matrixU();
-    const Eigen::Matrix3d& V = svd.matrixV();
+    Eigen::Matrix3d U, V;
+    Eigen::Vector3d sv;
+    svd_3x3(J, U, sv, V);
+    sv = sv.cwiseMax(1e-300);
     double sg[3] = {sv[0], sv[1], sv[2]}, d1[3];
     density_.grad(sg, d1);
     Eigen::Matrix3d Hs;
     density_.hess(sg, Hs);
-    const Eigen::Matrix3d GJ = U * Eigen::Vector3d(d1[0], d1[1], d1[2]).asDiagonal() * V.transpose();
-    for (int a = 0; a < 4; ++a) g.segment<3>(3 * a) = vol_[t] * (GJ * B.col(a));
-    H.setZero();
-    auto add_mode = [&](const Eigen::Matrix3d& M, double lambda) {
+    const Eigen::Matrix<double, 3, 4> C = V.transpose() * B;
+    const double vol = vol_[t];
+    for (int i = 0; i < L.m; ++i) {
+      const int a = L.corner[i];
+      const Eigen::Vector3d ga = vol * (U * Eigen::Vector3d(d1[0] * C(0, a), d1[1] * C(1, a), d1[2] * C(2, a)));
+      for (int c = 0; c < 3; ++c) L.g[3 * i + c] = ga[c];
+    }
+    // Z: rows 3 i + c for the unknown corners, a column per mode.
+    Eigen::Matrix<double, 12, 9> Z = Eigen::Matrix<double, 12, 9>::Zero();  // unused modes stay 0
+    int modes = 0;
+    auto scaling = [&](const Eigen::Vector3d& q, double lambda) {
       if (!(lambda > 0)) return;
-      Eigen::Matrix<double, 12, 1> w;
-      for (int a = 0; a < 4; ++a) w.segment<3>(3 * a) = M * B.col(a);
-      H.noalias() += (vol_[t] * lambda) * (w * w.transpose());
+      const double w = std::sqrt(vol * lambda);
+      for (int i = 0; i < L.m; ++i) {
+        const int a = L.corner[i];
+        Z.block<3, 1>(3 * i, modes) = U * Eigen::Vector3d(w * q[0] * C(0, a), w * q[1] * C(1, a), w * q[2] * C(2, a));
+      }
+      ++modes;
+    };
+    // (u_i v_j^T + sign u_j v_i^T) / sqrt 2 moves corner a by (C(j, a) u_i + sign C(i, a) u_j) / sqrt 2.
+    auto pair_mode = [&](int i, int j, double sign, double lambda) {
+      if (!(lambda > 0)) return;
+      const double w = std::sqrt(0.5 * vol * lambda);
+      for (int r = 0; r < L.m; ++r) {
+        const int a = L.corner[r];
+        Z.block<3, 1>(3 * r, modes) = (w * C(j, a)) * U.col(i) + (sign * w * C(i, a)) * U.col(j);
+      }
+      ++modes;
     };
     // Scaling modes: eigenvectors q of the Hessian in s give U diag(q) V^T.
     if (density_.kind == BarrierEnergy::Conformal || density_.kind == BarrierEnergy::Stretch) {
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(Hs);
-      for (int m = 0; m < 3; ++m)
-        add_mode(U * es.eigenvectors().col(m).asDiagonal() * V.transpose(), es.eigenvalues()[m]);
+      for (int m = 0; m < 3; ++m) scaling(es.eigenvectors().col(m), es.eigenvalues()[m]);
     } else {
-      for (int i = 0; i < 3; ++i) add_mode(U.col(i) * V.col(i).transpose(), Hs(i, i));
+      for (int i = 0; i < 3; ++i) scaling(Eigen::Vector3d::Unit(i), Hs(i, i));
     }
-    const double r2 = std::sqrt(0.5);
     for (int i = 0; i < 3; ++i)
       for (int j = i + 1; j < 3; ++j) {
-        const Eigen::Matrix3d A = U.col(i) * V.col(j).transpose(), Bm = U.col(j) * V.col(i).transpose();
-        add_mode(r2 * (A - Bm), (d1[i] + d1[j]) / (sv[i] + sv[j]));
+        pair_mode(i, j, -1.0, (d1[i] + d1[j]) / (sv[i] + sv[j]));  // twist
         const double gap = sv[i] - sv[j];
-        const double flip = std::abs(gap) > 1e-7 * (sv[i] + sv[j]) ? (d1[i] - d1[j]) / gap : Hs(i, i) - Hs(i, j);
-        add_mode(r2 * (A + Bm), flip);
+        pair_mode(i, j, 1.0, std::abs(gap) > 1e-7 * (sv[i] + sv[j]) ? (d1[i] - d1[j]) / gap : Hs(i, i) - Hs(i, j));  // flip
+      }
+    for (int i = 0; i < L.m; ++i)
+      for (int j = i; j < L.m; ++j) {
+        Eigen::Map<Eigen::Matrix3d> h(L.h[pair_index(i, j)]);
+        h.noalias() = Z.block<3, 9>(3 * i, 0) * Z.block<3, 9>(3 * j, 0).transpose();
       }
   }
 
+  // The upper block pattern: per unknown v, the unknowns u <= v sharing a tet with it; and per
+  // tet and corner pair (a, b) (corner_pair) the positions of the 3 columns of their block.
   void build_pattern() {
     const Eigen::Index nt = shell_.T.rows();
     const int n = shell_.base_vertices;
     const Eigen::Index nu = static_cast<Eigen::Index>(shell_.layers) * n;
     std::vector<std::vector<int>> nb(static_cast<size_t>(nu));
-    for_each_unknown_pair([&](Eigen::Index, int, int, int ua, int ub) { nb[ua].push_back(ub); });
+    for_each_unknown_pair([&](Eigen::Index, int, int, int ua, int ub) { nb[ub].push_back(ua); });
     std::int64_t nnz = 0;
     for (auto& v : nb) {
       std::sort(v.begin(), v.end());
@@ -357,16 +408,17 @@ class BarrierProblem {
       }
     outer[3 * nu] = p;
     std::fill(H_.valuePtr(), H_.valuePtr() + nnz, 0.0);
-    off_.assign(static_cast<size_t>(nt) * 48, -1);
+    off_.assign(static_cast<size_t>(nt) * 30, -1);
     for_each_unknown_pair([&](Eigen::Index t, int a, int b, int ua, int ub) {
       const auto& v = nb[ub];
       const std::int64_t pos = std::lower_bound(v.begin(), v.end(), ua) - v.begin();
-      for (int d = 0; d < 3; ++d) off_[static_cast<size_t>(t) * 48 + (a * 4 + b) * 3 + d] = outer[3 * ub + d] + 3 * pos;
+      for (int d = 0; d < 3; ++d)
+        off_[static_cast<size_t>(t) * 30 + corner_pair(a, b) * 3 + d] = outer[3 * ub + d] + 3 * pos;
     });
   }
 
-  // Calls f(t, a, b, ua, ub) for every ordered pair of corners a, b of tet t that are both
-  // unknowns (offset-layer vertices; ua = shell id - n), tets and corners in order.
+  // Calls f(t, a, b, ua, ub) for every pair of corners a, b of tet t that are both unknowns
+  // (offset-layer vertices; ua = shell id - n) with ua <= ub, tets and corners in order.
   template <class Fn>
   void for_each_unknown_pair(Fn&& f) const {
     const int n = shell_.base_vertices;
@@ -376,7 +428,7 @@ class BarrierProblem {
         if (ua < 0) continue;
         for (int b = 0; b < 4; ++b) {
           const int ub = shell_.T(t, b) - n;
-          if (ub >= 0) f(t, a, b, ua, ub);
+          if (ub >= ua) f(t, a, b, ua, ub);
         }
       }
   }
