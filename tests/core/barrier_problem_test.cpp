@@ -133,3 +133,38 @@ TEST(BarrierProblem, ProjectedHessianIsPositiveSemidefiniteAndThreadIndependent)
     EXPECT_GT(ev.maxCoeff(), 0);
   }
 }
+
+TEST(BarrierProblem, MaxStepIsTheSmallestTetRootAndHonoursItsLimit) {
+  // Random directions of several sizes: the bound equals the minimum over tets of the smallest
+  // positive root of det(Q + a dQ) (solved for every tet here, without the pruning), whatever
+  // the thread count; with a limit above it, the same; below it, a value above the limit.
+  SphereShell s(2);
+  const int n = s.mesh.num_vertices();
+  BarrierProblem p1(s.shell, Density{BarrierEnergy::ArapInverse, 0.02}, 1), p2(s.shell, Density{BarrierEnergy::ArapInverse, 0.02}, 3);
+  ASSERT_TRUE(p1.set_reference(s.mesh, face_normals(s.mesh), Eigen::VectorXd::Constant(n, kH)).ok());
+  ASSERT_TRUE(p2.set_reference(s.mesh, face_normals(s.mesh), Eigen::VectorXd::Constant(n, kH)).ok());
+  const MatrixX3d& X = s.shell.X;
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (double size : {0.01, 0.3, 3.0}) {
+    MatrixX3d dX = MatrixX3d::Zero(X.rows(), 3);
+    for (Eigen::Index r = n; r < X.rows(); ++r)
+      for (int c = 0; c < 3; ++c) dX(r, c) = size * kH * u(rng);
+    double brute = barrier_detail::kInf;
+    for (Eigen::Index t = 0; t < s.shell.T.rows(); ++t) {
+      Eigen::Vector3d A[3], B[3];
+      for (int j = 0; j < 3; ++j) {
+        A[j] = (X.row(s.shell.T(t, j + 1)) - X.row(s.shell.T(t, 0))).transpose();
+        B[j] = (dX.row(s.shell.T(t, j + 1)) - dX.row(s.shell.T(t, 0))).transpose();
+      }
+      double c[4];
+      det_cubic(A, B, c);
+      brute = std::min(brute, smallest_positive_cubic_root(c));
+    }
+    ASSERT_LT(brute, barrier_detail::kInf) << size;
+    EXPECT_EQ(p1.max_step(X, dX), brute) << size;
+    EXPECT_EQ(p2.max_step(X, dX), brute) << size;
+    EXPECT_EQ(p1.max_step(X, dX, 2 * brute), brute) << size;
+    EXPECT_GT(p1.max_step(X, dX, 0.5 * brute), 0.5 * brute) << size;
+  }
+}

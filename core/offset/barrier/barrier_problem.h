@@ -4,6 +4,7 @@
 // gradient, Hessian and flip-free step bound (BarrierProblem). Internal to the barrier offset
 // (core/offset/barrier/barrier_descent.h drives the descent over it).
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -254,13 +255,16 @@ class BarrierProblem {
   }
   const SparseMatrixL& hessian() const { return H_; }
 
-  // Largest a > 0 with every tet positive on [0, a) along X + a dX (per-tet cubic).
-  double max_step(const MatrixX3d& X, const MatrixX3d& dX) const {
+  // Largest a > 0 with every tet positive on [0, a) along X + a dX (per-tet cubic), when it is
+  // at most `limit`; otherwise some value above limit. A tet whose cubic is certified positive
+  // on [0, m] by a lower bound of its terms, m the smallest root found so far (by any block),
+  // cannot lower the minimum and is not solved: the result is the same minimum.
+  double max_step(const MatrixX3d& X, const MatrixX3d& dX, double limit = kInf) const {
     const Eigen::Index nt = shell_.T.rows();
     const long long bs = 2048;
-    std::vector<double> part((nt + bs - 1) / bs, kInf);
-    parallel_for_blocks(nt, bs, threads_, [&](long long b, long long s, long long e) {
-      double m = kInf;
+    std::atomic<double> best{limit < kInf ? std::nextafter(limit, kInf) : kInf};
+    parallel_for_blocks(nt, bs, threads_, [&](long long, long long s, long long e) {
+      double m = best.load(std::memory_order_relaxed);
       for (long long t = s; t < e; ++t) {
         if (skip_[t]) continue;
         Eigen::Vector3d A[3], B[3];
@@ -271,13 +275,19 @@ class BarrierProblem {
         }
         double c[4];
         det_cubic(A, B, c);
+        if (m < kInf) {
+          const double m2 = m * m, m3 = m2 * m;
+          const double low = c[0] + std::min(c[1], 0.0) * m + std::min(c[2], 0.0) * m2 + std::min(c[3], 0.0) * m3;
+          const double size = std::abs(c[0]) + std::abs(c[1]) * m + std::abs(c[2]) * m2 + std::abs(c[3]) * m3;
+          if (low > 1e-12 * size) continue;  // positive on [0, m]: its root lies beyond m
+        }
         m = std::min(m, smallest_positive_cubic_root(c));
       }
-      part[b] = m;
+      double cur = best.load(std::memory_order_relaxed);
+      while (m < cur && !best.compare_exchange_weak(cur, m, std::memory_order_relaxed)) {
+      }
     });
-    double m = kInf;
-    for (double p : part) m = std::min(m, p);
-    return m;
+    return best.load();
   }
 
  private:

@@ -25,7 +25,7 @@ LineSearchStep flip_free_line_search(const BarrierProblem& problem, const Matrix
         s.X.bottomRows(nu) = top;
         const MatrixX3d step = s.X - X;
         predicted = (G.array() * step.bottomRows(nu).array()).sum();
-        if (!(problem.max_step(X, step) > 1) || !(predicted < 0)) {
+        if (!(problem.max_step(X, step, 1.0) > 1) || !(predicted < 0)) {
           s.length *= 0.5;
           continue;
         }
