@@ -39,20 +39,21 @@ void svd_3x3(const Eigen::Matrix3d& A, Eigen::Matrix3d& U, Eigen::Vector3d& s, E
       const double a = n2[p], b = n2[q], g = W.col(p).dot(W.col(q));
       if (!(g * g > (tol * tol) * (a * b))) continue;  // also a zero column
       rotated = true;
-      // The rotation (c, s) with (c w_p - s w_q) . (s w_p + c w_q) = 0: t = s / c solves
-      // t^2 + 2 zeta t - 1 = 0, the root of smaller magnitude (the rotation of at most 45 degrees).
-      const double zeta = (b - a) / (2 * g);
-      const double t = std::abs(zeta) < 1e150 ? std::copysign(1.0, zeta) / (std::abs(zeta) + std::sqrt(1 + zeta * zeta))
-                                              : 0.5 / zeta;
-      const double c = 1 / std::sqrt(1 + t * t), sn = c * t;
-      for (int r = 0; r < 3; ++r) {
-        const double wp = W(r, p), wq = W(r, q);
-        W(r, p) = c * wp - sn * wq;
-        W(r, q) = sn * wp + c * wq;
-        const double vp = V(r, p), vq = V(r, q);
-        V(r, p) = c * vp - sn * vq;
-        V(r, q) = sn * vp + c * vq;
+      // The rotation (c, s) with (c w_p - s w_q) . (s w_p + c w_q) = 0 of at most 45 degrees:
+      // t = s / c = 2 g sign(tau) / (|tau| + r) with tau = b - a, r = sqrt(tau^2 + 4 g^2), and
+      // c = 1 / sqrt(1 + t^2) = sqrt((|tau| + r) / (2 r)): three long operations on the chain.
+      const double tau = b - a, r = std::sqrt(tau * tau + 4 * g * g), sum = std::abs(tau) + r;
+      const double t = std::copysign(1.0, tau) * (2 * g) / sum;
+      const double c = std::sqrt(sum / (2 * r)), sn = c * t;
+      for (int k = 0; k < 3; ++k) {
+        const double wp = W(k, p), wq = W(k, q);
+        W(k, p) = c * wp - sn * wq;
+        W(k, q) = sn * wp + c * wq;
+        const double vp = V(k, p), vq = V(k, q);
+        V(k, p) = c * vp - sn * vq;
+        V(k, q) = sn * vp + c * vq;
       }
+      // Recomputed (a - t g, exact in exact arithmetic, cancels for a tiny column).
       n2[p] = W.col(p).squaredNorm();
       n2[q] = W.col(q).squaredNorm();
     }
@@ -63,10 +64,10 @@ void svd_3x3(const Eigen::Matrix3d& A, Eigen::Matrix3d& U, Eigen::Vector3d& s, E
   if (n2[order[0]] < n2[order[1]]) std::swap(order[0], order[1]);
   if (n2[order[1]] < n2[order[2]]) std::swap(order[1], order[2]);
   if (n2[order[0]] < n2[order[1]]) std::swap(order[0], order[1]);
-  const Eigen::Matrix3d W0 = W, V0 = V;
+  const Eigen::Matrix3d Wc = W, Vc = V;
   for (int i = 0; i < 3; ++i) {
-    W.col(i) = W0.col(order[i]);
-    V.col(i) = V0.col(order[i]);
+    W.col(i) = Wc.col(order[i]);
+    V.col(i) = Vc.col(order[i]);
     s[i] = std::sqrt(n2[order[i]]);
   }
   // U: the normalized columns; a zero one completed (cross products keep U orthonormal).
