@@ -24,6 +24,7 @@
 #include "core/stretch/tet_stretch.h"
 #include "core/mesh/tri_mesh.h"
 #include "core/geometry/svd_3x3.h"
+#include "core/geometry/symmetric_eigen_3x3.h"
 
 namespace shellmaps {
 namespace barrier_detail {
@@ -369,8 +370,10 @@ class BarrierProblem {
     };
     // Scaling modes: eigenvectors q of the Hessian in s give U diag(q) V^T.
     if (density_.kind == BarrierEnergy::Conformal || density_.kind == BarrierEnergy::Stretch) {
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(Hs);
-      for (int m = 0; m < 3; ++m) scaling(es.eigenvectors().col(m), es.eigenvalues()[m]);
+      Eigen::Vector3d lambda;
+      Eigen::Matrix3d q;
+      symmetric_eigen_3x3(Hs, lambda, q);
+      for (int m = 0; m < 3; ++m) scaling(q.col(m), lambda[m]);
     } else {
       for (int i = 0; i < 3; ++i) scaling(Eigen::Vector3d::Unit(i), Hs(i, i));
     }
