@@ -99,3 +99,24 @@ TEST(Svd3x3, SingularAndExtremeMatrices) {
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(s[i] / scale, s1[i], 1e-14);
   }
 }
+
+TEST(Svd3x3, PairIsBitIdenticalToTwoCalls) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 500; ++trial) {
+    Eigen::Matrix3d A[2];
+    for (auto& a : A)
+      for (int i = 0; i < 9; ++i) a(i / 3, i % 3) = u(rng);
+    if (trial % 3 == 0) A[1] = Eigen::Matrix3d::Identity() + 1e-9 * A[1];  // converges at once
+    if (trial % 5 == 0) A[0] *= 1e-60;  // scaled
+    Eigen::Matrix3d U[2], V[2], U1, V1;
+    Eigen::Vector3d s[2], s1;
+    svd_3x3_pair(A, U, s, V);
+    for (int k = 0; k < 2; ++k) {
+      svd_3x3(A[k], U1, s1, V1);
+      EXPECT_EQ(U[k], U1);
+      EXPECT_EQ(V[k], V1);
+      EXPECT_EQ(s[k], s1);
+    }
+  }
+}

@@ -143,20 +143,30 @@ class BarrierProblem {
     const int n = shell_.base_vertices;
     std::vector<Eigen::Matrix3d> dq(nt);
     parallel_for_blocks(nt, 2048, threads_, [&](long long, long long s, long long e) {
-      for (long long t = s; t < e; ++t) {
-        if (skip_[t]) {
-          dq[t].setZero();
-          continue;
+      // Two tets' SVDs at a time (svd_3x3_pair, bit-identical to one at a time).
+      for (long long t = s; t < e;) {
+        long long at[2];
+        Eigen::Matrix3d J[2], U[2], V[2];
+        Eigen::Vector3d sv[2];
+        int k = 0;
+        for (; k < 2 && t < e; ++t) {
+          if (skip_[t]) {
+            dq[t].setZero();
+            continue;
+          }
+          J[k] = edge_matrix(X, shell_.T, t) * pinv_[t];
+          at[k++] = t;
         }
-        const Eigen::Matrix3d J = edge_matrix(X, shell_.T, t) * pinv_[t];
-        Eigen::Matrix3d U, V;
-        Eigen::Vector3d sv;
-        svd_3x3(J, U, sv, V);
-        double sg[3] = {std::max(sv[0], 1e-300), std::max(sv[1], 1e-300), std::max(sv[2], 1e-300)};
-        Eigen::Vector3d ds;
-        density_.grad(sg, ds.data());
-        // dE/dJ = U diag(phi'(sigma)) V^T; dE/dQ = |T| dE/dJ P^-T.
-        dq[t] = vol_[t] * (U * ds.asDiagonal() * V.transpose()) * pinv_[t].transpose();
+        if (k == 2) svd_3x3_pair(J, U, sv, V);
+        else if (k == 1) svd_3x3(J[0], U[0], sv[0], V[0]);
+        for (int j = 0; j < k; ++j) {
+          const long long u = at[j];
+          double sg[3] = {std::max(sv[j][0], 1e-300), std::max(sv[j][1], 1e-300), std::max(sv[j][2], 1e-300)};
+          Eigen::Vector3d ds;
+          density_.grad(sg, ds.data());
+          // dE/dJ = U diag(phi'(sigma)) V^T; dE/dQ = |T| dE/dJ P^-T.
+          dq[u] = vol_[u] * (U[j] * ds.asDiagonal() * V[j].transpose()) * pinv_[u].transpose();
+        }
       }
     });
     G.setZero(static_cast<Eigen::Index>(shell_.layers) * n, 3);
@@ -212,7 +222,18 @@ class BarrierProblem {
     for (long long c0 = 0; c0 < nt; c0 += chunk) {
       const long long c1 = std::min<long long>(nt, c0 + chunk);
       parallel_for_blocks(c1 - c0, 512, threads_, [&](long long, long long s, long long e) {
-        for (long long i = s; i < e; ++i) local_system(X, c0 + i, loc[i]);
+        // Two tets' SVDs at a time (svd_3x3_pair, bit-identical to one at a time).
+        for (long long i = s; i < e;) {
+          long long at[2];
+          Eigen::Matrix3d J[2], U[2], V[2];
+          Eigen::Vector3d sv[2];
+          int k = 0;
+          for (; k < 2 && i < e; ++i)
+            if (local_jacobian(X, c0 + i, loc[i], J[k])) at[k++] = i;
+          if (k == 2) svd_3x3_pair(J, U, sv, V);
+          else if (k == 1) svd_3x3(J[0], U[0], sv[0], V[0]);
+          for (int j = 0; j < k; ++j) local_system(c0 + at[j], U[j], sv[j], V[j], loc[at[j]]);
+        }
       });
       for (long long t = c0; t < c1; ++t) {
         const LocalSystem& L = loc[t - c0];
@@ -317,23 +338,27 @@ class BarrierProblem {
   // energy's Hessian in J moves corner a by M B.col(a) = U (E C.col(a)): the Hessian is
   // sum_m vol lambda_m w_m w_m^T over the modes with lambda_m > 0, assembled as Z Z^T with the
   // columns sqrt(vol lambda_m) w_m, block by block for the unknown corners only.
-  void local_system(const MatrixX3d& X, Eigen::Index t, LocalSystem& L) const {
+  // Its unknown corners (L.m, L.corner) and J; false when it has none (or is pinned): nothing
+  // to add.
+  bool local_jacobian(const MatrixX3d& X, Eigen::Index t, LocalSystem& L, Eigen::Matrix3d& J) const {
     L.m = 0;
-    if (skip_[t]) return;
+    if (skip_[t]) return false;
     const int n = shell_.base_vertices;
     for (int a = 0; a < 4; ++a) {
       const int ua = shell_.T(t, a) - n;
       if (ua >= 0 && !fixed_[ua % n]) L.corner[L.m++] = a;
     }
-    if (L.m == 0) return;
+    if (L.m == 0) return false;
+    J = edge_matrix(X, shell_.T, t) * pinv_[t];
+    return true;
+  }
+  // The rest from the SVD J = U diag(sv) V^T.
+  void local_system(Eigen::Index t, const Eigen::Matrix3d& U, Eigen::Vector3d sv, const Eigen::Matrix3d& V,
+                    LocalSystem& L) const {
     const Eigen::Matrix3d& D = pinv_[t];
     Eigen::Matrix<double, 3, 4> B;  // J = sum_a x_a B.col(a)^T
     for (int j = 0; j < 3; ++j) B.col(j + 1) = D.row(j).transpose();
     B.col(0) = -(B.col(1) + B.col(2) + B.col(3));
-    const Eigen::Matrix3d J = edge_matrix(X, shell_.T, t) * D;
-    Eigen::Matrix3d U, V;
-    Eigen::Vector3d sv;
-    svd_3x3(J, U, sv, V);
     sv = sv.cwiseMax(1e-300);
     double sg[3] = {sv[0], sv[1], sv[2]}, d1[3];
     density_.grad(sg, d1);
