@@ -10,6 +10,7 @@
 #include "core/solve/cholmod_views.h"
 #include "core/solve/sparse_cholesky.h"
 #include "core/shell/tet_laplacian.h"
+#include "core/base/blas_threads.h"
 #include "core/base/stopwatch.h"
 
 namespace shellmaps {
@@ -105,6 +106,10 @@ Status factor_energy_system(const SparseMatrixL& M, int n, int layers, SparseCho
 PoissonOffsetResult poisson_offset(const TriMesh& mesh, const Eigen::VectorXd& h, int layers,
                                    PoissonReading reading, const Progress& progress) {
   PoissonOffsetResult res;
+  // One solver thread: CHOLMOD's 4-thread OpenMP regions and OpenBLAS's threads spin beside each
+  // other on a small machine (bunny 10k: 0.065 -> 0.045 s, Loop x2 160k: 1.33 -> 1.13 s for the
+  // whole plain Poisson shell, 2 cores, loaded), as the prevention loop and the barrier already do.
+  const ScopedBlasThreads one_solver_thread(1);
   res.status = check_offset_heights(mesh, h, layers);
   if (!res.status.ok()) return res;
   const Eigen::Index n = mesh.num_vertices();
