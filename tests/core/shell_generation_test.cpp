@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <thread>
 #include <utility>
 
 #include <Eigen/Geometry>
@@ -240,6 +242,68 @@ TEST(ShellGeneration, TheDefaultIsNeverWorseThanTheValidPoissonShell) {
   }
   EXPECT_GT(kept, 0);          // the heavy-barrier runs exercise the guard
   EXPECT_GT(from_poisson, 0);  // and the others the Poisson start
+}
+
+TEST(ShellGeneration, TheGuardReportsFromTheCallingThreadAndMatchesTheBarrierAlone) {
+  // The guard runs the barrier from the thin start on a worker thread while the Poisson loop
+  // runs: every progress report and abort poll still comes from the calling thread, the
+  // barrier's part of the range (above 0.3) is reported, and the shell is the one the barrier
+  // alone gives (a case where Poisson is not valid at full height, so not offered).
+  TriMesh mesh;
+  ShellOptions o;
+  bool found = false;
+  for (const auto& [m, frac] : {std::pair{make_bumpy_sphere(2, 0.4, 3.0), 0.1}, {make_implicit_blob(10), 0.1},
+                                {make_bumpy_sphere(2, 0.5, 4.0), 0.2}, {make_torus(1.0, 0.35, 24, 12), 0.3}}) {
+    ShellOptions poisson;
+    poisson.method = OffsetMethod::Poisson;
+    poisson.prevent_intersections = true;
+    poisson.height = frac;
+    const ShellResult p = generate_shell(m, poisson);
+    if (p.status.ok() && p.prevention_stop != "valid at full height") {
+      mesh = m;
+      o.height = frac;
+      found = true;
+      break;
+    }
+  }
+  ASSERT_TRUE(found);
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<int> foreign{0};
+  double highest = 0;
+  Progress progress;
+  progress.report = [&](double f, const std::string&) {
+    if (std::this_thread::get_id() != caller) ++foreign;
+    else highest = std::max(highest, f);
+  };
+  progress.aborted = [&]() {
+    if (std::this_thread::get_id() != caller) ++foreign;
+    return false;
+  };
+  const ShellResult d = generate_shell(mesh, o, progress);
+  ASSERT_TRUE(d.status.ok()) << d.status.message;
+  EXPECT_EQ(foreign.load(), 0);
+  EXPECT_GE(highest, 0.95);
+  ASSERT_FALSE(d.barrier_from_poisson);
+  ShellOptions alone = o;
+  alone.barrier_poisson_guard = false;
+  const ShellResult a = generate_shell(mesh, alone);
+  ASSERT_TRUE(a.status.ok()) << a.status.message;
+  if (!d.guard_kept_poisson) {
+    EXPECT_EQ(d.shell.X, a.shell.X);
+  }
+  EXPECT_EQ(d.iterations, a.iterations);
+}
+
+TEST(ShellGeneration, TheGuardStopsOnAbort) {
+  // An abort raised while the Poisson loop and the worker's barrier run ends both: Aborted.
+  const TriMesh mesh = make_bumpy_sphere(2, 0.4, 3.0);
+  ShellOptions o;
+  o.height = 0.10;
+  int polls = 0;
+  Progress progress;
+  progress.aborted = [&]() { return ++polls > 5; };
+  const ShellResult d = generate_shell(mesh, o, progress);
+  EXPECT_EQ(d.status.code, StatusCode::Aborted) << d.status.message;
 }
 
 }  // namespace shellmaps
