@@ -11,6 +11,7 @@
 #include "core/generation/intersection_prevention.h"
 #include "core/generation/pinned_shell.h"
 #include "core/generation/shell_build.h"
+#include "core/offset/extrusion_directions.h"
 #include "core/stretch/tet_stretch.h"
 #include "core/base/stopwatch.h"
 #include "core/base/blas_threads.h"
@@ -72,10 +73,11 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
     // does where no valid Poisson shell exists or the descent from it fails.
     //
     // The barrier from the thin start does not depend on the Poisson shell, and its
-    // factorizations run on one core: it starts at once on a worker thread (below a size where
-    // the two runs' memory could matter), the Poisson loop runs here meanwhile, and the worker
-    // is cancelled when the Poisson shell is offered. The worker reports and polls abort
-    // through this thread (Progress is called from one thread).
+    // factorizations run on one core: where the Poisson shell cannot be offered (below a size
+    // where the two runs' memory could matter) it starts at once on a worker thread and the
+    // Poisson loop runs here meanwhile; the worker is still told to stop should the shell be
+    // offered. The worker reports and polls abort through this thread (Progress is called from
+    // one thread).
     const auto t0 = std::chrono::steady_clock::now();
     ShellOptions b = options;
     b.barrier_poisson_guard = false;
@@ -86,7 +88,16 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
     const ScopedBlasThreads one_setting(1);  // both runs' own settings (1) nest without a race
     WorkerRelay relay;
     std::future<ShellResult> thin;
+    // Only where the Poisson shell cannot be offered: its first solve (plain Poisson, one solve)
+    // already has inverted tets, so the loop cannot end valid at full height.
+    bool no_offer = false;
     if (static_cast<long long>(mesh.num_vertices()) * b.layers <= kConcurrentGuardPoints) {
+      ShellOptions plain = p;
+      plain.prevent_intersections = false;
+      const ShellResult first = generate_shell(mesh, plain);
+      no_offer = first.status.ok() && !nonpositive_tets(first.shell).empty();
+    }
+    if (no_offer) {
       Progress worker;
       worker.report = [&relay](double f, const std::string& stage) { relay.report(f, stage); };
       worker.aborted = [&relay]() { return relay.cancel.load(); };
@@ -98,6 +109,8 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
       thin.wait();
       thin = {};
     };
+    // (Where the Poisson shell is offered the worker is only told to stop: it ends at its next
+    // abort check while the descent from the Poisson shell runs, and `thin` waits for it on return.)
     ShellResult poisson = generate_shell(mesh, p, progress.sub(0.0, 0.3));
     if (progress.should_abort()) {
       cancel_thin();
@@ -106,12 +119,13 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
     ShellResult barrier;
     const bool offer = poisson.status.ok() && poisson.prevention_stop == "valid at full height";
     if (offer) {
-      cancel_thin();
+      relay.cancel = true;
       const Eigen::Index rows = static_cast<Eigen::Index>(b.layers) * mesh.num_vertices();
       barrier = build_barrier_shell_from(mesh, b, poisson.shell.X.bottomRows(rows), barrier_progress);
     }
     if (!offer || (!barrier.status.ok() && barrier.status.code != StatusCode::Aborted))
-      barrier = thin.valid() ? relay.wait(thin, progress, barrier_progress) : generate_shell(mesh, b, barrier_progress);
+      barrier = thin.valid() && !relay.cancel ? relay.wait(thin, progress, barrier_progress)
+                                              : generate_shell(mesh, b, barrier_progress);
     if (!barrier.status.ok() || progress.should_abort()) return barrier;
     auto l2n = [](const Shell& s) { return finalize_stretch(stretch_sums(compute_tet_stretch(s))).l2; };
     barrier.guard_barrier_l2n = l2n(barrier.shell);

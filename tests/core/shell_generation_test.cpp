@@ -14,6 +14,7 @@
 #include "core/shell/detached_prisms.h"
 #include "core/shell/prism_split.h"
 #include "core/mesh/procedural_meshes.h"
+#include "core/offset/extrusion_directions.h"
 #include "core/stretch/tet_stretch.h"
 
 namespace shellmaps {
@@ -248,18 +249,19 @@ TEST(ShellGeneration, TheGuardReportsFromTheCallingThreadAndMatchesTheBarrierAlo
   // The guard runs the barrier from the thin start on a worker thread while the Poisson loop
   // runs: every progress report and abort poll still comes from the calling thread, the
   // barrier's part of the range (above 0.3) is reported, and the shell is the one the barrier
-  // alone gives (a case where Poisson is not valid at full height, so not offered).
+  // alone gives (a case where plain Poisson inverts tets: the Poisson shell cannot be offered,
+  // and the guard runs the worker).
   TriMesh mesh;
   ShellOptions o;
   bool found = false;
   for (const auto& [m, frac] : {std::pair{make_bumpy_sphere(2, 0.4, 3.0), 0.1}, {make_implicit_blob(10), 0.1},
                                 {make_bumpy_sphere(2, 0.5, 4.0), 0.2}, {make_torus(1.0, 0.35, 24, 12), 0.3}}) {
-    ShellOptions poisson;
-    poisson.method = OffsetMethod::Poisson;
-    poisson.prevent_intersections = true;
-    poisson.height = frac;
-    const ShellResult p = generate_shell(m, poisson);
-    if (p.status.ok() && p.prevention_stop != "valid at full height") {
+    ShellOptions plain;
+    plain.method = OffsetMethod::Poisson;
+    plain.prevent_intersections = false;
+    plain.height = frac;
+    const ShellResult p = generate_shell(m, plain);
+    if (p.status.ok() && !nonpositive_tets(p.shell).empty()) {
       mesh = m;
       o.height = frac;
       found = true;

@@ -123,7 +123,7 @@ BarrierResult run_barrier(const TriMesh& mesh, const Eigen::VectorXd& h, int k, 
   if (!from_given) {
     barrier_detail::BarrierStart start = std::move(thin);
     if (!given) start = barrier_detail::barrier_start(mesh, h, k, o, detect_threads, progress);
-    else if (o.certify) barrier_detail::certify_barrier_start(mesh, h, k, o, detect_threads, start);
+    else if (o.certify) barrier_detail::certify_barrier_start(mesh, h, k, o, detect_threads, start, progress);
     res.seconds_detect += start.seconds_detect;
     if (!start.status.ok()) {
       res.status = start.status;

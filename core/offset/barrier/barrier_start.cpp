@@ -15,7 +15,7 @@ namespace barrier_detail {
 BarrierStart barrier_start(const TriMesh& mesh, const Eigen::VectorXd& h, int k, const BarrierOptions& o,
                            int detect_threads, const Progress& progress) {
   BarrierStart out = thin_barrier_start(mesh, h, k, o, progress);
-  if (out.status.ok() && o.certify) certify_barrier_start(mesh, h, k, o, detect_threads, out);
+  if (out.status.ok() && o.certify) certify_barrier_start(mesh, h, k, o, detect_threads, out, progress);
   return out;
 }
 
@@ -52,12 +52,16 @@ BarrierStart thin_barrier_start(const TriMesh& mesh, const Eigen::VectorXd& h, i
 }
 
 void certify_barrier_start(const TriMesh& mesh, const Eigen::VectorXd& h, int k, const BarrierOptions& o,
-                           int detect_threads, BarrierStart& out) {
+                           int detect_threads, BarrierStart& out, const Progress& progress) {
   const int n = mesh.num_vertices();
   Eigen::VectorXd& s = out.fractions;
   Shell& shell = out.shell;
   DetectionCache cache;  // the lowering rounds move few points
   for (int it = 0;; ++it) {
+    if (progress.should_abort()) {
+      out.status = Status::Error(StatusCode::Aborted, "aborted");
+      return;
+    }
     const auto td = SteadyClock::now();
     ShellIntersections found = detect_shell_intersections(shell, cache, detect_threads);
     out.seconds_detect += seconds_since(td);

@@ -33,8 +33,9 @@ BarrierStart barrier_start(const TriMesh& mesh, const Eigen::VectorXd& h, int k,
 // (the vertices of faces the exact detection flags lowered until it finds nothing), in place.
 BarrierStart thin_barrier_start(const TriMesh& mesh, const Eigen::VectorXd& h, int k, const BarrierOptions& o,
                                 const Progress& progress);
+// Aborted (progress.aborted()) is checked before each detection round.
 void certify_barrier_start(const TriMesh& mesh, const Eigen::VectorXd& h, int k, const BarrierOptions& o,
-                           int detect_threads, BarrierStart& start);
+                           int detect_threads, BarrierStart& start, const Progress& progress = {});
 
 }  // namespace barrier_detail
 }  // namespace shellmaps
