@@ -1,5 +1,7 @@
 #include "core/solve/sparse_cholesky.h"
 
+#include <mutex>
+
 #include <string>
 
 #include <cholmod.h>
@@ -7,6 +9,16 @@
 #include "core/solve/cholmod_views.h"
 
 namespace shellmaps {
+
+namespace {
+// METIS (under CHOLMOD's orderings) draws from one process-wide random generator it seeds per
+// call: two orderings at once on two threads would interleave its draws and make the orderings,
+// and the solves' rounding, depend on timing. One ordering at a time keeps them reproducible.
+std::mutex& metis_mutex() {
+  static std::mutex m;
+  return m;
+}
+}  // namespace
 
 static_assert(sizeof(SuiteSparse_long) == sizeof(std::int64_t), "CHOLMOD long must be 64-bit");
 
@@ -100,7 +112,10 @@ Status SparseCholesky::analyze(const SparseMatrixL& A, Triangle tri) {
     c.postorder = 1;
   }
   cholmod_sparse a = view(A, tri);
-  impl_->L = cholmod_l_analyze(&a, &impl_->c);
+  {
+    const std::lock_guard<std::mutex> lock(metis_mutex());  // METIS seeds a process-wide generator
+    impl_->L = cholmod_l_analyze(&a, &impl_->c);
+  }
   if (!impl_->L || impl_->c.status < CHOLMOD_OK)
     return Status::Error(StatusCode::NumericalFailure,
                          cholmod_failure("analyze", impl_->c.status));
@@ -143,7 +158,12 @@ Status SparseCholesky::metis_ordering(const SparseMatrixL& A, Triangle tri, std:
   Impl impl;
   cholmod_sparse a = view(A, tri);
   perm.assign(static_cast<size_t>(A.rows()), 0);
-  if (!cholmod_l_metis(&a, nullptr, 0, 1, reinterpret_cast<SuiteSparse_long*>(perm.data()), &impl.c))
+  bool ordered;
+  {
+    const std::lock_guard<std::mutex> lock(metis_mutex());
+    ordered = cholmod_l_metis(&a, nullptr, 0, 1, reinterpret_cast<SuiteSparse_long*>(perm.data()), &impl.c);
+  }
+  if (!ordered)
     return Status::Error(StatusCode::NumericalFailure, "METIS ordering failed (status " +
                                                            std::to_string(impl.c.status) + ")");
   return Status::Success();
