@@ -355,100 +355,23 @@ std::vector<int> faces_moved_beyond(const MatrixX3d& X, const MatrixX3d& Y, cons
   return moved;
 }
 
-// The cell of x along axis d, clamped to the grid: the same expression for the boxes and for the
-// overlaps' lower corners (so the corner inside both boxes lands in a cell both were put in).
-long long base_cell_at(const DetectionCache::BaseGrid& g, double x, int d) {
-  const double c = std::floor((x - g.origin[d]) / g.cell);
-  return c < 0 ? 0 : c >= static_cast<double>(g.dims[d]) ? g.dims[d] - 1 : static_cast<long long>(c);
-}
-
-// (Re)builds the grid of the base faces' boxes: cells about 1.5 times their mean largest extent,
-// at most 8 per face (larger cells otherwise).
-void build_base_grid(const MatrixX3d& X, const MatrixX3i& base, int n, DetectionCache::BaseGrid& g) {
-  g.points = X.topRows(n);
-  g.faces = base;
-  g.boxes = triangle_boxes(X, base);
-  const size_t nb = static_cast<size_t>(base.rows());
-  double lo[3], hi[3], ext = 0;
-  for (int d = 0; d < 3; ++d) lo[d] = std::numeric_limits<double>::infinity(), hi[d] = -lo[d];
-  for (size_t t = 0; t < nb; ++t) {
-    double e = 0;
-    for (int d = 0; d < 3; ++d) {
-      lo[d] = std::min(lo[d], g.boxes[6 * t + d]);
-      hi[d] = std::max(hi[d], g.boxes[6 * t + 3 + d]);
-      e = std::max(e, g.boxes[6 * t + 3 + d] - g.boxes[6 * t + d]);
-    }
-    ext += e;
-  }
-  double span = 0;
-  for (int d = 0; d < 3; ++d) span = std::max(span, hi[d] - lo[d]);
-  g.cell = std::max(1.5 * ext / static_cast<double>(std::max<size_t>(nb, 1)), std::max(span * 1e-9, 1e-300));
-  for (;;) {
-    double cells = 1;
-    for (int d = 0; d < 3; ++d) {
-      g.origin[d] = lo[d];
-      g.dims[d] = static_cast<long long>(std::floor((hi[d] - lo[d]) / g.cell)) + 1;
-      cells *= static_cast<double>(g.dims[d]);
-    }
-    if (cells <= 8.0 * static_cast<double>(nb) + 1024) break;
-    g.cell *= 1.5;
-  }
-  const size_t cells = static_cast<size_t>(g.dims[0] * g.dims[1] * g.dims[2]);
-  g.start.assign(cells + 1, 0);
-  auto for_cells = [&](size_t t, const auto& body) {
-    long long a[3], z[3];
-    for (int d = 0; d < 3; ++d) a[d] = base_cell_at(g, g.boxes[6 * t + d], d), z[d] = base_cell_at(g, g.boxes[6 * t + 3 + d], d);
-    for (long long x = a[0]; x <= z[0]; ++x)
-      for (long long y = a[1]; y <= z[1]; ++y)
-        for (long long w = a[2]; w <= z[2]; ++w) body(static_cast<size_t>((x * g.dims[1] + y) * g.dims[2] + w));
-  };
-  for (size_t t = 0; t < nb; ++t) for_cells(t, [&](size_t c) { ++g.start[c + 1]; });
-  for (size_t c = 0; c < cells; ++c) g.start[c + 1] += g.start[c];
-  g.ids.resize(static_cast<size_t>(g.start[cells]));
-  std::vector<int> fill(g.start.begin(), g.start.end() - 1);
-  for (size_t t = 0; t < nb; ++t) for_cells(t, [&](size_t c) { g.ids[static_cast<size_t>(fill[c]++)] = static_cast<int>(t); });
-}
-
 // The pairs (offset row i, base face j) whose closed boxes overlap, sorted: those of
-// overlapping_box_pairs(X, off, base), found on the kept grid of the base faces (each pair once,
-// in the cell of its overlap's lower corner); grow > 0 widens the offset boxes by that much.
+// overlapping_box_pairs(X, off, base), found on the kept grid of the base faces (rebuilt when the
+// base changed); grow > 0 widens the offset boxes by that much.
 Pairs base_grid_pairs(const MatrixX3d& X, const MatrixX3i& off, const MatrixX3i& base, int n, int threads,
                       DetectionCache& cache, double grow = 0) {
   DetectionCache::BaseGrid& g = cache.base_grid;
-  if (!(g.cell > 0) || g.faces.rows() != base.rows() || g.faces != base || g.points.rows() != n ||
-      g.points != X.topRows(n))
-    build_base_grid(X, base, n, g);
+  if (!g.grid.built() || g.faces.rows() != base.rows() || g.faces != base || g.points.rows() != n ||
+      g.points != X.topRows(n)) {
+    g.points = X.topRows(n);
+    g.faces = base;
+    build_fixed_box_grid(triangle_boxes(X, base), g.grid);
+  }
   std::vector<double> bo = triangle_boxes(X, off);
   if (grow > 0)
     for (size_t t = 0; t < bo.size() / 6; ++t)
       for (int d = 0; d < 3; ++d) bo[6 * t + d] -= grow, bo[6 * t + 3 + d] += grow;
-  // parallel_for runs contiguous ascending chunks, one per thread: the pairs come out sorted.
-  std::vector<Pairs> found(static_cast<size_t>(std::max(threads, 1)));
-  parallel_for(static_cast<int>(off.rows()), threads, [&](int i, int thread) {
-    Pairs& out = found[static_cast<size_t>(thread)];
-    const double* a = &bo[6 * static_cast<size_t>(i)];
-    long long c0[3], c1[3];
-    for (int d = 0; d < 3; ++d) c0[d] = base_cell_at(g, a[d], d), c1[d] = base_cell_at(g, a[3 + d], d);
-    const size_t first = out.size();
-    for (long long x = c0[0]; x <= c1[0]; ++x)
-      for (long long y = c0[1]; y <= c1[1]; ++y)
-        for (long long w = c0[2]; w <= c1[2]; ++w) {
-          const long long cell[3] = {x, y, w};
-          const size_t c = static_cast<size_t>((x * g.dims[1] + y) * g.dims[2] + w);
-          for (int e = g.start[c]; e < g.start[c + 1]; ++e) {
-            const int j = g.ids[static_cast<size_t>(e)];
-            const double* b = &g.boxes[6 * static_cast<size_t>(j)];
-            bool hit = true;
-            for (int d = 0; d < 3 && hit; ++d)
-              hit = a[d] <= b[3 + d] && b[d] <= a[3 + d] && base_cell_at(g, std::max(a[d], b[d]), d) == cell[d];
-            if (hit) out.emplace_back(i, j);
-          }
-        }
-    std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
-  });
-  Pairs pairs;
-  for (Pairs& f : found) pairs.insert(pairs.end(), f.begin(), f.end());
-  return pairs;
+  return fixed_box_grid_pairs(g.grid, bo, threads);
 }
 
 // The checks and triangles both detections start with; false when r.status holds an error.

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/base/progress.h"
+#include "core/geometry/fixed_box_grid.h"
 #include "core/shell/shell.h"
 #include "core/base/status.h"
 
@@ -89,16 +90,12 @@ struct DetectionCache {
   double lazy_share = 0;
   MatrixX3d previous;
   int fresh = 0;  // detections that found tight pairs without keeping them
-  // The base faces' boxes on a uniform grid (cells in compressed rows), for the tight
-  // offset-vs-base pairs of those detections: the base does not move, so it is built once.
+  // The base faces' boxes on a uniform grid, for the tight offset-vs-base pairs of those
+  // detections: the base does not move, so it is built once (again only if the base changes).
   struct BaseGrid {
     MatrixX3d points;  // the base points (layer 0) and faces it was built for
     MatrixX3i faces;
-    std::vector<double> boxes;  // 6 per base face: lo xyz, hi xyz
-    double cell = 0;
-    double origin[3] = {0, 0, 0};
-    long long dims[3] = {0, 0, 0};
-    std::vector<int> start, ids;  // cell c holds ids[start[c] .. start[c + 1])
+    FixedBoxGrid grid;
   } base_grid;
 };
 
