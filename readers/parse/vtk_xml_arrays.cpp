@@ -56,21 +56,30 @@ Status check_section(std::string_view section, uint64_t section_tuples, const st
     const bool ascii = xml_attribute(tag, "format") == "ascii";
     const uint64_t tuples = std::string_view(unit) == "tuples" ? count(tag, "NumberOfTuples") : section_tuples;
     const std::string_view array_name = xml_attribute(tag, "Name");
-    if (array_name == "connectivity" || array_name == "faces" || array_name == "faceoffsets")
-      continue;  // not one value per cell: check_cell_offsets bounds the connectivity
-    const std::string_view type = xml_attribute(tag, "type");
-    const bool strings = type == "String";  // each value a string ended by a 0 byte
-    if (vtk_xml_word_size(type) == 0 && !strings) continue;  // Bit
-    const bool floating = type.substr(0, 5) == "Float";
-    const std::string comps_text(xml_attribute(tag, "NumberOfComponents"));
-    const uint64_t comps = comps_text.empty() ? 1 : std::strtoull(comps_text.c_str(), nullptr, 10);
-    const std::string name = piece + what + " array '" +
-                             std::string(xml_attribute(tag, "Name")) + "'";
     std::string_view body;
     if (tag.back() != '/') {
       const size_t end = section.find(element == "Array" ? "</Array>" : "</DataArray>", close);
       body = section.substr(close + 1, end == std::string_view::npos ? std::string_view::npos : end - close - 1);
     }
+    const std::string_view type = xml_attribute(tag, "type");
+    const bool strings = type == "String";  // each value a string ended by a 0 byte
+    // Not one value per cell (check_cell_offsets bounds the connectivity), or Bit: not counted,
+    // but VTK reads their compressed headers as any other's, so those are checked.
+    if (array_name == "connectivity" || array_name == "faces" || array_name == "faceoffsets" ||
+        (vtk_xml_word_size(type) == 0 && !strings)) {
+      if (ascii) continue;
+      uint64_t bytes = 0;
+      const Status s = decode_vtk_xml_binary(tag, body, encoding, bytes, [](const uint8_t*, size_t) { return false; });
+      if (!s.ok())
+        return Status::Error(StatusCode::InvalidMesh,
+                             piece + what + " array '" + std::string(array_name.substr(0, 64)) + "': " + s.message);
+      continue;
+    }
+    const bool floating = type.substr(0, 5) == "Float";
+    const std::string comps_text(xml_attribute(tag, "NumberOfComponents"));
+    const uint64_t comps = comps_text.empty() ? 1 : std::strtoull(comps_text.c_str(), nullptr, 10);
+    const std::string name = piece + what + " array '" +
+                             std::string(xml_attribute(tag, "Name")) + "'";
     uint64_t values = 0;
     const uint64_t needed = comps != 0 && tuples > UINT64_MAX / comps ? UINT64_MAX : tuples * comps;
     if (!ascii && strings) {

@@ -210,6 +210,16 @@ Status decode_vtk_xml_binary(std::string_view tag, std::string_view body, const 
   uint64_t blocks = 0, block_size = 0, last_size = 0;
   if (!header(blocks) || !header(block_size) || !header(last_size)) return short_header();
   if (blocks > in.remaining() / static_cast<uint64_t>(h)) return short_header();
+  // VTK's reader divides by the block size and indexes blocks by offset / block size: a header
+  // with no whole block size, or a last block larger than the others, or a last block without
+  // blocks, makes it divide by zero or read past its block table.
+  if (blocks > 0 && block_size == 0)
+    return fail("the compressed header says " + std::to_string(blocks) + (blocks == 1 ? " block" : " blocks") + " of 0 bytes");
+  if (last_size > block_size)
+    return fail("the compressed header's last block (" + std::to_string(last_size) +
+                " bytes) is larger than its block size (" + std::to_string(block_size) + " bytes)");
+  if (blocks == 0 && last_size != 0)
+    return fail("the compressed header says no blocks but a last block of " + std::to_string(last_size) + " bytes");
   std::vector<uint64_t> compressed(blocks);
   for (uint64_t& c : compressed)
     if (!header(c)) return short_header();

@@ -7,16 +7,21 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "readers/parse/vtk_xml_arrays.h"
+#include "readers/read_vtk_xml.h"
+#include "support/test_paths.h"
 #include "vtkCellArray.h"
 #include "vtkLZ4DataCompressor.h"
 #include "vtkLZMADataCompressor.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkXMLUnstructuredGridReader.h"
 #include "vtkXMLUnstructuredGridWriter.h"
 #include "vtkZLibDataCompressor.h"
 
@@ -128,6 +133,58 @@ TEST(VtkXmlBinary, RefusesDataShorterThanItsHeaderAndBlocksThatCannotHoldWhatThe
   const Status s = visit_vtk_xml_integers(tag, header + "AAAA", e, 10, count, none);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message.find("more than its 3 compressed bytes can hold"), std::string::npos) << s.message;
+}
+
+// VTK's reader divides by a compressed header's block size and indexes its blocks by offset /
+// block size: a zero block size (SIGFPE in vtkXMLDataParser::ReadCompressedData, found by the
+// fuzzer), a last block larger than the block size, or a last block without blocks must each be
+// refused by the guard, for every array of an appended raw zlib file, and read_vtk_xml must say
+// so instead of handing the file to VTK.
+TEST(VtkXmlBinary, RefusesCompressedHeadersVtkWouldDivideByZeroOn) {
+  auto g = tets();
+  const std::string good = write(g, 2, false, "zlib", false);
+  ASSERT_TRUE(check_vtk_xml_arrays(good).ok());
+  const size_t appended = good.find('_', good.find("<AppendedData")) + 1;
+  const auto dir = test::scratch_dir("RefusesCompressedHeadersVtkWouldDivideByZeroOn");
+  int cases = 0;
+  for (const char* name : {"Points", "connectivity", "offsets", "types"}) {
+    const size_t at = good.find(std::string("Name=\"") + name + "\"");
+    ASSERT_NE(at, std::string::npos) << name;
+    const size_t open = good.rfind('<', at), close = good.find('>', at);
+    const std::string tag = good.substr(open, close - open);
+    const size_t o = tag.find("offset=\"");
+    ASSERT_NE(o, std::string::npos);
+    const size_t header = appended + std::stoull(tag.substr(o + 8));
+    uint32_t words[3];
+    std::memcpy(words, good.data() + header, sizeof words);  // blocks, block size, last block (LE)
+    ASSERT_GT(words[0], 0u);
+    ASSERT_GT(words[1], 0u);
+    struct Patch {
+      uint32_t blocks, block_size, last;
+      const char* says;
+    };
+    const uint32_t last = words[2] ? words[2] : words[1];
+    for (const Patch& p : {Patch{words[0], 0, 0, " of 0 bytes"},
+                           Patch{words[0], last - 1, last, "is larger than its block size"},
+                           Patch{0, last, last, "says no blocks but a last block"}}) {
+      std::string bad = good;
+      const uint32_t w[3] = {p.blocks, p.block_size, p.last};
+      std::memcpy(&bad[header], w, sizeof w);
+      SCOPED_TRACE(std::string(name) + ": " + p.says);
+      const Status s = check_vtk_xml_arrays(bad);
+      ASSERT_FALSE(s.ok());
+      EXPECT_NE(s.message.find(name), std::string::npos) << s.message;
+      EXPECT_NE(s.message.find(p.says), std::string::npos) << s.message;
+      const std::string path = (dir / (std::string(name) + std::to_string(cases) + ".vtu")).string();
+      std::ofstream(path, std::ios::binary) << bad;
+      vtkNew<vtkXMLUnstructuredGridReader> reader;
+      const Status r = read_vtk_xml(path, reader, "VTK XML unstructured grid (.vtu)");
+      ASSERT_FALSE(r.ok());
+      EXPECT_NE(r.message.find(p.says), std::string::npos) << r.message;
+      ++cases;
+    }
+  }
+  EXPECT_EQ(cases, 12);
 }
 
 }  // namespace
