@@ -132,6 +132,12 @@ bool one_of(std::string_view v, std::initializer_list<std::string_view> words) {
   return false;
 }
 
+bool known_type(std::string_view type) {
+  return one_of(type, {"Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64", "Float32", "Float64",
+                       "String", "Bit"});
+}
+constexpr const char* kTypeList = "Int8 to UInt64, Float32, Float64, String, Bit";
+
 // The attributes VTK's reader acts on without checking: an unknown word type leaves it a null
 // array (SIGSEGV in ReadXMLInformation), as would an unknown format, a component count that is
 // not a positive integer, or an unknown header type or compressor.
@@ -152,6 +158,42 @@ Status check_attributes(std::string_view text) {
       return Status::Error(StatusCode::InvalidMesh,
                            "compressor '" + std::string(compressor.substr(0, 40)) + "' is not one VTK has");
   }
+  // VTK makes an array of every child of these elements, whatever its name, and does not check
+  // field data's (SIGSEGV in ReadXMLInformation on a child without a known type).
+  for (const char* kind : {"FieldData", "PointData", "CellData", "Points"}) {
+    const std::string open = std::string("<") + kind, close = std::string("</") + kind + ">";
+    for (size_t p = text.find(open); p != std::string_view::npos; p = text.find(open, p + 1)) {
+      const size_t after = p + open.size();
+      if (after >= text.size() || (!std::isspace(static_cast<unsigned char>(text[after])) && text[after] != '>'))
+        continue;
+      const size_t begin = text.find('>', p), end = text.find(close, p);
+      if (begin == std::string_view::npos || end == std::string_view::npos || end < begin) continue;
+      int depth = 0;
+      for (size_t c = text.find('<', begin); c != std::string_view::npos && c < end; c = text.find('<', c + 1)) {
+        if (c + 1 < end && text[c + 1] == '/') {
+          --depth;
+          continue;
+        }
+        if (c + 1 < end && (text[c + 1] == '!' || text[c + 1] == '?')) continue;
+        const size_t gt = text.find('>', c);
+        if (gt == std::string_view::npos || gt > end) break;  // VTK's XML parser refuses it
+        const std::string_view tag = text.substr(c, gt - c);
+        const bool empty_element = tag.back() == '/';
+        if (depth == 0) {
+          size_t n = 1;
+          while (n < tag.size() && !std::isspace(static_cast<unsigned char>(tag[n])) && tag[n] != '/') ++n;
+          const std::string_view element = tag.substr(1, n - 1);
+          const std::string_view type = xml_attribute(tag, "type");
+          if (element != "DataArray" && element != "Array" && !known_type(type))
+            return Status::Error(StatusCode::InvalidMesh,
+                                 std::string(kind) + " element '" + std::string(element.substr(0, 32)) +
+                                     "': type '" + std::string(type.substr(0, 32)) + "' is not a VTK XML type (" +
+                                     kTypeList + ")");
+        }
+        if (!empty_element) ++depth;
+      }
+    }
+  }
   for (const std::string_view open : {std::string_view("<DataArray"), std::string_view("<Array")}) {
     for (size_t p = text.find(open); p != std::string_view::npos; p = text.find(open, p + 1)) {
       const size_t after = p + open.size();
@@ -161,11 +203,10 @@ Status check_attributes(std::string_view text) {
       const std::string_view tag = text.substr(p, close - p);
       const std::string name = "array '" + std::string(xml_attribute(tag, "Name").substr(0, 64)) + "'";
       const std::string_view type = xml_attribute(tag, "type");
-      if (!one_of(type, {"Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64", "Float32",
-                         "Float64", "String", "Bit"}))
+      if (!known_type(type))
         return Status::Error(StatusCode::InvalidMesh,
-                             name + ": type '" + std::string(type.substr(0, 32)) +
-                                 "' is not a VTK XML type (Int8 to UInt64, Float32, Float64, String, Bit)");
+                             name + ": type '" + std::string(type.substr(0, 32)) + "' is not a VTK XML type (" +
+                                 kTypeList + ")");
       const std::string_view format = xml_attribute(tag, "format");
       if (!format.empty() && !one_of(format, {"ascii", "binary", "appended"}))
         return Status::Error(StatusCode::InvalidMesh, name + ": format '" + std::string(format.substr(0, 32)) +

@@ -84,6 +84,31 @@ TEST(VtkXmlArrays, RefusesWordsVtkActsOnWithoutChecking) {
   EXPECT_TRUE(check_vtk_xml_arrays("<ArrayOfThings type=\"x\"/>").ok());
 }
 
+// VTK makes an array of every child of <FieldData>, <PointData>, <CellData> and <Points>,
+// whatever the child's name, and dereferences field data's without a check (SIGSEGV in
+// ReadXMLInformation, found by the fuzzer from a mutated "<DataArray type=": "<DataArrayp tye=",
+// "<Art rayype="). A child of any name needs a known type; the children of an array
+// (<InformationKey>) are not arrays.
+TEST(VtkXmlArrays, EveryChildOfADataSectionHasAKnownType) {
+  auto field = [](const std::string& child) {
+    return "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><FieldData>" + child +
+           "<DataArray type=\"Float64\" Name=\"h\" NumberOfTuples=\"1\" format=\"ascii\">0.5 "
+           "<InformationKey name=\"K\" location=\"vtkDataArray\"><Value index=\"0\">1</Value></InformationKey>"
+           "</DataArray></FieldData></UnstructuredGrid></VTKFile>";
+  };
+  EXPECT_TRUE(check_vtk_xml_arrays(field("")).ok());
+  EXPECT_EQ(check_vtk_xml_arrays(field("<DataArrayp tye=\"Float64\" Name=\"r\" NumberOfTuples=\"1\"/>")).message,
+            "FieldData element 'DataArrayp': type '' is not a VTK XML type (Int8 to UInt64, Float32, Float64, String, Bit)");
+  EXPECT_EQ(check_vtk_xml_arrays(field("<Art type=\"Strung\" Name=\"m\"/>")).message,
+            "FieldData element 'Art': type 'Strung' is not a VTK XML type (Int8 to UInt64, Float32, Float64, String, Bit)");
+  // Another name with a known type is an array to VTK, as it is here.
+  EXPECT_TRUE(check_vtk_xml_arrays(field("<Art type=\"Float64\" Name=\"m\" NumberOfTuples=\"1\" format=\"ascii\">1</Art>")).ok());
+  std::string point = vtu(1, 1, "1");
+  point.replace(point.find("<DataArray type=\"Int32\""), 24, "<Foo type=\"Int33\"");
+  EXPECT_NE(check_vtk_xml_arrays(point).message.find("PointData element 'Foo': type 'Int33'"), std::string::npos)
+      << check_vtk_xml_arrays(point).message;
+}
+
 TEST(VtkXmlArrays, AttributesAsXmlWritesThemAndStringArraysHoldExactlyTheirStrings) {
   // Space around '=' and single quotes are XML too: VTK reads them, so the counts must be read.
   EXPECT_EQ(check_vtk_xml_arrays(
