@@ -156,8 +156,12 @@ VtkXmlEncoding vtk_xml_encoding(std::string_view file) {
     const size_t close = file.find('>', app);
     if (close != std::string_view::npos) {
       e.appended_base64 = xml_attribute(file.substr(app, close - app), "encoding") == "base64";
-      const size_t underscore = file.find('_', close);
-      if (underscore != std::string_view::npos) e.appended = file.substr(underscore + 1);
+      // As vtkXMLDataParser::FindAppendedDataPosition: past the '>' and any white space, a '_'
+      // is skipped; any other first byte is the data's first byte (with a warning).
+      size_t at = close + 1;
+      while (at < file.size() && std::isspace(static_cast<unsigned char>(file[at]))) ++at;  // VTK's IsSpace
+      if (at < file.size() && file[at] == '_') ++at;
+      e.appended = file.substr(std::min(at, file.size()));
     }
   }
   return e;

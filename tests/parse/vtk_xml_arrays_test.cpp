@@ -8,6 +8,7 @@
 #include <string>
 
 #include "readers/parse/header_counts.h"
+#include "readers/parse/vtk_xml_binary.h"
 
 namespace shellmaps {
 namespace {
@@ -107,6 +108,20 @@ TEST(VtkXmlArrays, EveryChildOfADataSectionHasAKnownType) {
   point.replace(point.find("<DataArray type=\"Int32\""), 24, "<Foo type=\"Int33\"");
   EXPECT_NE(check_vtk_xml_arrays(point).message.find("PointData element 'Foo': type 'Int33'"), std::string::npos)
       << check_vtk_xml_arrays(point).message;
+}
+
+// Where the appended data begin, as VTK's reader finds them: past the tag's '>' and white space,
+// a '_' is skipped, and any other byte is the data's first. A '_' further on is data (the
+// fuzzer's case: 2 KB file whose header, read from the right byte, says 543M blocks).
+TEST(VtkXmlArrays, AppendedDataBeginWhereVtkBeginsThem) {
+  const std::string tag = "<VTKFile><AppendedData encoding=\"raw\">";
+  EXPECT_EQ(vtk_xml_encoding(tag + "\n   _abc").appended, "abc");
+  EXPECT_EQ(vtk_xml_encoding(tag + "_").appended, "");
+  const std::string data("\x01\x00` _abc", 8);
+  EXPECT_EQ(vtk_xml_encoding(tag + "\n " + data).appended, data);
+  EXPECT_EQ(vtk_xml_encoding(tag + " \t\r\n").appended, "");
+  EXPECT_FALSE(vtk_xml_encoding(tag + "_AAAA").appended_base64);
+  EXPECT_TRUE(vtk_xml_encoding("<AppendedData encoding=\"base64\">_AAAA").appended_base64);
 }
 
 TEST(VtkXmlArrays, AttributesAsXmlWritesThemAndStringArraysHoldExactlyTheirStrings) {
