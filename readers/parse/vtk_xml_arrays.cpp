@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <initializer_list>
 #include <string_view>
+#include <vector>
 
 namespace shellmaps {
 namespace {
@@ -118,12 +119,35 @@ Status check_section(std::string_view section, uint64_t section_tuples, const st
   return Status::Success();
 }
 
-// The text between `<open` and `</close>` inside `piece`, or empty.
-std::string_view section(std::string_view piece, std::string_view open, std::string_view close) {
-  const size_t b = piece.find(open);
-  if (b == std::string_view::npos) return {};
-  const size_t e = piece.find(close, b);
-  return piece.substr(b, e == std::string_view::npos ? std::string_view::npos : e - b);
+// Every text between `<open` and `</close>` inside `piece`. A valid file has one of each; a
+// malformed one may repeat a section or nest a piece inside one, and which of them VTK reads
+// is VTK's business: all are checked.
+std::vector<std::string_view> sections(std::string_view piece, std::string_view open, std::string_view close) {
+  std::vector<std::string_view> all;
+  for (size_t b = piece.find(open); b != std::string_view::npos; b = piece.find(open, b + 1)) {
+    const size_t e = piece.find(close, b);
+    all.push_back(piece.substr(b, e == std::string_view::npos ? std::string_view::npos : e - b));
+  }
+  if (all.empty()) all.emplace_back();  // an absent section is an empty one (no arrays)
+  return all;
+}
+
+// Where the <Piece> opened at `open` ends: its matching </Piece>, nested pieces counted.
+size_t piece_end(std::string_view text, size_t open) {
+  int depth = 0;
+  for (size_t at = open; at < text.size();) {
+    const size_t next_open = text.find("<Piece", at), next_close = text.find("</Piece>", at);
+    if (next_close == std::string_view::npos) return std::string_view::npos;
+    if (next_open != std::string_view::npos && next_open < next_close) {
+      const size_t after = next_open + 6;
+      if (after < text.size() && (std::isspace(static_cast<unsigned char>(text[after])) || text[after] == '>')) ++depth;
+      at = next_open + 1;
+      continue;
+    }
+    if (--depth <= 0) return next_close;
+    at = next_close + 1;
+  }
+  return std::string_view::npos;
 }
 
 bool one_of(std::string_view v, std::initializer_list<std::string_view> words) {
@@ -289,24 +313,27 @@ Status check_vtk_xml_arrays(const std::string& data) {
     const size_t close = text.find('>', p);
     if (close == std::string_view::npos) break;
     const std::string_view tag = text.substr(p, close - p);
-    const size_t end = text.find("</Piece>", close);
+    const size_t end = piece_end(text, p);
     const std::string_view body = text.substr(close, end == std::string_view::npos ? std::string_view::npos : end - close);
     uint64_t points = count(tag, "NumberOfPoints");
     uint64_t cells = count(tag, "NumberOfCells") + count(tag, "NumberOfVerts") + count(tag, "NumberOfLines") +
                      count(tag, "NumberOfStrips") + count(tag, "NumberOfPolys");
     if (!xml_attribute(tag, "Extent").empty()) vtk_xml_extent_counts(xml_attribute(tag, "Extent"), points, cells);
     const std::string where = "piece " + std::to_string(piece) + ": ";
-    Status s = check_section(section(body, "<PointData", "</PointData>"), points, "point data", "points", where, encoding);
-    if (s.ok()) s = check_section(section(body, "<Points", "</Points>"), points, "points", "points", where, encoding);
-    if (s.ok()) s = check_section(section(body, "<CellData", "</CellData>"), cells, "cell data", "cells", where, encoding);
-    if (!s.ok()) return s;
+    for (const std::string_view sec : sections(body, "<PointData", "</PointData>"))
+      if (Status s = check_section(sec, points, "point data", "points", where, encoding); !s.ok()) return s;
+    for (const std::string_view sec : sections(body, "<Points", "</Points>"))
+      if (Status s = check_section(sec, points, "points", "points", where, encoding); !s.ok()) return s;
+    for (const std::string_view sec : sections(body, "<CellData", "</CellData>"))
+      if (Status s = check_section(sec, cells, "cell data", "cells", where, encoding); !s.ok()) return s;
     for (const char* kind : {"Cells", "Verts", "Lines", "Strips", "Polys"}) {
       const std::string k = kind;
       const uint64_t n = count(tag, k == "Cells" ? "NumberOfCells" : "NumberOf" + k);
-      const std::string_view cell_section = section(body, "<" + k + ">", "</" + k + ">");
-      s = check_section(cell_section, n, "<" + k + ">", "cells", where, encoding);
-      if (s.ok()) s = check_cell_offsets(cell_section, n, encoding, piece, "<" + k + ">");
-      if (!s.ok()) return s;
+      for (const std::string_view cell_section : sections(body, "<" + k + ">", "</" + k + ">")) {
+        Status s = check_section(cell_section, n, "<" + k + ">", "cells", where, encoding);
+        if (s.ok()) s = check_cell_offsets(cell_section, n, encoding, piece, "<" + k + ">");
+        if (!s.ok()) return s;
+      }
     }
   }
   return Status::Success();

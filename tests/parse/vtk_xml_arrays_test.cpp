@@ -124,6 +124,30 @@ TEST(VtkXmlArrays, AppendedDataBeginWhereVtkBeginsThem) {
   EXPECT_TRUE(vtk_xml_encoding("<AppendedData encoding=\"base64\">_AAAA").appended_base64);
 }
 
+// A piece nested inside another's <Cells> (the fuzzer's SIGSEGV in vtkXMLDataReader::ReadPieceData):
+// the outer piece runs to its own </Piece>, and every <CellData> in it is checked, the one
+// after the nested piece (the one VTK reads) too.
+TEST(VtkXmlArrays, APieceEndsAtItsOwnCloseAndEverySectionInItIsChecked) {
+  const std::string inner = vtu(1, 1, "1");
+  const std::string nested = inner.substr(inner.find("<UnstructuredGrid>"), inner.find("</VTKFile>") - inner.find("<UnstructuredGrid>"));
+  const std::string outer = "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece NumberOfPoints=\"4\" NumberOfCells=\"1\">"
+                            "<Cells>" + nested + "</Cells><CellData><DataArray type=\"Float64\" Name=\"late\" "
+                            "format=\"ascii\">0\"0</DataArray></CellData></Piece></UnstructuredGrid></VTKFile>";
+  EXPECT_EQ(check_vtk_xml_arrays(outer).message,
+            "piece 0: cell data array 'late': value 0 ('0\"0') is not a number of type Float64");
+  // Two sibling pieces still end each at its own close: the second's short array is its own.
+  const std::string a = vtu(1, 1, "1"), b = vtu(2, 1, "1");
+  const auto piece = [](const std::string& f) {
+    return f.substr(f.find("<Piece"), f.find("</Piece>") + 8 - f.find("<Piece"));
+  };
+  const std::string two = "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid>" + piece(a) + piece(b) +
+                          "</UnstructuredGrid></VTKFile>";
+  EXPECT_EQ(check_vtk_xml_arrays(two).message,
+            "piece 1: cell data array 'c' holds 1 values where 2 cells x 1 components need 2");
+  EXPECT_TRUE(check_vtk_xml_arrays("<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid>" + piece(a) + piece(a) +
+                                   "</UnstructuredGrid></VTKFile>").ok());
+}
+
 TEST(VtkXmlArrays, AttributesAsXmlWritesThemAndStringArraysHoldExactlyTheirStrings) {
   // Space around '=' and single quotes are XML too: VTK reads them, so the counts must be read.
   EXPECT_EQ(check_vtk_xml_arrays(
