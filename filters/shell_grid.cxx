@@ -156,6 +156,10 @@ Status grid_to_shell(vtkUnstructuredGrid* grid, Shell& shell, ShellGridLabels* l
     vtkIdType npts;
     const vtkIdType* pts;
     grid->GetCellPoints(t, npts, pts);
+    if (npts != 4)  // a file's cell type and its offsets may disagree
+      return Status::Error(StatusCode::InvalidMesh, "tet " + std::to_string(t) + " has " + std::to_string(npts) +
+                                                        " points, not 4")
+          .at_face(static_cast<int>(t));
     for (int j = 0; j < 4; ++j) {
       if (pts[j] < 0 || pts[j] >= np)
         return Status::Error(StatusCode::InvalidMesh, "tet " + std::to_string(t) + " has point index " +

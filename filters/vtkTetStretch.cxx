@@ -74,6 +74,10 @@ int vtkTetStretch::RequestData(vtkInformation*, vtkInformationVector** inputVect
     vtkIdType npts;
     const vtkIdType* pts;
     input->GetCellPoints(t, npts, pts);
+    if (npts != 4) {  // a file's cell type and its offsets may disagree
+      vtkErrorMacro(<< "tet " << t << " has " << npts << " points, not 4");
+      return 0;
+    }
     for (int j = 0; j < 4; ++j) {
       if (pts[j] < 0 || pts[j] >= np) {
         vtkErrorMacro(<< "tet " << t << " has point index " << pts[j] << " out of range [0, " << np << ")");

@@ -178,4 +178,26 @@ TEST(vtkTetStretch, FailsOnANonTetCell) {
   EXPECT_EQ(f->GetOutput()->GetCellData()->GetArray("L2Stretch"), nullptr);
 }
 
+// A file's cell types and offsets may disagree: a VTK_TETRA cell of three points (a fuzzed .vtu
+// read that far: SIGSEGV reading its fourth point) is refused, by the filter and by grid_to_shell.
+TEST(vtkTetStretch, FailsOnATetCellWithoutFourPoints) {
+  auto grid = mapped_grid(Eigen::Matrix3d::Identity(), 2);
+  vtkIdType three[3] = {0, 1, 2};
+  grid->InsertNextCell(VTK_TETRA, 3, three);
+  vtkDataArray* tc = grid->GetCellData()->GetArray(shellmaps::arrays::TextureCorners);
+  double zero[12] = {};
+  tc->InsertNextTuple(zero);
+  vtkNew<vtkTetStretch> f;
+  f->SetInputData(grid);
+  f->GlobalWarningDisplayOff();
+  f->Update();
+  f->GlobalWarningDisplayOn();
+  EXPECT_EQ(f->GetOutput()->GetCellData()->GetArray("L2Stretch"), nullptr);
+  shellmaps::Shell shell;
+  const shellmaps::Status st = shellmaps::grid_to_shell(grid, shell);
+  ASSERT_FALSE(st.ok());
+  const std::string expected = "tet " + std::to_string(grid->GetNumberOfCells() - 1) + " has 3 points, not 4";
+  EXPECT_EQ(st.message, expected);
+}
+
 }  // namespace
