@@ -84,12 +84,17 @@ Status check_section(std::string_view section, uint64_t section_tuples, const st
     uint64_t values = 0;
     const uint64_t needed = comps != 0 && tuples > UINT64_MAX / comps ? UINT64_MAX : tuples * comps;
     if (!ascii && strings) {
-      uint64_t bytes = 0;
+      uint64_t bytes = 0, stated = 0;
       const Status s = decode_vtk_xml_binary(tag, body, encoding, bytes, [&](const uint8_t* data, size_t n) {
         for (size_t i = 0; i < n; ++i) values += data[i] == 0;
         return true;  // every string: VTK writes each one it finds, past the array's end too
-      });
+      }, &stated);
       if (!s.ok()) return Status::Error(StatusCode::InvalidMesh, name + ": " + s.message);
+      // VTK reads a string array's stated bytes whole, and crashes where they are not there
+      // (SIGSEGV in vtkXMLReader::ReadArrayValues).
+      if (bytes < stated)
+        return Status::Error(StatusCode::InvalidMesh, name + ": its header states " + std::to_string(stated) +
+                                                          " bytes of strings, the data hold " + std::to_string(bytes));
     } else if (!ascii) {
       const uint64_t size = static_cast<uint64_t>(vtk_xml_word_size(type));
       uint64_t bytes = 0;

@@ -168,8 +168,12 @@ VtkXmlEncoding vtk_xml_encoding(std::string_view file) {
 }
 
 Status decode_vtk_xml_binary(std::string_view tag, std::string_view body, const VtkXmlEncoding& encoding,
-                             uint64_t& bytes, const std::function<bool(const uint8_t*, size_t)>& chunk) {
+                             uint64_t& bytes, const std::function<bool(const uint8_t*, size_t)>& chunk,
+                             uint64_t* stated) {
   bytes = 0;
+  uint64_t stated_here = 0;
+  if (!stated) stated = &stated_here;
+  *stated = 0;
   std::string_view data = body;
   bool base64 = true;
   const std::string_view format = xml_attribute(tag, "format");
@@ -200,6 +204,7 @@ Status decode_vtk_xml_binary(std::string_view tag, std::string_view body, const 
   if (encoding.compressor.empty()) {
     uint64_t declared = 0;
     if (!header(declared)) return short_header();
+    *stated = declared;
     declared = std::min(declared, in.remaining());
     buffer.resize(65536);
     while (bytes < declared) {
@@ -224,6 +229,9 @@ Status decode_vtk_xml_binary(std::string_view tag, std::string_view body, const 
                 " bytes) is larger than its block size (" + std::to_string(block_size) + " bytes)");
   if (blocks == 0 && last_size != 0)
     return fail("the compressed header says no blocks but a last block of " + std::to_string(last_size) + " bytes");
+  // (the checks above bound the sum: blocks <= the bytes left, each block at most block_size)
+  *stated = blocks == 0 ? 0
+            : (blocks - 1) * std::min<uint64_t>(block_size, uint64_t{1} << 40) + (last_size ? last_size : block_size);
   std::vector<uint64_t> compressed(blocks);
   for (uint64_t& c : compressed)
     if (!header(c)) return short_header();

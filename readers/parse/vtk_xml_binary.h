@@ -32,9 +32,11 @@ VtkXmlEncoding vtk_xml_encoding(std::string_view file);
 // order, to chunk(data, n) until chunk returns false; `bytes` receives how many were decoded —
 // fewer than its header states when the data ends early or stops being base64 (as VTK's reader
 // would fail there). Fails, naming what is wrong, on a header that is cut short, a block that
-// cannot hold what it states, or a block that does not decompress.
+// cannot hold what it states, or a block that does not decompress. `stated`, when given,
+// receives the byte count the header states (the sum of the blocks' sizes when compressed).
 Status decode_vtk_xml_binary(std::string_view tag, std::string_view body, const VtkXmlEncoding& encoding,
-                             uint64_t& bytes, const std::function<bool(const uint8_t*, size_t)>& chunk);
+                             uint64_t& bytes, const std::function<bool(const uint8_t*, size_t)>& chunk,
+                             uint64_t* stated = nullptr);
 
 // Calls visit(i, value) for values 0, 1, ... of the integer DataArray (Int8 ... UInt64, any
 // format) whose start tag is `tag` and whose inline text (between the tag and </DataArray>) is

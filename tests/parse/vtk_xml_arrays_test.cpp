@@ -164,6 +164,15 @@ TEST(VtkXmlArrays, AttributesAsXmlWritesThemAndStringArraysHoldExactlyTheirStrin
   EXPECT_TRUE(check_vtk_xml_arrays(field("2", two)).ok());
   EXPECT_EQ(check_vtk_xml_arrays(field("1", two)).message, "field data array 's' holds 2 strings where 1 are stated");
   EXPECT_EQ(check_vtk_xml_arrays(field("3", two)).message, "field data array 's' holds 2 strings where 3 are stated");
+  // Binary: header (UInt32 LE) then "atlas\0". A header stating more bytes than follow made VTK
+  // read past them (SIGSEGV in ReadArrayValues, found by the fuzzer): refused.
+  auto binary = [](const std::string& base64) {
+    return "<FieldData><Array type=\"String\" Name=\"t\" NumberOfTuples=\"1\" format=\"binary\">" + base64 +
+           "</Array></FieldData>";
+  };
+  EXPECT_TRUE(check_vtk_xml_arrays(binary("BgAAAGF0bGFzAA==")).ok());  // 6 bytes stated, 6 there
+  EXPECT_EQ(check_vtk_xml_arrays(binary("BoAAAGF0bGFzAA==")).message,   // 32774 stated
+            "field data array 't': its header states 32774 bytes of strings, the data hold 6");
 }
 
 TEST(VtkXmlArrays, PolyDataCellsAreEveryKindOfCellAndPointDataIsChecked) {
