@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <initializer_list>
+#include <set>
 #include <string_view>
 #include <vector>
 
@@ -42,6 +43,7 @@ bool is_value(std::string_view token, bool floating) {
 // NumberOfTuples (field data).
 Status check_section(std::string_view section, uint64_t section_tuples, const std::string& what, const char* unit,
                      const std::string& piece, const VtkXmlEncoding& encoding) {
+  std::set<std::string_view> names;
   for (size_t p = section.find('<'); p != std::string_view::npos; p = section.find('<', p + 1)) {
     // <DataArray ...> or <Array ...> (field data's string arrays)
     const std::string_view element = section.substr(p + 1, 9) == "DataArray" ? "DataArray"
@@ -57,6 +59,11 @@ Status check_section(std::string_view section, uint64_t section_tuples, const st
     const bool ascii = xml_attribute(tag, "format") == "ascii";
     const uint64_t tuples = std::string_view(unit) == "tuples" ? count(tag, "NumberOfTuples") : section_tuples;
     const std::string_view array_name = xml_attribute(tag, "Name");
+    // VTK makes one array per name, then reads the section's arrays by position: a second
+    // array of a name reads into no array (SIGSEGV in ReadArrayForCells, found by the fuzzer).
+    if (!array_name.empty() && !names.insert(array_name).second)
+      return Status::Error(StatusCode::InvalidMesh, piece + what + " has two arrays named '" +
+                                                        std::string(array_name.substr(0, 64)) + "'");
     std::string_view body;
     if (tag.back() != '/') {
       const size_t end = section.find(element == "Array" ? "</Array>" : "</DataArray>", close);

@@ -148,6 +148,19 @@ TEST(VtkXmlArrays, APieceEndsAtItsOwnCloseAndEverySectionInItIsChecked) {
                                    "</UnstructuredGrid></VTKFile>").ok());
 }
 
+// VTK makes one array per name and reads a section's arrays by position: two arrays of one name
+// in a section (the fuzzer's SIGSEGV in ReadArrayForCells) are refused; one name in point data
+// and in cell data is two arrays, as VTK writes them.
+TEST(VtkXmlArrays, ASectionHasOneArrayPerName) {
+  std::string twice = vtu(1, 1, "1");
+  const std::string c = "<DataArray type=\"Float64\" Name=\"c\" NumberOfComponents=\"1\" format=\"ascii\">1</DataArray>";
+  twice.insert(twice.find("</CellData>"), c);
+  EXPECT_EQ(check_vtk_xml_arrays(twice).message, "piece 0: cell data has two arrays named 'c'");
+  std::string both = vtu(1, 1, "1");
+  both.insert(both.find("</PointData>"), "<DataArray type=\"Float64\" Name=\"c\" format=\"ascii\">1 2 3 4</DataArray>");
+  EXPECT_TRUE(check_vtk_xml_arrays(both).ok()) << check_vtk_xml_arrays(both).message;
+}
+
 TEST(VtkXmlArrays, AttributesAsXmlWritesThemAndStringArraysHoldExactlyTheirStrings) {
   // Space around '=' and single quotes are XML too: VTK reads them, so the counts must be read.
   EXPECT_EQ(check_vtk_xml_arrays(
