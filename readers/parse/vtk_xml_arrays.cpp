@@ -174,28 +174,10 @@ bool known_type(std::string_view type) {
 }
 constexpr const char* kTypeList = "Int8 to UInt64, Float32, Float64, String, Bit";
 
-// The attributes VTK's reader acts on without checking: an unknown word type leaves it a null
-// array (SIGSEGV in ReadXMLInformation), as would an unknown format, a component count that is
-// not a positive integer, or an unknown header type or compressor.
-Status check_attributes(std::string_view text) {
-  const size_t root = text.find("<VTKFile");
-  if (root != std::string_view::npos) {
-    const std::string_view tag = text.substr(root, text.find('>', root) - root);
-    const std::string_view header = xml_attribute(tag, "header_type"), order = xml_attribute(tag, "byte_order"),
-                           compressor = xml_attribute(tag, "compressor");
-    if (!header.empty() && !one_of(header, {"UInt32", "UInt64"}))
-      return Status::Error(StatusCode::InvalidMesh, "header_type '" + std::string(header.substr(0, 32)) +
-                                                        "' is neither UInt32 nor UInt64");
-    if (!order.empty() && !one_of(order, {"LittleEndian", "BigEndian"}))
-      return Status::Error(StatusCode::InvalidMesh, "byte_order '" + std::string(order.substr(0, 32)) +
-                                                        "' is neither LittleEndian nor BigEndian");
-    if (!compressor.empty() &&
-        !one_of(compressor, {"vtkZLibDataCompressor", "vtkLZ4DataCompressor", "vtkLZMADataCompressor"}))
-      return Status::Error(StatusCode::InvalidMesh,
-                           "compressor '" + std::string(compressor.substr(0, 40)) + "' is not one VTK has");
-  }
-  // VTK makes an array of every child of these elements, whatever its name, and does not check
-  // field data's (SIGSEGV in ReadXMLInformation on a child without a known type).
+// VTK makes an array of every child of <FieldData>, <PointData>, <CellData> and <Points>, whatever
+// its name, and does not check field data's (SIGSEGV in ReadXMLInformation on a child without a
+// known type): every child needs one. Children of an array (<InformationKey>) are not arrays.
+Status check_section_children(std::string_view text) {
   for (const char* kind : {"FieldData", "PointData", "CellData", "Points"}) {
     const std::string open = std::string("<") + kind, close = std::string("</") + kind + ">";
     for (size_t p = text.find(open); p != std::string_view::npos; p = text.find(open, p + 1)) {
@@ -230,6 +212,30 @@ Status check_attributes(std::string_view text) {
       }
     }
   }
+  return Status::Success();
+}
+
+// The attributes VTK's reader acts on without checking: an unknown word type leaves it a null
+// array (SIGSEGV in ReadXMLInformation), as would an unknown format, a component count that is
+// not a positive integer, or an unknown header type or compressor.
+Status check_attributes(std::string_view text) {
+  const size_t root = text.find("<VTKFile");
+  if (root != std::string_view::npos) {
+    const std::string_view tag = text.substr(root, text.find('>', root) - root);
+    const std::string_view header = xml_attribute(tag, "header_type"), order = xml_attribute(tag, "byte_order"),
+                           compressor = xml_attribute(tag, "compressor");
+    if (!header.empty() && !one_of(header, {"UInt32", "UInt64"}))
+      return Status::Error(StatusCode::InvalidMesh, "header_type '" + std::string(header.substr(0, 32)) +
+                                                        "' is neither UInt32 nor UInt64");
+    if (!order.empty() && !one_of(order, {"LittleEndian", "BigEndian"}))
+      return Status::Error(StatusCode::InvalidMesh, "byte_order '" + std::string(order.substr(0, 32)) +
+                                                        "' is neither LittleEndian nor BigEndian");
+    if (!compressor.empty() &&
+        !one_of(compressor, {"vtkZLibDataCompressor", "vtkLZ4DataCompressor", "vtkLZMADataCompressor"}))
+      return Status::Error(StatusCode::InvalidMesh,
+                           "compressor '" + std::string(compressor.substr(0, 40)) + "' is not one VTK has");
+  }
+  if (Status s = check_section_children(text); !s.ok()) return s;
   for (const std::string_view open : {std::string_view("<DataArray"), std::string_view("<Array")}) {
     for (size_t p = text.find(open); p != std::string_view::npos; p = text.find(open, p + 1)) {
       const size_t after = p + open.size();
