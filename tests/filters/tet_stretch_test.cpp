@@ -163,36 +163,32 @@ TEST(vtkTetStretch, FailsWithoutTextureCorners) {
   EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), 0);
 }
 
-TEST(vtkTetStretch, FailsOnANonTetCell) {
-  auto grid = mapped_grid(Eigen::Matrix3d::Identity(), 2);
-  vtkIdType tri[3] = {0, 1, 2};
-  grid->InsertNextCell(VTK_TRIANGLE, 3, tri);
-  vtkDataArray* tc = grid->GetCellData()->GetArray(shellmaps::arrays::TextureCorners);
+// A mapped grid with one more cell of `type` on points 0, 1, 2 (texture corners zero), and
+// whether the filter refused it (no L2Stretch array out).
+bool refuses_extra_cell(int type, vtkSmartPointer<vtkUnstructuredGrid>& grid) {
+  grid = mapped_grid(Eigen::Matrix3d::Identity(), 2);
+  vtkIdType three[3] = {0, 1, 2};
+  grid->InsertNextCell(type, 3, three);
   double zero[12] = {};
-  tc->InsertNextTuple(zero);
+  grid->GetCellData()->GetArray(shellmaps::arrays::TextureCorners)->InsertNextTuple(zero);
   vtkNew<vtkTetStretch> f;
   f->SetInputData(grid);
   f->GlobalWarningDisplayOff();
   f->Update();
   f->GlobalWarningDisplayOn();
-  EXPECT_EQ(f->GetOutput()->GetCellData()->GetArray("L2Stretch"), nullptr);
+  return f->GetOutput()->GetCellData()->GetArray("L2Stretch") == nullptr;
+}
+
+TEST(vtkTetStretch, FailsOnANonTetCell) {
+  vtkSmartPointer<vtkUnstructuredGrid> grid;
+  EXPECT_TRUE(refuses_extra_cell(VTK_TRIANGLE, grid));
 }
 
 // A file's cell types and offsets may disagree: a VTK_TETRA cell of three points (a fuzzed .vtu
 // read that far: SIGSEGV reading its fourth point) is refused, by the filter and by grid_to_shell.
 TEST(vtkTetStretch, FailsOnATetCellWithoutFourPoints) {
-  auto grid = mapped_grid(Eigen::Matrix3d::Identity(), 2);
-  vtkIdType three[3] = {0, 1, 2};
-  grid->InsertNextCell(VTK_TETRA, 3, three);
-  vtkDataArray* tc = grid->GetCellData()->GetArray(shellmaps::arrays::TextureCorners);
-  double zero[12] = {};
-  tc->InsertNextTuple(zero);
-  vtkNew<vtkTetStretch> f;
-  f->SetInputData(grid);
-  f->GlobalWarningDisplayOff();
-  f->Update();
-  f->GlobalWarningDisplayOn();
-  EXPECT_EQ(f->GetOutput()->GetCellData()->GetArray("L2Stretch"), nullptr);
+  vtkSmartPointer<vtkUnstructuredGrid> grid;
+  EXPECT_TRUE(refuses_extra_cell(VTK_TETRA, grid));
   shellmaps::Shell shell;
   const shellmaps::Status st = shellmaps::grid_to_shell(grid, shell);
   ASSERT_FALSE(st.ok());
