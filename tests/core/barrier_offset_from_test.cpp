@@ -52,8 +52,9 @@ TEST(BarrierOffsetFrom, DescendsFromTheValidPoissonShell) {
   ASSERT_GE(r.energy_history.size(), 2u);
   // One stage (the warm-up is skipped), non-increasing between the rounds' restarts.
   for (size_t i = 1; i < r.energy_history.size(); ++i)
-    if (std::find(r.round_start.begin(), r.round_start.end(), static_cast<int>(i)) == r.round_start.end())
+    if (std::find(r.round_start.begin(), r.round_start.end(), static_cast<int>(i)) == r.round_start.end()) {
       EXPECT_LE(r.energy_history[i], r.energy_history[i - 1]) << "step " << i;
+    }
   const Shell s = as_shell(mesh, r.layer_points);
   EXPECT_TRUE(detect_shell_intersections(s).valid());
   EXPECT_TRUE(all_tets_positive(s));

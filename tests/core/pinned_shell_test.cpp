@@ -111,7 +111,9 @@ TEST(PinnedShell, LayersAndUVTextureCollapseAtThePin) {
   const int n = r.shell.base_vertices;
   for (int t = 0; t < r.shell.num_tets(); ++t)
     for (int q = 0; q < 4; ++q)
-      if (r.shell.T(t, q) % n == 0) EXPECT_EQ(r.shell.texture_corners(t, 3 * q + 2), 0.0);
+      if (r.shell.T(t, q) % n == 0) {
+        EXPECT_EQ(r.shell.texture_corners(t, 3 * q + 2), 0.0);
+      }
   for (int l = 1; l <= 2; ++l) EXPECT_EQ(r.shell.X.row(l * n), r.shell.X.row(0));
   const ShellIntersections det = detect_shell_intersections(r.shell);
   EXPECT_TRUE(det.valid());
