@@ -1,7 +1,6 @@
 // vtkTetStretch: a thin adapter from the shell grid to core/stretch/tet_stretch.h (spec §6).
 #include "vtkTetStretch.h"
 
-#include "core/validity/finite_values.h"
 
 #include <algorithm>
 #include <string>
@@ -9,18 +8,15 @@
 #include "field_data.h"
 #include "core/stretch/tet_stretch.h"
 #include "shell_array_names.h"
+#include "shell_grid.h"
 #include "vtkCellData.h"
-#include "vtkCellType.h"
-#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
-#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPoints.h"
 #include "vtkUnstructuredGrid.h"
 
 vtkStandardNewMacro(vtkTetStretch);
@@ -53,50 +49,15 @@ int vtkTetStretch::RequestData(vtkInformation*, vtkInformationVector** inputVect
     vtkErrorMacro(<< "vtkTetStretch needs a vtkUnstructuredGrid input");
     return 0;
   }
-  // 1. Validate.
-  const vtkIdType nt = input->GetNumberOfCells(), np = input->GetNumberOfPoints();
-  vtkDataArray* tc = input->GetCellData()->GetArray(shellmaps::arrays::TextureCorners);
-  if (nt > 0 && (!tc || tc->GetNumberOfComponents() != 12 || tc->GetNumberOfTuples() != nt)) {
-    vtkErrorMacro(<< "the input has no cell array '" << shellmaps::arrays::TextureCorners
-                  << "' of 12 components per cell (is it a shell from vtkShellGenerator?)");
-    return 0;
-  }
-  // 2. Convert to plain arrays.
-  shellmaps::MatrixX3d X(np, 3);
-  for (vtkIdType i = 0; i < np; ++i) input->GetPoint(i, &X(i, 0));
-  shellmaps::MatrixX4i T(nt, 4);
-  for (vtkIdType t = 0; t < nt; ++t) {
-    if (input->GetCellType(t) != VTK_TETRA) {
-      vtkErrorMacro(<< "cell " << t << " is not a tetrahedron (VTK cell type " << input->GetCellType(t)
-                    << "); vtkTetStretch measures tet shells only");
+  // 1-2. Validate and convert (filters/shell_grid.h, as every shell filter). An empty grid needs
+  // no TextureCorners.
+  const vtkIdType nt = input->GetNumberOfCells();
+  shellmaps::Shell shell;
+  if (nt > 0 || input->GetCellData()->GetArray(shellmaps::arrays::TextureCorners)) {
+    const shellmaps::Status st = shellmaps::grid_to_shell(input, shell);
+    if (!st.ok()) {
+      vtkErrorMacro(<< st.message << " (is it a shell from vtkShellGenerator?)");
       return 0;
-    }
-    vtkIdType npts;
-    const vtkIdType* pts;
-    input->GetCellPoints(t, npts, pts);
-    if (npts != 4) {  // a file's cell type and its offsets may disagree
-      vtkErrorMacro(<< "tet " << t << " has " << npts << " points, not 4");
-      return 0;
-    }
-    for (int j = 0; j < 4; ++j) {
-      if (pts[j] < 0 || pts[j] >= np) {
-        vtkErrorMacro(<< "tet " << t << " has point index " << pts[j] << " out of range [0, " << np << ")");
-        return 0;
-      }
-      T(t, j) = static_cast<int>(pts[j]);
-    }
-  }
-  shellmaps::MatrixX12d TC(nt, 12);
-  for (vtkIdType t = 0; t < nt; ++t) tc->GetTuple(t, &TC(t, 0));
-  if (const shellmaps::Status finite = shellmaps::check_shell_finite(X, TC); !finite.ok()) {
-    vtkErrorMacro(<< finite.message);
-    return 0;
-  }
-  Eigen::VectorXi orientation;
-  if (vtkDataArray* o = input->GetCellData()->GetArray(shellmaps::arrays::TextureOrientation)) {
-    if (o->GetNumberOfTuples() == nt) {
-      orientation.resize(nt);
-      for (vtkIdType t = 0; t < nt; ++t) orientation[t] = o->GetTuple1(t) < 0 ? -1 : 1;
     }
   }
   this->UpdateProgress(0.1);
@@ -106,7 +67,7 @@ int vtkTetStretch::RequestData(vtkInformation*, vtkInformationVector** inputVect
   shellmaps::Progress progress;
   progress.report = [this](double f, const std::string&) { this->UpdateProgress(0.1 + 0.8 * f); };
   progress.aborted = [this]() { return this->CheckAbort(); };
-  const shellmaps::TetStretch s = shellmaps::compute_tet_stretch(X, T, TC, orientation, progress, this->NumberOfThreads);
+  const shellmaps::TetStretch s = shellmaps::compute_tet_stretch(shell, progress, this->NumberOfThreads);
   if (s.aborted) return 1;
   shellmaps::StretchSums sums = shellmaps::stretch_sums(s, this->NumberOfThreads);
 
