@@ -1,7 +1,6 @@
 #include "core/solve/sparse_cholesky.h"
 
 #include <mutex>
-
 #include <string>
 
 #include <cholmod.h>

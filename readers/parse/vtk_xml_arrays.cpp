@@ -140,8 +140,7 @@ std::vector<std::string_view> sections(std::string_view piece, std::string_view 
     const size_t e = piece.find(close, b);
     all.push_back(piece.substr(b, e == std::string_view::npos ? std::string_view::npos : e - b));
   }
-  if (all.empty()) all.emplace_back();  // an absent section is an empty one (no arrays)
-  return all;
+  return all;  // none: an absent section has no arrays to check
 }
 
 // Where the <Piece> opened at `open` ends: its matching </Piece>, nested pieces counted.
@@ -168,10 +167,8 @@ bool one_of(std::string_view v, std::initializer_list<std::string_view> words) {
   return false;
 }
 
-bool known_type(std::string_view type) {
-  return one_of(type, {"Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64", "Float32", "Float64",
-                       "String", "Bit"});
-}
+// The word types (vtk_xml_word_size), String and Bit.
+bool known_type(std::string_view type) { return vtk_xml_word_size(type) != 0 || type == "String" || type == "Bit"; }
 constexpr const char* kTypeList = "Int8 to UInt64, Float32, Float64, String, Bit";
 
 // VTK makes an array of every child of <FieldData>, <PointData>, <CellData> and <Points>, whatever
