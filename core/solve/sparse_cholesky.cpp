@@ -68,7 +68,11 @@ Status check_shape(const SparseMatrixL& A) {
 SparseCholesky::SparseCholesky() : impl_(std::make_unique<Impl>()) {}
 SparseCholesky::~SparseCholesky() = default;
 SparseCholesky::SparseCholesky(SparseCholesky&& o) noexcept
-    : impl_(std::move(o.impl_)), rows_(o.rows_), factorized_(o.factorized_), ordering_(o.ordering_) {
+    : impl_(std::move(o.impl_)),
+      rows_(o.rows_),
+      factorized_(o.factorized_),
+      ordering_(o.ordering_),
+      amalgamation_(o.amalgamation_) {
   o.rows_ = 0;
   o.factorized_ = false;
 }
@@ -78,6 +82,7 @@ SparseCholesky& SparseCholesky::operator=(SparseCholesky&& o) noexcept {
     rows_ = o.rows_;
     factorized_ = o.factorized_;
     ordering_ = o.ordering_;
+    amalgamation_ = o.amalgamation_;
     o.rows_ = 0;
     o.factorized_ = false;
   }
@@ -92,6 +97,24 @@ double SparseCholesky::factor_nonzeros() const {
   if (!impl_ || !impl_->L || !factorized_) return 0;
   return impl_->c.lnz;
 }
+
+double SparseCholesky::factor_stored_entries() const {
+  if (!impl_ || !impl_->L) return 0;
+  return static_cast<double>(impl_->L->is_super ? impl_->L->xsize : impl_->L->nzmax);
+}
+
+namespace {
+// CHOLMOD's relaxed amalgamation (cholmod_common nrelax / zrelax) for `a`.
+void set_relaxation(cholmod_common& c, SparseCholesky::Amalgamation a) {
+  const bool wide = a == SparseCholesky::Amalgamation::Wide;
+  const size_t nrelax[3] = {wide ? 8u : 4u, wide ? 32u : 16u, wide ? 96u : 48u};
+  const double zrelax[3] = {0.8, 0.1, 0.05};
+  for (int i = 0; i < 3; ++i) {
+    c.nrelax[i] = nrelax[i];
+    c.zrelax[i] = zrelax[i];
+  }
+}
+}  // namespace
 
 Status SparseCholesky::analyze(const SparseMatrixL& A, Triangle tri) {
   if (!impl_) impl_ = std::make_unique<Impl>();
@@ -110,6 +133,7 @@ Status SparseCholesky::analyze(const SparseMatrixL& A, Triangle tri) {
                                                           : CHOLMOD_NESDIS;
     c.postorder = 1;
   }
+  set_relaxation(c, amalgamation_);
   cholmod_sparse a = view(A, tri);
   {
     const std::lock_guard<std::mutex> lock(metis_mutex());  // METIS seeds a process-wide generator
@@ -143,6 +167,7 @@ Status SparseCholesky::analyze(const SparseMatrixL& A, Triangle tri, const std::
   c.nmethods = 1;
   c.method[0].ordering = CHOLMOD_GIVEN;
   c.postorder = 1;
+  set_relaxation(c, amalgamation_);
   cholmod_sparse a = view(A, tri);
   impl_->L = cholmod_l_analyze_p(&a, const_cast<SuiteSparse_long*>(reinterpret_cast<const SuiteSparse_long*>(perm.data())),
                                  nullptr, 0, &c);

@@ -59,6 +59,16 @@ class SparseCholesky {
   void set_ordering(Ordering o);
   Ordering ordering() const { return ordering_; }
 
+  // Supernodal amalgamation of the next analyze(): when CHOLMOD merges two adjacent supernodes,
+  // storing the zeros between them. Default is CHOLMOD's rule: merged when the result has at most
+  // 4 columns, or at most 16 with under 80% zeros, or at most 48 with under 10%, or any size under
+  // 5%. Wide doubles the column counts (8, 32, 96) at the same shares of zeros: larger dense
+  // blocks for BLAS. On the barrier's Newton systems (3 x 3 blocks, which use it) it factors
+  // 8-16% faster for 8-13% more stored entries (bench/bench_cholesky).
+  enum class Amalgamation { Default, Wide };
+  void set_amalgamation(Amalgamation a) { amalgamation_ = a; }
+  Amalgamation amalgamation() const { return amalgamation_; }
+
   // A METIS nested-dissection ordering of the symmetric matrix A (perm as above), without
   // a factorization: callers expand it over a block structure (the k layers of a shell).
   static Status metis_ordering(const SparseMatrixL& A, Triangle tri, std::vector<std::int64_t>& perm);
@@ -68,6 +78,9 @@ class SparseCholesky {
   bool factorized() const { return factorized_; }
   // Nonzeros of the factor L (after factorize), for reports.
   double factor_nonzeros() const;
+  // Entries the supernodal factor stores (its nonzeros and the zeros of its supernodes), after
+  // analyze(); 0 before.
+  double factor_stored_entries() const;
 
  private:
   struct Impl;
@@ -75,6 +88,7 @@ class SparseCholesky {
   Eigen::Index rows_ = 0;
   bool factorized_ = false;
   Ordering ordering_ = Ordering::METIS;
+  Amalgamation amalgamation_ = Amalgamation::Default;
 };
 
 }  // namespace shellmaps

@@ -147,6 +147,7 @@ bool BarrierDescent::descent_direction(BarrierProblem& problem, Eigen::MatrixXd&
       for (std::int64_t i : order)
         for (int l = 0; l < k_; ++l)
           for (int c = 0; c < 3; ++c) perm.push_back(3 * (static_cast<std::int64_t>(l) * n_ + i) + c);
+      newton_.set_amalgamation(SparseCholesky::Amalgamation::Wide);  // 3 x 3 blocks: wider supernodes pay
       res_.status = newton_.analyze(H, SparseCholesky::Triangle::Upper, perm);
       if (!res_.status.ok()) return false;
     }

@@ -1,0 +1,137 @@
+// Sparse Cholesky benchmark (issue 18, item 3): the numeric factorization of the barrier's
+// Newton system (projected Hessian of the ARAP + inverse barrier at the certified thin start,
+// 3 x 3 blocks over the offset vertices, the METIS order of the descent) with CHOLMOD's default
+// supernodal amalgamation and with SparseCholesky::Amalgamation::Wide, on the built-in blob and
+// bumpy sphere (Loop-subdivided with --loop N) and bunny 10k / 30k and gargoyle 10k
+// (../shared/data/meshes, skipped when absent) at 10% of the bounding-box diagonal: best and
+// mean of 12 factorizations, the time ratio Wide / Default, the stored entries of both factors
+// and the largest difference of their solutions (relative). Same process, one BLAS thread (as
+// the descent runs): run it on a quiet machine.
+// Usage: bench_cholesky [--loop N] [MESH...]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/base/blas_threads.h"
+#include "core/mesh/loop_subdivision.h"
+#include "core/mesh/procedural_meshes.h"
+#include "core/mesh/vertex_normals.h"
+#include "core/offset/barrier/barrier_problem.h"
+#include "core/offset/barrier/barrier_start.h"
+#include "readers/read_mesh.h"
+
+using namespace shellmaps;
+using namespace shellmaps::barrier_detail;
+
+namespace {
+
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+struct Timing {
+  double best = 1e300, mean = 0, stored = 0;
+  Eigen::MatrixXd x;
+};
+
+Timing factor(const SparseMatrixL& H, const std::vector<std::int64_t>& perm, SparseCholesky::Amalgamation a,
+              const Eigen::MatrixXd& b) {
+  SparseCholesky chol;
+  chol.set_amalgamation(a);
+  Timing t;
+  if (!chol.analyze(H, SparseCholesky::Triangle::Upper, perm).ok()) return t;
+  t.stored = chol.factor_stored_entries();
+  const int reps = 12;
+  for (int r = 0; r < reps; ++r) {
+    const double t0 = now();
+    if (!chol.factorize(H, SparseCholesky::Triangle::Upper).ok()) return Timing{};
+    const double s = now() - t0;
+    t.best = std::min(t.best, s);
+    t.mean += s / reps;
+  }
+  chol.solve(b, t.x);
+  return t;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int loop = 0;
+  struct Input {
+    std::string label, file;
+  };
+  std::vector<Input> inputs;
+  for (int a = 1; a < argc; ++a) {
+    if (std::strcmp(argv[a], "--loop") == 0 && a + 1 < argc) loop = std::atoi(argv[++a]);
+    else if (argv[a][0] != '-') inputs.push_back({std::filesystem::path(argv[a]).stem().string(), argv[a]});
+    else {
+      std::fprintf(stderr, "usage: bench_cholesky [--loop N] [MESH...]\n");
+      return 2;
+    }
+  }
+  if (inputs.empty()) {
+    const std::filesystem::path shared(SHELLMAPS_SHARED_MESHES);
+    inputs = {{"blob", ""},
+              {"bumpy-sphere", ""},
+              {"bunny10k", (shared / "bunny_closed_10k_decimated.obj").string()},
+              {"bunny30k", (shared / "bunny_closed_30k.obj").string()},
+              {"gargoyle10k", (shared / "gargoyle_10k.off").string()}};
+  }
+  const ScopedBlasThreads one(1);
+  std::printf("bench_cholesky: barrier Newton system, CHOLMOD supernodal, default vs wide amalgamation\n");
+  for (const Input& in : inputs) {
+    TriMesh mesh;
+    if (in.file.empty()) mesh = make_named_mesh(in.label);
+    else if (!read_mesh(in.file, mesh).ok()) {
+      std::printf("bench_cholesky: %s not available, skipped\n", in.file.c_str());
+      continue;
+    }
+    if (loop > 0) mesh = loop_subdivide(mesh, loop);
+    const int n = mesh.num_vertices();
+    const double diag = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
+    const Eigen::VectorXd h = Eigen::VectorXd::Constant(n, 0.1 * diag);
+    const BarrierStart start = barrier_start(mesh, h, 1, BarrierOptions{}, 2, {});
+    if (!start.status.ok()) {
+      std::printf("  %-12s no start: %s\n", in.label.c_str(), start.status.message.c_str());
+      continue;
+    }
+    BarrierProblem problem(start.shell, Density{BarrierEnergy::ArapInverse, 0.02}, 2);
+    if (!problem.set_reference(mesh, face_normals(mesh), h).ok()) continue;
+    Eigen::MatrixXd G;
+    problem.newton_system(start.shell.X, G);
+    problem.add_diagonal(1e-8 * problem.mean_diagonal());
+    const SparseMatrixL& H = problem.hessian();
+    // The descent's order: METIS on the vertex graph, each vertex's 3 coordinates together.
+    std::vector<Eigen::Triplet<double, std::int64_t>> edges;
+    for (Eigen::Index col = 0; col < H.cols(); col += 3)
+      for (SparseMatrixL::InnerIterator it(H, col); it; ++it)
+        if (it.row() % 3 == 0) {
+          edges.emplace_back(it.row() / 3, col / 3, 1.0);
+          edges.emplace_back(col / 3, it.row() / 3, 1.0);
+        }
+    SparseMatrixL graph(n, n);
+    graph.setFromTriplets(edges.begin(), edges.end());
+    std::vector<std::int64_t> order, perm;
+    if (!SparseCholesky::metis_ordering(graph, SparseCholesky::Triangle::Upper, order).ok()) continue;
+    for (std::int64_t i : order)
+      for (int c = 0; c < 3; ++c) perm.push_back(3 * i + c);
+    Eigen::MatrixXd b(H.rows(), 1);
+    for (Eigen::Index u = 0; u < G.rows(); ++u)
+      for (int c = 0; c < 3; ++c) b(3 * u + c, 0) = -G(u, c);
+    const Timing d = factor(H, perm, SparseCholesky::Amalgamation::Default, b);
+    const Timing w = factor(H, perm, SparseCholesky::Amalgamation::Wide, b);
+    if (d.x.size() == 0 || w.x.size() == 0) {
+      std::printf("  %-12s factorization failed\n", in.label.c_str());
+      continue;
+    }
+    const double diff = (d.x - w.x).cwiseAbs().maxCoeff() / std::max(d.x.cwiseAbs().maxCoeff(), 1e-300);
+    std::printf("  %-12s %7d unknowns  default best %.4fs mean %.4fs  wide best %.4fs mean %.4fs  ratio %.3f (mean %.3f)  "
+                "stored %.2fM -> %.2fM (%+.1f%%)  solution diff %.1e\n",
+                in.label.c_str(), 3 * n, d.best, d.mean, w.best, w.mean, w.best / d.best, w.mean / d.mean, d.stored / 1e6,
+                w.stored / 1e6, 100 * (w.stored / d.stored - 1), diff);
+  }
+  return 0;
+}
