@@ -88,11 +88,12 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
     // does where no valid Poisson shell exists or the descent from it fails.
     //
     // The barrier from the thin start does not depend on the Poisson shell, and its
-    // factorizations run on one core: where the Poisson shell cannot be offered (below a size
-    // where the two runs' memory could matter) it starts at once on a worker thread and the
-    // Poisson loop runs here meanwhile; the worker is still told to stop should the shell be
-    // offered. The worker reports and polls abort through this thread (Progress is called from
-    // one thread).
+    // factorizations run on one core: below a size where the two runs' memory could matter it
+    // starts at once on a worker thread and the Poisson loop runs here meanwhile. Where the
+    // loop's first shell (plain Poisson) is valid at full height and so offered, the worker is
+    // told to stop: it ends at its next abort check, and `thin` waits for it on return. (Before,
+    // a plain Poisson solve decided first whether to start it: the solve the loop then repeats.)
+    // The worker reports and polls abort through this thread (Progress is called from one thread).
     const auto t0 = std::chrono::steady_clock::now();
     ShellOptions b = options;
     b.barrier_poisson_guard = false;
@@ -103,16 +104,7 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
     const ScopedBlasThreads one_setting(1);  // both runs' own settings (1) nest without a race
     WorkerRelay relay;
     std::future<ShellResult> thin;
-    // Only where the Poisson shell cannot be offered: its first solve (plain Poisson, one solve)
-    // already has inverted tets, so the loop cannot end valid at full height.
-    bool no_offer = false;
     if (static_cast<long long>(mesh.num_vertices()) * b.layers <= kConcurrentGuardPoints) {
-      ShellOptions plain = p;
-      plain.prevent_intersections = false;
-      const ShellResult first = generate_shell(mesh, plain);
-      no_offer = first.status.ok() && !nonpositive_tets(first.shell).empty();
-    }
-    if (no_offer) {
       Progress worker;
       worker.report = [&relay](double f, const std::string& stage) { relay.report(f, stage); };
       worker.aborted = [&relay]() { return relay.cancel.load(); };
@@ -124,8 +116,6 @@ ShellResult generate_shell(const TriMesh& mesh, const ShellOptions& options, con
       thin.wait();
       thin = {};
     };
-    // (Where the Poisson shell is offered the worker is only told to stop: it ends at its next
-    // abort check while the descent from the Poisson shell runs, and `thin` waits for it on return.)
     ShellResult poisson = generate_shell(mesh, p, progress.sub(0.0, 0.3));
     if (progress.should_abort()) {
       cancel_thin();

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "core/generation/shell_build.h"
 #include "core/geometry/closest_point.h"
 #include "core/shell/detached_prisms.h"
 #include "core/shell/prism_split.h"
@@ -212,7 +213,9 @@ TEST(ShellGeneration, AtlasCornersOnThePreventionPathAreThoseOfTheBaseMeshAtlas)
     o.texture = TextureSpaceKind::Atlas;
     const ShellResult r = generate_shell(mesh, o);
     ASSERT_TRUE(r.status.ok()) << r.status.message;
-    if (!barrier) EXPECT_GT(r.prevention_iterations, 1);  // the loop built more than one shell
+    if (!barrier) {
+      EXPECT_GT(r.prevention_iterations, 1);  // the loop built more than one shell
+    }
     TextureCorners direct;
     ASSERT_TRUE(texture_corners(mesh, r.vertex_height, r.height, o.layers, TextureSpaceKind::Atlas, r.shell.T,
                                 r.shell.prism_id, direct)
@@ -264,7 +267,9 @@ TEST(ShellGeneration, TheDefaultIsNeverWorseThanTheValidPoissonShell) {
         EXPECT_LE(l2n_of(d.shell), l2n_of(p.shell) * (1 + 1e-12)) << frac << " " << iterations;
         EXPECT_LE(d.max_offset_over_h, 1 + 1e-6);
         // The valid Poisson shell is offered as the start only where it is valid at full height.
-        if (d.barrier_from_poisson) EXPECT_EQ(p.prevention_stop, "valid at full height");
+        if (d.barrier_from_poisson) {
+          EXPECT_EQ(p.prevention_stop, "valid at full height");
+        }
         from_poisson += d.barrier_from_poisson ? 1 : 0;
         if (d.guard_kept_poisson) {
           EXPECT_EQ(d.shell.X, p.shell.X);  // the same valid Poisson shell
@@ -327,6 +332,35 @@ TEST(ShellGeneration, TheGuardReportsFromTheCallingThreadAndMatchesTheBarrierAlo
     EXPECT_EQ(d.shell.X, a.shell.X);
   }
   EXPECT_EQ(d.iterations, a.iterations);
+}
+
+TEST(ShellGeneration, WhereThePoissonShellIsOfferedTheStoppedWorkerChangesNothing) {
+  // The guard starts the thin-start barrier on a worker before the Poisson loop knows whether its
+  // shell is valid at full height; where it is (a smooth sphere at 2%), the worker is stopped and
+  // the barrier is offered the Poisson shell (barrier_offset_from: it starts from whichever start
+  // has the lower energy). The result is that run's on every run (build_barrier_shell_from).
+  const TriMesh mesh = make_icosphere(3);
+  ShellOptions o;
+  o.height = 0.02;
+  ShellOptions p = o;
+  p.method = OffsetMethod::Poisson;
+  p.prevent_intersections = true;
+  const ShellResult poisson = generate_shell(mesh, p);
+  ASSERT_TRUE(poisson.status.ok()) << poisson.status.message;
+  ASSERT_EQ(poisson.prevention_stop, "valid at full height");
+  ShellOptions b = o;
+  b.barrier_poisson_guard = false;
+  const ShellResult from = build_barrier_shell_from(mesh, b, poisson.shell.X.bottomRows(mesh.num_vertices()));
+  ASSERT_TRUE(from.status.ok()) << from.status.message;
+  for (int run = 0; run < 3; ++run) {
+    const ShellResult d = generate_shell(mesh, o);
+    ASSERT_TRUE(d.status.ok()) << d.status.message;
+    EXPECT_EQ(d.barrier_from_poisson, from.barrier_from_poisson);
+    if (!d.guard_kept_poisson) {
+      EXPECT_EQ(d.shell.X, from.shell.X);
+    }
+    EXPECT_EQ(d.iterations, from.iterations);
+  }
 }
 
 TEST(ShellGeneration, TheGuardStopsOnAbort) {
