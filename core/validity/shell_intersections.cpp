@@ -436,9 +436,10 @@ ShellIntersections detect_shell_intersections(const Shell& shell, DetectionCache
     cache.offset_triangles = off;
     cache.self = overlapping_box_pairs(shell.X, off, cache.margin);
     // The base does not move: the offset boxes grown by twice the margin against its own boxes hold
-    // every pair the grown boxes of both would (lazy mode, on the kept grid of the base).
-    cache.cross = lazy ? base_grid_pairs(shell.X, off, base, shell.base_vertices, threads, cache, 2 * cache.margin)
-                       : overlapping_box_pairs(shell.X, off, base, cache.margin);
+    // every pair the grown boxes of both would, found on the kept grid of the base in both modes
+    // (the one-shot grid over offset and base boxes together declined on lion 8k at 10%, whose
+    // cells are crowded, and CGAL's sweep took the pairs: 30% of the barrier's detection time).
+    cache.cross = base_grid_pairs(shell.X, off, base, shell.base_vertices, threads, cache, 2 * cache.margin);
     cache.cell_start.clear();  // the grid of these boxes: built when a later detection needs it
     cache.cell_ids.clear();
     cache.cell = 0;

@@ -90,8 +90,9 @@ struct DetectionCache {
   double lazy_share = 0;
   MatrixX3d previous;
   int fresh = 0;  // detections that found tight pairs without keeping them
-  // The base faces' boxes on a uniform grid, for the tight offset-vs-base pairs of those
-  // detections: the base does not move, so it is built once (again only if the base changes).
+  // The base faces' boxes on a uniform grid, for the offset-vs-base pairs (the tight ones of those
+  // detections, and the grown ones kept): the base does not move, so it is built once (again only
+  // if the base changes).
   struct BaseGrid {
     MatrixX3d points;  // the base points (layer 0) and faces it was built for
     MatrixX3i faces;
