@@ -257,83 +257,43 @@ double mean_base_edge(const MatrixX3d& X, const MatrixX3i& base) {
   return base.rows() > 0 ? sum / (3.0 * base.rows()) : 0.0;
 }
 
-// The cell of x along axis d of the grid of `c`, clamped to it (monotone: a point inside two boxes
-// lands in a cell of both boxes' ranges).
-long long cache_cell_at(const DetectionCache& c, double x, int d) {
-  const double q = std::floor((x - c.origin[d]) / c.cell);
-  return q < 0 ? 0 : q >= static_cast<double>(c.dims[d]) ? c.dims[d] - 1 : static_cast<long long>(q);
+// The boxes b (6 values per box) widened by g on every side.
+std::vector<double> grown(std::vector<double> b, double g) {
+  for (size_t t = 0; t < b.size() / 6; ++t)
+    for (int d = 0; d < 3; ++d) b[6 * t + d] -= g, b[6 * t + 3 + d] += g;
+  return b;
 }
 
-// The cells of a box grown by `grow`, as flat cell indices.
-template <typename Body>
-void for_each_cell(const double* box, double grow, const DetectionCache& c, const Body& body) {
-  long long a[3], b[3];
-  for (int d = 0; d < 3; ++d) a[d] = cache_cell_at(c, box[d] - grow, d), b[d] = cache_cell_at(c, box[3 + d] + grow, d);
-  for (long long x = a[0]; x <= b[0]; ++x)
-    for (long long y = a[1]; y <= b[1]; ++y)
-      for (long long z = a[2]; z <= b[2]; ++z) body(static_cast<size_t>((x * c.dims[1] + y) * c.dims[2] + z));
-}
-
-// The grid of the grown boxes of the offset faces (ids 0..) and the base faces (ids F_offset + j),
-// in compressed rows (counted, then filled: no sort); at most about 8 cells per box.
-void build_grid(const std::vector<double>& bo, const std::vector<double>& bb, DetectionCache& c) {
-  const size_t no = bo.size() / 6, nb = bb.size() / 6;
-  double extent = 0;
-  Eigen::RowVector3d lo = Eigen::RowVector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::RowVector3d hi = -lo;
-  for (const std::vector<double>* v : {&bo, &bb})
-    for (size_t t = 0; t < v->size() / 6; ++t)
-      for (int d = 0; d < 3; ++d) {
-        extent += (*v)[6 * t + 3 + d] - (*v)[6 * t + d];
-        lo[d] = std::min(lo[d], (*v)[6 * t + d]);
-        hi[d] = std::max(hi[d], (*v)[6 * t + 3 + d]);
-      }
-  c.cell = std::max(extent / (3.0 * std::max<size_t>(no + nb, 1)) + 2 * c.margin, 1e-300);
-  for (;;) {
-    double cells = 1;
-    for (int d = 0; d < 3; ++d) {
-      c.origin[d] = lo[d] - c.margin;
-      c.dims[d] = static_cast<long long>(std::floor((hi[d] - lo[d] + 2 * c.margin) / c.cell)) + 1;
-      cells *= static_cast<double>(c.dims[d]);
-    }
-    if (cells <= 8.0 * static_cast<double>(no + nb) + 1024) break;
-    c.cell *= 1.5;
+// The kept grid of the base faces' (tight) boxes, built again only when the base changed.
+const FixedBoxGrid& base_grid(const MatrixX3d& X, const MatrixX3i& base, int n, DetectionCache& cache) {
+  DetectionCache::BaseGrid& g = cache.base_grid;
+  if (!g.grid.built() || g.faces.rows() != base.rows() || g.faces != base || g.points.rows() != n ||
+      g.points != X.topRows(n)) {
+    g.points = X.topRows(n);
+    g.faces = base;
+    build_fixed_box_grid(triangle_boxes(X, base), g.grid);
   }
-  const size_t cells = static_cast<size_t>(c.dims[0] * c.dims[1] * c.dims[2]);
-  c.cell_start.assign(cells + 1, 0);
-  auto box_of = [&](size_t t) { return t < no ? &bo[6 * t] : &bb[6 * (t - no)]; };
-  for (size_t t = 0; t < no + nb; ++t) for_each_cell(box_of(t), c.margin, c, [&](size_t k) { ++c.cell_start[k + 1]; });
-  for (size_t k = 0; k < cells; ++k) c.cell_start[k + 1] += c.cell_start[k];
-  c.cell_ids.resize(static_cast<size_t>(c.cell_start[cells]));
-  std::vector<int> fill(c.cell_start.begin(), c.cell_start.end() - 1);
-  for (size_t t = 0; t < no + nb; ++t)
-    for_each_cell(box_of(t), c.margin, c, [&](size_t k) { c.cell_ids[static_cast<size_t>(fill[k]++)] = static_cast<int>(t); });
+  return g.grid;
 }
 
-// The pairs of the moved offset faces whose current boxes overlap: against unmoved faces from the
-// grid (their current boxes lie in their grown ones), among themselves from their current boxes;
-// appended to the sorted kept pairs (none of which holds a moved face), all sorted at the end.
-void moved_face_pairs(const MatrixX3d& X, const MatrixX3i& off, const std::vector<double>& bo,
-                      const std::vector<double>& bb, const std::vector<int>& moved, const std::vector<char>& is_moved,
-                      const DetectionCache& c, Pairs& self, Pairs& cross) {
-  const int no = static_cast<int>(off.rows());
+// The pairs of the moved offset faces whose current boxes overlap: against unmoved offset faces
+// from the grid of their grown boxes at the reference (their current boxes lie in those), against
+// the base from its grid, among themselves from their current boxes; appended to the sorted kept
+// pairs (none of which holds a moved face), all sorted at the end.
+void moved_face_pairs(const MatrixX3d& X, const MatrixX3i& off, const MatrixX3i& base, int n,
+                      const std::vector<double>& bo, const std::vector<int>& moved, const std::vector<char>& is_moved,
+                      int threads, DetectionCache& c, Pairs& self, Pairs& cross) {
   const size_t kept_self = self.size(), kept_cross = cross.size();  // sorted: only the fresh tails are sorted
-  std::vector<int> near;
-  for (int i : moved) {
-    near.clear();
-    for_each_cell(&bo[6 * static_cast<size_t>(i)], 0.0, c, [&](size_t k) {
-      near.insert(near.end(), c.cell_ids.begin() + c.cell_start[k], c.cell_ids.begin() + c.cell_start[k + 1]);
-    });
-    std::sort(near.begin(), near.end());
-    near.erase(std::unique(near.begin(), near.end()), near.end());
-    for (int j : near) {
-      if (j < no) {
-        if (!is_moved[j] && boxes_overlap(bo, i, bo, j)) self.emplace_back(std::min(i, j), std::max(i, j));
-      } else if (boxes_overlap(bo, i, bb, j - no)) {
-        cross.emplace_back(i, j - no);
-      }
-    }
+  std::vector<double> query(6 * moved.size());
+  for (size_t m = 0; m < moved.size(); ++m)
+    std::copy_n(&bo[6 * static_cast<size_t>(moved[m])], 6, &query[6 * m]);
+  if (!c.moved_grid.built()) build_fixed_box_grid(grown(triangle_boxes(c.reference, off), c.margin), c.moved_grid);
+  for (const auto& [m, j] : fixed_box_grid_pairs(c.moved_grid, query, threads)) {
+    const int i = moved[static_cast<size_t>(m)];
+    if (!is_moved[j] && boxes_overlap(bo, i, bo, j)) self.emplace_back(std::min(i, j), std::max(i, j));
   }
+  for (const auto& [m, j] : fixed_box_grid_pairs(base_grid(X, base, n, c), query, threads))
+    cross.emplace_back(moved[static_cast<size_t>(m)], j);
   MatrixX3i mt(static_cast<Eigen::Index>(moved.size()), 3);
   for (size_t m = 0; m < moved.size(); ++m) mt.row(static_cast<Eigen::Index>(m)) = off.row(moved[m]);
   for (const auto& [a, b] : overlapping_box_pairs(X, mt)) self.emplace_back(moved[a], moved[b]);  // moved ascending
@@ -360,18 +320,8 @@ std::vector<int> faces_moved_beyond(const MatrixX3d& X, const MatrixX3d& Y, cons
 // base changed); grow > 0 widens the offset boxes by that much.
 Pairs base_grid_pairs(const MatrixX3d& X, const MatrixX3i& off, const MatrixX3i& base, int n, int threads,
                       DetectionCache& cache, double grow = 0) {
-  DetectionCache::BaseGrid& g = cache.base_grid;
-  if (!g.grid.built() || g.faces.rows() != base.rows() || g.faces != base || g.points.rows() != n ||
-      g.points != X.topRows(n)) {
-    g.points = X.topRows(n);
-    g.faces = base;
-    build_fixed_box_grid(triangle_boxes(X, base), g.grid);
-  }
-  std::vector<double> bo = triangle_boxes(X, off);
-  if (grow > 0)
-    for (size_t t = 0; t < bo.size() / 6; ++t)
-      for (int d = 0; d < 3; ++d) bo[6 * t + d] -= grow, bo[6 * t + 3 + d] += grow;
-  return fixed_box_grid_pairs(g.grid, bo, threads);
+  const FixedBoxGrid& grid = base_grid(X, base, n, cache);
+  return fixed_box_grid_pairs(grid, grow > 0 ? grown(triangle_boxes(X, off), grow) : triangle_boxes(X, off), threads);
 }
 
 // The checks and triangles both detections start with; false when r.status holds an error.
@@ -440,9 +390,7 @@ ShellIntersections detect_shell_intersections(const Shell& shell, DetectionCache
     // (the one-shot grid over offset and base boxes together declined on lion 8k at 10%, whose
     // cells are crowded, and CGAL's sweep took the pairs: 30% of the barrier's detection time).
     cache.cross = base_grid_pairs(shell.X, off, base, shell.base_vertices, threads, cache, 2 * cache.margin);
-    cache.cell_start.clear();  // the grid of these boxes: built when a later detection needs it
-    cache.cell_ids.clear();
-    cache.cell = 0;
+    cache.moved_grid = FixedBoxGrid{};  // the grid of these boxes: built when a later detection needs it
     moved.clear();
     ++cache.rebuilds;
   } else {
@@ -457,10 +405,7 @@ ShellIntersections detect_shell_intersections(const Shell& shell, DetectionCache
     if (!is_moved[p.first] && !is_moved[p.second] && boxes_overlap(bo, p.first, bo, p.second)) self.push_back(p);
   for (const auto& p : cache.cross)
     if (!is_moved[p.first] && boxes_overlap(bo, p.first, bb, p.second)) cross.push_back(p);
-  if (!moved.empty()) {
-    if (!(cache.cell > 0)) build_grid(triangle_boxes(cache.reference, off), triangle_boxes(cache.reference, base), cache);
-    moved_face_pairs(shell.X, off, bo, bb, moved, is_moved, cache, self, cross);
-  }
+  if (!moved.empty()) moved_face_pairs(shell.X, off, base, shell.base_vertices, bo, moved, is_moved, threads, cache, self, cross);
   test_candidates(shell, base, off, self, cross, threads, progress, t0, r);
   return r;
 }

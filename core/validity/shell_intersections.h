@@ -72,14 +72,9 @@ struct DetectionCache {
   MatrixX3d reference;
   MatrixX3i offset_triangles;  // the triangles the pairs index (another connectivity: found again)
   std::vector<std::pair<int, int>> self, cross;  // grown-box pairs: offset-offset, offset-base
-  // A uniform grid of the grown boxes at `reference` (offset faces, then base faces as
-  // F_offset + j), cell c holding cell_ids[cell_start[c] .. cell_start[c + 1]) (cell indices
-  // clamped to the grid), for the moved faces' fresh pairs. Built by the first detection that
-  // has moved faces (cell = 0 and no cells until then).
-  std::vector<int> cell_start, cell_ids;
-  long long dims[3] = {0, 0, 0};
-  double cell = 0;
-  Eigen::RowVector3d origin = Eigen::RowVector3d::Zero();
+  // The grown boxes of the offset faces at `reference` on a uniform grid, for the moved faces'
+  // fresh pairs against the unmoved ones. Built by the first detection that has moved faces.
+  FixedBoxGrid moved_grid;
   int rebuilds = 0, reuses = 0;  // detections that found the pairs again / that reused them
   // Lazy keeping (> 0; 0 keeps the rule above): when more than this share of the offset faces
   // moved beyond the reach of `reference`, the pairs are found again at the new points only if
