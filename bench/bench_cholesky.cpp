@@ -7,8 +7,12 @@
 // mean of 12 factorizations, the time ratio Wide / Default, the stored entries of both factors
 // and the largest difference of their solutions (relative). Same process, one BLAS thread (as
 // the descent runs): run it on a quiet machine.
-// Usage: bench_cholesky [--loop N] [MESH...]
+// Second, the Poisson energy system L_UU (spec §3.4, k = 1) that the prevention loop of spec §5
+// factors once per round: the analysis and one factorization with the AMD and the METIS
+// orderings, and the number of factorizations after which METIS's analysis has paid for itself.
+// Usage: bench_cholesky [--loop N] [--poisson-only] [MESH...]   (--poisson-only: the second part only)
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -23,6 +27,7 @@
 #include "core/mesh/vertex_normals.h"
 #include "core/offset/barrier/barrier_problem.h"
 #include "core/offset/barrier/barrier_start.h"
+#include "core/shell/tet_laplacian.h"
 #include "readers/read_mesh.h"
 
 using namespace shellmaps;
@@ -60,15 +65,17 @@ Timing factor(const SparseMatrixL& H, const std::vector<std::int64_t>& perm, Spa
 
 int main(int argc, char** argv) {
   int loop = 0;
+  bool poisson_only = false;
   struct Input {
     std::string label, file;
   };
   std::vector<Input> inputs;
   for (int a = 1; a < argc; ++a) {
     if (std::strcmp(argv[a], "--loop") == 0 && a + 1 < argc) loop = std::atoi(argv[++a]);
+    else if (std::strcmp(argv[a], "--poisson-only") == 0) poisson_only = true;
     else if (argv[a][0] != '-') inputs.push_back({std::filesystem::path(argv[a]).stem().string(), argv[a]});
     else {
-      std::fprintf(stderr, "usage: bench_cholesky [--loop N] [MESH...]\n");
+      std::fprintf(stderr, "usage: bench_cholesky [--loop N] [--poisson-only] [MESH...]\n");
       return 2;
     }
   }
@@ -93,6 +100,29 @@ int main(int argc, char** argv) {
     const int n = mesh.num_vertices();
     const double diag = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
     const Eigen::VectorXd h = Eigen::VectorXd::Constant(n, 0.1 * diag);
+    // The Poisson system: analysis + factorization per ordering.
+    ShellSystem sys;
+    if (assemble_shell_laplacian(mesh, h, 1, ShellLaplacianPart::EnergyUnknowns, sys).ok()) {
+      double an[2] = {1e300, 1e300}, fa[2] = {1e300, 1e300};
+      for (int rep = 0; rep < 3; ++rep)
+        for (int o = 0; o < 2; ++o) {
+          SparseCholesky chol;
+          chol.set_ordering(o == 0 ? SparseCholesky::Ordering::AMD : SparseCholesky::Ordering::METIS);
+          double t0 = now();
+          if (!chol.analyze(sys.M, SparseCholesky::Triangle::Upper).ok()) continue;
+          an[o] = std::min(an[o], now() - t0);
+          for (int r = 0; r < 4; ++r) {
+            t0 = now();
+            if (chol.factorize(sys.M, SparseCholesky::Triangle::Upper).ok()) fa[o] = std::min(fa[o], now() - t0);
+          }
+        }
+      const double gain = fa[0] - fa[1];
+      std::printf("  %-12s %7d unknowns  poisson: AMD analyze %.4fs factor %.4fs  METIS analyze %.4fs factor %.4fs  "
+                  "METIS pays after %s factorizations\n",
+                  in.label.c_str(), n, an[0], fa[0], an[1], fa[1],
+                  gain > 0 ? std::to_string(static_cast<int>(std::ceil((an[1] - an[0]) / gain))).c_str() : "no");
+    }
+    if (poisson_only) continue;
     const BarrierStart start = barrier_start(mesh, h, 1, BarrierOptions{}, 2, {});
     if (!start.status.ok()) {
       std::printf("  %-12s no start: %s\n", in.label.c_str(), start.status.message.c_str());

@@ -34,6 +34,9 @@ int redirect_invalid_displacements(const TriMesh& mesh, const MatrixX3d& unit_fa
                                 directions, layers, layer_points);
 }
 
+// The Poisson re-solves' ordering: AMD below this many unknowns (one layer), METIS from it.
+constexpr Eigen::Index kMetisFromUnknowns = 250000;
+
 class OffsetResolver {
  public:
   // radii: the height ceiling of the requested heights (spec §10, core/shell/height_ceiling.h).
@@ -64,6 +67,11 @@ class OffsetResolver {
                                          threads_);
     if (!st.ok()) return st;
     if (!chol_.analyzed()) {
+      // One layer below kMetisFromUnknowns: AMD, whose analysis is 4-6 times faster than METIS's
+      // and whose factorizations are about as fast, so that METIS pays only after 23 of them at
+      // 160k unknowns and never below (bench/bench_cholesky; after 5 at 640k). Layers keep
+      // METIS (their factor is about 1.5 times sparser than AMD's).
+      if (options_.layers == 1 && sys.M.rows() < kMetisFromUnknowns) chol_.set_ordering(SparseCholesky::Ordering::AMD);
       st = chol_.analyze(sys.M, SparseCholesky::Triangle::Upper);
       if (!st.ok()) return st;
     }
