@@ -154,6 +154,38 @@ TEST(SparseCholesky, GivenAndMetisOrderingsSolveTheSameSystem) {
   EXPECT_EQ(c.analyze(A, SparseCholesky::Triangle::Upper, bad).code, StatusCode::InvalidArgument);
 }
 
+TEST(SparseCholesky, WideAmalgamationStoresMoreEntriesAndSolvesTheSameSystem) {
+  // A grid Laplacian with 3 x 3 blocks (every scalar coupling a dense block), as the barrier's
+  // Newton systems are: Wide merges more columns into supernodes (more stored zeros, at least
+  // the nonzeros of L) and gives the same solution; the setting survives a move.
+  const SparseMatrixL S = grid_matrix(24, 0.2);
+  std::vector<Eigen::Triplet<double, std::int64_t>> t;
+  for (int k = 0; k < S.outerSize(); ++k)
+    for (SparseMatrixL::InnerIterator it(S, k); it; ++it)
+      for (int c = 0; c < 3; ++c)
+        for (int d = 0; d < 3; ++d)
+          t.emplace_back(3 * it.row() + c, 3 * it.col() + d, it.value() * (c == d ? 2.0 : 0.5));
+  SparseMatrixL A(3 * S.rows(), 3 * S.cols());
+  A.setFromTriplets(t.begin(), t.end());
+  const Eigen::MatrixXd B = Eigen::MatrixXd::Random(A.rows(), 2);
+  double stored[2] = {0, 0};
+  Eigen::MatrixXd X[2];
+  for (int w = 0; w < 2; ++w) {
+    SparseCholesky chol;
+    EXPECT_EQ(chol.factor_stored_entries(), 0.0);
+    chol.set_amalgamation(w ? SparseCholesky::Amalgamation::Wide : SparseCholesky::Amalgamation::Default);
+    SparseCholesky moved = std::move(chol);
+    EXPECT_EQ(moved.amalgamation(), w ? SparseCholesky::Amalgamation::Wide : SparseCholesky::Amalgamation::Default);
+    ASSERT_TRUE(moved.compute(A).ok());
+    stored[w] = moved.factor_stored_entries();
+    EXPECT_GE(stored[w], moved.factor_nonzeros());
+    ASSERT_TRUE(moved.solve(B, X[w]).ok());
+    EXPECT_LT((Eigen::MatrixXd(A * X[w]) - B).cwiseAbs().maxCoeff(), 1e-10);
+  }
+  EXPECT_GT(stored[1], stored[0]);
+  EXPECT_LT((X[0] - X[1]).cwiseAbs().maxCoeff(), 1e-10);
+}
+
 TEST(SparseCholesky, MovesKeepTheFactor) {
   const SparseMatrixL A = grid_matrix(4, 1.0);
   SparseCholesky a;
