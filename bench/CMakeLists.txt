@@ -1,5 +1,6 @@
 # Benchmarks: one executable per bench_<name>.cpp; each prints ratios against a baseline
-# measured in the same process (never timed tests). Run with `scripts/bench`.
+# measured in the same process (never timed tests). Run them from build/bin on a quiet machine
+# (e.g. build/bin/bench_barrier --quick); each says its usage in its first comment.
 file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp")
 foreach(src IN LISTS bench_sources)
   get_filename_component(n "${src}" NAME_WE)
