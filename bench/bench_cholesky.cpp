@@ -27,6 +27,7 @@
 #include "core/mesh/vertex_normals.h"
 #include "core/offset/barrier/barrier_problem.h"
 #include "core/offset/barrier/barrier_start.h"
+#include "core/offset/barrier/newton_ordering.h"
 #include "core/shell/tet_laplacian.h"
 #include "readers/read_mesh.h"
 
@@ -134,20 +135,8 @@ int main(int argc, char** argv) {
     problem.newton_system(start.shell.X, G);
     problem.add_diagonal(1e-8 * problem.mean_diagonal());
     const SparseMatrixL& H = problem.hessian();
-    // The descent's order: METIS on the vertex graph, each vertex's 3 coordinates together.
-    std::vector<Eigen::Triplet<double, std::int64_t>> edges;
-    for (Eigen::Index col = 0; col < H.cols(); col += 3)
-      for (SparseMatrixL::InnerIterator it(H, col); it; ++it)
-        if (it.row() % 3 == 0) {
-          edges.emplace_back(it.row() / 3, col / 3, 1.0);
-          edges.emplace_back(col / 3, it.row() / 3, 1.0);
-        }
-    SparseMatrixL graph(n, n);
-    graph.setFromTriplets(edges.begin(), edges.end());
-    std::vector<std::int64_t> order, perm;
-    if (!SparseCholesky::metis_ordering(graph, SparseCholesky::Triangle::Upper, order).ok()) continue;
-    for (std::int64_t i : order)
-      for (int c = 0; c < 3; ++c) perm.push_back(3 * i + c);
+    std::vector<std::int64_t> perm;  // the descent's order
+    if (!newton_ordering(H, n, 1, perm).ok()) continue;
     Eigen::MatrixXd b(H.rows(), 1);
     for (Eigen::Index u = 0; u < G.rows(); ++u)
       for (int c = 0; c < 3; ++c) b(3 * u + c, 0) = -G(u, c);

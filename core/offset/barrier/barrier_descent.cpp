@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/offset/barrier/newton_ordering.h"
 #include "core/shell/height_ceiling.h"
 #include "core/mesh/vertex_normals.h"
 #include "core/base/stopwatch.h"
@@ -124,31 +125,12 @@ bool BarrierDescent::descent_direction(BarrierProblem& problem, Eigen::MatrixXd&
         if (active_normal_.row(u).squaredNorm() > 0) problem.add_to_block(u, active_normal_.row(u), stiff);
     }
     problem.add_diagonal(mu);
-    if (!newton_.analyzed()) {
-      // METIS on the base graph (n vertices; two are adjacent when any of their unknowns share
-      // a tet), each vertex's k unknowns and 3 coordinates kept together: a third to a half of
-      // the analysis time of METIS on the 3 k n unknowns, at the same fill (bunny 30k: 9.92M
-      // against 9.87M nonzeros; AMD 12.8M).
-      const SparseMatrixL& H = problem.hessian();
-      std::vector<Eigen::Triplet<double, std::int64_t>> edges;
-      for (Eigen::Index col = 0; col < H.cols(); col += 3)
-        for (SparseMatrixL::InnerIterator it(H, col); it; ++it)
-          if (it.row() % 3 == 0) {
-            const std::int64_t i = (it.row() / 3) % n_, j = (col / 3) % n_;
-            edges.emplace_back(i, j, 1.0);
-            edges.emplace_back(j, i, 1.0);
-          }
-      SparseMatrixL base(n_, n_);
-      base.setFromTriplets(edges.begin(), edges.end());
-      std::vector<std::int64_t> order, perm;
-      res_.status = SparseCholesky::metis_ordering(base, SparseCholesky::Triangle::Upper, order);
+    if (!newton_.analyzed()) {  // core/offset/barrier/newton_ordering.h
+      std::vector<std::int64_t> perm;
+      res_.status = newton_ordering(problem.hessian(), n_, k_, perm);
       if (!res_.status.ok()) return false;
-      perm.reserve(static_cast<size_t>(H.rows()));
-      for (std::int64_t i : order)
-        for (int l = 0; l < k_; ++l)
-          for (int c = 0; c < 3; ++c) perm.push_back(3 * (static_cast<std::int64_t>(l) * n_ + i) + c);
       newton_.set_amalgamation(SparseCholesky::Amalgamation::Wide);  // 3 x 3 blocks: wider supernodes pay
-      res_.status = newton_.analyze(H, SparseCholesky::Triangle::Upper, perm);
+      res_.status = newton_.analyze(problem.hessian(), SparseCholesky::Triangle::Upper, perm);
       if (!res_.status.ok()) return false;
     }
     Eigen::MatrixXd rhs(G.rows() * 3, 1);
