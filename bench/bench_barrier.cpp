@@ -48,7 +48,7 @@ struct Row {
 
 Row measure(const Shell& s, const Eigen::VectorXd& h, double seconds, int iterations) {
   Row r;
-  const GlobalStretch g = finalize_stretch(stretch_sums(compute_tet_stretch(s)));
+  const GlobalStretch g = global_stretch(s);
   r.l2n = g.l2;
   r.linf = g.linf;
   r.inverted = g.inverted;

@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
       const ShellIntersections fresh = detect_shell_intersections(p.result.shell, 2);
       const OffsetPerHeight oh = offset_per_height(p.result.shell, p.result.requested_vertex_height);
       const bool valid_shell = fresh.valid() && oh.max <= 1 + 1e-6;
-      const GlobalStretch g = finalize_stretch(stretch_sums(compute_tet_stretch(p.result.shell)));
+      const GlobalStretch g = global_stretch(p.result.shell);
       const double ratio_wall = valid.wall / plain_wall, ratio_cpu = valid.cpu / plain_cpu;
       std::printf("  %-12s %4.0f%%  rounds %3d  (%s)  mean frac %.4f  min frac %.5f  L2n %.4f  Linf %7.3f  %s  "
                   "solve %.2fs  detect %.2fs  prevention %.2fs wall  plain %.3fs  ratio wall %5.1fx  cpu %5.1fx\n",

@@ -42,7 +42,7 @@ void run(const TriMesh& mesh, const char* label, int iterations, double fraction
       continue;
     }
     const double ts = now();
-    const GlobalStretch g = finalize_stretch(stretch_sums(compute_tet_stretch(sr.shell, {}, 1), 1));
+    const GlobalStretch g = global_stretch(sr.shell, 1);
     const double stretch_s = now() - ts;
     TextureOptimizerOptions opt;
     opt.iterations = iterations;

@@ -6,6 +6,7 @@
 #include <future>
 #include <mutex>
 #include <string>
+#include <utility>
 
 #include "core/base/blas_threads.h"
 #include "core/base/stopwatch.h"
@@ -104,25 +105,21 @@ ShellResult generate_guarded_barrier_shell(const TriMesh& mesh, const ShellOptio
     barrier = thin.valid() && !relay.cancel ? relay.wait(thin, progress, barrier_progress)
                                             : generate_shell(mesh, b, barrier_progress);
   if (!barrier.status.ok() || progress.should_abort()) return barrier;
-  auto l2n = [](const Shell& s) { return finalize_stretch(stretch_sums(compute_tet_stretch(s))).l2; };
-  barrier.guard_barrier_l2n = l2n(barrier.shell);
-  if (poisson.status.ok()) {
-    barrier.guard_poisson_l2n = l2n(poisson.shell);
-    if (barrier.guard_poisson_l2n < barrier.guard_barrier_l2n) {
-      poisson.guard_barrier_l2n = barrier.guard_barrier_l2n;
-      poisson.guard_poisson_l2n = barrier.guard_poisson_l2n;
-      poisson.guard_kept_poisson = true;
-      poisson.iterations = barrier.iterations;
-      poisson.energy_start = barrier.energy_start;
-      poisson.energy_end = barrier.energy_end;
-      poisson.time.total = seconds_since(t0);
-      progress(1.0, "done");
-      return poisson;
-    }
+  barrier.guard_barrier_l2n = global_stretch(barrier.shell).l2;
+  if (poisson.status.ok()) barrier.guard_poisson_l2n = global_stretch(poisson.shell).l2;
+  const bool keep_poisson = poisson.status.ok() && barrier.guard_poisson_l2n < barrier.guard_barrier_l2n;
+  if (keep_poisson) {  // the valid Poisson shell, with the barrier's figures
+    poisson.guard_barrier_l2n = barrier.guard_barrier_l2n;
+    poisson.guard_poisson_l2n = barrier.guard_poisson_l2n;
+    poisson.guard_kept_poisson = true;
+    poisson.iterations = barrier.iterations;
+    poisson.energy_start = barrier.energy_start;
+    poisson.energy_end = barrier.energy_end;
   }
-  barrier.time.total = seconds_since(t0);
+  ShellResult& kept = keep_poisson ? poisson : barrier;
+  kept.time.total = seconds_since(t0);
   progress(1.0, "done");
-  return barrier;
+  return std::move(kept);
 }
 
 }  // namespace shellmaps

@@ -385,4 +385,8 @@ GlobalStretch finalize_stretch(const StretchSums& sums) {
   return g;
 }
 
+GlobalStretch global_stretch(const Shell& shell, int threads) {
+  return finalize_stretch(stretch_sums(compute_tet_stretch(shell, {}, threads), threads));
+}
+
 }  // namespace shellmaps

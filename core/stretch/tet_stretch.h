@@ -66,4 +66,7 @@ StretchSums combine_stretch_sums(const StretchSums& a, const StretchSums& b);
 // (max G1) and normalized by the same factor. Zero tets or zero total volume: all 0.
 GlobalStretch finalize_stretch(const StretchSums& sums);
 
+// The global stretch of a whole shell: finalize_stretch(stretch_sums(compute_tet_stretch(shell))).
+GlobalStretch global_stretch(const Shell& shell, int threads = 0);
+
 }  // namespace shellmaps

@@ -82,7 +82,7 @@ TextureOptimizerResult optimize_texture_space(const Shell& shell, const TextureO
   const Eigen::VectorXi orient =
       shell.texture_orientation.size() == nt ? shell.texture_orientation : Eigen::VectorXi::Ones(nt);
   MatrixX12d TC = shell.texture_corners;
-  res.before = finalize_stretch(stretch_sums(compute_tet_stretch(shell)));
+  res.before = global_stretch(shell);
   res.status = check_layered_texture(shell);
   if (!res.status.ok()) return res;
 
@@ -152,7 +152,7 @@ TextureOptimizerResult optimize_texture_space(const Shell& shell, const TextureO
   res.moved_vertices = static_cast<int>(std::count(moved.begin(), moved.end(), 1));
   Shell out = shell;
   out.texture_corners = TC;
-  res.after = finalize_stretch(stretch_sums(compute_tet_stretch(out)));
+  res.after = global_stretch(out);
   res.texture_corners = std::move(TC);
   if (res.aborted) res.status = Status::Error(StatusCode::Aborted, "texture optimizer: aborted");
   progress(1.0, "optimize texture");

@@ -30,7 +30,7 @@ Shell patch_shell() {
 double l2n_of(const Shell& s, const MatrixX12d& TC) {
   Shell t = s;
   t.texture_corners = TC;
-  return finalize_stretch(stretch_sums(compute_tet_stretch(t))).l2;
+  return global_stretch(t).l2;
 }
 
 }  // namespace

@@ -75,7 +75,7 @@ void expect_valid_pinned_shell(const TriMesh& mesh, OffsetMethod method, const s
     }
   EXPECT_EQ(static_cast<int>(det.pinned_tets.size()), corners * r.shell.layers);
   for (int p : r.pinned_vertices) EXPECT_TRUE(pinned[p]) << p;
-  const GlobalStretch g = finalize_stretch(stretch_sums(compute_tet_stretch(r.shell)));
+  const GlobalStretch g = global_stretch(r.shell);
   EXPECT_EQ(g.inverted, 0);
   EXPECT_TRUE(std::isfinite(g.l2) && g.l2 >= 1.0) << g.l2;
 }
@@ -118,7 +118,7 @@ TEST(PinnedShell, LayersAndUVTextureCollapseAtThePin) {
   const ShellIntersections det = detect_shell_intersections(r.shell);
   EXPECT_TRUE(det.valid());
   EXPECT_EQ(det.pinned_tets.size(), 6u * 2);
-  const GlobalStretch g = finalize_stretch(stretch_sums(compute_tet_stretch(r.shell)));
+  const GlobalStretch g = global_stretch(r.shell);
   EXPECT_EQ(g.inverted, 0);
   EXPECT_TRUE(std::isfinite(g.l2)) << g.l2;
 }
@@ -184,7 +184,7 @@ TEST(PinnedShell, BarrierDescendsWithThePinFixed) {
           if (r.shell.T(t, a) % n == 0 && r.shell.T(t, b) % n == 0) expected.push_back(t);
     EXPECT_EQ(det.pinned_tets, expected);
     EXPECT_EQ(det.pinned_tets.size(), 6u * layers);
-    const GlobalStretch g = finalize_stretch(stretch_sums(compute_tet_stretch(r.shell)));
+    const GlobalStretch g = global_stretch(r.shell);
     EXPECT_EQ(g.inverted, 0);
     EXPECT_TRUE(std::isfinite(g.l2) && g.l2 >= 1.0) << g.l2;
   }

@@ -238,7 +238,7 @@ TEST(ShellGeneration, AtlasCornersOnThePreventionPathAreThoseOfTheBaseMeshAtlas)
 
 namespace shellmaps {
 namespace {
-double l2n_of(const Shell& s) { return finalize_stretch(stretch_sums(compute_tet_stretch(s))).l2; }
+double l2n_of(const Shell& s) { return global_stretch(s).l2; }
 }  // namespace
 
 TEST(ShellGeneration, TheDefaultIsNeverWorseThanTheValidPoissonShell) {

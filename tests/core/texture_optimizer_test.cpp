@@ -68,7 +68,7 @@ void perturb(Shell& s, int nx, double amp, unsigned seed) {
 GlobalStretch measure(const Shell& s, const MatrixX12d& tc) {
   Shell c = s;
   c.texture_corners = tc;
-  return finalize_stretch(stretch_sums(compute_tet_stretch(c)));
+  return global_stretch(c);
 }
 
 TEST(TextureOptimizer, ThePerfectPlanarShellIsAtTheLowerBound) {

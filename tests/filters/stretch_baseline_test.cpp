@@ -201,7 +201,7 @@ TEST(StretchAnchor, IcosphereL2nMatchesTheSpecsIndependentFigures) {
     o.height = fraction;
     const ShellResult r = generate_shell(mesh, o);
     ASSERT_TRUE(r.status.ok()) << r.status.message;
-    const GlobalStretch g = finalize_stretch(stretch_sums(compute_tet_stretch(r.shell)));
+    const GlobalStretch g = global_stretch(r.shell);
     std::printf("[ icosphere(4) poisson h = %.0f%% ] L2n %.5f (spec %.4f)\n", 100 * fraction, g.l2, l2n);
     EXPECT_NEAR(g.l2, l2n, tolerance) << "h = " << fraction;
   }
