@@ -1,7 +1,6 @@
 // vtkTetStretch: a thin adapter from the shell grid to core/stretch/tet_stretch.h (spec §6).
 #include "vtkTetStretch.h"
 
-
 #include <algorithm>
 #include <string>
 

@@ -60,7 +60,7 @@ struct Variant {
   OffsetMethod method;
   bool prevent = false;
   TextureSpaceKind texture = TextureSpaceKind::Intrinsic;
-  std::string suffix;
+  std::string suffix = {};
 };
 const std::vector<Variant> kVariants = {
     {OffsetMethod::Poisson},
