@@ -1,7 +1,8 @@
 // Prevention benchmark (issue 18, item 3): Poisson with self-intersection prevention (spec §5)
 // against plain Poisson (no prevention) of the same mesh in the same process, on bunny 10k,
 // bunny 30k, gargoyle 10k (../shared/data/meshes, skipped when absent) and the built-in blob,
-// at 10% and 2% of the bounding-box diagonal (and 5% for the blob): rounds (offset solves), why
+// at 10% and 2% of the bounding-box diagonal (and 5% for the blob): rounds (offset solves) in all and up to the
+// first valid shell (the lowering; the rest raised it) with its mean fraction, why
 // the loop stopped, mean / min achieved height fraction, L2n and Linf (spec §6), validity by a
 // fresh exact detection and the ceiling, the wall and CPU time ratios to plain Poisson (goal 5x,
 // must 10x). Plain Poisson is timed before and after the prevention run and the mean taken.
@@ -107,9 +108,10 @@ int main(int argc, char** argv) {
       const bool valid_shell = fresh.valid() && oh.max <= 1 + 1e-6;
       const GlobalStretch g = global_stretch(p.result.shell);
       const double ratio_wall = valid.wall / plain_wall, ratio_cpu = valid.cpu / plain_cpu;
-      std::printf("  %-12s %4.0f%%  rounds %3d  (%s)  mean frac %.4f  min frac %.5f  L2n %.4f  Linf %7.3f  %s  "
-                  "solve %.2fs  detect %.2fs  prevention %.2fs wall  plain %.3fs  ratio wall %5.1fx  cpu %5.1fx\n",
-                  in.label.c_str(), 100 * frac, p.iterations, p.stop_reason.c_str(), p.achieved.mean_fraction,
+      std::printf("  %-12s %4.0f%%  rounds %3d  (%s; first valid %d at %.4f)  mean frac %.4f  min frac %.5f  L2n %.4f  "
+                  "Linf %7.3f  %s  solve %.2fs  detect %.2fs  prevention %.2fs wall  plain %.3fs  ratio wall %5.1fx  cpu %5.1fx\n",
+                  in.label.c_str(), 100 * frac, p.iterations, p.stop_reason.c_str(), p.first_valid_iteration,
+                  p.first_valid_mean_fraction, p.achieved.mean_fraction,
                   p.achieved.min_fraction, g.l2, g.linf, valid_shell ? "valid" : "INVALID", p.solve_seconds, p.detect_seconds,
                   valid.wall, plain_wall, ratio_wall, ratio_cpu);
       if (!valid_shell || ratio_wall > 10) ++failures;

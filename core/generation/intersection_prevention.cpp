@@ -159,6 +159,8 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
     out.result.shell.X = probe.X;  // with any redirected vertex
     out.final_check = out.initial;
     out.achieved = summarize_achieved_height(mesh, requested, phi);
+    out.first_valid_iteration = out.iterations;
+    out.first_valid_mean_fraction = out.achieved.mean_fraction;
     out.seconds = seconds_since(t0);
     out.stop_reason = "valid at full height";
     return out;
@@ -183,6 +185,10 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
       // The raising's stop rule: a valid round that gained too little ends the loop (it is kept).
       const long long units = fraction_units(phi);
       const bool stalled = have_valid && raise_has_stalled(valid_units, units, n, prevention);
+      if (!have_valid) {
+        out.first_valid_iteration = out.iterations;
+        out.first_valid_mean_fraction = summarize_achieved_height(mesh, requested, phi).mean_fraction;
+      }
       have_valid = true;
       valid_units = units;
       valid_phi = phi;

@@ -27,6 +27,10 @@ struct PreventionResult {
   ShellIntersections initial;       // findings at the full height
   ShellIntersections final_check;   // findings on the returned shell (empty when valid)
   int iterations = 0;               // offset solves made
+  // The offset solves up to the first valid shell, and its mean height fraction: the lowering's
+  // share of the rounds (the rest raised it, options.prevention.min_gain); 0 when none was valid.
+  int first_valid_iteration = 0;
+  double first_valid_mean_fraction = 0;
   int redirected_vertices = 0;      // moved along a valid direction instead of the method's (most in one solve)
   double seconds = 0;
   double solve_seconds = 0;         // in the re-solves (rounds 1..), the full-height solve excluded

@@ -69,6 +69,31 @@ TEST(PreventionBrackets, RaiseStallsBelowTheMinimumGainOfTheMean) {
   EXPECT_FALSE(raise_has_stalled(500 * unit, 500 * unit, vertices, o));
 }
 
+// The first valid round the loop reports is the one a loop capped there returns: capped at
+// first_valid_iteration solves it stops at its iteration limit with that shell (the rounds are
+// deterministic), valid, at the reported mean fraction; the raising after it only gained.
+TEST(PreventionBrackets, FirstValidRoundIsWhereACappedLoopStops) {
+  const TriMesh mesh = make_implicit_blob(12);
+  ShellOptions o;
+  o.method = OffsetMethod::Poisson;
+  o.height = 0.1;
+  o.prevention.min_gain = 0;  // raise until every bracket is within the tolerance
+  const PreventionResult full = generate_valid_shell(mesh, o);
+  ASSERT_TRUE(full.result.status.ok()) << full.result.status.message;
+  ASSERT_FALSE(full.initial.valid());
+  ASSERT_GT(full.first_valid_iteration, 1);
+  ASSERT_LT(full.first_valid_iteration, full.iterations);  // it raised after (else the cap says nothing)
+  o.prevention.max_iterations = full.first_valid_iteration;
+  const PreventionResult capped = generate_valid_shell(mesh, o);
+  ASSERT_TRUE(capped.result.status.ok()) << capped.result.status.message;
+  EXPECT_EQ(capped.stop_reason, "iteration limit");
+  EXPECT_EQ(capped.iterations, full.first_valid_iteration);
+  EXPECT_EQ(capped.first_valid_iteration, full.first_valid_iteration);
+  EXPECT_DOUBLE_EQ(capped.achieved.mean_fraction, full.first_valid_mean_fraction);
+  EXPECT_TRUE(detect_shell_intersections(capped.result.shell, 2).valid());
+  EXPECT_LT(full.first_valid_mean_fraction, full.achieved.mean_fraction);
+}
+
 // The concave blob at 0.1 of the diagonal (its plain Poisson shell inverts tets where lobes meet).
 TEST(PreventionBrackets, StopRuleEndsOnTheFullLoopsPathNoLater) {
   const TriMesh mesh = make_implicit_blob(12);
