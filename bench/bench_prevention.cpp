@@ -1,8 +1,8 @@
 // Prevention benchmark (issue 18, item 3): Poisson with self-intersection prevention (spec §5)
 // against plain Poisson (no prevention) of the same mesh in the same process, on bunny 10k,
 // bunny 30k, gargoyle 10k (../shared/data/meshes, skipped when absent) and the built-in blob,
-// at 10% and 2% of the bounding-box diagonal (and 5% for the blob): rounds (offset solves) in all and up to the
-// first valid shell (the lowering; the rest raised it) with its mean fraction, why
+// at 10% and 2% of the bounding-box diagonal (and 5% for the blob): rounds (offset solves) in all
+// and up to the first valid shell (the lowering; the rest raised it) with its mean fraction, why
 // the loop stopped, mean / min achieved height fraction, L2n and Linf (spec §6), validity by a
 // fresh exact detection and the ceiling, the wall and CPU time ratios to plain Poisson (goal 5x,
 // must 10x). Plain Poisson is timed before and after the prevention run and the mean taken.

@@ -187,7 +187,7 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
       const bool stalled = have_valid && raise_has_stalled(valid_units, units, n, prevention);
       if (!have_valid) {
         out.first_valid_iteration = out.iterations;
-        out.first_valid_mean_fraction = summarize_achieved_height(mesh, requested, phi).mean_fraction;
+        out.first_valid_mean_fraction = phi.mean();  // as AchievedHeight::mean_fraction
       }
       have_valid = true;
       valid_units = units;
