@@ -2,6 +2,8 @@
 
 #include "core/mesh/marching_cubes.h"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <map>
 #include <string>
@@ -77,6 +79,45 @@ TriMesh make_torus(double R, double r, int nu, int nv) {
       // Outward: (d/du) x (d/dw) points away from the tube's centre line.
       f.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
       f.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return from_lists(v, f);
+}
+
+TriMesh make_torus_knot(double r, int along, int around) {
+  const double pi = std::acos(-1.0);
+  const auto curve = [](double t) {
+    return Eigen::Vector3d((2 + std::cos(3 * t)) * std::cos(2 * t), (2 + std::cos(3 * t)) * std::sin(2 * t),
+                           -std::sin(3 * t));
+  };
+  const auto tangent = [&](double t) { return (curve(t + 1e-5) - curve(t - 1e-5)).normalized(); };
+  // Parallel transport of a normal along the curve: remove its tangential part ring by ring.
+  std::vector<Eigen::Vector3d> centre(along), normal(along), binormal(along);
+  Eigen::Vector3d n = tangent(0).cross(Eigen::Vector3d::UnitZ()).normalized();
+  for (int i = 0; i < along; ++i) {
+    const double t = 2 * pi * i / along;
+    const Eigen::Vector3d T = tangent(t);
+    n = (n - n.dot(T) * T).normalized();
+    centre[i] = curve(t);
+    normal[i] = n;
+    binormal[i] = T.cross(n);
+  }
+  // The frame comes back turned by some angle: undo it evenly along the tube.
+  const Eigen::Vector3d T0 = tangent(0);
+  const Eigen::Vector3d back = (n - n.dot(T0) * T0).normalized();
+  const double twist = std::atan2(back.dot(binormal[0]), back.dot(normal[0]));
+  std::vector<Eigen::Vector3d> v;
+  std::vector<Eigen::Vector3i> f;
+  for (int i = 0; i < along; ++i)
+    for (int j = 0; j < around; ++j) {
+      const double a = 2 * pi * j / around - twist * i / along;
+      v.push_back(centre[i] + r * (std::cos(a) * normal[i] + std::sin(a) * binormal[i]));
+    }
+  auto id = [&](int i, int j) { return (i % along) * around + j % around; };
+  for (int i = 0; i < along; ++i)
+    for (int j = 0; j < around; ++j) {
+      // Outward: (d/d angle) x (d/dt) points away from the centre line.
+      f.push_back({id(i, j), id(i, j + 1), id(i + 1, j + 1)});
+      f.push_back({id(i, j), id(i + 1, j + 1), id(i + 1, j)});
     }
   return from_lists(v, f);
 }

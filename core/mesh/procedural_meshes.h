@@ -18,6 +18,13 @@ TriMesh make_icosphere(int subdivisions, double radius = 1.0);
 // Torus around the z axis: major radius R, minor radius r, nu x nv quads split in two.
 TriMesh make_torus(double R, double r, int nu, int nv);
 
+// A tube of radius r around the (2, 3) torus knot c(t) = ((2 + cos 3t) cos 2t,
+// (2 + cos 3t) sin 2t, -sin 3t): `along` rings of `around` vertices in a parallel-transported
+// frame (its twist spread evenly so the tube closes), each quad split in two. Closed, genus 1,
+// outward for r below about 0.6 (the knot's strands come within about 1.3 of each other); its
+// atlas has many charts along a curved tube, which the seam tests want.
+TriMesh make_torus_knot(double r, int along, int around);
+
 // A flat nx x ny grid of squares over [0, sx] x [0, sy] in the plane z = 0 (normal +z),
 // each square split in two, with per-corner UVs equal to (x / sx, y / sy).
 TriMesh make_planar_patch(int nx, int ny, double sx = 1.0, double sy = 1.0);

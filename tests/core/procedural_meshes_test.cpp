@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -62,6 +63,30 @@ TEST(ProceduralMeshes, TorusIsGenusOneWithTheRightVolume) {
   expect_closed_outward_genus(m, 1, "torus");
   const double exact = 2 * M_PI * M_PI * R * r * r;
   EXPECT_NEAR(check_mesh(m).signed_volume / exact, 1.0, 0.01);
+}
+
+TEST(ProceduralMeshes, TorusKnotIsAClosedGenusOneTubeOfTheRightVolume) {
+  const double r = 0.4;
+  const TriMesh m = make_torus_knot(r, 240, 24);
+  EXPECT_EQ(m.num_vertices(), 240 * 24);
+  expect_closed_outward_genus(m, 1, "torus knot");
+  // A tube of radius r around a curve of length L (r below its curvature radius) has volume
+  // pi r^2 L; L from the knot's own formula, sampled finely.
+  double length = 0;
+  const auto c = [](double t) {
+    return Eigen::Vector3d((2 + std::cos(3 * t)) * std::cos(2 * t), (2 + std::cos(3 * t)) * std::sin(2 * t),
+                           -std::sin(3 * t));
+  };
+  for (int i = 0; i < 100000; ++i) length += (c(2 * M_PI * (i + 1) / 100000) - c(2 * M_PI * i / 100000)).norm();
+  EXPECT_NEAR(check_mesh(m).signed_volume / (M_PI * r * r * length), 1.0, 0.03);
+  // Every vertex lies at distance r from the curve's sampled points (nearest), within the sampling.
+  double worst = 0;
+  for (int i = 0; i < m.num_vertices(); i += 97) {
+    double nearest = 1e300;
+    for (int j = 0; j < 20000; ++j) nearest = std::min(nearest, (m.V.row(i).transpose() - c(2 * M_PI * j / 20000)).norm());
+    worst = std::max(worst, std::abs(nearest - r));
+  }
+  EXPECT_LT(worst, 1e-3);
 }
 
 TEST(ProceduralMeshes, BumpySphereHasDeepConcavities) {
