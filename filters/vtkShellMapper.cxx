@@ -351,6 +351,7 @@ int vtkShellMapper::RequestData(vtkInformation*, vtkInformationVector** inputVec
       shellmaps::set_field_count(fd, "TornTrianglesBefore", torn_before);
       shellmaps::set_field_count(fd, "TornTriangles", cross ? whole.torn_after : torn_before);
       shellmaps::set_field_count(fd, "SeamCrossings", whole.crossed);
+      shellmaps::set_field_count(fd, "FarApartTriangles", cross ? whole.far_apart : 0);
       shellmaps::set_field_count(fd, "OutsideTriangles", cross ? whole.outside_triangles : outside);
     } else {
       for (vtkIdType i = 0; i < nv; ++i) cells->InsertNextCell(1, &i);  // a point cloud: one vertex per point

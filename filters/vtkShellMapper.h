@@ -22,7 +22,9 @@
 // seam transitions could not make it whole); field data MappedPoints, OutsidePoints, TileCopies,
 // CoveredShare (forward: area share of the base faces whose prisms receive mapped points),
 // and for triangles TornTrianglesBefore / TornTriangles (partly mapped and torn, without / with
-// the seams), SeamCrossings, OutsideTriangles (no corner in the shell). Fails (vtkErrorMacro,
+// the seams), SeamCrossings, OutsideTriangles (no corner in the shell), FarApartTriangles (of the
+// torn and outside ones: those the seams would carry whole but whose corners land far apart on
+// the surface, core/mapping/seam_mapping.h). Fails (vtkErrorMacro,
 // RequestData returns 0) on a missing input, a grid that is not a shell, a bad tile, a forward
 // map over an intrinsic texture space (no shared domain), or a map that places no point in the
 // shell (the message says why).

@@ -190,6 +190,8 @@ int run_map(const Args& args) {
       j["torn_triangles_without_seams"] = field_count(out, "TornTrianglesBefore");
       j["seam_crossings"] = field_count(out, "SeamCrossings");
       j["outside_triangles"] = field_count(out, "OutsideTriangles");
+      // Of the torn and outside ones: carried over seams whole, but with corners far apart.
+      j["far_apart_triangles"] = field_count(out, "FarApartTriangles");
     }
     j["time_s"] = seconds;
     print_json(j);
@@ -200,9 +202,11 @@ int run_map(const Args& args) {
                   texture_path.c_str(), out_path.c_str(), points, mapped, outside, copies);
     std::cout << line;
     if (field_count(out, "TornTriangles") >= 0) {
-      std::snprintf(line, sizeof line, "  torn          %lld (%lld without seam transitions; %lld carried across)\n",
+      std::snprintf(line, sizeof line,
+                    "  torn          %lld (%lld without seam transitions; %lld carried across, %lld not: "
+                    "their corners far apart)\n",
                     field_count(out, "TornTriangles"), field_count(out, "TornTrianglesBefore"),
-                    field_count(out, "SeamCrossings"));
+                    field_count(out, "SeamCrossings"), field_count(out, "FarApartTriangles"));
       std::cout << line;
     }
     if (!p.vm.count("inverse")) {

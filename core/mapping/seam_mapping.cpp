@@ -1,12 +1,26 @@
 // Mapping triangles whole across chart seams (spec §10).
 #include "core/mapping/seam_mapping.h"
 
+#include "core/mesh/face_rings.h"
+
 #include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace shellmaps {
+namespace {
+
+// How far apart on the surface the corners of a triangle carried whole may land: on base faces
+// at most this many face rings from each other (faces sharing a vertex are one ring apart).
+// Tile triangles are split to about the texture tets' size, so a whole one spans a ring or two,
+// across a seam or around a chart corner too. A corner carried over a seam that is nearest to
+// it in UV but not the one its triangle continues across (deep in a gap between charts, where
+// the nearest seams of the reference chart lead to different charts) lands elsewhere on the
+// surface; that triangle is torn, not a slab across the mesh.
+constexpr int kMaxRingsApart = 3;
+
+}  // namespace
 
 SeamMappedTriangles map_across_seams(const ShellMap& map, const SeamTransitions& seams, const MatrixX3d& P,
                                      const MatrixX3i& F, const MappedPoints& plain, int max_hops,
@@ -160,6 +174,8 @@ SeamMappedTriangles map_across_seams(const ShellMap& map, const SeamTransitions&
       r.tet[copy_row[q]] = queries[q].tet;
       r.source[copy_row[q]] = queries[q].point;
     }
+  FaceRings rings(seams.face_vertices);
+  auto face_of = [&](int tet) { return tet < 0 || tet >= seams.face_of_tet.size() ? -1 : seams.face_of_tet[tet]; };
   for (Eigen::Index f = 0; f < nf; ++f) {
     const int best = ref[static_cast<size_t>(f)];
     if (best < 0) continue;
@@ -169,6 +185,15 @@ SeamMappedTriangles map_across_seams(const ShellMap& map, const SeamTransitions&
       const int q = slot_of.at({F(f, k), best});
       if (copy_row[static_cast<size_t>(q)] < 0) whole = false;
       else r.F(f, k) = copy_row[static_cast<size_t>(q)];
+    }
+    if (whole) {  // its corners on nearby base faces, or torn (see kMaxRingsApart)
+      int face[3];
+      for (int k = 0; k < 3; ++k) face[k] = face_of(r.tet[r.F(f, k)]);
+      if (!rings.within(face[0], face[1], kMaxRingsApart) || !rings.within(face[0], face[2], kMaxRingsApart) ||
+          !rings.within(face[1], face[2], kMaxRingsApart)) {
+        whole = false;
+        ++r.far_apart;
+      }
     }
     if (whole) {
       ++r.crossed;

@@ -5,12 +5,16 @@
 // the surface. Here each such triangle gets a reference chart (the one most of its located
 // corners lie in); every other corner is carried from that chart by the transition of the
 // chart's seam edge nearest to it (core/mapping/seam_transitions.h), up to max_hops seams (never
-// straight back over the seam it just crossed: around a chart corner where several charts
-// meet it goes on chart by chart), and located in the chart across; a triangle with no corner in any chart (in a gap between charts) that is
-// joined through shared points to such a triangle takes its chart (a copy straddling a seam
-// continues whole), and is kept only when all its corners land across. Those corners become
-// new points, so a tile vertex shared by triangles
-// on both sides of a seam has one image per side and the geometry continues across the seam.
+// straight back over the seam it just crossed: around a chart corner where several charts meet
+// it goes on chart by chart), and located in the chart across. A triangle with no corner in any
+// chart (in a gap between charts) that is joined through shared points to such a triangle takes
+// its chart (a copy straddling a seam continues whole), and is kept only when all its corners
+// land across. A triangle is whole only if its corners also land on base faces near each other
+// (a few face rings): deep in a gap, the reference chart's nearest seams can lead its corners to
+// different charts far apart on the surface, and such a triangle is left torn (far_apart), not
+// drawn as a slab across the mesh. The carried corners become new points, so a tile vertex
+// shared by triangles on both sides of a seam has one image per side and the geometry continues
+// across the seam.
 #include "core/base/eigen_types.h"
 #include "core/base/progress.h"
 #include "core/mapping/seam_transitions.h"
@@ -30,6 +34,9 @@ struct SeamMappedTriangles {
   long long torn_after = 0;     // triangles with some corner mapped and some left torn after seams
   long long outside_triangles = 0;  // triangles between charts that no seam carries onto the surface
                                     // (copies wholly between charts)
+  long long far_apart = 0;      // of those (torn_after, outside_triangles): triangles the seams
+                                // would carry whole but whose corners land on base faces far apart
+                                // on the surface (seam_mapping.cpp, kMaxRingsApart)
   long long crossed = 0;        // triangles made whole through seam transitions (gap ones too)
   bool aborted = false;
 };

@@ -76,12 +76,15 @@ SeamTransitions seam_transitions(const Shell& s) {
   if (chart.size() == 0) return r;
   const int F = s.base_faces;
   r.chart_of_tet.resize(s.num_tets());
+  r.face_of_tet.resize(s.num_tets());
   for (int t = 0; t < s.num_tets(); ++t) {
     const int f = face_of_tet(s, t);
+    r.face_of_tet[t] = f >= 0 && f < F ? f : -1;
     r.chart_of_tet[t] = f >= 0 && f < F ? chart[f] : -1;
   }
   r.edges.resize(static_cast<size_t>(chart.maxCoeff()) + 1);
   const BaseFaceUVs fuv = base_face_uvs(s);
+  r.face_vertices = fuv.verts;
   std::map<std::pair<int, int>, std::vector<int>> edge_faces;
   for (int f = 0; f < F; ++f)
     for (int q = 0; q < 3; ++q) {

@@ -8,6 +8,7 @@
 // (where the chart's boundary turns at a vertex shared with two or more other charts) is
 // carried around that vertex chart by chart: across the corner's seam edge it lies angularly
 // nearest to, then on across the next chart's other edge there, never straight back.
+#include <array>
 #include <complex>
 #include <vector>
 
@@ -30,6 +31,8 @@ struct SeamEdge {
 
 struct SeamTransitions {
   Eigen::VectorXi chart_of_tet;              // per shell tet: the chart of its base face
+  Eigen::VectorXi face_of_tet;               // per shell tet: its base face (core/shell/face_of_tet.h)
+  std::vector<std::array<int, 3>> face_vertices;  // per base face: its base vertices
   std::vector<std::vector<SeamEdge>> edges;  // per chart: its boundary edges
   int charts() const { return static_cast<int>(edges.size()); }
   // The boundary edge of `chart` nearest to p (an index into edges[chart]), `except` left out

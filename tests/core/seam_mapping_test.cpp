@@ -11,12 +11,18 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "core/generation/shell_generation.h"
 #include "core/mapping/geometric_texture.h"
 #include "core/mesh/procedural_meshes.h"
+#include "core/mesh/face_rings.h"
 #include "core/mesh/tile_meshes.h"
+#include "core/shell/face_of_tet.h"
 #include "support/two_chart_patch.h"
 
 namespace shellmaps {
@@ -206,6 +212,49 @@ TEST(SeamMapping, TiledSpikesOnABlobAtlasHaveNoTornTriangle) {
   EXPECT_GT(in_chart, 0);
   EXPECT_GT(carried, 0);
   EXPECT_LT(carried, 1.5 * in_chart);
+}
+
+TEST(SeamMapping, NoWholeTriangleSpansTheTorusKnotsHole) {
+  // The atlas of a knotted tube has many charts packed side by side. A tile triangle in the
+  // gap between two charts, or near a chart's corner, used to be carried over the seam edge
+  // nearest to it in UV, which is not always the seam it crosses: its corners landed on other
+  // strands of the knot, and the triangle, reported whole, spanned the knot's hole as a slab.
+  // Every triangle left whole must have its corners on base faces near each other: within a few
+  // face rings (tile triangles are split to about the texture tets' size). The others are torn,
+  // and reported so.
+  const TriMesh knot = make_torus_knot(0.55, 120, 12);
+  ShellOptions o;
+  o.method = OffsetMethod::Normal;
+  o.height = 0.05;
+  o.texture = TextureSpaceKind::Atlas;
+  const ShellResult r = generate_shell(knot, o);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  ShellMap map;
+  ASSERT_TRUE(map.build(r.shell, true, false).ok());
+  TilingOptions t;
+  t.domain = texture_domain(r.shell.texture_corners);
+  t.tile_size = 0.08;
+  t.edge_tolerance = median_texture_edge(r.shell.texture_corners);
+  const TriMesh spikes = make_spikes_tile();
+  const GeometricTexture g = tile_geometric_texture(spikes.V, spikes.F, t);
+  ASSERT_TRUE(g.status.ok()) << g.status.message;
+  const MappedPoints plain = map.to_shell(g.V);
+  const SeamMappedTriangles s = map_across_seams(map, seam_transitions(r.shell), g.V, g.F, plain);
+  ASSERT_TRUE(s.status.ok()) << s.status.message;
+  EXPECT_GT(s.crossed, 1000);
+  // Tile triangles are split to about the texture tets' size: a whole one's corners lie on base
+  // faces a ring or two apart (across a seam too).
+  std::vector<std::array<int, 3>> faces(static_cast<size_t>(knot.num_faces()));
+  for (int f = 0; f < knot.num_faces(); ++f) faces[static_cast<size_t>(f)] = {knot.F(f, 0), knot.F(f, 1), knot.F(f, 2)};
+  FaceRings rings(std::move(faces));
+  long long far_apart = 0;
+  for (int f = 0; f < g.F.rows(); ++f) {
+    if (s.torn[f]) continue;
+    const int a = face_of_tet(r.shell, s.tet[s.F(f, 0)]);
+    for (int k = 1; k < 3; ++k) far_apart += !rings.within(a, face_of_tet(r.shell, s.tet[s.F(f, k)]), 4);
+  }
+  EXPECT_GT(s.far_apart, 0);  // the knot's atlas has such triangles: they were made torn
+  EXPECT_EQ(far_apart, 0);
 }
 
 TEST(SeamMapping, BadTriangleIndexFails) {
