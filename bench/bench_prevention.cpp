@@ -7,9 +7,11 @@
 // fresh exact detection and the ceiling, the wall and CPU time ratios to plain Poisson (goal 5x,
 // must 10x). Plain Poisson is timed before and after the prevention run and the mean taken.
 // Timings are one process: run it on a quiet machine.
-// Usage: bench_prevention [--quick] [MESH...]   (--quick: bunny 10k and the blob only)
+// Usage: bench_prevention [--quick] [--hold H] [MESH...]   (--quick: bunny 10k and the blob only;
+// --hold: PreventionOptions::hold, default its default; 0 lowers through the heights alone)
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
@@ -53,6 +55,7 @@ Timed plain_poisson(const TriMesh& mesh, double frac) {
 
 int main(int argc, char** argv) {
   bool quick = false;
+  double hold = PreventionOptions{}.hold;
   struct Input {
     std::string label, file;
     std::vector<double> fractions;
@@ -60,9 +63,10 @@ int main(int argc, char** argv) {
   std::vector<Input> inputs;
   for (int a = 1; a < argc; ++a) {
     if (std::strcmp(argv[a], "--quick") == 0) quick = true;
+    else if (std::strcmp(argv[a], "--hold") == 0 && a + 1 < argc) hold = std::atof(argv[++a]);
     else if (argv[a][0] != '-') inputs.push_back({std::filesystem::path(argv[a]).stem().string(), argv[a], {0.10, 0.02}});
     else {
-      std::fprintf(stderr, "usage: bench_prevention [--quick] [MESH...]\n");
+      std::fprintf(stderr, "usage: bench_prevention [--quick] [--hold H] [MESH...]\n");
       return 2;
     }
   }
@@ -73,7 +77,7 @@ int main(int argc, char** argv) {
               {"gargoyle10k", mesh_path("gargoyle_10k.off"), {0.10, 0.02}}};
     if (quick) inputs.resize(2);
   }
-  std::printf("bench_prevention: poisson-valid (prevention on, spec §5) / plain poisson, same process\n");
+  std::printf("bench_prevention: poisson-valid (prevention on, spec §5, hold %g) / plain poisson, same process\n", hold);
   int failures = 0;
   for (const Input& in : inputs) {
     TriMesh mesh;
@@ -92,6 +96,7 @@ int main(int argc, char** argv) {
       ShellOptions o;
       o.height = frac;
       o.method = OffsetMethod::Poisson;
+      o.prevention.hold = hold;
       const double w = wall(), c = cpu();
       const PreventionResult p = generate_valid_shell(mesh, o);
       const Timed valid{wall() - w, cpu() - c};

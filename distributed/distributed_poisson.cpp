@@ -145,6 +145,49 @@ struct DistributedPoissonSolver::State {
 DistributedPoissonSolver::DistributedPoissonSolver() = default;
 DistributedPoissonSolver::~DistributedPoissonSolver() = default;
 
+namespace {
+
+// The holds of PoissonHolds on the assembled A and b: spring = weight diag(A) on the held rows
+// (a mask vector: shared vertices set the same values from every rank), added to A's diagonal
+// and, times the targets, to b.
+PetscErrorCode add_holds(Mat A, Vec b[3], const PoissonHolds& holds, const TriMesh& piece, const VertexNumbering& num,
+                         int k) {
+  Vec spring = nullptr, target[3] = {nullptr, nullptr, nullptr};
+  PetscErrorCode e = VecDuplicate(b[0], &spring);
+  for (int d = 0; d < 3 && !e; ++d) e = VecDuplicate(b[0], &target[d]);
+  if (!e) e = VecSet(spring, 0.0);
+  const int n = piece.num_vertices();
+  for (int v = 0; v < n && !e; ++v) {
+    if (!(holds.phi[v] < 1)) continue;
+    for (int l = 1; l <= k && !e; ++l) {
+      const PetscInt row = static_cast<PetscInt>(k) * num.index[v] + (l - 1);
+      const Eigen::RowVector3d t =
+          piece.V.row(v) + holds.phi[v] * (holds.full.row(static_cast<Eigen::Index>(l - 1) * n + v) - piece.V.row(v));
+      e = VecSetValue(spring, row, holds.weight, INSERT_VALUES);
+      for (int d = 0; d < 3 && !e; ++d) e = VecSetValue(target[d], row, t[d], INSERT_VALUES);
+    }
+  }
+  for (Vec x : {spring, target[0], target[1], target[2]}) {
+    if (!e) e = VecAssemblyBegin(x);
+    if (!e) e = VecAssemblyEnd(x);
+  }
+  Vec diagonal = nullptr;
+  if (!e) e = VecDuplicate(b[0], &diagonal);
+  if (!e) e = MatGetDiagonal(A, diagonal);
+  if (!e) e = VecPointwiseMult(spring, spring, diagonal);  // weight L_cc on held rows, 0 elsewhere
+  if (!e) e = MatDiagonalSet(A, spring, ADD_VALUES);
+  for (int d = 0; d < 3 && !e; ++d) {
+    e = VecPointwiseMult(target[d], target[d], spring);
+    if (!e) e = VecAXPY(b[d], 1.0, target[d]);
+  }
+  VecDestroy(&diagonal);
+  VecDestroy(&spring);
+  for (Vec& x : target) VecDestroy(&x);
+  return e;
+}
+
+}  // namespace
+
 DistributedPoissonResult distributed_poisson_offset(MPI_Comm comm, const TriMesh& piece,
                                                     const std::vector<long long>& gid, const Eigen::VectorXd& h,
                                                     int layers, const DistributedPoissonOptions& options) {
@@ -154,7 +197,8 @@ DistributedPoissonResult distributed_poisson_offset(MPI_Comm comm, const TriMesh
 
 DistributedPoissonResult DistributedPoissonSolver::solve(MPI_Comm comm, const TriMesh& piece,
                                                          const std::vector<long long>& gid, const Eigen::VectorXd& h,
-                                                         int layers, const DistributedPoissonOptions& options) {
+                                                         int layers, const DistributedPoissonOptions& options,
+                                                         const PoissonHolds* holds) {
   DistributedPoissonResult res;
   res.status = ensure_petsc();
   if (!res.status.ok()) return res;
@@ -277,6 +321,7 @@ DistributedPoissonResult DistributedPoissonSolver::solve(MPI_Comm comm, const Tr
   if (!e) e = VecAssemblyBegin(o.count);
   if (!e) e = VecAssemblyEnd(o.count);
   for (int d = 0; d < 3 && !e; ++d) e = VecPointwiseDivide(o.x[d], o.x[d], o.count);
+  if (!e && holds && holds->weight > 0) e = add_holds(o.A, o.b, *holds, piece, num, k);
   Status assembled = e ? petsc_error(e, "MatAssembly") : Status::Success();
   if (assembled.ok() && bad_face >= 0)  // (a later solve's heights may make a tet degenerate)
     assembled = Status::Error(StatusCode::InvalidMesh, "face " + std::to_string(bad_face) + " on rank " +

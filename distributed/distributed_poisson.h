@@ -41,6 +41,16 @@ struct DistributedPoissonOptions {
   std::function<bool()> aborted;
 };
 
+// Lowered vertices held near a fraction of their full-height displacement (the prevention loop's
+// PreventionOptions::hold, core/generation/intersection_prevention.cpp): every unknown (l, v) of
+// a piece vertex with phi_v < 1 gets the spring weight L_cc in its diagonal and weight L_cc
+// (V_v + phi_v (full_(l-1) n + v - V_v)) in its right-hand side, L_cc its assembled diagonal.
+struct PoissonHolds {
+  double weight = 0;    // 0: none
+  Eigen::VectorXd phi;  // per piece vertex
+  MatrixX3d full;       // k n x 3, row (l - 1) n + v: the layer points of the full-height solve
+};
+
 struct DistributedPoissonResult {
   Status status;
   MatrixX3d layer_points;  // k n x 3 for this piece's n vertices: row (l - 1) n + i is (l, i)
@@ -77,9 +87,11 @@ class DistributedPoissonSolver {
   ~DistributedPoissonSolver();
   DistributedPoissonSolver(const DistributedPoissonSolver&) = delete;
   DistributedPoissonSolver& operator=(const DistributedPoissonSolver&) = delete;
-  // Collective over comm; as distributed_poisson_offset.
+  // Collective over comm; as distributed_poisson_offset, with the lowered vertices held (holds:
+  // the same on every rank for a shared vertex; null or weight 0: none).
   DistributedPoissonResult solve(MPI_Comm comm, const TriMesh& piece, const std::vector<long long>& global_ids,
-                                 const Eigen::VectorXd& h, int layers, const DistributedPoissonOptions& options = {});
+                                 const Eigen::VectorXd& h, int layers, const DistributedPoissonOptions& options = {},
+                                 const PoissonHolds* holds = nullptr);
 
  private:
   struct State;

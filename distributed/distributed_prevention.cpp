@@ -61,8 +61,8 @@ struct PieceContext {
 // over all ranks (or -1 with `st` set).
 int solve_round(const PieceContext& c, const Eigen::VectorXd& h, int k, const Eigen::VectorXd& radii,
                 const DistributedPreventionOptions& options, MatrixX3d& layer_points, DistributedPreventionResult& out,
-                Status& st) {
-  DistributedPoissonResult res = c.solver->solve(c.comm, c.piece, c.gid, h, k, options.solve);
+                Status& st, const PoissonHolds* holds = nullptr) {
+  DistributedPoissonResult res = c.solver->solve(c.comm, c.piece, c.gid, h, k, options.solve, holds);
   ++out.figures.iterations;
   st = res.status;
   if (!st.ok()) return -1;
@@ -229,7 +229,11 @@ DistributedPreventionResult distributed_valid_shell(MPI_Comm comm, const TriMesh
     return finish("valid at full height");
   }
 
-  // 3. The serial loop (core/generation/intersection_prevention.cpp), each decision over all ranks.
+  // 3. The serial loop (core/generation/intersection_prevention.cpp), each decision over all ranks,
+  // its re-solves holding the lowered vertices near a fraction of their full-height displacement.
+  PoissonHolds holds;
+  holds.weight = prevention.hold;
+  holds.full = probe;
   PreventionBrackets brackets(n);
   bool have_valid = false;
   long long valid_units = 0;  // fraction_units of valid_phi over all ranks
@@ -301,7 +305,8 @@ DistributedPreventionResult distributed_valid_shell(MPI_Comm comm, const TriMesh
       return finish("aborted");
     }
     progress(0.2 + 0.7 * std::min(1.0, double(out.figures.iterations) / prevention.max_iterations), "preventing intersections");
-    redirected = solve_round(c, requested.cwiseProduct(phi), k, radii, opts, probe, out, st);
+    holds.phi = phi;
+    redirected = solve_round(c, requested.cwiseProduct(phi), k, radii, opts, probe, out, st, &holds);
     if (st.code == StatusCode::Aborted) {  // inside CG, on any rank
       out.status = st;
       return finish("aborted");

@@ -1,7 +1,8 @@
 #pragma once
 // Preventing self-intersection (spec §5) for the distributed Poisson shell: the serial loop of
 // core/generation/intersection_prevention.h, collective over MPI ranks. Each round solves the
-// offset over all ranks (distributed/distributed_poisson.h), moves points beyond the height
+// offset over all ranks (distributed/distributed_poisson.h, the lowered vertices held as the
+// serial loop holds them: PreventionOptions::hold), moves points beyond the height
 // ceiling back onto it (spec §10), redirects displacements no height can fix, and detects
 // across the ranks (distributed/distributed_validity.h); the offending faces (by global id) go
 // to the ranks that own them, their vertices and rings agree on every rank that holds them
@@ -26,7 +27,7 @@
 namespace shellmaps {
 
 struct DistributedPreventionOptions {
-  PreventionOptions prevention;   // the serial loop's bounds and steps (its threads are unused)
+  PreventionOptions prevention;   // the serial loop's bounds, steps and hold (its threads are unused)
   double max_height_ratio = 1.0;  // R of the height ceiling (spec §10), >= 1, +inf: none
   DistributedPoissonOptions solve;
 };

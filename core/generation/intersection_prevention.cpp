@@ -23,9 +23,10 @@
 namespace shellmaps {
 namespace {
 
-// Re-solves the offset layers for new absolute heights. The Poisson energy reading keeps
-// one CHOLMOD symbolic analysis (the pattern of L_UU does not depend on h, spec §3.3) and
-// refactorizes numerically; the other methods go through build_shell.
+// Re-solves the offset layers for new absolute heights (OffsetResolver below). The Poisson
+// energy reading keeps one CHOLMOD symbolic analysis (the pattern of L_UU does not depend on h,
+// spec §3.3) and refactorizes numerically, with the lowered vertices held (PreventionOptions::
+// hold); the other methods go through build_shell.
 // Vertices whose displacement is invalid at every height (u_i . n_t <= 0 for an incident face)
 // keep its length but move along a valid extrusion direction (core/generation/prevention_brackets.h).
 int redirect_invalid_displacements(const TriMesh& mesh, const MatrixX3d& unit_face_normals,
@@ -43,11 +44,18 @@ class OffsetResolver {
   OffsetResolver(const TriMesh& mesh, const ShellOptions& options, int threads, Eigen::VectorXd radii)
       : mesh_(mesh), options_(options), threads_(threads), radii_(std::move(radii)) {}
 
-  // Layer points (k n x 3, row (l - 1) n + i) for absolute heights h; clamped: the points
-  // moved back onto the ceiling.
-  Status solve(const Eigen::VectorXd& h, MatrixX3d& layer_points, int& clamped) {
+  // The Poisson re-solves hold each vertex lowered to phi_i < 1 near V_i + phi_i (full_i - V_i)
+  // in every layer (PreventionOptions::hold; full: the layer points of the full-height solve).
+  void hold_lowered_vertices(double weight, MatrixX3d full) {
+    hold_ = weight;
+    full_ = std::move(full);
+  }
+
+  // Layer points (k n x 3, row (l - 1) n + i) for the fractions phi of the requested heights
+  // (absolute heights h); clamped: the points moved back onto the ceiling.
+  Status solve(const Eigen::VectorXd& h, const Eigen::VectorXd& phi, MatrixX3d& layer_points, int& clamped) {
     clamped = 0;
-    if (options_.method == OffsetMethod::Poisson) return solve_poisson(h, layer_points, clamped);
+    if (options_.method == OffsetMethod::Poisson) return solve_poisson(h, phi, layer_points, clamped);
     ShellOptions o = options_;
     o.prevent_intersections = false;
     o.vertex_height = h;
@@ -61,11 +69,12 @@ class OffsetResolver {
   }
 
  private:
-  Status solve_poisson(const Eigen::VectorXd& h, MatrixX3d& layer_points, int& clamped) {
+  Status solve_poisson(const Eigen::VectorXd& h, const Eigen::VectorXd& phi, MatrixX3d& layer_points, int& clamped) {
     ShellSystem sys;
     Status st = assemble_shell_laplacian(mesh_, h, options_.layers, ShellLaplacianPart::EnergyUnknowns, sys,
                                          threads_);
     if (!st.ok()) return st;
+    if (hold_ > 0) add_holds(phi, sys);
     if (!chol_.analyzed()) {
       // One layer below kMetisFromUnknowns: AMD, whose analysis is 4-6 times faster than METIS's
       // and whose factorizations are about as fast, so that METIS pays only after 23 of them at
@@ -87,11 +96,29 @@ class OffsetResolver {
     return Status::Success();
   }
 
+  // E + sum hold L_cc |X_c - target_c|^2 over the unknowns c = (l - 1) n + i of lowered vertices:
+  // L_cc += hold L_cc, rhs_c += hold L_cc target_c. The diagonal is the last entry of its column
+  // (the upper triangle, rows ascending: core/shell/tet_laplacian.h).
+  void add_holds(const Eigen::VectorXd& phi, ShellSystem& sys) const {
+    const Eigen::Index n = mesh_.num_vertices();
+    for (int l = 1; l <= options_.layers; ++l)
+      for (Eigen::Index i = 0; i < n; ++i) {
+        if (!(phi[i] < 1)) continue;
+        const Eigen::Index c = (l - 1) * n + i;
+        const auto diagonal = sys.M.outerIndexPtr()[c + 1] - 1;
+        const double spring = hold_ * sys.M.valuePtr()[diagonal];
+        sys.M.valuePtr()[diagonal] += spring;
+        sys.rhs.row(c) += spring * (mesh_.V.row(i) + phi[i] * (full_.row(c) - mesh_.V.row(i)));
+      }
+  }
+
   const TriMesh& mesh_;
   ShellOptions options_;
   int threads_;
   SparseCholesky chol_;
   Eigen::VectorXd radii_;
+  double hold_ = 0;
+  MatrixX3d full_;
 };
 
 int first_offending_face(const ShellIntersections& det) {
@@ -176,6 +203,7 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
   int clamped = out.result.ceiling_clamped, valid_clamped = 0;  // points the last / the valid solve clamped
   OffsetResolver resolver(mesh, base_options, prevention.threads,
                           ceiling_radii(requested, k, base_options.max_height_ratio));
+  if (prevention.hold > 0) resolver.hold_lowered_vertices(prevention.hold, probe.X.bottomRows(probe.X.rows() - n));
   ShellIntersections det = out.initial;
   out.stop_reason = "converged";
 
@@ -255,7 +283,7 @@ PreventionResult generate_valid_shell(const TriMesh& mesh, const ShellOptions& o
              "preventing intersections");
     MatrixX3d layer_points;
     phase = SteadyClock::now();
-    Status st = resolver.solve(requested.cwiseProduct(phi), layer_points, clamped);
+    Status st = resolver.solve(requested.cwiseProduct(phi), phi, layer_points, clamped);
     out.solve_seconds += seconds_since(phase);
     ++out.iterations;
     if (!st.ok()) {

@@ -23,6 +23,14 @@ struct PreventionOptions {
   // When none of those is above its valid level (the solve couples vertices), the raised
   // vertices within up to this many more rings take the blame before every raised vertex does.
   int blame_reach = 3;
+  // The Poisson (energy reading) re-solves: a vertex lowered to a fraction phi < 1 is also held
+  // near v + phi (x - v), x its point in the full-height solve, by a spring of `hold` times its
+  // own stiffness (the diagonal of L_UU) added to the energy, in every layer. The offset then
+  // follows the lowered height instead of being pulled back up by its unlowered neighbours, so
+  // fewer rounds find a valid shell, at a larger mean height and far smaller Linf. 0: lowering
+  // acts through the guidance heights alone (the shell is the Poisson shell of the achieved
+  // heights). The distributed loop holds the same way; the other methods do not hold.
+  double hold = 0.3;
   int threads = 0;                 // detection / assembly threads (0 = 2 for detection, default for assembly)
   int blas_threads = 1;            // BLAS and OpenMP threads under CHOLMOD in the loop (core/base/blas_threads.h; 0 leaves them)
 };

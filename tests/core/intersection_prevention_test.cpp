@@ -7,10 +7,13 @@
 
 #include <cmath>
 
+#include <Eigen/SparseCholesky>
+
 #include <gtest/gtest.h>
 
 #include "core/mesh/procedural_meshes.h"
 #include "core/mesh/vertex_normals.h"
+#include "core/shell/tet_laplacian.h"
 
 using namespace shellmaps;
 
@@ -155,20 +158,67 @@ TEST(IntersectionPrevention, FoldedFaceIsReportedByVertexBeforeAnySolve) {
   }
 }
 
-TEST(IntersectionPrevention, PoissonResolveMatchesAnIndependentSolve) {
-  // The prevention loop re-solves Poisson with a reused symbolic analysis; the final points
-  // must be those that generate_shell (one fresh factorization) gives for the achieved heights.
+TEST(IntersectionPrevention, PoissonResolveWithoutHoldsIsThePoissonShellOfTheAchievedHeights) {
+  // With no hold, the prevention loop's re-solves (a reused symbolic analysis) give the points
+  // that generate_shell (one fresh factorization) gives for the achieved heights.
   const TriMesh m = make_implicit_blob(14);
-  const PreventionResult p = generate_valid_shell(m, opts(OffsetMethod::Poisson, 0.15, true));
+  ShellOptions o = opts(OffsetMethod::Poisson, 0.15, true);
+  o.prevention.hold = 0;
+  const PreventionResult p = generate_valid_shell(m, o);
   ASSERT_TRUE(p.result.status.ok()) << p.result.status.message;
   ASSERT_TRUE(p.final_check.valid());
   ASSERT_LT(p.achieved.min_fraction, 1.0) << "pick a height at which the Poisson shell intersects";
-  ShellOptions o = opts(OffsetMethod::Poisson, 0, false);
-  o.vertex_height = p.achieved.vertex;
-  const ShellResult fresh = generate_shell(m, o);
+  ShellOptions f = opts(OffsetMethod::Poisson, 0, false);
+  f.vertex_height = p.achieved.vertex;
+  const ShellResult fresh = generate_shell(m, f);
   ASSERT_TRUE(fresh.status.ok());
   const double scale = p.result.height;
   EXPECT_LT((fresh.shell.X - p.result.shell.X).cwiseAbs().maxCoeff(), 1e-9 * scale);
+}
+
+TEST(IntersectionPrevention, HeldPoissonResolveMatchesAnIndependentSolve) {
+  // With the default hold, the final points minimize the Poisson energy of the achieved heights
+  // plus hold L_ii |x_i - (v_i + phi_i (x_full_i - v_i))|^2 over the lowered vertices, x_full the
+  // plain Poisson shell at full height: recomputed here with Eigen's LDLT (not CHOLMOD).
+  const TriMesh m = make_implicit_blob(14);
+  const ShellOptions o = opts(OffsetMethod::Poisson, 0.15, true);
+  ASSERT_GT(o.prevention.hold, 0);
+  const PreventionResult p = generate_valid_shell(m, o);
+  ASSERT_TRUE(p.result.status.ok()) << p.result.status.message;
+  ASSERT_TRUE(p.final_check.valid());
+  ASSERT_LT(p.achieved.min_fraction, 1.0);
+  ASSERT_EQ(p.redirected_vertices, 0);
+  ASSERT_EQ(p.result.ceiling_clamped, 0);
+  ShellOptions plain = o;
+  plain.prevent_intersections = false;
+  const ShellResult full = generate_shell(m, plain);
+  ASSERT_TRUE(full.status.ok());
+  const int n = m.num_vertices();
+  const Eigen::VectorXd& phi = p.achieved.vertex_fraction;
+  ShellSystem sys;
+  ASSERT_TRUE(assemble_shell_laplacian(m, p.achieved.vertex, 1, ShellLaplacianPart::EnergyUnknowns, sys).ok());
+  Eigen::SparseMatrix<double> A = Eigen::SparseMatrix<double>(sys.M.cast<double>()).selfadjointView<Eigen::Upper>();
+  MatrixX3d b = sys.rhs;
+  int held = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!(phi[i] < 1)) continue;
+    ++held;
+    const double spring = o.prevention.hold * A.coeff(i, i);
+    A.coeffRef(i, i) += spring;
+    b.row(i) += spring * (m.V.row(i) + phi[i] * (full.shell.X.row(n + i) - m.V.row(i)));
+  }
+  ASSERT_GT(held, 0);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+  ASSERT_EQ(ldlt.info(), Eigen::Success);
+  const MatrixX3d X = ldlt.solve(b);
+  const double scale = p.result.height;
+  EXPECT_LT((X - p.result.shell.X.bottomRows(n)).cwiseAbs().maxCoeff(), 1e-8 * scale);
+  // And it is not the unheld Poisson shell of those heights.
+  ShellOptions f = opts(OffsetMethod::Poisson, 0, false);
+  f.vertex_height = p.achieved.vertex;
+  const ShellResult unheld = generate_shell(m, f);
+  ASSERT_TRUE(unheld.status.ok());
+  EXPECT_GT((unheld.shell.X - p.result.shell.X).cwiseAbs().maxCoeff(), 1e-4 * scale);
 }
 
 class EveryMethod : public ::testing::TestWithParam<OffsetMethod> {};
