@@ -21,7 +21,8 @@ TriMesh make_torus(double R, double r, int nu, int nv);
 // A tube of radius r around the (2, 3) torus knot c(t) = ((2 + cos 3t) cos 2t,
 // (2 + cos 3t) sin 2t, -sin 3t): `along` rings of `around` vertices in a parallel-transported
 // frame (its twist spread evenly so the tube closes), each quad split in two. Closed, genus 1,
-// outward for r below about 0.6 (the knot's strands come within about 1.3 of each other); its
+// outward; embedded for r below about 0.8 (points of the centre line more than an eighth of its
+// parameter apart are at least 1.66 apart, and its radius of curvature is at least 1.43). Its
 // atlas has many charts along a curved tube, which the seam tests want.
 TriMesh make_torus_knot(double r, int along, int around);
 

@@ -215,13 +215,13 @@ TEST(SeamMapping, TiledSpikesOnABlobAtlasHaveNoTornTriangle) {
 }
 
 TEST(SeamMapping, NoWholeTriangleSpansTheTorusKnotsHole) {
-  // The atlas of a knotted tube has many charts packed side by side. A tile triangle in the
-  // gap between two charts, or near a chart's corner, used to be carried over the seam edge
-  // nearest to it in UV, which is not always the seam it crosses: its corners landed on other
-  // strands of the knot, and the triangle, reported whole, spanned the knot's hole as a slab.
-  // Every triangle left whole must have its corners on base faces near each other: within a few
-  // face rings (tile triangles are split to about the texture tets' size). The others are torn,
-  // and reported so.
+  // The atlas of a knotted tube has many charts packed side by side. Each corner of a tile
+  // triangle deep in the gap between two charts is carried over the seam edge nearest to it in
+  // UV, which is not always the seam the triangle crosses: corners of one triangle can land on
+  // different strands of the knot. Such triangles, once reported whole, spanned the knot's hole
+  // as slabs. Every triangle left whole must have its corners on base faces near each other:
+  // within a few face rings (tile triangles are split to about the texture tets' size). The
+  // others are torn, and counted (far_apart).
   const TriMesh knot = make_torus_knot(0.55, 120, 12);
   ShellOptions o;
   o.method = OffsetMethod::Normal;
