@@ -170,24 +170,43 @@ TEST(SeamMapping, GridOverACornerWhereFourChartsMeetContinuesIntoAllFour) {
   for (int c = 0; c < 4; ++c) EXPECT_GT(charts_hit[static_cast<size_t>(c)], 0) << "chart " << c;
 }
 
-TEST(SeamMapping, TiledSpikesOnABlobAtlasHaveNoTornTriangle) {
+// A normal-offset shell of `mesh` (height: ShellOptions::height) over its atlas, the built-in
+// spikes tile laid over its texture domain in copies of `tile_size` (edges split to the median
+// texture edge), that tiling's plain map and its map across the seams.
+struct TiledAtlas {
+  ShellResult r;
+  GeometricTexture g;
+  MappedPoints plain;
+  SeamMappedTriangles s;
+};
+
+void tile_spikes_over_atlas(const TriMesh& mesh, double height, double tile_size, TiledAtlas& out) {
   ShellOptions o;
   o.method = OffsetMethod::Normal;
+  o.height = height;
   o.texture = TextureSpaceKind::Atlas;
-  const ShellResult r = generate_shell(make_implicit_blob(), o);
-  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  out.r = generate_shell(mesh, o);
+  ASSERT_TRUE(out.r.status.ok()) << out.r.status.message;
   ShellMap map;
-  ASSERT_TRUE(map.build(r.shell, true, false).ok());
+  ASSERT_TRUE(map.build(out.r.shell, true, false).ok());
   const TriMesh spikes = make_spikes_tile();
   TilingOptions t;
-  t.domain = texture_domain(r.shell.texture_corners);
-  t.tile_size = 0.2;
-  t.edge_tolerance = median_texture_edge(r.shell.texture_corners);
-  const GeometricTexture g = tile_geometric_texture(spikes.V, spikes.F, t);
-  ASSERT_TRUE(g.status.ok()) << g.status.message;
-  const MappedPoints plain = map.to_shell(g.V);
-  const SeamMappedTriangles s = map_across_seams(map, seam_transitions(r.shell), g.V, g.F, plain);
-  ASSERT_TRUE(s.status.ok()) << s.status.message;
+  t.domain = texture_domain(out.r.shell.texture_corners);
+  t.tile_size = tile_size;
+  t.edge_tolerance = median_texture_edge(out.r.shell.texture_corners);
+  out.g = tile_geometric_texture(spikes.V, spikes.F, t);
+  ASSERT_TRUE(out.g.status.ok()) << out.g.status.message;
+  out.plain = map.to_shell(out.g.V);
+  out.s = map_across_seams(map, seam_transitions(out.r.shell), out.g.V, out.g.F, out.plain);
+  ASSERT_TRUE(out.s.status.ok()) << out.s.status.message;
+}
+
+TEST(SeamMapping, TiledSpikesOnABlobAtlasHaveNoTornTriangle) {
+  TiledAtlas a;
+  ASSERT_NO_FATAL_FAILURE(tile_spikes_over_atlas(make_implicit_blob(), ShellOptions{}.height, 0.2, a));
+  const GeometricTexture& g = a.g;
+  const MappedPoints& plain = a.plain;
+  const SeamMappedTriangles& s = a.s;
   EXPECT_GT(s.torn_before, 1000);
   EXPECT_EQ(s.torn_after, 0);
   EXPECT_GT(s.crossed, 1000);
@@ -223,24 +242,11 @@ TEST(SeamMapping, NoWholeTriangleSpansTheTorusKnotsHole) {
   // within a few face rings (tile triangles are split to about the texture tets' size). The
   // others are torn, and counted (far_apart).
   const TriMesh knot = make_torus_knot(0.55, 120, 12);
-  ShellOptions o;
-  o.method = OffsetMethod::Normal;
-  o.height = 0.05;
-  o.texture = TextureSpaceKind::Atlas;
-  const ShellResult r = generate_shell(knot, o);
-  ASSERT_TRUE(r.status.ok()) << r.status.message;
-  ShellMap map;
-  ASSERT_TRUE(map.build(r.shell, true, false).ok());
-  TilingOptions t;
-  t.domain = texture_domain(r.shell.texture_corners);
-  t.tile_size = 0.08;
-  t.edge_tolerance = median_texture_edge(r.shell.texture_corners);
-  const TriMesh spikes = make_spikes_tile();
-  const GeometricTexture g = tile_geometric_texture(spikes.V, spikes.F, t);
-  ASSERT_TRUE(g.status.ok()) << g.status.message;
-  const MappedPoints plain = map.to_shell(g.V);
-  const SeamMappedTriangles s = map_across_seams(map, seam_transitions(r.shell), g.V, g.F, plain);
-  ASSERT_TRUE(s.status.ok()) << s.status.message;
+  TiledAtlas a;
+  ASSERT_NO_FATAL_FAILURE(tile_spikes_over_atlas(knot, 0.05, 0.08, a));
+  const ShellResult& r = a.r;
+  const GeometricTexture& g = a.g;
+  const SeamMappedTriangles& s = a.s;
   EXPECT_GT(s.crossed, 1000);
   // Tile triangles are split to about the texture tets' size: a whole one's corners lie on base
   // faces a ring or two apart (across a seam too).
