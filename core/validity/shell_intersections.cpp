@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "core/base/stopwatch.h"
+#include "core/geometry/embedded_stars.h"
 #include "core/geometry/exact_predicates.h"
 #include "core/geometry/orient3d_filter.h"
 #include "core/geometry/triangle_pair_filter.h"
@@ -203,10 +204,16 @@ void test_candidates(const Shell& shell, const MatrixX3i& base, const MatrixX3i&
   progress(0.3, "testing candidate pairs");
   std::atomic<bool> aborted{false};
   std::vector<char> hit_self(self.size(), 0), hit_cross(cross.size(), 0);
+  // Pairs of one certified star (core/geometry/embedded_stars.h) meet only in their shared
+  // corner or edge: most candidates on a surface are such neighbours (about 96% on bunny 10k).
+  const std::vector<char> embedded =
+      self.empty() ? std::vector<char>() : embedded_stars(shell.X, off, static_cast<int>(shell.X.rows()), threads);
   parallel_for(static_cast<int>(self.size()), threads, [&](int c, int thread) {
     if (thread == 0 && (c & 4095) == 0 && progress.should_abort()) aborted = true;
     if (aborted) return;
     const auto [i, j] = self[c];
+    for (int a = 0; a < 3; ++a)
+      if (embedded[off(i, a)] && (off(i, a) == off(j, 0) || off(i, a) == off(j, 1) || off(i, a) == off(j, 2))) return;
     hit_self[c] = improper_hit(corners(shell.X, off, i), ids(off, i), corners(shell.X, off, j), ids(off, j));
   });
   parallel_for(static_cast<int>(cross.size()), threads, [&](int c, int thread) {

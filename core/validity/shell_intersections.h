@@ -7,7 +7,8 @@
 //  - zero-area offset triangles,
 //  - tets whose volume is not positive (orient3d <= 0 on the shell corners; tets are
 //    oriented so that their reference volume is positive, core/shell/shell.h).
-// Candidate pairs come from core/geometry/triangle_box_pairs.h; tests run on 2 threads; the
+// Candidate pairs come from core/geometry/triangle_box_pairs.h; pairs within a star certified
+// embedded (core/geometry/embedded_stars.h) are proper without a test; tests run on 2 threads; the
 // output order is deterministic (sorted).
 #include <utility>
 #include <vector>
