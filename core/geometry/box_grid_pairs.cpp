@@ -72,8 +72,12 @@ bool box_grid_pairs(const std::vector<double>& b, size_t first_b, int threads, s
   }
   std::vector<std::uint64_t> entries;
   entries.reserve(total);
+  // Each box's lower cell: at() is monotone, so the cell of an overlap's lower corner,
+  // at(max(lo_i, lo_j)), is max(at(lo_i), at(lo_j)), compared below without a division.
+  std::vector<long long> lower(3 * n);
   for (size_t i = 0; i < n; ++i) {
-    long long a[3], z[3];
+    long long* a = &lower[3 * i];
+    long long z[3];
     for (int d = 0; d < 3; ++d) a[d] = g.at(b[6 * i + d], d), z[d] = g.at(b[6 * i + 3 + d], d);
     for (long long x = a[0]; x <= z[0]; ++x)
       for (long long y = a[1]; y <= z[1]; ++y)
@@ -107,13 +111,15 @@ bool box_grid_pairs(const std::vector<double>& b, size_t first_b, int threads, s
       for (size_t p = s; p < e; ++p) {
         const size_t i = static_cast<size_t>(entries[p] & 0xffffffffu);
         const double* bi = &b[6 * i];
+        const long long* li = &lower[3 * i];
         for (size_t q = p + 1; q < e; ++q) {
           const size_t j = static_cast<size_t>(entries[q] & 0xffffffffu);
           if (bipartite && (i < first_b) == (j < first_b)) continue;
           const double* bj = &b[6 * j];
+          const long long* lj = &lower[3 * j];
           bool hit = true;
           for (int d = 0; d < 3 && hit; ++d)
-            hit = bi[d] <= bj[3 + d] && bj[d] <= bi[3 + d] && g.at(std::max(bi[d], bj[d]), d) == cell[d];
+            hit = bi[d] <= bj[3 + d] && bj[d] <= bi[3 + d] && std::max(li[d], lj[d]) == cell[d];
           if (!hit) continue;
           if (!bipartite)
             out.emplace_back(static_cast<int>(std::min(i, j)), static_cast<int>(std::max(i, j)));
@@ -126,6 +132,7 @@ bool box_grid_pairs(const std::vector<double>& b, size_t first_b, int threads, s
     }
   });
   std::vector<std::uint64_t>().swap(entries);  // before the pairs grow: a lower peak
+  std::vector<long long>().swap(lower);
   size_t count = pairs.size();
   for (const auto& f : found) count += f.size();
   pairs.reserve(count);

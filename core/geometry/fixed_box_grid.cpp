@@ -59,6 +59,9 @@ void build_fixed_box_grid(std::vector<double> boxes, FixedBoxGrid& g) {
       for (long long y = a[1]; y <= z[1]; ++y)
         for (long long w = a[2]; w <= z[2]; ++w) body(flat(g, x, y, w));
   };
+  g.lower.resize(3 * nb);
+  for (size_t t = 0; t < nb; ++t)
+    for (int d = 0; d < 3; ++d) g.lower[3 * t + d] = cell_at(g, g.boxes[6 * t + d], d);
   for (size_t t = 0; t < nb; ++t) for_cells(t, [&](size_t c) { ++g.start[c + 1]; });
   for (size_t c = 0; c < cells; ++c) g.start[c + 1] += g.start[c];
   g.ids.resize(static_cast<size_t>(g.start[cells]));
@@ -87,9 +90,11 @@ std::vector<std::pair<int, int>> fixed_box_grid_pairs(const FixedBoxGrid& g, con
             for (int e = g.start[c]; e < g.start[c + 1]; ++e) {
               const int j = g.ids[static_cast<size_t>(e)];
               const double* bx = &g.boxes[6 * static_cast<size_t>(j)];
+              const long long* lx = &g.lower[3 * static_cast<size_t>(j)];
               bool hit = true;
+              // cell_at is monotone: the overlap's lower corner is in cell max(c0, lx).
               for (int d = 0; d < 3 && hit; ++d)
-                hit = a[d] <= bx[3 + d] && bx[d] <= a[3 + d] && cell_at(g, std::max(a[d], bx[d]), d) == cell[d];
+                hit = a[d] <= bx[3 + d] && bx[d] <= a[3 + d] && std::max(c0[d], lx[d]) == cell[d];
               if (hit) out.emplace_back(static_cast<int>(i), j);
             }
           }

@@ -16,6 +16,7 @@ struct FixedBoxGrid {
   double origin[3] = {0, 0, 0};
   long long dims[3] = {0, 0, 0};
   std::vector<int> start, ids;  // cell c holds ids[start[c] .. start[c + 1])
+  std::vector<long long> lower;  // 3 per box: the cell of its lower corner
   bool built() const { return cell > 0; }
 };
 

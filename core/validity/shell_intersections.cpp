@@ -130,6 +130,17 @@ bool pair_less(const FacePair& x, const FacePair& y) {
   return std::tie(x.layer_a, x.face_a, x.layer_b, x.face_b) < std::tie(y.layer_a, y.face_a, y.layer_b, y.face_b);
 }
 
+// Whether two points of one base vertex (any layers) coincide: only then can a tet be pinned
+// (is_pinned_tet needs two such corners).
+bool any_coincident_points(const Shell& s) {
+  const Eigen::Index n = s.base_vertices;
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index a = i; a < s.X.rows(); a += n)
+      for (Eigen::Index b = a + n; b < s.X.rows(); b += n)
+        if (s.X.row(a) == s.X.row(b)) return true;
+  return false;
+}
+
 // Shared tail of both detectors: degenerate faces and inverted tets.
 void detect_faces_and_tets(const Shell& s, const MatrixX3i& off, int threads, ShellIntersections& r) {
   const int F = s.base_faces;
@@ -141,8 +152,9 @@ void detect_faces_and_tets(const Shell& s, const MatrixX3i& off, int threads, Sh
   for (int i = 0; i < off.rows(); ++i)
     if (degenerate[i]) r.degenerate_faces.push_back(i + F);  // row (l-1)F+f -> l F + f
   std::vector<char> inverted(static_cast<size_t>(s.T.rows()), 0), pinned(static_cast<size_t>(s.T.rows()), 0);
+  const bool may_pin = any_coincident_points(s);
   parallel_for(static_cast<int>(s.T.rows()), threads, [&](int t, int) {
-    pinned[t] = is_pinned_tet(s, t);  // spec §10: left out, counted apart
+    pinned[t] = may_pin && is_pinned_tet(s, t);  // spec §10: left out, counted apart
     inverted[t] = !pinned[t] && !tet_certainly_positive(s.X, s.T, t) &&
                   orient3d(s.X.row(s.T(t, 0)).transpose(), s.X.row(s.T(t, 1)).transpose(),
                            s.X.row(s.T(t, 2)).transpose(), s.X.row(s.T(t, 3)).transpose()) <= 0;
