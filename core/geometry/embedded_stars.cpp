@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "core/base/parallel_for.h"
+#include "core/base/point_incidence.h"
 #include "core/geometry/orient3d_filter.h"
 
 namespace shellmaps {
@@ -51,10 +52,9 @@ bool star_embedded(const MatrixX3d& X, const MatrixX3i& triangles, int v, const 
     used[next_edge] = 1;
     current = edge[next_edge][0] == current ? edge[next_edge][1] : edge[next_edge][0];
   }
-  if (current != ring[0]) return false;  // the last edge must close the cycle
-  for (int i = 0; i < m; ++i)  // a point repeated in the ring would pass the walk above
-    for (int j = i + 1; j < m; ++j)
-      if (ring[i] == ring[j]) return false;
+  // The last edge must close the cycle. Then the ring's points are distinct: a point met twice
+  // would hold four of the edges, and its first visit would have found more than one unused.
+  if (current != ring[0]) return false;
   // The direction d: the sum of the triangles' normals in ring order, scaled to an edge's length.
   const Eigen::RowVector3d p = X.row(v);
   Eigen::RowVector3d d = Eigen::RowVector3d::Zero();
@@ -94,24 +94,11 @@ bool star_embedded(const MatrixX3d& X, const MatrixX3i& triangles, int v, const 
 std::vector<char> embedded_stars(const MatrixX3d& X, const MatrixX3i& triangles, int num_points, int threads) {
   std::vector<char> out(static_cast<size_t>(std::max(num_points, 0)), 0);
   if (num_points <= 0) return out;
-  // Point -> triangles (CSR); ids outside [0, num_points) are ignored.
-  std::vector<int> start(static_cast<size_t>(num_points) + 1, 0);
-  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
-    for (int c = 0; c < 3; ++c) {
-      const int id = triangles(t, c);
-      if (id >= 0 && id < num_points) ++start[static_cast<size_t>(id) + 1];
-    }
-  for (int i = 0; i < num_points; ++i) start[i + 1] += start[i];
-  std::vector<int> fill(start.begin(), start.end() - 1), star(static_cast<size_t>(start.back()));
-  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
-    for (int c = 0; c < 3; ++c) {
-      const int id = triangles(t, c);
-      if (id >= 0 && id < num_points) star[fill[id]++] = static_cast<int>(t);
-    }
+  const PointIncidence star = triangles_at_points(triangles, num_points);
   parallel_for_blocks(num_points, 4096, threads > 0 ? threads : 2, [&](long long, long long lo, long long hi) {
     for (long long v = lo; v < hi; ++v) {
-      const int m = start[v + 1] - start[v];
-      out[v] = m > 0 && star_embedded(X, triangles, static_cast<int>(v), star.data() + start[v], m);
+      const int p = static_cast<int>(v), m = star.count(p);
+      out[v] = m > 0 && star_embedded(X, triangles, p, star.begin(p), m);
     }
   });
   return out;

@@ -14,6 +14,7 @@
 #include "core/offset/extrusion_obstruction.h"
 #include "core/geometry/min_norm_point.h"
 #include "core/base/parallel_for.h"
+#include "core/base/point_incidence.h"
 #include "core/shell/pinned_corners.h"
 #include "core/shell/prism_split.h"
 #include "core/mesh/vertex_normals.h"
@@ -105,19 +106,12 @@ double smallest_positive_cubic_root(const double c[4]) {
 
 ExtrusionDirections extrusion_directions(const TriMesh& mesh) {
   ExtrusionDirections out;
-  const int n = mesh.num_vertices(), nf = mesh.num_faces();
+  const int n = mesh.num_vertices();
   const MatrixX3d fn = face_normals(mesh);
   const MatrixX3d awn = angle_weighted_normals(mesh);
-  // Vertex -> incident faces (CSR).
-  std::vector<int> start(n + 1, 0), faces(3 * static_cast<size_t>(nf));
-  for (int f = 0; f < nf; ++f)
-    for (int j = 0; j < 3; ++j) ++start[mesh.F(f, j) + 1];
-  for (int i = 0; i < n; ++i) start[i + 1] += start[i];
-  {
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (int f = 0; f < nf; ++f)
-      for (int j = 0; j < 3; ++j) faces[fill[mesh.F(f, j)]++] = f;
-  }
+  const PointIncidence at = triangles_at_points(mesh.F, n);  // vertex -> incident faces
+  const std::vector<int>& start = at.start;
+  const std::vector<int>& faces = at.rows;
   out.d.setZero(n, 3);
   out.min_dot.setZero(n);
   std::vector<char> bad(n, 0);

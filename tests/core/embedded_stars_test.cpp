@@ -78,6 +78,25 @@ TEST(EmbeddedStars, AStarThatWindsTwiceIsNotCertified) {
   EXPECT_FALSE(embedded_stars(X, T, static_cast<int>(X.rows()))[0]);
 }
 
+TEST(EmbeddedStars, TwoConesMeetingAtAPointAreNotCertified) {
+  // A pinched vertex: two cones of four triangles share only their apex 0, so its link is two
+  // cycles (point 0's star is not one disc), though every triangle faces up.
+  MatrixX3d X(9, 3);
+  X.row(0) << 0, 0, 0;
+  for (int i = 0; i < 4; ++i) {
+    const double a = M_PI / 2 * i;
+    X.row(1 + i) << std::cos(a), std::sin(a), 0.2;
+    X.row(5 + i) << 2 * std::cos(a + 0.3), 2 * std::sin(a + 0.3), 0.5;
+  }
+  MatrixX3i T(8, 3);
+  for (int i = 0; i < 4; ++i) {
+    T.row(i) << 0, 1 + i, 1 + (i + 1) % 4;
+    T.row(4 + i) << 0, 5 + i, 5 + (i + 1) % 4;
+  }
+  EXPECT_FALSE(embedded_stars(X, T, 9)[0]);
+  EXPECT_TRUE(embedded_stars(X, T.topRows(4), 9)[0]);  // one cone alone is certified
+}
+
 TEST(EmbeddedStars, AFoldedStarIsNotCertified) {
   // The middle vertex of a planar patch moved in its plane past its link: its star folds over
   // itself, and two of its triangles do meet improperly (they overlap in the plane).
